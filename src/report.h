@@ -1,0 +1,45 @@
+/* report.h — outputs of a run: table, CSV, JSON, gnuplot, OpenSim files.
+ *
+ * Writers take an open stream; report_write_file() wraps any of them in an
+ * atomic write (temporary file, then rename; "-" is stdout).
+ */
+#ifndef EVA_REPORT_H
+#define EVA_REPORT_H
+
+#include <stdio.h>
+#include "diag.h"
+#include "model.h"
+#include "scenario.h"
+#include "sim.h"
+#include "summary.h"
+
+typedef enum {
+    EVA_REPORT_TABLE,
+    EVA_REPORT_CSV,
+    EVA_REPORT_JSON,
+    EVA_REPORT_GNUPLOT,
+    EVA_REPORT_MOT,    /* OpenSim motion file: joint angles, degrees */
+    EVA_REPORT_STO     /* OpenSim storage file: joint torques */
+} eva_report_kind;
+
+/* Everything a report reads; all const. */
+typedef struct {
+    const eva_model *model;
+    const eva_scenario *scn;    /* resolved: joint[i] is coordinate i */
+    const eva_result *res;
+    const eva_summary *sum;
+} eva_report_in;
+
+void report_table(const eva_report_in *in, FILE *out);
+void report_csv(const eva_report_in *in, FILE *out);
+void report_json(const eva_report_in *in, FILE *out);
+/* `target` is the script's own path: the PNG/SVG/PDF goes beside it. */
+void report_gnuplot(const eva_report_in *in, const char *target, FILE *out);
+void report_mot(const eva_report_in *in, FILE *out);
+void report_sto(const eva_report_in *in, FILE *out);
+
+/* Write one kind of report to path atomically. Returns 0 or -1 with diag. */
+int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,
+                      eva_diag *d);
+
+#endif

@@ -1,0 +1,64 @@
+/* sim.h — running a scenario on a model: the run state ("mjData").
+ *
+ * sim_run() reads a const model and a resolved scenario and writes an
+ * eva_result: one row per output sample with every joint's angle, rate,
+ * acceleration and torque, and the endpoint pose. Nothing else writes run
+ * data; reports and the explorer only read it.
+ *
+ * Three outcomes:
+ *   0   the run completed;
+ *   1   numerical trouble (target out of reach, singular arm, integrator
+ *       failure): result->failed is set with the time, joint and reason, and
+ *       the samples computed up to then are kept;
+ *  -1   the scenario cannot be run on this model (bad input: e.g. fewer than
+ *       three driven joints); diag names the joints.
+ */
+#ifndef EVA_SIM_H
+#define EVA_SIM_H
+
+#include "diag.h"
+#include "model.h"
+#include "scenario.h"
+
+typedef struct {
+    int nq;              /* joints (model coordinates) per sample */
+    int n;               /* samples stored */
+    int cap;             /* samples allocated */
+    double duration;     /* s, planned end time of the run */
+    double *t;           /* [n] s */
+    double *q;           /* [n*nq] rad, joint angles */
+    double *qd;          /* [n*nq] rad/s */
+    double *qdd;         /* [n*nq] rad/s^2 */
+    double *tau;         /* [n*nq] N*m, reported torque (per side when bilateral) */
+    double *pose;        /* [n*3] endpoint c.m. x (m), y (m), angle (rad) */
+    double *target;      /* [n*3] prescribed endpoint pose, same units */
+    double torque_scale; /* reported torque = model torque * torque_scale (0.5 bilateral) */
+    int compliant;       /* 1 when integrated (compliant joints present) */
+    long steps;          /* integrator steps (compliant runs) */
+    long rhs_evals;      /* right-hand-side evaluations (compliant runs) */
+    long ik_iterations;  /* Newton iterations over the whole run */
+    int failed;          /* 1 when the run stopped early */
+    double fail_t;       /* s, time of the failure */
+    int fail_joint;      /* coordinate concerned, -1 if none */
+    char fail_reason[160]; /* e.g. "target out of reach" */
+} eva_result;
+
+/* Zero-initialised result (no allocation). */
+void sim_result_init(eva_result *r);
+
+/* Release the sample arrays. */
+void sim_result_free(eva_result *r);
+
+/* Check that the scenario can run on the model (driven-joint count, modes,
+ * endpoint), without running it. Returns 0 or -1 with diag. */
+int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d);
+
+/* Run the whole scenario (see the outcomes above). The result's arrays are
+ * (re)allocated once per run; r may be reused across runs. */
+int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
+
+/* Number of samples and end time the scenario asks for; -1 with diag when
+ * over EVA_MAX_SAMPLES or otherwise impossible. */
+long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d);
+
+#endif
