@@ -100,7 +100,13 @@ int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d)
     base = base ? base + 1 : path;
     if (!*base)
         return eva_diag_set(d, path, 0, 0, "output path names a directory, expected a file");
-    snprintf(a->tmp, sizeof a->tmp, "%s/.%s.XXXXXX", dir, base);
+    if (strlen(dir) + strlen(base) + 10 >= sizeof a->tmp)
+        return eva_diag_set(d, NULL, 0, 0, "output path is too long: %.60s...", path);
+    memcpy(a->tmp, dir, strlen(dir));
+    a->tmp[strlen(dir)] = '\0';
+    strcat(a->tmp, "/.");
+    strcat(a->tmp, base);
+    strcat(a->tmp, ".XXXXXX");
     fd = mkstemp(a->tmp);
     if (fd < 0) {
         a->tmp[0] = '\0';

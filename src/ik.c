@@ -1,0 +1,273 @@
+/* ik.c — Newton inverse kinematics with step control. */
+#include "ik.h"
+
+#include <assert.h>
+#include <math.h>
+#include <string.h>
+
+#include <sundials/sundials_dense.h>
+
+const char *ik_status_text(ik_status s)
+{
+    switch (s) {
+    case IK_OK: return "ok";
+    case IK_OUT_OF_REACH: return "target out of reach";
+    case IK_SINGULAR: return "singular arm";
+    case IK_NO_CONVERGENCE: return "inverse kinematics did not converge";
+    }
+    return "?";
+}
+
+void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, int nd,
+              const double *q)
+{
+    kin_pos kp;
+    double len = 0.0;
+    int i;
+    assert(nd >= 3 && nd <= m->nq);
+    memset(pr, 0, sizeof *pr);
+    pr->endpoint = endpoint;
+    pr->nd = nd;
+    for (i = 0; i < nd; i++)
+        pr->d[i] = d[i];
+    /* Length scale: the farthest driven joint from the endpoint, so that
+     * position and angle residuals weigh alike. */
+    kin_positions(m, q, &kp);
+    for (i = 0; i < nd; i++) {
+        int jb = m->q_body[d[i]];
+        double dx = kp.com[endpoint][0] - kp.jp[jb][0];
+        double dy = kp.com[endpoint][1] - kp.jp[jb][1];
+        double l = sqrt(dx * dx + dy * dy);
+        if (l > len)
+            len = l;
+    }
+    pr->len = len > 1e-6 ? len : 1.0;
+    pr->tol = 1e-12;
+    pr->max_iter = 60;
+    pr->max_step = 0.3;
+    pr->sing_tol = 1e-7;
+}
+
+/* Scaled driven Jacobian A (3 x nd) into column-major columns cols[j]. */
+static void scaled_columns(const ik_problem *pr, const double *J, int nq,
+                           double cols[][3])
+{
+    int j;
+    for (j = 0; j < pr->nd; j++) {
+        int r = pr->d[j];
+        cols[j][0] = J[r] / pr->len;
+        cols[j][1] = J[nq + r] / pr->len;
+        cols[j][2] = J[2 * nq + r];
+    }
+}
+
+/* Gram matrix G = A A^T + lambda I (3x3, column pointers for SUNDIALS). */
+static void gram(const ik_problem *pr, double cols[][3], double lambda, double g[3][3])
+{
+    int a, b, j;
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 3; b++) {
+            double s = a == b ? lambda : 0.0;
+            for (j = 0; j < pr->nd; j++)
+                s += cols[j][a] * cols[j][b];
+            g[b][a] = s;
+        }
+}
+
+/* Solve the scaled system, minimum norm, with optional damping lambda.
+ * Returns the conditioning measure (0 when exactly singular). */
+static double solve_scaled(const ik_problem *pr, double cols[][3], const double bs[3],
+                           double lambda, double *x)
+{
+    double *ap[3], cond;
+    int j;
+    if (pr->nd == 3 && lambda == 0.0) {
+        /* Square: LU with partial pivoting; conditioning from the pivots. */
+        double a[3][3];
+        sunindextype piv[3];
+        double b[3] = {bs[0], bs[1], bs[2]}, umin, umax;
+        for (j = 0; j < 3; j++) {
+            a[j][0] = cols[j][0];
+            a[j][1] = cols[j][1];
+            a[j][2] = cols[j][2];
+            ap[j] = a[j];
+        }
+        if (SUNDlsMat_denseGETRF(ap, 3, 3, piv) != 0)
+            return 0.0;
+        umin = umax = fabs(a[0][0]);
+        for (j = 1; j < 3; j++) {
+            double u = fabs(a[j][j]);
+            umin = u < umin ? u : umin;
+            umax = u > umax ? u : umax;
+        }
+        cond = umax > 0.0 ? umin / umax : 0.0;
+        SUNDlsMat_denseGETRS(ap, 3, piv, b);
+        for (j = 0; j < 3; j++)
+            x[j] = b[j];
+        return cond;
+    } else {
+        /* Wide (or damped): x = A^T (A A^T + lambda I)^-1 b by Cholesky. */
+        double g[3][3], y[3] = {bs[0], bs[1], bs[2]}, lmin, lmax;
+        gram(pr, cols, lambda, g);
+        for (j = 0; j < 3; j++)
+            ap[j] = g[j];
+        if (SUNDlsMat_densePOTRF(ap, 3) != 0)
+            return 0.0;
+        lmin = lmax = g[0][0];
+        for (j = 1; j < 3; j++) {
+            lmin = g[j][j] < lmin ? g[j][j] : lmin;
+            lmax = g[j][j] > lmax ? g[j][j] : lmax;
+        }
+        cond = lmax > 0.0 ? lmin / lmax : 0.0;
+        SUNDlsMat_densePOTRS(ap, 3, y);
+        for (j = 0; j < pr->nd; j++)
+            x[j] = cols[j][0] * y[0] + cols[j][1] * y[1] + cols[j][2] * y[2];
+        return cond;
+    }
+}
+
+int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
+              double *cond)
+{
+    double cols[EVA_MAX_BODIES][3], bs[3], c;
+    scaled_columns(pr, J, nq, cols);
+    bs[0] = b[0] / pr->len;
+    bs[1] = b[1] / pr->len;
+    bs[2] = b[2];
+    c = solve_scaled(pr, cols, bs, 0.0, x);
+    if (cond)
+        *cond = c;
+    return c < pr->sing_tol ? -1 : 0;
+}
+
+/* Scaled residual target - pose and its max-norm. */
+static double residual(const ik_problem *pr, const kin_pos *kp, const double target[3],
+                       double r[3])
+{
+    double e;
+    int b = pr->endpoint;
+    r[0] = target[0] - kp->com[b][0];
+    r[1] = target[1] - kp->com[b][1];
+    r[2] = kin_wrap(target[2] - kp->theta[b]);
+    e = fabs(r[0]) / pr->len;
+    if (fabs(r[1]) / pr->len > e)
+        e = fabs(r[1]) / pr->len;
+    if (fabs(r[2]) > e)
+        e = fabs(r[2]);
+    return e;
+}
+
+/* det(A A^T) of the scaled driven Jacobian at q: smooth in q, zero where
+ * the arm is singular. */
+static double gram_det(const eva_model *m, const ik_problem *pr, const double *q)
+{
+    kin_pos kp;
+    double J[3 * EVA_MAX_BODIES], cols[EVA_MAX_BODIES][3], g[3][3];
+    kin_positions(m, q, &kp);
+    kin_jacobian(m, &kp, pr->endpoint, J);
+    scaled_columns(pr, J, m->nq, cols);
+    gram(pr, cols, 0.0, g);
+    return g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1]) -
+           g[1][0] * (g[0][1] * g[2][2] - g[0][2] * g[2][1]) +
+           g[2][0] * (g[0][1] * g[1][2] - g[0][2] * g[1][1]);
+}
+
+double ik_manipulability(const eva_model *m, const ik_problem *pr, const double *q)
+{
+    double det = gram_det(m, pr, q);
+    return det > 0.0 ? sqrt(det) : 0.0;
+}
+
+int ik_singular_joint(const eva_model *m, const ik_problem *pr, const double *q)
+{
+    double qq[EVA_MAX_BODIES], best = -1.0, mid = gram_det(m, pr, q);
+    int j, who = pr->d[0];
+    const double h = 1e-4;
+    memcpy(qq, q, sizeof(double) * (size_t)m->nq);
+    /* Score each driven joint by how much moving it changes det(A A^T):
+     * first and second differences, since at an exact singularity the
+     * first vanishes (det is quadratic there). */
+    for (j = 0; j < pr->nd; j++) {
+        int r = pr->d[j];
+        double up, dn, g;
+        qq[r] = q[r] + h;
+        up = gram_det(m, pr, qq);
+        qq[r] = q[r] - h;
+        dn = gram_det(m, pr, qq);
+        qq[r] = q[r];
+        g = fabs(up - dn) + fabs(up + dn - 2.0 * mid);
+        if (g > best) {
+            best = g;
+            who = r;
+        }
+    }
+    return who;
+}
+
+ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],
+                   double *q, kin_pos *kp, int *iters)
+{
+    double J[3 * EVA_MAX_BODIES], cols[EVA_MAX_BODIES][3];
+    double r[3], bs[3], dx[EVA_MAX_BODIES], qtry[EVA_MAX_BODIES];
+    double e, cond = 1.0;
+    int it, j, nq = m->nq;
+
+    kin_positions(m, q, kp);
+    e = residual(pr, kp, target, r);
+    for (it = 0; it < pr->max_iter; it++) {
+        double big = 0.0, alpha = 1.0, lambda = 0.0;
+        int k, improved = 0;
+        if (e < pr->tol)
+            break;
+        /* Newton step on the analytic Jacobian; damped where singular. */
+        kin_jacobian(m, kp, pr->endpoint, J);
+        scaled_columns(pr, J, nq, cols);
+        bs[0] = r[0] / pr->len;
+        bs[1] = r[1] / pr->len;
+        bs[2] = r[2];
+        cond = solve_scaled(pr, cols, bs, 0.0, dx);
+        if (cond < pr->sing_tol) {
+            lambda = 1e-6 + e * e;
+            solve_scaled(pr, cols, bs, lambda, dx);
+        }
+        /* Step control: limit the largest joint change, then backtrack
+         * until the residual falls. */
+        for (j = 0; j < pr->nd; j++)
+            if (fabs(dx[j]) > big)
+                big = fabs(dx[j]);
+        if (big > pr->max_step)
+            alpha = pr->max_step / big;
+        memcpy(qtry, q, sizeof(double) * (size_t)nq);
+        for (k = 0; k < 12; k++) {
+            double rt[3], et;
+            for (j = 0; j < pr->nd; j++)
+                qtry[pr->d[j]] = q[pr->d[j]] + alpha * dx[j];
+            kin_positions(m, qtry, kp);
+            et = residual(pr, kp, target, rt);
+            if (et < e) {
+                memcpy(q, qtry, sizeof(double) * (size_t)nq);
+                memcpy(r, rt, sizeof rt);
+                e = et;
+                improved = 1;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if (!improved) {
+            kin_positions(m, q, kp);
+            break;
+        }
+    }
+    if (iters)
+        *iters = it;
+
+    /* Converged: conditioning is the caller's next solve's business (the
+     * rates); otherwise tell a stretched arm from plain non-convergence. */
+    if (e < pr->tol * 1e3 && e < 1e-9)
+        return IK_OK;
+    kin_jacobian(m, kp, pr->endpoint, J);
+    scaled_columns(pr, J, nq, cols);
+    bs[0] = bs[1] = bs[2] = 0.0;
+    cond = solve_scaled(pr, cols, bs, 0.0, dx);
+    return cond < 1e-3 ? IK_OUT_OF_REACH : IK_NO_CONVERGENCE;
+}

@@ -1,0 +1,65 @@
+/* ik.h — inverse kinematics of the endpoint pose (pure maths).
+ *
+ * The driven joints are solved so that the endpoint body's c.m. pose (x, y,
+ * angle) matches a target, the other joints held as given. Newton on the
+ * analytic Jacobian with step control (step limit, backtracking, and
+ * Levenberg-Marquardt damping near a singularity), warm-started by the
+ * caller. Linear algebra is SUNDIALS' small dense LU / Cholesky. Exactly
+ * three driven joints give the unique solution; more give the minimum-norm
+ * step (the least-squares solution of the rates and accelerations).
+ */
+#ifndef EVA_IK_H
+#define EVA_IK_H
+
+#include "kinematics.h"
+#include "model.h"
+
+typedef enum {
+    IK_OK = 0,          /* converged, arm well conditioned */
+    IK_OUT_OF_REACH,    /* no posture reaches the target */
+    IK_SINGULAR,        /* reached, but the arm is singular (e.g. elbow straight) */
+    IK_NO_CONVERGENCE   /* Newton did not converge for another reason */
+} ik_status;
+
+typedef struct {
+    int endpoint;          /* body whose c.m. pose is prescribed */
+    int nd;                /* driven coordinates, >= 3 */
+    int d[EVA_MAX_BODIES]; /* their coordinate indices */
+    double len;            /* m, length scale: position residuals are divided by it */
+    double tol;            /* convergence bound on the scaled residual (dimensionless) */
+    int max_iter;          /* Newton iterations per solve */
+    double max_step;       /* rad, largest change of one joint per iteration */
+    double sing_tol;       /* conditioning below which the arm counts as singular */
+} ik_problem;
+
+/* Fill the problem for `endpoint` and driven coordinates d[nd]; the length
+ * scale is taken from the geometry at q (rad). */
+void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, int nd,
+              const double *q);
+
+/* Solve the driven entries of q[nq] (rad, in place, warm start on entry) for
+ * target (x m, y m, angle rad). IK_OK says converged; whether the arm is
+ * singular there is told by the next ik_lsolve (the rates). On return kp
+ * holds the positions at q and *iters (may be NULL) the iterations used. */
+ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],
+                   double *q, kin_pos *kp, int *iters);
+
+/* Minimum-norm solution x[nd] of J_D x = b, where J (3 x nq, row-major) is
+ * the endpoint Jacobian and J_D its driven columns. *cond (may be NULL)
+ * receives a conditioning measure in [0, 1] (1 best). Returns 0, or -1 when
+ * singular (cond below pr->sing_tol). */
+int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
+              double *cond);
+
+/* The driven joint most responsible for a singularity at q: the one whose
+ * motion changes the arm's manipulability most (an elbow at straight arm).
+ * Returns a coordinate index. */
+int ik_singular_joint(const eva_model *m, const ik_problem *pr, const double *q);
+
+/* Manipulability sqrt(det(J_D J_D^T)) of the scaled Jacobian at q. */
+double ik_manipulability(const eva_model *m, const ik_problem *pr, const double *q);
+
+/* "target out of reach", ... */
+const char *ik_status_text(ik_status s);
+
+#endif

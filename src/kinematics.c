@@ -1,0 +1,144 @@
+/* kinematics.c — forward kinematics of a planar tree.
+ *
+ * Every body frame is aligned with ground in the reference configuration,
+ * so a body's absolute angle is the sum of the pin angles from ground to it
+ * and its geometry is two fixed vectors: itj (inboard c.m. -> joint point,
+ * in the inboard frame) and btj (own c.m. -> joint point, own frame).
+ * Bodies come after their inboard body, so one forward pass suffices.
+ */
+#include "kinematics.h"
+
+#include <math.h>
+
+/* Rotate v by angle (cos c, sin s). */
+static void rot(double c, double s, const double v[2], double out[2])
+{
+    out[0] = c * v[0] - s * v[1];
+    out[1] = s * v[0] + c * v[1];
+}
+
+void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
+{
+    int k;
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        double r[2], c, s;
+        if (b->parent >= 0) {
+            int p = b->parent;
+            rot(cos(kp->theta[p]), sin(kp->theta[p]), b->itj, r);
+            kp->jp[k][0] = kp->com[p][0] + r[0];
+            kp->jp[k][1] = kp->com[p][1] + r[1];
+            kp->theta[k] = kp->theta[p];
+        } else {
+            kp->jp[k][0] = b->itj[0];
+            kp->jp[k][1] = b->itj[1];
+            kp->theta[k] = 0.0;
+        }
+        if (b->q >= 0)
+            kp->theta[k] += q[b->q];
+        c = cos(kp->theta[k]);
+        s = sin(kp->theta[k]);
+        rot(c, s, b->btj, r);
+        kp->com[k][0] = kp->jp[k][0] - r[0];
+        kp->com[k][1] = kp->jp[k][1] - r[1];
+    }
+}
+
+void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv)
+{
+    int k;
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        double vj[2] = {0.0, 0.0}, w = 0.0, dx, dy;
+        if (b->parent >= 0) {
+            /* joint point velocity: v_cp + w_p x (P - c_p) */
+            int p = b->parent;
+            w = kv->omega[p];
+            dx = kp->jp[k][0] - kp->com[p][0];
+            dy = kp->jp[k][1] - kp->com[p][1];
+            vj[0] = kv->vel[p][0] - w * dy;
+            vj[1] = kv->vel[p][1] + w * dx;
+        }
+        if (b->q >= 0)
+            w += qd[b->q];
+        kv->omega[k] = w;
+        dx = kp->com[k][0] - kp->jp[k][0];
+        dy = kp->com[k][1] - kp->jp[k][1];
+        kv->vel[k][0] = vj[0] - w * dy;
+        kv->vel[k][1] = vj[1] + w * dx;
+    }
+}
+
+void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
+                       const double *qdd, kin_acc *ka)
+{
+    int k;
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        double aj[2] = {0.0, 0.0}, al = 0.0, w, dx, dy;
+        if (b->parent >= 0) {
+            /* a_P = a_cp + alpha_p x d - w_p^2 d, d = P - c_p */
+            int p = b->parent;
+            al = ka->alpha[p];
+            w = kv->omega[p];
+            dx = kp->jp[k][0] - kp->com[p][0];
+            dy = kp->jp[k][1] - kp->com[p][1];
+            aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
+            aj[1] = ka->acc[p][1] + al * dx - w * w * dy;
+        }
+        if (b->q >= 0 && qdd)
+            al += qdd[b->q];
+        ka->alpha[k] = al;
+        w = kv->omega[k];
+        dx = kp->com[k][0] - kp->jp[k][0];
+        dy = kp->com[k][1] - kp->jp[k][1];
+        ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
+        ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
+    }
+}
+
+void kin_body_pose(const kin_pos *kp, int b, double pose[3])
+{
+    pose[0] = kp->com[b][0];
+    pose[1] = kp->com[b][1];
+    pose[2] = kp->theta[b];
+}
+
+void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
+{
+    int r, nq = m->nq;
+    uint64_t mask = m->body[b].qmask;
+    for (r = 0; r < nq; r++) {
+        if (mask & ((uint64_t)1 << r)) {
+            int jb = m->q_body[r];
+            /* ez x (c_b - P_r) = (-(dy), dx) */
+            J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
+            J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
+            J[2 * nq + r] = 1.0;
+        } else {
+            J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
+        }
+    }
+}
+
+void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int b,
+                   double out[3])
+{
+    kin_vel kv;
+    kin_acc ka;
+    kin_velocities(m, kp, qd, &kv);
+    kin_accelerations(m, kp, &kv, NULL, &ka);
+    out[0] = ka.acc[b][0];
+    out[1] = ka.acc[b][1];
+    out[2] = 0.0;
+}
+
+double kin_wrap(double a)
+{
+    a = fmod(a, 2.0 * M_PI);
+    if (a > M_PI)
+        a -= 2.0 * M_PI;
+    else if (a <= -M_PI)
+        a += 2.0 * M_PI;
+    return a;
+}

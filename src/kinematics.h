@@ -1,0 +1,57 @@
+/* kinematics.h — forward kinematics of a planar tree (pure maths).
+ *
+ * Knows the model and nothing else. All arrays are indexed by body. Angles
+ * in rad, lengths in m, positive counter-clockwise about +z.
+ */
+#ifndef EVA_KINEMATICS_H
+#define EVA_KINEMATICS_H
+
+#include "model.h"
+
+/* Positions of every body for one configuration q. */
+typedef struct {
+    double theta[EVA_MAX_BODIES];   /* rad, absolute body angle */
+    double com[EVA_MAX_BODIES][2];  /* m, body c.m. */
+    double jp[EVA_MAX_BODIES][2];   /* m, point of the body's inboard joint */
+} kin_pos;
+
+/* Velocities of every body for (q, qdot). */
+typedef struct {
+    double omega[EVA_MAX_BODIES];   /* rad/s, absolute angular velocity */
+    double vel[EVA_MAX_BODIES][2];  /* m/s, c.m. velocity */
+} kin_vel;
+
+/* Accelerations of every body for (q, qdot, qddot). */
+typedef struct {
+    double alpha[EVA_MAX_BODIES];   /* rad/s^2, absolute angular acceleration */
+    double acc[EVA_MAX_BODIES][2];  /* m/s^2, c.m. acceleration */
+} kin_acc;
+
+/* Body angles, c.m. and joint points for q[nq] (rad). */
+void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
+
+/* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */
+void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv);
+
+/* Angular and c.m. accelerations for qdd[nq] (rad/s^2; NULL = all zero,
+ * which gives the velocity-product terms alone). */
+void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
+                       const double *qdd, kin_acc *ka);
+
+/* Pose of body b's c.m.: x (m), y (m), angle (rad). */
+void kin_body_pose(const kin_pos *kp, int b, double pose[3]);
+
+/* Jacobian of body b's c.m. pose with respect to q: J is 3 x nq, row-major
+ * (row 0: x, row 1: y, row 2: angle). Column r is ez x (c_b - P_r) and 1
+ * when coordinate r moves b, zero otherwise. */
+void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J);
+
+/* Jdot*qdot for body b: the pose acceleration when qddot = 0 (m/s^2,
+ * m/s^2, rad/s^2). */
+void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int b,
+                   double out[3]);
+
+/* Wrap an angle to (-pi, pi]. */
+double kin_wrap(double a);
+
+#endif

@@ -1,0 +1,557 @@
+/* sim.c — kinematic and compliant runs of a scenario.
+ *
+ * A run is a list of stages: classify the joints, find the start pose and
+ * the path, then for each output sample either solve the arm kinematically
+ * (no compliant joint) or integrate the compliant joints with CVODE while
+ * the driven joints follow the endpoint constraint exactly. Every sample
+ * ends with inverse dynamics for all joints, so each torque — driven,
+ * spring, or what holding a fixed joint takes — comes from one place.
+ *
+ * The workspace is allocated once per run; nothing in the per-sample or
+ * right-hand-side path allocates.
+ */
+#include "sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "dynamics.h"
+#include "ik.h"
+#include "kinematics.h"
+#include "trajectory.h"
+
+#define DEG (M_PI / 180.0)
+#define NSYS_MAX (EVA_MAX_BODIES + 3)
+
+/* Run workspace: what one run needs besides the const model and scenario. */
+typedef struct {
+    const eva_model *m;          /* the model */
+    const eva_scenario *s;       /* the resolved scenario */
+    int nq;                      /* coordinates */
+    int endpoint;                /* endpoint body */
+    int nd, nc, na;              /* driven, compliant, active (= nd + nc) joints */
+    int drv[EVA_MAX_BODIES];     /* driven coordinates */
+    int cmp[EVA_MAX_BODIES];     /* compliant coordinates */
+    int act[EVA_MAX_BODIES];     /* active coordinates: compliant then driven */
+    double q0[EVA_MAX_BODIES];   /* rad, start angles */
+    double rest[EVA_MAX_BODIES]; /* rad, spring rest angles */
+    double kk[EVA_MAX_BODIES];   /* N*m/rad, spring stiffness on the model (lumped) */
+    double cc[EVA_MAX_BODIES];   /* N*m*s/rad, damping on the model (lumped) */
+    double scale;                /* reported torque / model torque */
+    ik_problem ik;               /* endpoint inverse kinematics */
+    traj_circle tr;              /* the path */
+    /* current state, also the warm start of the next solve */
+    double q[EVA_MAX_BODIES];    /* rad */
+    double qd[EVA_MAX_BODIES];   /* rad/s */
+    double qdd[EVA_MAX_BODIES];  /* rad/s^2 */
+    double tau[EVA_MAX_BODIES];  /* N*m, model torques */
+    double pose[3];              /* endpoint pose reached */
+    double target[3];            /* endpoint pose prescribed */
+    kin_pos kp;                  /* positions at q */
+    double t_prev;               /* s, time of the last accepted state */
+    /* compliant runs: the mixed system, column-major */
+    double sys[NSYS_MAX][NSYS_MAX];
+    double M[EVA_MAX_BODIES * EVA_MAX_BODIES];
+    long ik_iters;               /* Newton iterations so far */
+    /* the first failure */
+    int fail_joint;              /* coordinate, -1 none */
+    double fail_t;               /* s */
+    char fail_reason[160];       /* text */
+    /* the last failed right-hand-side evaluation (CVODE may recover) */
+    int rhs_fail_joint;          /* coordinate, -1 none */
+    double rhs_fail_t;           /* s */
+    char rhs_fail_reason[160];   /* text, "" none */
+} sim_ws;
+
+void sim_result_init(eva_result *r)
+{
+    memset(r, 0, sizeof *r);
+    r->fail_joint = -1;
+}
+
+void sim_result_free(eva_result *r)
+{
+    free(r->t);
+    sim_result_init(r);
+}
+
+/* Allocate the result for n samples of nq joints (one block). */
+static int result_alloc(eva_result *r, int nq, long n)
+{
+    size_t per = (size_t)(1 + 4 * nq + 6);
+    if (r->t && r->cap >= n && r->nq == nq) {
+        r->n = 0;
+        return 0;
+    }
+    free(r->t);
+    r->t = malloc(sizeof(double) * per * (size_t)n);
+    if (!r->t) {
+        sim_result_init(r);
+        return -1;
+    }
+    r->cap = (int)n;
+    r->nq = nq;
+    r->q = r->t + n;
+    r->qd = r->q + (size_t)n * nq;
+    r->qdd = r->qd + (size_t)n * nq;
+    r->tau = r->qdd + (size_t)n * nq;
+    r->pose = r->tau + (size_t)n * nq;
+    r->target = r->pose + (size_t)n * 3;
+    r->n = 0;
+    return 0;
+}
+
+long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
+{
+    traj_circle tr;
+    const double zero[3] = {0, 0, 0};
+    double T, k;
+    long n;
+    if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
+        return eva_diag_set(d, s->path, 0, 0,
+                            "period, revolutions and output step must be positive");
+    if (traj_init(&tr, &s->traj, zero) != 0)
+        return eva_diag_set(d, s->path, 0, 0,
+                            "trajectory.ramp of %g s covers more than the %g revolutions "
+                            "(the ramp alone takes ramp/(2*period) revolutions)",
+                            s->traj.ramp, s->traj.revolutions);
+    T = tr.duration;
+    k = floor(T / s->step + 1e-9);
+    if (!isfinite(k) || k + 2 > (double)EVA_MAX_SAMPLES)
+        return eva_diag_set(d, s->path, 0, 0,
+                            "a run of %g s at output.step %g s needs %.3g samples; the limit "
+                            "is %ld (raise output.step)",
+                            T, s->step, k + 1, (long)EVA_MAX_SAMPLES);
+    n = (long)k + 1;
+    if (T - k * s->step > 1e-9 * (T > 1 ? T : 1))
+        n++; /* last sample at the end time itself */
+    if (duration)
+        *duration = T;
+    return n;
+}
+
+static double sample_time(const eva_scenario *s, double T, long i, long n)
+{
+    return i == n - 1 ? T : (double)i * s->step;
+}
+
+/* Names of the given coordinates, comma separated. */
+static void joint_list(const eva_scenario *s, const int *idx, int n, char *buf, size_t len)
+{
+    size_t used = 0;
+    int i;
+    buf[0] = '\0';
+    for (i = 0; i < n && used + 2 < len; i++)
+        used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
+                                 s->joint[idx[i]].name);
+    if (n == 0)
+        snprintf(buf, len, "none");
+}
+
+/* Stage: classify joints and check the scenario can run on the model. */
+static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_diag *d)
+{
+    char names[512];
+    int i;
+    memset(w, 0, sizeof *w);
+    w->m = m;
+    w->s = s;
+    w->nq = m->nq;
+    w->fail_joint = -1;
+    if (s->njoint != m->nq)
+        return eva_diag_set(d, s->path, 0, 0,
+                            "scenario has %d joints but the model has %d pins (not resolved?)",
+                            s->njoint, m->nq);
+    w->endpoint = eva_model_find_body(m, s->endpoint);
+    if (w->endpoint < 0)
+        return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
+                            s->endpoint);
+    for (i = 0; i < m->nq; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        if (j->mode == EVA_MODE_DRIVEN) {
+            if (!(m->body[w->endpoint].qmask & ((uint64_t)1 << i)))
+                return eva_diag_set(d, s->path, j->line, 0,
+                                    "joint '%s' is driven but does not move the endpoint '%s'; "
+                                    "only joints between ground and the endpoint can drive it",
+                                    j->name, s->endpoint);
+            w->drv[w->nd++] = i;
+        } else if (j->mode == EVA_MODE_COMPLIANT) {
+            w->cmp[w->nc++] = i;
+        }
+    }
+    joint_list(s, w->drv, w->nd, names, sizeof names);
+    if (w->nd < 3)
+        return eva_diag_set(d, s->path, 0, 0,
+                            "the endpoint pose (x, y, angle) needs at least three driven joints; "
+                            "driven now: %s", names);
+    if (w->nc > 0 && w->nd != 3)
+        return eva_diag_set(d, s->path, 0, 0,
+                            "a run with compliant joints needs exactly three driven joints "
+                            "(the redundant case has no unique motion); driven now: %s", names);
+    for (i = 0; i < w->nc; i++)
+        w->act[i] = w->cmp[i];
+    for (i = 0; i < w->nd; i++)
+        w->act[w->nc + i] = w->drv[i];
+    w->na = w->nc + w->nd;
+    return 0;
+}
+
+/* Stage: start posture, springs and the path. */
+static int prepare(sim_ws *w, eva_diag *d)
+{
+    const eva_scenario *s = w->s;
+    double side = s->bilateral ? 2.0 : 1.0;
+    int i;
+    for (i = 0; i < w->nq; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        w->q0[i] = j->start * DEG;
+        w->rest[i] = (j->has_rest ? j->rest : j->start) * DEG;
+        w->kk[i] = side * j->stiffness;
+        w->cc[i] = side * j->damping;
+        w->q[i] = w->q0[i];
+        w->qd[i] = w->qdd[i] = 0.0;
+    }
+    w->scale = 1.0 / side;
+    kin_positions(w->m, w->q, &w->kp);
+    kin_body_pose(&w->kp, w->endpoint, w->pose);
+    if (traj_init(&w->tr, &s->traj, w->pose) != 0)
+        return eva_diag_set(d, s->path, 0, 0, "trajectory.ramp is longer than the run");
+    ik_setup(&w->ik, w->m, w->endpoint, w->drv, w->nd, w->q);
+    return 0;
+}
+
+static void set_failure(sim_ws *w, double t, int joint, const char *reason)
+{
+    if (w->fail_reason[0])
+        return; /* keep the first */
+    w->fail_t = t;
+    w->fail_joint = joint;
+    snprintf(w->fail_reason, sizeof w->fail_reason, "%s", reason);
+}
+
+/* Solve the driven joints for the target at t (others as in w->q) and
+ * their rates given the other joints' rates in w->qd. Fills kp, target,
+ * pose; returns 0 or -1 after set_failure. */
+static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
+{
+    double b[3], x[EVA_MAX_BODIES];
+    int i, r, its = 0, nq = w->nq;
+    ik_status st = ik_solve(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    w->ik_iters += its;
+    if (st != IK_OK) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(st));
+        return -1;
+    }
+    kin_body_pose(&w->kp, w->endpoint, w->pose);
+    kin_jacobian(w->m, &w->kp, w->endpoint, J);
+    /* J_D qd_D = v - J_other qd_other */
+    for (r = 0; r < 3; r++) {
+        b[r] = v[r];
+        for (i = 0; i < w->nc; i++)
+            b[r] -= J[r * nq + w->cmp[i]] * w->qd[w->cmp[i]];
+    }
+    if (ik_lsolve(&w->ik, J, nq, b, x, NULL) != 0) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        return -1;
+    }
+    for (i = 0; i < w->nd; i++)
+        w->qd[w->drv[i]] = x[i];
+    return 0;
+}
+
+/* One sample of a kinematic run at time t. */
+static int kinematic_sample(sim_ws *w, double t)
+{
+    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], b[3], x[EVA_MAX_BODIES];
+    double dt = t - w->t_prev;
+    int i;
+    /* Predict the driven joints from the last sample's rates, so Newton
+     * starts close (one or two iterations). */
+    for (i = 0; i < w->nd; i++) {
+        int r = w->drv[i];
+        w->q[r] += w->qd[r] * dt + 0.5 * w->qdd[r] * dt * dt;
+    }
+    traj_eval(&w->tr, t, w->target, v, a);
+    if (solve_driven(w, t, v, J) != 0)
+        return -1;
+    /* J_D qdd_D = a - Jdot qd */
+    kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
+    for (i = 0; i < 3; i++)
+        b[i] = a[i] - jdq[i];
+    if (ik_lsolve(&w->ik, J, w->nq, b, x, NULL) != 0) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        return -1;
+    }
+    for (i = 0; i < w->nd; i++)
+        w->qdd[w->drv[i]] = x[i];
+    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
+    w->t_prev = t;
+    return 0;
+}
+
+/* The mixed problem of a compliant run at time t for compliant angles qc
+ * and rates qdc: driven joints from the constraint, then all active
+ * accelerations and the driven torques from
+ *   [ M_AA  -S_D ] [qdd_A]   [ tau_spring - h_A ]
+ *   [ J_A     0  ] [tau_D] = [ a - Jdot qd      ]
+ * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
+static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
+{
+    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], h[EVA_MAX_BODIES];
+    double *cols[NSYS_MAX], z[NSYS_MAX];
+    sunindextype piv[NSYS_MAX];
+    int i, j, n, nq = w->nq, na = w->na;
+
+    for (i = 0; i < w->nc; i++) {
+        w->q[w->cmp[i]] = qc[i];
+        w->qd[w->cmp[i]] = qdc[i];
+    }
+    traj_eval(&w->tr, t, w->target, v, a);
+    if (solve_driven(w, t, v, J) != 0)
+        return -1;
+
+    /* Bias forces h = ID(q, qd, 0) and the mass matrix. */
+    for (i = 0; i < nq; i++)
+        w->qdd[i] = 0.0;
+    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, h);
+    dyn_mass_matrix_at(w->m, &w->kp, w->M);
+    kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
+
+    n = na + 3;
+    for (j = 0; j < n; j++) {
+        cols[j] = w->sys[j];
+        for (i = 0; i < n; i++)
+            w->sys[j][i] = 0.0;
+    }
+    for (i = 0; i < na; i++) {
+        int r = w->act[i];
+        for (j = 0; j < na; j++)
+            w->sys[j][i] = w->M[r * nq + w->act[j]];
+        if (i >= w->nc)
+            w->sys[na + (i - w->nc)][i] = -1.0; /* unknown driven torque */
+        z[i] = -h[r];
+        if (i < w->nc)
+            z[i] += -w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r];
+    }
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < na; j++)
+            w->sys[j][na + i] = J[i * nq + w->act[j]];
+        z[na + i] = a[i] - jdq[i];
+    }
+    if (SUNDlsMat_denseGETRF(cols, n, n, piv) != 0) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        return -1;
+    }
+    SUNDlsMat_denseGETRS(cols, n, piv, z);
+    for (i = 0; i < na; i++)
+        w->qdd[w->act[i]] = z[i];
+    return 0;
+}
+
+/* Copy the workspace state into sample i of the result. */
+static void store(const sim_ws *w, eva_result *r, double t)
+{
+    int i, nq = w->nq;
+    long k = r->n;
+    r->t[k] = t;
+    for (i = 0; i < nq; i++) {
+        r->q[k * nq + i] = w->q[i];
+        r->qd[k * nq + i] = w->qd[i];
+        r->qdd[k * nq + i] = w->qdd[i];
+        r->tau[k * nq + i] = w->tau[i] * w->scale;
+    }
+    for (i = 0; i < 3; i++) {
+        r->pose[k * 3 + i] = w->pose[i];
+        r->target[k * 3 + i] = w->target[i];
+    }
+    r->n++;
+}
+
+/* CVODE right-hand side: y = [qc, qdc], ydot = [qdc, qddc]. */
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    sim_ws *w = user;
+    const double *yy = N_VGetArrayPointer(y);
+    double *yd = N_VGetArrayPointer(ydot);
+    int i, nc = w->nc;
+    if (mixed_eval(w, t, yy, yy + nc) != 0) {
+        /* Remember why, and let CVODE retry with a smaller step. */
+        w->rhs_fail_t = w->fail_t;
+        w->rhs_fail_joint = w->fail_joint;
+        memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
+        w->fail_reason[0] = '\0';
+        return 1;
+    }
+    for (i = 0; i < nc; i++) {
+        yd[i] = yy[nc + i];
+        yd[nc + i] = w->qdd[w->cmp[i]];
+    }
+    return 0;
+}
+
+/* Stage: the kinematic run, sample by sample. */
+static void run_kinematic(sim_ws *w, eva_result *r, long n)
+{
+    long i;
+    for (i = 0; i < n; i++) {
+        double t = sample_time(w->s, r->duration, i, n);
+        if (kinematic_sample(w, t) != 0)
+            return;
+        store(w, r, t);
+    }
+}
+
+/* Stage: the compliant run, CVODE between output samples. */
+static void run_compliant(sim_ws *w, eva_result *r, long n)
+{
+    SUNContext ctx = NULL;
+    N_Vector y = NULL;
+    SUNNonlinearSolver nls = NULL;
+    void *cv = NULL;
+    double *yy, t0 = 0.0;
+    int i, nc = w->nc;
+    long k;
+
+    /* Initial state: compliant joints at start, at rest; the t = 0 sample. */
+    if (SUNContext_Create(NULL, &ctx) != 0) {
+        set_failure(w, 0.0, -1, "cannot create the SUNDIALS context");
+        return;
+    }
+    y = N_VNew_Serial(2 * nc, ctx);
+    if (!y) {
+        set_failure(w, 0.0, -1, "out of memory");
+        goto done;
+    }
+    yy = N_VGetArrayPointer(y);
+    for (i = 0; i < nc; i++) {
+        yy[i] = w->q0[w->cmp[i]];
+        yy[nc + i] = 0.0;
+    }
+    if (mixed_eval(w, t0, yy, yy + nc) != 0)
+        goto done;
+    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
+    store(w, r, t0);
+
+    /* Adams-Moulton with fixed-point iteration: the leg dynamics are slow
+     * and smooth, so no Jacobian is needed. */
+    cv = CVodeCreate(CV_ADAMS, ctx);
+    if (!cv || CVodeInit(cv, rhs, t0, y) != CV_SUCCESS ||
+        CVodeSStolerances(cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
+        CVodeSetUserData(cv, w) != CV_SUCCESS) {
+        set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+        goto done;
+    }
+    nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+    if (!nls || CVodeSetNonlinearSolver(cv, nls) != CV_SUCCESS) {
+        set_failure(w, 0.0, -1, "cannot set up the CVODE nonlinear solver");
+        goto done;
+    }
+    CVodeSetMaxNumSteps(cv, 200000);
+    CVodeSetStopTime(cv, r->duration);
+
+    for (k = 1; k < n; k++) {
+        double t = sample_time(w->s, r->duration, k, n), tret = 0.0;
+        int flag = CVode(cv, t, y, &tret, CV_NORMAL);
+        if (flag < 0) {
+            char why[160];
+            if (w->rhs_fail_reason[0]) {
+                /* CVODE gave up because the constraint could not be met. */
+                set_failure(w, w->rhs_fail_t, w->rhs_fail_joint, w->rhs_fail_reason);
+            } else {
+                snprintf(why, sizeof why, "integrator failure (%s)",
+                         CVodeGetReturnFlagName(flag));
+                set_failure(w, tret, -1, why);
+            }
+            break;
+        }
+        w->rhs_fail_reason[0] = '\0';
+        /* The output sample: the exact constraint at t, then torques. */
+        if (mixed_eval(w, t, yy, yy + nc) != 0)
+            break;
+        dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
+        store(w, r, t);
+    }
+    {
+        long steps = 0, nfe = 0;
+        CVodeGetNumSteps(cv, &steps);
+        CVodeGetNumRhsEvals(cv, &nfe);
+        r->steps = steps;
+        r->rhs_evals = nfe;
+    }
+done:
+    if (cv)
+        CVodeFree(&cv);
+    if (nls)
+        SUNNonlinSolFree(nls);
+    if (y)
+        N_VDestroy(y);
+    SUNContext_Free(&ctx);
+}
+
+int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
+{
+    sim_ws *w = malloc(sizeof *w);
+    int rc;
+    if (!w)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    rc = classify(w, m, s, d);
+    free(w);
+    if (rc == 0 && sim_sample_count(s, NULL, d) < 0)
+        rc = -1;
+    return rc;
+}
+
+int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
+{
+    sim_ws *w;
+    double T = 0.0;
+    long n;
+
+    /* Stage 1: what kind of run, how many samples; allocate once. */
+    n = sim_sample_count(s, &T, d);
+    if (n < 0)
+        return -1;
+    w = malloc(sizeof *w);
+    if (!w)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    if (classify(w, m, s, d) != 0 || prepare(w, d) != 0) {
+        free(w);
+        return -1;
+    }
+    if (result_alloc(r, m->nq, n) != 0) {
+        free(w);
+        return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
+    }
+    r->duration = T;
+    r->torque_scale = w->scale;
+    r->compliant = w->nc > 0;
+    r->steps = r->rhs_evals = r->ik_iterations = 0;
+    r->failed = 0;
+    r->fail_t = 0.0;
+    r->fail_joint = -1;
+    r->fail_reason[0] = '\0';
+
+    /* Stage 2: the run itself. */
+    if (w->nc > 0)
+        run_compliant(w, r, n);
+    else
+        run_kinematic(w, r, n);
+
+    /* Stage 3: a failure is a result, with the samples up to it kept. */
+    r->ik_iterations = w->ik_iters;
+    if (w->fail_reason[0] || r->n < n) {
+        r->failed = 1;
+        r->fail_t = w->fail_t;
+        r->fail_joint = w->fail_joint;
+        snprintf(r->fail_reason, sizeof r->fail_reason, "%s",
+                 w->fail_reason[0] ? w->fail_reason : "run stopped early");
+    }
+    free(w);
+    return r->failed ? 1 : 0;
+}

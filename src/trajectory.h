@@ -1,0 +1,35 @@
+/* trajectory.h — the prescribed endpoint path (pure maths).
+ *
+ * Circle (SPEC §3): the start is the endpoint's c.m. in the start posture;
+ * the centre lies `radius` from it in direction center_angle; the path
+ * angle is theta = theta0 + sign*phi(t) with theta0 = pi + center_angle,
+ * sign +1 for ccw. Without a ramp phi = omega*t; with one, the path speed
+ * rises from rest to omega over `ramp` seconds as omega*(3u^2 - 2u^3),
+ * u = t/ramp, so the acceleration is continuous. The orientation is held at
+ * its start value.
+ */
+#ifndef EVA_TRAJECTORY_H
+#define EVA_TRAJECTORY_H
+
+#include "scenario.h"
+
+typedef struct {
+    double center[2];  /* m, circle centre */
+    double radius;     /* m */
+    double theta0;     /* rad, path angle at the start point */
+    double sign;       /* +1 ccw, -1 cw */
+    double omega;      /* rad/s, full path angular speed */
+    double ramp;       /* s, time to reach full speed */
+    double angle;      /* rad, endpoint orientation held */
+    double duration;   /* s, end of the run: revolutions done */
+} traj_circle;
+
+/* Set up from the scenario and the endpoint's start pose (x, y, angle).
+ * Returns 0, or -1 when the ramp alone would exceed the revolutions. */
+int traj_init(traj_circle *tr, const eva_trajectory_cfg *cfg, const double start[3]);
+
+/* Pose, its rate and its acceleration at time t (s): x, y (m, m/s, m/s^2)
+ * and angle (rad, rad/s, rad/s^2). Any output pointer may be NULL. */
+void traj_eval(const traj_circle *tr, double t, double p[3], double v[3], double a[3]);
+
+#endif

@@ -1,0 +1,252 @@
+/* test_dynamics.c — Kane's method against closed forms and against the
+ * energy of the system computed independently from body velocities. */
+#include "testutil.h"
+
+#include "dynamics.h"
+#include "kinematics.h"
+
+/* Single pendulum: tau = (I + m a^2) qdd + m g a sin q. */
+static void test_single_pendulum(void **state)
+{
+    eva_model m;
+    uint64_t rng = 1;
+    const double mass = 2.5, izz = 0.3, a = 0.7, g = 9.81;
+    int k;
+    (void)state;
+    eva_model_init(&m);
+    m.gravity[1] = -g;
+    assert_int_equal(tu_add_link(&m, "link", -1, 0, 0, mass, izz, a), 0);
+    assert_int_equal(eva_model_finish(&m, NULL), 0);
+    for (k = 0; k < 50; k++) {
+        double q = tu_rand(&rng, -3, 3), qd = tu_rand(&rng, -5, 5), qdd = tu_rand(&rng, -9, 9);
+        double tau, expect = (izz + mass * a * a) * qdd + mass * g * a * sin(q);
+        dyn_inverse(&m, &q, &qd, &qdd, &tau);
+        assert_close(tau, expect, 1e-12 * (1 + fabs(expect)));
+    }
+}
+
+/* Double pendulum in relative angles, textbook closed form. */
+static void double_pendulum_closed(double m1, double I1, double a1, double l1, double m2,
+                                   double I2, double a2, double g, const double *q,
+                                   const double *qd, const double *qdd, double *tau)
+{
+    double c2 = cos(q[1]), s2 = sin(q[1]);
+    double M11 = I1 + I2 + m1 * a1 * a1 + m2 * (l1 * l1 + a2 * a2 + 2 * l1 * a2 * c2);
+    double M12 = I2 + m2 * (a2 * a2 + l1 * a2 * c2);
+    double M22 = I2 + m2 * a2 * a2;
+    double h1 = -m2 * l1 * a2 * s2 * (2 * qd[0] * qd[1] + qd[1] * qd[1]);
+    double h2 = m2 * l1 * a2 * s2 * qd[0] * qd[0];
+    double G1 = m1 * g * a1 * sin(q[0]) + m2 * g * (l1 * sin(q[0]) + a2 * sin(q[0] + q[1]));
+    double G2 = m2 * g * a2 * sin(q[0] + q[1]);
+    tau[0] = M11 * qdd[0] + M12 * qdd[1] + h1 + G1;
+    tau[1] = M12 * qdd[0] + M22 * qdd[1] + h2 + G2;
+}
+
+static void check_double_pendulum(double g)
+{
+    eva_model m;
+    uint64_t rng = 7;
+    const double m1 = 3, I1 = 0.2, a1 = 0.4, l1 = 0.9, m2 = 1.5, I2 = 0.05, a2 = 0.35;
+    int k;
+    eva_model_init(&m);
+    m.gravity[1] = -g;
+    tu_add_link(&m, "upper", -1, 0, 0, m1, I1, a1);
+    tu_add_link(&m, "lower", 0, l1, a1, m2, I2, a2);
+    assert_int_equal(eva_model_finish(&m, NULL), 0);
+    for (k = 0; k < 100; k++) {
+        double q[2], qd[2], qdd[2], tau[2], ref[2];
+        int i;
+        for (i = 0; i < 2; i++) {
+            q[i] = tu_rand(&rng, -3, 3);
+            qd[i] = tu_rand(&rng, -4, 4);
+            qdd[i] = tu_rand(&rng, -10, 10);
+        }
+        dyn_inverse(&m, q, qd, qdd, tau);
+        double_pendulum_closed(m1, I1, a1, l1, m2, I2, a2, g, q, qd, qdd, ref);
+        assert_close(tau[0], ref[0], 1e-11 * (1 + fabs(ref[0])));
+        assert_close(tau[1], ref[1], 1e-11 * (1 + fabs(ref[1])));
+    }
+}
+
+static void test_double_pendulum_gravity(void **state)
+{
+    (void)state;
+    check_double_pendulum(9.81);
+}
+
+static void test_double_pendulum_weightless(void **state)
+{
+    (void)state;
+    check_double_pendulum(0.0);
+}
+
+/* A branched tree with offsets in both directions, a weld and gravity. */
+static void build_tree(eva_model *m)
+{
+    double b1[2] = {0.05, -0.3}, i1[2] = {0.1, 0.2};
+    double b2[2] = {-0.1, 0.25}, i2[2] = {0.2, 0.3};
+    double b3[2] = {0.15, 0.1}, i3[2] = {-0.2, 0.25};
+    double b4[2] = {0.0, 0.2}, i4[2] = {0.05, -0.3};
+    double b5[2] = {0.3, 0.0}, i5[2] = {0.0, 0.0};
+    double b6[2] = {0.0, -0.15}, i6[2] = {0.1, 0.1};
+    eva_model_init(m);
+    m->gravity[0] = 1.3;
+    m->gravity[1] = -9.81;
+    eva_model_add_body(m, "base", -1, EVA_JOINT_PIN, 10, 0.8, b1, i1, NULL);
+    eva_model_add_body(m, "left", 0, EVA_JOINT_PIN, 4, 0.2, b2, i2, NULL);
+    eva_model_add_body(m, "right", 0, EVA_JOINT_PIN, 3, 0.1, b3, i3, NULL);
+    eva_model_add_body(m, "tip", 1, EVA_JOINT_PIN, 1.2, 0.02, b4, i4, NULL);
+    eva_model_add_body(m, "load", 3, EVA_JOINT_WELD, 50, 5, b5, i5, NULL);
+    eva_model_add_body(m, "toe", 2, EVA_JOINT_PIN, 0.7, 0.01, b6, i6, NULL);
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+}
+
+static void random_state(uint64_t *rng, int n, double *q, double *qd, double *qdd)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        q[i] = tu_rand(rng, -3, 3);
+        qd[i] = tu_rand(rng, -2, 2);
+        if (qdd)
+            qdd[i] = tu_rand(rng, -5, 5);
+    }
+}
+
+/* M is symmetric, positive definite and equal to the Hessian of the
+ * kinetic energy with respect to the rates (finite differences). */
+static void test_mass_matrix_hessian(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    uint64_t rng = 11;
+    double q[8], qd[8], M[64];
+    int trial, r, s, n;
+    (void)state;
+    build_tree(&m);
+    n = m.nq;
+    assert_int_equal(n, 5);
+    for (trial = 0; trial < 20; trial++) {
+        random_state(&rng, n, q, qd, NULL);
+        kin_positions(&m, q, &kp);
+        dyn_mass_matrix_at(&m, &kp, M);
+        for (r = 0; r < n; r++)
+            for (s = 0; s < n; s++) {
+                const double h = 1e-3;
+                double e[8], T00, T10, T01, T11, hess;
+                int i;
+                assert_close(M[r * n + s], M[s * n + r], 1e-12);
+                for (i = 0; i < n; i++)
+                    e[i] = qd[i];
+                T00 = dyn_kinetic_energy(&m, q, e);
+                e[r] += h;
+                T10 = dyn_kinetic_energy(&m, q, e);
+                e[s] += h;
+                T11 = dyn_kinetic_energy(&m, q, e);
+                e[r] -= h;
+                T01 = dyn_kinetic_energy(&m, q, e);
+                hess = (T11 - T10 - T01 + T00) / (h * h);
+                assert_close(M[r * n + s], hess, 1e-6 * (1 + fabs(hess)));
+            }
+        /* x^T M x = 2 T(x) > 0 for random x */
+        for (r = 0; r < 5; r++) {
+            double x[8], xMx = 0;
+            for (s = 0; s < n; s++)
+                x[s] = tu_rand(&rng, -1, 1);
+            for (s = 0; s < n * n; s++)
+                xMx += x[s / n] * M[s] * x[s % n];
+            assert_true(xMx > 0);
+            assert_close(xMx, 2 * dyn_kinetic_energy(&m, q, x), 1e-10 * xMx);
+        }
+    }
+}
+
+/* Inverse dynamics satisfy Lagrange's equations
+ *   tau = d/dt(dT/dqd) - dT/dq + dV/dq = M qdd + Mdot qd - dT/dq + dV/dq
+ * with every derivative taken by central differences of the energies. */
+static void test_lagrange_consistency(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    uint64_t rng = 3;
+    double q[8], qd[8], qdd[8], tau[8], M[64], Mp[64], Mm[64];
+    int trial, r, s, k, n;
+    const double h = 1e-5;
+    (void)state;
+    build_tree(&m);
+    n = m.nq;
+    for (trial = 0; trial < 20; trial++) {
+        double Mdot[64] = {0};
+        random_state(&rng, n, q, qd, qdd);
+        dyn_inverse(&m, q, qd, qdd, tau);
+        kin_positions(&m, q, &kp);
+        dyn_mass_matrix_at(&m, &kp, M);
+        /* Mdot = sum_k dM/dq_k qd_k, dM/dq_k by central differences */
+        for (k = 0; k < n; k++) {
+            double qq[8];
+            memcpy(qq, q, sizeof qq);
+            qq[k] = q[k] + h;
+            kin_positions(&m, qq, &kp);
+            dyn_mass_matrix_at(&m, &kp, Mp);
+            qq[k] = q[k] - h;
+            kin_positions(&m, qq, &kp);
+            dyn_mass_matrix_at(&m, &kp, Mm);
+            for (s = 0; s < n * n; s++)
+                Mdot[s] += (Mp[s] - Mm[s]) / (2 * h) * qd[k];
+        }
+        for (r = 0; r < n; r++) {
+            double qq[8], dT, dV, lhs = 0;
+            memcpy(qq, q, sizeof qq);
+            qq[r] = q[r] + h;
+            dT = dyn_kinetic_energy(&m, qq, qd);
+            dV = dyn_potential_energy(&m, qq);
+            qq[r] = q[r] - h;
+            dT = (dT - dyn_kinetic_energy(&m, qq, qd)) / (2 * h);
+            dV = (dV - dyn_potential_energy(&m, qq)) / (2 * h);
+            for (s = 0; s < n; s++)
+                lhs += M[r * n + s] * qdd[s] + Mdot[r * n + s] * qd[s];
+            lhs += -dT + dV;
+            assert_close(tau[r], lhs, 1e-6 * (1 + fabs(lhs)));
+        }
+    }
+}
+
+/* Weightless, at rest with zero acceleration: no torque at all. And the
+ * torque is linear in qdd with the mass matrix as coefficients. */
+static void test_linearity_in_acceleration(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    uint64_t rng = 5;
+    double q[8], qd[8], qdd[8], t1[8], t0[8], M[64];
+    int r, s, n;
+    (void)state;
+    build_tree(&m);
+    n = m.nq;
+    random_state(&rng, n, q, qd, qdd);
+    dyn_inverse(&m, q, qd, qdd, t1);
+    {
+        double z[8] = {0};
+        dyn_inverse(&m, q, qd, z, t0);
+    }
+    kin_positions(&m, q, &kp);
+    dyn_mass_matrix_at(&m, &kp, M);
+    for (r = 0; r < n; r++) {
+        double mq = 0;
+        for (s = 0; s < n; s++)
+            mq += M[r * n + s] * qdd[s];
+        assert_close(t1[r] - t0[r], mq, 1e-10 * (1 + fabs(mq)));
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_single_pendulum),
+        cmocka_unit_test(test_double_pendulum_gravity),
+        cmocka_unit_test(test_double_pendulum_weightless),
+        cmocka_unit_test(test_mass_matrix_hessian),
+        cmocka_unit_test(test_lagrange_consistency),
+        cmocka_unit_test(test_linearity_in_acceleration),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

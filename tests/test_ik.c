@@ -1,0 +1,158 @@
+/* test_ik.c — inverse kinematics: round trips, minimum norm, reach. */
+#include "testutil.h"
+
+#include "ik.h"
+#include "kinematics.h"
+
+/* A trunk pin (held) and a 3R arm; optional fourth arm joint. */
+static void build_arm(eva_model *m, int four)
+{
+    eva_model_init(m);
+    tu_add_link(m, "trunk", -1, 0, 0, 40, 2, -0.3); /* c.m. above the pin */
+    {
+        double btj[2] = {0, 0.15}, itj[2] = {0, 0.25};
+        eva_model_add_body(m, "upper", 0, EVA_JOINT_PIN, 2, 0.02, btj, itj, NULL);
+    }
+    tu_add_link(m, "fore", 1, 0.3, 0.15, 1.3, 0.01, 0.12);
+    tu_add_link(m, "hand", 2, 0.27, 0.12, 0.5, 0.001, 0.06);
+    if (four)
+        tu_add_link(m, "finger", 3, 0.12, 0.06, 0.1, 0.0001, 0.03);
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+}
+
+static void test_round_trip(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    uint64_t rng = 4;
+    int d[3] = {1, 2, 3}, trial, reached = 0;
+    (void)state;
+    build_arm(&m, 0);
+    for (trial = 0; trial < 200; trial++) {
+        double qt[4] = {0.2, tu_rand(&rng, -1, 2.5), tu_rand(&rng, 0.3, 2.5),
+                        tu_rand(&rng, -0.8, 0.8)};
+        double q[4], target[3], pose[3];
+        int i;
+        ik_status st;
+        kin_positions(&m, qt, &kp);
+        kin_body_pose(&kp, 3, target);
+        for (i = 0; i < 4; i++)
+            q[i] = qt[i] + (i ? tu_rand(&rng, -0.2, 0.2) : 0);
+        ik_setup(&pr, &m, 3, d, 3, q);
+        st = ik_solve(&m, &pr, target, q, &kp, NULL);
+        assert_int_equal(st, IK_OK);
+        kin_body_pose(&kp, 3, pose);
+        assert_close(pose[0], target[0], 1e-11);
+        assert_close(pose[1], target[1], 1e-11);
+        assert_close(kin_wrap(pose[2] - target[2]), 0, 1e-11);
+        assert_close(q[0], qt[0], 0); /* the held joint is untouched */
+        /* same elbow branch as the truth: the unique solution */
+        if (fabs(q[2] - qt[2]) < 1e-8)
+            reached++;
+    }
+    assert_int_equal(reached, 200);
+}
+
+static void test_out_of_reach(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    int d[3] = {1, 2, 3};
+    double q[4] = {0, 0.5, 1.0, 0}, target[3];
+    (void)state;
+    build_arm(&m, 0);
+    kin_positions(&m, q, &kp);
+    kin_body_pose(&kp, 3, target);
+    target[0] += 2.0; /* two metres beyond: the arm is 0.75 m long */
+    ik_setup(&pr, &m, 3, d, 3, q);
+    assert_int_equal(ik_solve(&m, &pr, target, q, &kp, NULL), IK_OUT_OF_REACH);
+    /* the arm stretched toward it: the elbow is the joint concerned */
+    assert_int_equal(ik_singular_joint(&m, &pr, q), 2);
+}
+
+/* A straight elbow makes the arm singular, and the elbow is named. */
+static void test_singular_elbow(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    int d[3] = {1, 2, 3};
+    double q[4] = {0, 0.8, 0.0, 0.3}, J[12], b[3] = {0.01, 0, 0}, x[3], cond;
+    (void)state;
+    build_arm(&m, 0);
+    ik_setup(&pr, &m, 3, d, 3, q);
+    kin_positions(&m, q, &kp);
+    kin_jacobian(&m, &kp, 3, J);
+    assert_int_equal(ik_lsolve(&pr, J, 4, b, x, &cond), -1);
+    assert_true(cond < 1e-7);
+    assert_int_equal(ik_singular_joint(&m, &pr, q), 2);
+    q[2] = 1.0;
+    kin_positions(&m, q, &kp);
+    kin_jacobian(&m, &kp, 3, J);
+    assert_int_equal(ik_lsolve(&pr, J, 4, b, x, &cond), 0);
+}
+
+/* 3x4 determinant-based null vector of A (rows a0, a1, a2). */
+static void null_vector(const double A[3][4], double n[4])
+{
+    int c;
+    for (c = 0; c < 4; c++) {
+        double M[3][3];
+        int i, j, k;
+        for (i = 0; i < 3; i++)
+            for (j = 0, k = 0; j < 4; j++)
+                if (j != c)
+                    M[i][k++] = A[i][j];
+        n[c] = ((c % 2) ? -1 : 1) *
+               (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]));
+    }
+}
+
+/* With four driven joints the rates solve J x = b with x orthogonal to
+ * the null space: the minimum-norm solution. */
+static void test_minimum_norm(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    int d[4] = {1, 2, 3, 4}, i, r;
+    double q[5] = {0, 0.5, 1.2, -0.3, 0.4}, J[15], b[3] = {0.05, -0.02, 0.3}, x[4];
+    double A[3][4], n[4], dot = 0, nn = 0, xn = 0;
+    (void)state;
+    build_arm(&m, 1);
+    ik_setup(&pr, &m, 4, d, 4, q);
+    kin_positions(&m, q, &kp);
+    kin_jacobian(&m, &kp, 4, J);
+    assert_int_equal(ik_lsolve(&pr, J, 5, b, x, NULL), 0);
+    for (r = 0; r < 3; r++) {
+        double s = 0;
+        for (i = 0; i < 4; i++) {
+            s += J[r * 5 + d[i]] * x[i];
+            A[r][i] = J[r * 5 + d[i]] / (r < 2 ? pr.len : 1.0);
+        }
+        assert_close(s, b[r], 1e-12);
+    }
+    null_vector(A, n);
+    for (i = 0; i < 4; i++) {
+        dot += x[i] * n[i];
+        nn += n[i] * n[i];
+        xn += x[i] * x[i];
+    }
+    assert_true(nn > 1e-12);
+    assert_close(dot / sqrt(nn * xn), 0, 1e-10);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_round_trip),
+        cmocka_unit_test(test_out_of_reach),
+        cmocka_unit_test(test_singular_elbow),
+        cmocka_unit_test(test_minimum_norm),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,160 @@
+/* test_kinematics.c — forward kinematics, the Jacobian and Jdot*qdot
+ * against geometry and finite differences. */
+#include "testutil.h"
+
+#include "kinematics.h"
+
+static void build_chain(eva_model *m)
+{
+    /* three links of lengths 0.5, 0.4, 0.3 hanging from the origin, plus
+     * a welded load offset sideways */
+    eva_model_init(m);
+    tu_add_link(m, "a", -1, 0, 0, 2, 0.1, 0.25);
+    tu_add_link(m, "b", 0, 0.5, 0.25, 1.5, 0.05, 0.2);
+    tu_add_link(m, "c", 1, 0.4, 0.2, 1, 0.02, 0.15);
+    {
+        double btj[2] = {-0.2, 0.05}, itj[2] = {0, 0};
+        eva_model_add_body(m, "load", 2, EVA_JOINT_WELD, 10, 1, btj, itj, NULL);
+    }
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+}
+
+/* Links hang along -y at q = 0; a quarter turn ccw swings them to +x. */
+static void test_geometry(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    double q[3] = {M_PI / 2, 0, 0};
+    (void)state;
+    build_chain(&m);
+    kin_positions(&m, q, &kp);
+    assert_close(kp.com[0][0], 0.25, 1e-15);
+    assert_close(kp.com[0][1], 0.0, 1e-15);
+    assert_close(kp.jp[1][0], 0.5, 1e-15);
+    assert_close(kp.com[2][0], 0.5 + 0.4 + 0.15, 1e-15);
+    assert_close(kp.theta[3], M_PI / 2, 0);
+    /* the weld: load c.m. = c_c - R(theta) btj */
+    assert_close(kp.com[3][0], kp.jp[3][0] - (0 * -0.2 - 1 * 0.05), 1e-15);
+    assert_close(kp.com[3][1], kp.jp[3][1] - (1 * -0.2 + 0 * 0.05), 1e-15);
+    /* the sum of link angles is the tip angle */
+    q[1] = 0.3;
+    q[2] = -0.7;
+    kin_positions(&m, q, &kp);
+    assert_close(kp.theta[3], M_PI / 2 + 0.3 - 0.7, 1e-15);
+}
+
+static void pose_at(const eva_model *m, const double *q, int b, double p[3])
+{
+    kin_pos kp;
+    kin_positions(m, q, &kp);
+    kin_body_pose(&kp, b, p);
+}
+
+static void test_jacobian_fd(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    uint64_t rng = 9;
+    double q[3], J[9];
+    int trial, b, r, i;
+    (void)state;
+    build_chain(&m);
+    for (trial = 0; trial < 20; trial++) {
+        for (i = 0; i < 3; i++)
+            q[i] = tu_rand(&rng, -3, 3);
+        kin_positions(&m, q, &kp);
+        for (b = 0; b < m.nbody; b++) {
+            kin_jacobian(&m, &kp, b, J);
+            for (r = 0; r < 3; r++) {
+                double qq[3], pp[3], pm[3];
+                const double h = 1e-6;
+                memcpy(qq, q, sizeof qq);
+                qq[r] += h;
+                pose_at(&m, qq, b, pp);
+                qq[r] -= 2 * h;
+                pose_at(&m, qq, b, pm);
+                for (i = 0; i < 3; i++)
+                    assert_close(J[i * 3 + r], (pp[i] - pm[i]) / (2 * h), 1e-8);
+            }
+        }
+    }
+}
+
+/* Along q(t) = q + qd t the acceleration of the pose is Jdot*qdot. */
+static void test_jdot_qdot_fd(void **state)
+{
+    eva_model m;
+    kin_pos kp;
+    uint64_t rng = 21;
+    double q[3], qd[3], out[3];
+    int trial, i, b;
+    (void)state;
+    build_chain(&m);
+    for (trial = 0; trial < 20; trial++) {
+        for (i = 0; i < 3; i++) {
+            q[i] = tu_rand(&rng, -3, 3);
+            qd[i] = tu_rand(&rng, -2, 2);
+        }
+        kin_positions(&m, q, &kp);
+        for (b = 0; b < m.nbody; b++) {
+            double qp[3], qm[3], pp[3], p0[3], pm[3];
+            const double h = 1e-4;
+            kin_jdot_qdot(&m, &kp, qd, b, out);
+            for (i = 0; i < 3; i++) {
+                qp[i] = q[i] + qd[i] * h;
+                qm[i] = q[i] - qd[i] * h;
+            }
+            pose_at(&m, qp, b, pp);
+            pose_at(&m, q, b, p0);
+            pose_at(&m, qm, b, pm);
+            for (i = 0; i < 3; i++)
+                assert_close(out[i], (pp[i] - 2 * p0[i] + pm[i]) / (h * h), 1e-5);
+        }
+    }
+}
+
+/* Velocities equal the time derivative of positions. */
+static void test_velocities_fd(void **state)
+{
+    eva_model m;
+    kin_pos kp, kpp, kpm;
+    kin_vel kv;
+    double q[3] = {0.3, -1.1, 2.0}, qd[3] = {0.7, -0.4, 1.3}, qp[3], qm[3];
+    const double h = 1e-6;
+    int i, b;
+    (void)state;
+    build_chain(&m);
+    kin_positions(&m, q, &kp);
+    kin_velocities(&m, &kp, qd, &kv);
+    for (i = 0; i < 3; i++) {
+        qp[i] = q[i] + qd[i] * h;
+        qm[i] = q[i] - qd[i] * h;
+    }
+    kin_positions(&m, qp, &kpp);
+    kin_positions(&m, qm, &kpm);
+    for (b = 0; b < m.nbody; b++) {
+        assert_close(kv.vel[b][0], (kpp.com[b][0] - kpm.com[b][0]) / (2 * h), 1e-8);
+        assert_close(kv.vel[b][1], (kpp.com[b][1] - kpm.com[b][1]) / (2 * h), 1e-8);
+        assert_close(kv.omega[b], (kpp.theta[b] - kpm.theta[b]) / (2 * h), 1e-8);
+    }
+}
+
+static void test_wrap(void **state)
+{
+    (void)state;
+    assert_close(kin_wrap(3 * M_PI), M_PI, 1e-12);
+    assert_close(kin_wrap(-3 * M_PI / 2), M_PI / 2, 1e-12);
+    assert_close(kin_wrap(0.25), 0.25, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_geometry),
+        cmocka_unit_test(test_jacobian_fd),
+        cmocka_unit_test(test_jdot_qdot_fd),
+        cmocka_unit_test(test_velocities_fd),
+        cmocka_unit_test(test_wrap),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,492 @@
+/* test_sim.c — whole runs held to physics: the hand stays on its circle,
+ * the joint torques' work equals the change of kinetic energy, springs
+ * behave like springs, failures are reported with time and joint. */
+#include "testutil.h"
+
+#include <stdlib.h>
+
+#include "dynamics.h"
+#include "kinematics.h"
+#include "sdfile.h"
+#include "sim.h"
+
+enum { ANKLE, KNEE, HIP, SHOULDER, ELBOW, WRIST };
+
+static eva_model astro;
+
+static int setup_model(void **state)
+{
+    eva_diag d;
+    (void)state;
+    if (sdfile_read("../presets/astronaut.sd", &astro, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        return -1;
+    }
+    return astro.nq == 6 ? 0 : -1;
+}
+
+/* The study's fixed-lower-body posture, arms driven (SPEC §3). */
+static void fixed_scenario(eva_scenario *s, double radius, double period, double step)
+{
+    static const double start[6] = {21, 48, -53.5, 20, 125, 0};
+    int i;
+    tu_scenario(s, &astro, "hand", radius, period, step);
+    s->bilateral = 1;
+    for (i = 0; i < 6; i++)
+        s->joint[i].start = start[i];
+    s->joint[SHOULDER].mode = s->joint[ELBOW].mode = s->joint[WRIST].mode = EVA_MODE_DRIVEN;
+}
+
+static void compliant_scenario(eva_scenario *s, double k, double c)
+{
+    static const double start[6] = {21, 48, -53.5, 0, 90, 0};
+    int i;
+    fixed_scenario(s, 0.075, 20, 0.01);
+    for (i = 0; i < 6; i++)
+        s->joint[i].start = start[i];
+    for (i = ANKLE; i <= HIP; i++) {
+        s->joint[i].mode = EVA_MODE_COMPLIANT;
+        s->joint[i].stiffness = k;
+        s->joint[i].damping = c;
+    }
+}
+
+static double kinetic(const eva_model *m, const eva_result *r, long i)
+{
+    return dyn_kinetic_energy(m, r->q + i * r->nq, r->qd + i * r->nq);
+}
+
+/* The hand c.m. follows the circle with its orientation held, and the run
+ * has samples at 0, step, ... and the end time. */
+static void test_fixed_follows_circle(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    kin_pos kp;
+    double start[3], centre[2];
+    long i;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(r.n, 1001);
+    assert_close(r.t[r.n - 1], 10, 1e-12);
+    kin_positions(&astro, r.q, &kp);
+    kin_body_pose(&kp, eva_model_find_body(&astro, "hand"), start);
+    centre[0] = start[0] + 0.15; /* center_angle 0: anterior */
+    centre[1] = start[1];
+    for (i = 0; i < r.n; i++) {
+        double pose[3];
+        kin_positions(&astro, r.q + i * r.nq, &kp);
+        kin_body_pose(&kp, eva_model_find_body(&astro, "hand"), pose);
+        assert_close(hypot(pose[0] - centre[0], pose[1] - centre[1]), 0.15, 1e-10);
+        assert_close(pose[2], start[2], 1e-10);
+        /* the legs did not move */
+        assert_close(r.q[i * r.nq + HIP], -53.5 * M_PI / 180, 1e-15);
+        assert_close(r.qd[i * r.nq + KNEE], 0, 0);
+    }
+    sim_result_free(&r);
+}
+
+/* Rates and accelerations are the derivatives of the angles. */
+static void test_fixed_derivatives_consistent(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    long i;
+    int j;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.001);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    for (i = 1; i + 1 < r.n; i += 97)
+        for (j = SHOULDER; j <= WRIST; j++) {
+            double h = r.t[i + 1] - r.t[i];
+            double fd = (r.q[(i + 1) * 6 + j] - r.q[(i - 1) * 6 + j]) / (2 * h);
+            double fdd = (r.qd[(i + 1) * 6 + j] - r.qd[(i - 1) * 6 + j]) / (2 * h);
+            assert_close(r.qd[i * 6 + j], fd, 1e-5 * (1 + fabs(fd)));
+            assert_close(r.qdd[i * 6 + j], fdd, 1e-4 * (1 + fabs(fdd)));
+        }
+    sim_result_free(&r);
+}
+
+/* Power balance: the integral of sum(tau*qdot) equals the change of kinetic
+ * energy over every stretch of the run (Simpson's rule on a fine step). */
+static void check_power_balance(const eva_model *m, const eva_result *r, double rel)
+{
+    double work = 0, kmax = 0;
+    long i;
+    int j;
+    for (i = 0; i < r->n; i++)
+        if (kinetic(m, r, i) > kmax)
+            kmax = kinetic(m, r, i);
+    for (i = 0; i + 2 < r->n; i += 2) {
+        double p[3], h = r->t[i + 1] - r->t[i];
+        int k;
+        for (k = 0; k < 3; k++) {
+            p[k] = 0;
+            for (j = 0; j < r->nq; j++)
+                p[k] += r->tau[(i + k) * r->nq + j] / r->torque_scale * r->qd[(i + k) * r->nq + j];
+        }
+        work += h / 3 * (p[0] + 4 * p[1] + p[2]);
+        assert_close(work, kinetic(m, r, i + 2) - kinetic(m, r, 0), rel * kmax);
+    }
+}
+
+static void test_fixed_power_balance(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.002);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    check_power_balance(&astro, &r, 1e-6);
+    /* with a ramp too, where the kinetic energy really changes */
+    s.traj.ramp = 3;
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_close(kinetic(&astro, &r, 0), 0, 1e-20);
+    check_power_balance(&astro, &r, 1e-6);
+    sim_result_free(&r);
+}
+
+/* Mirror symmetry: cw around a centre straight above equals ccw mirrored
+ * in time... simpler and exact: reversing the direction with the centre
+ * straight ahead gives the mirror image in y of the hand path. */
+static void test_direction_mirror(void **state)
+{
+    eva_scenario s;
+    eva_result a, b;
+    eva_diag d;
+    long i;
+    (void)state;
+    fixed_scenario(&s, 0.1, 8, 0.02);
+    sim_result_init(&a);
+    sim_result_init(&b);
+    assert_int_equal(sim_run(&astro, &s, &a, &d), 0);
+    s.traj.direction = EVA_DIR_CW;
+    assert_int_equal(sim_run(&astro, &s, &b, &d), 0);
+    assert_int_equal(a.n, b.n);
+    for (i = 0; i < a.n; i++) {
+        assert_close(a.target[i * 3] , b.target[i * 3], 1e-12);
+        assert_close(a.target[i * 3 + 1] - a.target[1], -(b.target[i * 3 + 1] - b.target[1]),
+                     1e-12);
+    }
+    sim_result_free(&a);
+    sim_result_free(&b);
+}
+
+static void test_too_few_driven(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    s.joint[WRIST].mode = EVA_MODE_FIXED;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_non_null(strstr(d.msg, "upperarm"));
+    assert_non_null(strstr(d.msg, "forearm"));
+    assert_null(strstr(d.msg, "hand"));
+    assert_int_equal(sim_check(&astro, &s, &d), -1);
+    sim_result_free(&r);
+}
+
+/* Four driven joints: the least-squares (minimum-norm) motion still puts
+ * the hand on the circle, and the power balance holds. */
+static void test_redundant(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.002);
+    s.joint[HIP].mode = EVA_MODE_DRIVEN;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_true(fabs(r.qd[(r.n / 2) * 6 + HIP]) > 1e-4); /* the hip helps */
+    check_power_balance(&astro, &r, 1e-6);
+    sim_result_free(&r);
+}
+
+/* A path far out of reach stops the run with the time, a joint and the
+ * reason, and keeps the samples before it. */
+static void test_out_of_reach(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 1.0, 10, 0.01);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_true(r.failed);
+    assert_true(r.n > 10 && r.n < 1001);
+    assert_true(r.fail_t > 0 && r.fail_t < 10);
+    assert_close(r.fail_t, r.t[r.n - 1] + 0.01, 1e-9);
+    assert_non_null(strstr(r.fail_reason, "reach"));
+    assert_true(r.fail_joint >= SHOULDER && r.fail_joint <= WRIST);
+    sim_result_free(&r);
+}
+
+static void test_singular_start(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    s.joint[ELBOW].start = 0; /* straight arm */
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(r.n, 0);
+    assert_int_equal(r.fail_joint, ELBOW);
+    assert_non_null(strstr(r.fail_reason, "singular"));
+    sim_result_free(&r);
+}
+
+/* Sample count: the last row is at the end time even off the step grid. */
+static void test_sample_times(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    fixed_scenario(&s, 0.15, 1.05, 0.1);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(r.n, 12);
+    assert_close(r.t[10], 1.0, 1e-12);
+    assert_close(r.t[11], 1.05, 1e-12);
+    s.step = 1e-9;
+    s.traj.period = 1e6;
+    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_non_null(strstr(d.msg, "limit"));
+    sim_result_free(&r);
+}
+
+/* ---- compliant runs ---- */
+
+/* One free pendulum-like body beside a 3R arm on ground, springs only on
+ * it: I qdd = -k (q - rest) - c qd, the damped oscillator's closed form. */
+static void test_spring_damper_closed_form(void **state)
+{
+    eva_model m;
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    const double I = 0.8 + 2.0 * 0.3 * 0.3, k = 40, c = 1.2, x0 = 0.2;
+    double wn = sqrt(k / I), z = c / (2 * sqrt(k * I)), wd = wn * sqrt(1 - z * z);
+    long i;
+    (void)state;
+    eva_model_init(&m);
+    tu_add_link(&m, "bob", -1, 0, 0, 2.0, 0.8, 0.3);
+    {
+        double btj[2] = {0, -0.15}, itj[2] = {1, 0};
+        eva_model_add_body(&m, "upper", -1, EVA_JOINT_PIN, 2, 0.02, btj, itj, NULL);
+    }
+    tu_add_link(&m, "fore", 1, -0.3, -0.15, 1.3, 0.01, -0.12);
+    tu_add_link(&m, "hand", 2, -0.27, -0.12, 0.5, 0.001, -0.06);
+    assert_int_equal(eva_model_finish(&m, NULL), 0);
+    tu_scenario(&s, &m, "hand", 0.05, 3, 0.01);
+    s.joint[0].mode = EVA_MODE_COMPLIANT;
+    s.joint[0].stiffness = k;
+    s.joint[0].damping = c;
+    s.joint[0].has_rest = 1;
+    s.joint[0].rest = -x0 * 180 / M_PI;
+    s.joint[1].start = 30;
+    s.joint[2].start = -80;
+    s.joint[3].start = 20;
+    s.joint[1].mode = s.joint[2].mode = s.joint[3].mode = EVA_MODE_DRIVEN;
+    s.rtol = 1e-10;
+    s.atol = 1e-12;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_true(r.compliant);
+    assert_true(r.steps > 0 && r.rhs_evals >= r.steps);
+    for (i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        double x = exp(-z * wn * t) * (x0 * cos(wd * t) + z * wn * x0 / wd * sin(wd * t));
+        assert_close(r.q[i * 4] + x0, x, 1e-7);
+        /* its reported torque is the spring-damper's */
+        assert_close(r.tau[i * 4], -k * (r.q[i * 4] + x0) - c * r.qd[i * 4], 1e-6);
+    }
+    sim_result_free(&r);
+}
+
+/* Energy: work of the driven torques minus damper dissipation equals the
+ * change of kinetic plus spring energy. */
+static void test_compliant_energy(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    double work = 0, kmax = 0;
+    long i;
+    int j;
+    (void)state;
+    compliant_scenario(&s, 150, 30);
+    s.step = 0.002;
+    s.rtol = 1e-10;
+    s.atol = 1e-12;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    for (i = 0; i < r.n; i++)
+        kmax = fmax(kmax, kinetic(&astro, &r, i));
+    for (i = 0; i + 2 < r.n; i += 2) {
+        double p[3], h = r.t[i + 1] - r.t[i], E, E0 = kinetic(&astro, &r, 0);
+        int k;
+        for (k = 0; k < 3; k++) {
+            const double *tau = r.tau + (i + k) * 6, *qd = r.qd + (i + k) * 6;
+            p[k] = 0;
+            for (j = SHOULDER; j <= WRIST; j++) /* driven work */
+                p[k] += tau[j] / r.torque_scale * qd[j];
+            for (j = ANKLE; j <= HIP; j++) /* damper dissipation (lumped) */
+                p[k] -= 2 * 30 * qd[j] * qd[j];
+        }
+        work += h / 3 * (p[0] + 4 * p[1] + p[2]);
+        E = kinetic(&astro, &r, i + 2) - E0;
+        for (j = ANKLE; j <= HIP; j++) {
+            double dq = r.q[(i + 2) * 6 + j] - r.q[j];
+            E += 0.5 * 2 * 150 * dq * dq;
+        }
+        assert_close(work, E, 1e-5 * kmax + 1e-9);
+    }
+    sim_result_free(&r);
+}
+
+/* Very stiff legs converge to the fixed-lower-body result. */
+static void test_stiff_limit(void **state)
+{
+    eva_scenario s;
+    eva_result rf, rc;
+    eva_diag d;
+    double errs[2], peak = 0;
+    int pass;
+    (void)state;
+    sim_result_init(&rf);
+    sim_result_init(&rc);
+    compliant_scenario(&s, 150, 30);
+    for (pass = 0; pass < 3; pass++)
+        s.joint[pass].mode = EVA_MODE_FIXED;
+    assert_int_equal(sim_run(&astro, &s, &rf, &d), 0);
+    for (pass = 0; pass < 2; pass++) {
+        long i;
+        double k = pass == 0 ? 1e4 : 1e6, e = 0;
+        compliant_scenario(&s, k, 2 * sqrt(k) * 3);
+        assert_int_equal(sim_run(&astro, &s, &rc, &d), 0);
+        assert_int_equal(rc.n, rf.n);
+        /* After the first second: at t = 0 the legs are at rest length, so
+         * the springs hold nothing yet whatever their stiffness. */
+        for (i = 100; i < rf.n; i++) {
+            int j;
+            for (j = SHOULDER; j <= WRIST; j++) {
+                e = fmax(e, fabs(rc.tau[i * 6 + j] - rf.tau[i * 6 + j]));
+                peak = fmax(peak, fabs(rf.tau[i * 6 + j]));
+            }
+        }
+        errs[pass] = e;
+    }
+    fprintf(stderr, "stiff: err(1e4)=%g err(1e6)=%g peak=%g\n", errs[0], errs[1], peak);
+    assert_true(errs[1] < errs[0]);
+    assert_true(errs[1] < 0.01 * peak);
+    sim_result_free(&rf);
+    sim_result_free(&rc);
+}
+
+/* Radius 0: the hand stays put, so nothing moves. */
+static void test_zero_path_rest(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    long i;
+    int j;
+    (void)state;
+    compliant_scenario(&s, 150, 30);
+    s.traj.radius = 0;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    for (i = 0; i < r.n; i++)
+        for (j = 0; j < 6; j++) {
+            assert_close(r.qd[i * 6 + j], 0, 1e-9);
+            assert_close(r.tau[i * 6 + j], 0, 1e-6);
+        }
+    sim_result_free(&r);
+}
+
+/* Tightening rtol converges: the error against a tight reference shrinks. */
+static void test_rtol_convergence(void **state)
+{
+    eva_scenario s;
+    eva_result ref, r;
+    eva_diag d;
+    double err[3];
+    static const double tols[3] = {1e-4, 1e-6, 1e-8};
+    int k;
+    (void)state;
+    sim_result_init(&ref);
+    sim_result_init(&r);
+    compliant_scenario(&s, 150, 30);
+    s.rtol = 1e-12;
+    s.atol = 1e-14;
+    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    for (k = 0; k < 3; k++) {
+        long i;
+        double e = 0;
+        s.rtol = tols[k];
+        s.atol = tols[k] * 1e-2;
+        assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+        for (i = 0; i < r.n; i++)
+            e = fmax(e, fabs(r.q[i * 6 + HIP] - ref.q[i * 6 + HIP]));
+        err[k] = e;
+    }
+    assert_true(err[1] < err[0]);
+    assert_true(err[2] < err[1]);
+    sim_result_free(&ref);
+    sim_result_free(&r);
+}
+
+static void test_compliant_needs_three(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    (void)state;
+    compliant_scenario(&s, 150, 30);
+    s.joint[WRIST].mode = EVA_MODE_FIXED;
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_non_null(strstr(d.msg, "three driven"));
+    compliant_scenario(&s, 150, 30);
+    s.joint[HIP].mode = EVA_MODE_DRIVEN;
+    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_non_null(strstr(d.msg, "exactly three"));
+    sim_result_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fixed_follows_circle),
+        cmocka_unit_test(test_fixed_derivatives_consistent),
+        cmocka_unit_test(test_fixed_power_balance),
+        cmocka_unit_test(test_direction_mirror),
+        cmocka_unit_test(test_too_few_driven),
+        cmocka_unit_test(test_redundant),
+        cmocka_unit_test(test_out_of_reach),
+        cmocka_unit_test(test_singular_start),
+        cmocka_unit_test(test_sample_times),
+        cmocka_unit_test(test_spring_damper_closed_form),
+        cmocka_unit_test(test_compliant_energy),
+        cmocka_unit_test(test_stiff_limit),
+        cmocka_unit_test(test_zero_path_rest),
+        cmocka_unit_test(test_rtol_convergence),
+        cmocka_unit_test(test_compliant_needs_three),
+    };
+    return cmocka_run_group_tests(tests, setup_model, NULL);
+}

@@ -1,0 +1,69 @@
+/* testutil.h — shared helpers for the unit tests (models built in code,
+ * scenarios filled by hand, random numbers). */
+#ifndef EVA_TESTUTIL_H
+#define EVA_TESTUTIL_H
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "model.h"
+#include "scenario.h"
+
+/* Deterministic uniform numbers in [lo, hi). */
+static inline double tu_rand(uint64_t *state, double lo, double hi)
+{
+    *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (double)(*state >> 11) / 9007199254740992.0;
+}
+
+/* Assert |a - b| <= tol with a readable message. */
+#define assert_close(a, b, tol)                                                          \
+    do {                                                                                 \
+        double a_ = (a), b_ = (b), t_ = (tol);                                           \
+        if (!(fabs(a_ - b_) <= t_))                                                      \
+            fail_msg("%s = %.15g, %s = %.15g, differ by %.3g > %.3g", #a, a_, #b, b_,     \
+                     fabs(a_ - b_), t_);                                                 \
+    } while (0)
+
+/* A vertical link hanging from its joint: c.m. `a` below the joint, the
+ * next joint `l` below the joint. */
+static inline int tu_add_link(eva_model *m, const char *name, int parent, double parent_l,
+                              double parent_a, double mass, double izz, double a)
+{
+    double btj[2] = {0.0, a};
+    double itj[2] = {0.0, parent >= 0 ? -(parent_l - parent_a) : 0.0};
+    return eva_model_add_body(m, name, parent, EVA_JOINT_PIN, mass, izz, btj, itj, NULL);
+}
+
+/* Scenario with one joint per model coordinate, all fixed at 0, no limits,
+ * a circle of radius r and period T, step dt. */
+static inline void tu_scenario(eva_scenario *s, const eva_model *m, const char *endpoint,
+                               double r, double T, double dt)
+{
+    int i;
+    scn_defaults(s);
+    snprintf(s->name, sizeof s->name, "test");
+    snprintf(s->endpoint, sizeof s->endpoint, "%s", endpoint);
+    s->traj.radius = r;
+    s->traj.period = T;
+    s->traj.revolutions = 1;
+    s->step = dt;
+    s->njoint = m->nq;
+    for (i = 0; i < m->nq; i++) {
+        eva_joint_cfg *j = &s->joint[i];
+        memset(j, 0, sizeof *j);
+        snprintf(j->name, sizeof j->name, "%s", m->body[m->q_body[i]].name);
+        snprintf(j->body, sizeof j->body, "%s", m->body[m->q_body[i]].name);
+        j->q = i;
+        j->mode = EVA_MODE_FIXED;
+    }
+}
+
+#endif
