@@ -140,6 +140,37 @@ int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], 
     return c < pr->sing_tol ? -1 : 0;
 }
 
+int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b[3],
+                   double *x, double y[3])
+{
+    double cols[EVA_MAX_BODIES][3], g[3][3], *ap[3], ys[3], lmin, lmax;
+    int j;
+    scaled_columns(pr, J, nq, cols);
+    gram(pr, cols, 0.0, g);
+    for (j = 0; j < 3; j++)
+        ap[j] = g[j];
+    if (SUNDlsMat_densePOTRF(ap, 3) != 0)
+        return -1;
+    lmin = lmax = g[0][0];
+    for (j = 1; j < 3; j++) {
+        lmin = g[j][j] < lmin ? g[j][j] : lmin;
+        lmax = g[j][j] > lmax ? g[j][j] : lmax;
+    }
+    if (!(lmax > 0.0) || lmin / lmax < pr->sing_tol)
+        return -1;
+    /* A_s = S J with S = diag(1/len, 1/len, 1): x = A_s^T ys, y = S ys. */
+    ys[0] = b[0] / pr->len;
+    ys[1] = b[1] / pr->len;
+    ys[2] = b[2];
+    SUNDlsMat_densePOTRS(ap, 3, ys);
+    for (j = 0; j < pr->nd; j++)
+        x[j] = cols[j][0] * ys[0] + cols[j][1] * ys[1] + cols[j][2] * ys[2];
+    y[0] = ys[0] / pr->len;
+    y[1] = ys[1] / pr->len;
+    y[2] = ys[2];
+    return 0;
+}
+
 /* Scaled residual target - pose and its max-norm. */
 static double residual(const ik_problem *pr, const kin_pos *kp, const double target[3],
                        double r[3])

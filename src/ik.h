@@ -51,6 +51,12 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
 int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
               double *cond);
 
+/* Minimum-norm solution as above, computed as x = J_D^T y with
+ * y = (J_D J_D^T)^-1 b, and y returned too (units of b per (m/rad)^2): the
+ * resolved-rate acceleration needs it. Returns 0, or -1 when singular. */
+int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b[3],
+                   double *x, double y[3]);
+
 /* The driven joint most responsible for a singularity at q: the one whose
  * motion changes the arm's manipulability most (an elbow at straight arm).
  * Returns a coordinate index. */

@@ -133,6 +133,27 @@ void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int 
     out[2] = 0.0;
 }
 
+void kin_jacobian_dot(const eva_model *m, const kin_pos *kp, const kin_vel *kv, int b,
+                      double *Jd)
+{
+    int r, nq = m->nq;
+    uint64_t mask = m->body[b].qmask;
+    for (r = 0; r < nq; r++) {
+        Jd[2 * nq + r] = 0.0;
+        if (mask & ((uint64_t)1 << r)) {
+            int jb = m->q_body[r];
+            /* the joint point is fixed in body jb: v_P = v_c + w x (P - c) */
+            double w = kv->omega[jb];
+            double vpx = kv->vel[jb][0] - w * (kp->jp[jb][1] - kp->com[jb][1]);
+            double vpy = kv->vel[jb][1] + w * (kp->jp[jb][0] - kp->com[jb][0]);
+            Jd[r] = -(kv->vel[b][1] - vpy);
+            Jd[nq + r] = kv->vel[b][0] - vpx;
+        } else {
+            Jd[r] = Jd[nq + r] = 0.0;
+        }
+    }
+}
+
 double kin_wrap(double a)
 {
     a = fmod(a, 2.0 * M_PI);

@@ -51,6 +51,11 @@ void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J);
 void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int b,
                    double out[3]);
 
+/* Time derivative of the Jacobian of body b (3 x nq, row-major) at
+ * positions kp and velocities kv: column r is ez x (v_b - v_P_r), 0. */
+void kin_jacobian_dot(const eva_model *m, const kin_pos *kp, const kin_vel *kv, int b,
+                      double *Jd);
+
 /* Wrap an angle to (-pi, pi]. */
 double kin_wrap(double a);
 

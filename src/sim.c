@@ -395,6 +395,91 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     return 0;
 }
 
+/* Redundant arms (more than three driven joints, no compliant joint) move
+ * by resolved rates, the minimum-norm joint rates
+ *   qd_D = J^+ w,   w = v + K e,   e = target - pose,
+ * integrated by CVODE (K pulls any drift back onto the path). The
+ * accelerations are the exact time derivative of that law:
+ *   qdd_D = J^+ (wdot - Jdot qd - J_D z) + z,   z = Jdot_D^T y,
+ * y = (J_D J_D^T)^-1 w, wdot = a + K (v - J qd); this keeps angles, rates and
+ * accelerations consistent, so the power balance holds. */
+#define RR_GAIN 10.0 /* 1/s, drift feedback */
+
+/* State at time t for driven angles qdrv: qd, and qdd when want_acc. */
+static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_acc)
+{
+    double J[3 * EVA_MAX_BODIES], Jd[3 * EVA_MAX_BODIES], v[3], a[3], e[3], ww[3];
+    double x[EVA_MAX_BODIES], y[3], z[EVA_MAX_BODIES], jdq[3], b[3], u[EVA_MAX_BODIES];
+    int i, r, nq = w->nq, nd = w->nd;
+    kin_vel kv;
+    for (i = 0; i < nd; i++)
+        w->q[w->drv[i]] = qdrv[i];
+    kin_positions(w->m, w->q, &w->kp);
+    kin_body_pose(&w->kp, w->endpoint, w->pose);
+    traj_eval(&w->tr, t, w->target, v, a);
+    for (r = 0; r < 3; r++)
+        e[r] = r == 2 ? kin_wrap(w->target[2] - w->pose[2]) : w->target[r] - w->pose[r];
+    if (fabs(e[0]) + fabs(e[1]) > 1e-3 * w->ik.len + 1e-6 || fabs(e[2]) > 1e-3) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q),
+                    "the redundant arm drifted off the path (target out of reach?)");
+        return -1;
+    }
+    for (r = 0; r < 3; r++)
+        ww[r] = v[r] + RR_GAIN * e[r];
+    kin_jacobian(w->m, &w->kp, w->endpoint, J);
+    if (ik_lsolve_dual(&w->ik, J, nq, ww, x, y) != 0) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        return -1;
+    }
+    for (i = 0; i < nd; i++)
+        w->qd[w->drv[i]] = x[i];
+    if (!want_acc)
+        return 0;
+    kin_velocities(w->m, &w->kp, w->qd, &kv);
+    kin_jacobian_dot(w->m, &w->kp, &kv, w->endpoint, Jd);
+    for (r = 0; r < 3; r++) {
+        double jq = 0.0;
+        jdq[r] = 0.0;
+        for (i = 0; i < nq; i++) {
+            jq += J[r * nq + i] * w->qd[i];
+            jdq[r] += Jd[r * nq + i] * w->qd[i];
+        }
+        b[r] = a[r] + RR_GAIN * (v[r] - jq) - jdq[r];
+    }
+    for (i = 0; i < nd; i++) {
+        int c = w->drv[i];
+        z[i] = Jd[c] * y[0] + Jd[nq + c] * y[1] + Jd[2 * nq + c] * y[2];
+    }
+    for (r = 0; r < 3; r++)
+        for (i = 0; i < nd; i++)
+            b[r] -= J[r * nq + w->drv[i]] * z[i];
+    if (ik_lsolve(&w->ik, J, nq, b, u, NULL) != 0) {
+        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        return -1;
+    }
+    for (i = 0; i < nd; i++)
+        w->qdd[w->drv[i]] = u[i] + z[i];
+    return 0;
+}
+
+static int rr_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    sim_ws *w = user;
+    const double *yy = N_VGetArrayPointer(y);
+    double *yd = N_VGetArrayPointer(ydot);
+    int i;
+    if (resolved_rate_eval(w, t, yy, 0) != 0) {
+        w->rhs_fail_t = w->fail_t;
+        w->rhs_fail_joint = w->fail_joint;
+        memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
+        w->fail_reason[0] = '\0';
+        return 1;
+    }
+    for (i = 0; i < w->nd; i++)
+        yd[i] = w->qd[w->drv[i]];
+    return 0;
+}
+
 /* Stage: the kinematic run, sample by sample. */
 static void run_kinematic(sim_ws *w, eva_result *r, long n)
 {
@@ -407,15 +492,25 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
     }
 }
 
-/* Stage: the compliant run, CVODE between output samples. */
-static void run_compliant(sim_ws *w, eva_result *r, long n)
+/* State at time t from the integrator's vector: mixed (compliant) or
+ * resolved-rate (redundant) evaluation, accelerations included. */
+static int integrated_eval(sim_ws *w, double t, const double *yy)
+{
+    if (w->nc > 0)
+        return mixed_eval(w, t, yy, yy + w->nc);
+    return resolved_rate_eval(w, t, yy, 1);
+}
+
+/* Stage: an integrated run (compliant joints, or a redundant arm), CVODE
+ * between output samples. */
+static void run_integrated(sim_ws *w, eva_result *r, long n)
 {
     SUNContext ctx = NULL;
     N_Vector y = NULL;
     SUNNonlinearSolver nls = NULL;
     void *cv = NULL;
     double *yy, t0 = 0.0;
-    int i, nc = w->nc;
+    int i, nc = w->nc, ny = nc > 0 ? 2 * nc : w->nd;
     long k;
 
     /* Initial state: compliant joints at start, at rest; the t = 0 sample. */
@@ -423,7 +518,7 @@ static void run_compliant(sim_ws *w, eva_result *r, long n)
         set_failure(w, 0.0, -1, "cannot create the SUNDIALS context");
         return;
     }
-    y = N_VNew_Serial(2 * nc, ctx);
+    y = N_VNew_Serial(ny, ctx);
     if (!y) {
         set_failure(w, 0.0, -1, "out of memory");
         goto done;
@@ -433,15 +528,17 @@ static void run_compliant(sim_ws *w, eva_result *r, long n)
         yy[i] = w->q0[w->cmp[i]];
         yy[nc + i] = 0.0;
     }
-    if (mixed_eval(w, t0, yy, yy + nc) != 0)
+    for (i = 0; nc == 0 && i < w->nd; i++)
+        yy[i] = w->q0[w->drv[i]];
+    if (integrated_eval(w, t0, yy) != 0)
         goto done;
     dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
     store(w, r, t0);
 
-    /* Adams-Moulton with fixed-point iteration: the leg dynamics are slow
-     * and smooth, so no Jacobian is needed. */
+    /* Adams-Moulton with fixed-point iteration: the leg dynamics (and the
+     * resolved rates) are slow and smooth, so no Jacobian is needed. */
     cv = CVodeCreate(CV_ADAMS, ctx);
-    if (!cv || CVodeInit(cv, rhs, t0, y) != CV_SUCCESS ||
+    if (!cv || CVodeInit(cv, nc > 0 ? rhs : rr_rhs, t0, y) != CV_SUCCESS ||
         CVodeSStolerances(cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
         CVodeSetUserData(cv, w) != CV_SUCCESS) {
         set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
@@ -472,7 +569,7 @@ static void run_compliant(sim_ws *w, eva_result *r, long n)
         }
         w->rhs_fail_reason[0] = '\0';
         /* The output sample: the exact constraint at t, then torques. */
-        if (mixed_eval(w, t, yy, yy + nc) != 0)
+        if (integrated_eval(w, t, yy) != 0)
             break;
         dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
         store(w, r, t);
@@ -531,6 +628,7 @@ int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *
     r->duration = T;
     r->torque_scale = w->scale;
     r->compliant = w->nc > 0;
+    r->integrated = w->nc > 0 || w->nd > 3;
     r->steps = r->rhs_evals = r->ik_iterations = 0;
     r->failed = 0;
     r->fail_t = 0.0;
@@ -538,8 +636,8 @@ int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *
     r->fail_reason[0] = '\0';
 
     /* Stage 2: the run itself. */
-    if (w->nc > 0)
-        run_compliant(w, r, n);
+    if (w->nc > 0 || w->nd > 3)
+        run_integrated(w, r, n);
     else
         run_kinematic(w, r, n);
 

@@ -33,9 +33,10 @@ typedef struct {
     double *pose;        /* [n*3] endpoint c.m. x (m), y (m), angle (rad) */
     double *target;      /* [n*3] prescribed endpoint pose, same units */
     double torque_scale; /* reported torque = model torque * torque_scale (0.5 bilateral) */
-    int compliant;       /* 1 when integrated (compliant joints present) */
-    long steps;          /* integrator steps (compliant runs) */
-    long rhs_evals;      /* right-hand-side evaluations (compliant runs) */
+    int compliant;       /* 1 when compliant joints are present */
+    int integrated;      /* 1 when CVODE integrated it (compliant or redundant arm) */
+    long steps;          /* integrator steps (integrated runs) */
+    long rhs_evals;      /* right-hand-side evaluations (integrated runs) */
     long ik_iterations;  /* Newton iterations over the whole run */
     int failed;          /* 1 when the run stopped early */
     double fail_t;       /* s, time of the failure */

@@ -94,24 +94,6 @@ static void test_singular_elbow(void **state)
     assert_int_equal(ik_lsolve(&pr, J, 4, b, x, &cond), 0);
 }
 
-/* 3x4 determinant-based null vector of A (rows a0, a1, a2). */
-static void null_vector(const double A[3][4], double n[4])
-{
-    int c;
-    for (c = 0; c < 4; c++) {
-        double M[3][3];
-        int i, j, k;
-        for (i = 0; i < 3; i++)
-            for (j = 0, k = 0; j < 4; j++)
-                if (j != c)
-                    M[i][k++] = A[i][j];
-        n[c] = ((c % 2) ? -1 : 1) *
-               (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]));
-    }
-}
-
 /* With four driven joints the rates solve J x = b with x orthogonal to
  * the null space: the minimum-norm solution. */
 static void test_minimum_norm(void **state)
@@ -136,7 +118,7 @@ static void test_minimum_norm(void **state)
         }
         assert_close(s, b[r], 1e-12);
     }
-    null_vector(A, n);
+    tu_null_vector(A, n);
     for (i = 0; i < 4; i++) {
         dot += x[i] * n[i];
         nn += n[i] * n[i];

@@ -139,6 +139,35 @@ static void test_velocities_fd(void **state)
     }
 }
 
+/* Jdot is the time derivative of J along q(t) = q + qd t. */
+static void test_jacobian_dot_fd(void **state)
+{
+    eva_model m;
+    kin_pos kp, kpp, kpm;
+    kin_vel kv;
+    double q[3] = {0.4, 1.2, -0.6}, qd[3] = {-0.8, 0.5, 1.1}, qp[3], qm[3];
+    double Jd[9], Jp[9], Jm[9];
+    const double h = 1e-6;
+    int i, b;
+    (void)state;
+    build_chain(&m);
+    for (i = 0; i < 3; i++) {
+        qp[i] = q[i] + qd[i] * h;
+        qm[i] = q[i] - qd[i] * h;
+    }
+    kin_positions(&m, q, &kp);
+    kin_velocities(&m, &kp, qd, &kv);
+    kin_positions(&m, qp, &kpp);
+    kin_positions(&m, qm, &kpm);
+    for (b = 0; b < m.nbody; b++) {
+        kin_jacobian_dot(&m, &kp, &kv, b, Jd);
+        kin_jacobian(&m, &kpp, b, Jp);
+        kin_jacobian(&m, &kpm, b, Jm);
+        for (i = 0; i < 9; i++)
+            assert_close(Jd[i], (Jp[i] - Jm[i]) / (2 * h), 1e-8);
+    }
+}
+
 static void test_wrap(void **state)
 {
     (void)state;
@@ -154,6 +183,7 @@ int main(void)
         cmocka_unit_test(test_jacobian_fd),
         cmocka_unit_test(test_jdot_qdot_fd),
         cmocka_unit_test(test_velocities_fd),
+        cmocka_unit_test(test_jacobian_dot_fd),
         cmocka_unit_test(test_wrap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -206,9 +206,38 @@ static void test_redundant(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 10, 0.002);
     s.joint[HIP].mode = EVA_MODE_DRIVEN;
+    s.rtol = 1e-11; /* resolved rates are integrated: hold them tight */
+    s.atol = 1e-13;
     sim_result_init(&r);
     assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_true(r.integrated);
     assert_true(fabs(r.qd[(r.n / 2) * 6 + HIP]) > 1e-4); /* the hip helps */
+    {
+        /* the hand stays on the path, and the rates are minimum-norm:
+         * orthogonal to the arm's self-motion (the null space of J_D) */
+        long i;
+        for (i = 0; i < r.n; i += 50) {
+            kin_pos kp;
+            double J[18], A[3][4], n[4], dot = 0, nn = 0, xx = 0;
+            int row, c;
+            kin_positions(&astro, r.q + i * 6, &kp);
+            kin_jacobian(&astro, &kp, eva_model_find_body(&astro, "hand"), J);
+            for (row = 0; row < 3; row++)
+                for (c = 0; c < 4; c++)
+                    A[row][c] = J[row * 6 + HIP + c];
+            tu_null_vector(A, n);
+            for (c = 0; c < 4; c++) {
+                dot += n[c] * r.qd[i * 6 + HIP + c];
+                nn += n[c] * n[c];
+                xx += r.qd[i * 6 + HIP + c] * r.qd[i * 6 + HIP + c];
+            }
+            if (xx > 0)
+                assert_close(dot / sqrt(nn * xx), 0, 1e-9);
+            assert_close(r.pose[i * 3], r.target[i * 3], 1e-8);
+            assert_close(r.pose[i * 3 + 1], r.target[i * 3 + 1], 1e-8);
+            assert_close(r.pose[i * 3 + 2], r.target[i * 3 + 2], 1e-8);
+        }
+    }
     check_power_balance(&astro, &r, 1e-6);
     sim_result_free(&r);
 }

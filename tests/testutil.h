@@ -66,4 +66,23 @@ static inline void tu_scenario(eva_scenario *s, const eva_model *m, const char *
     }
 }
 
+/* Null vector of a 3x4 matrix A by signed 3x3 minors (the generalised
+ * cross product): A n = 0. */
+static inline void tu_null_vector(const double A[3][4], double n[4])
+{
+    int c;
+    for (c = 0; c < 4; c++) {
+        double M[3][3];
+        int i, j, k;
+        for (i = 0; i < 3; i++)
+            for (j = 0, k = 0; j < 4; j++)
+                if (j != c)
+                    M[i][k++] = A[i][j];
+        n[c] = ((c % 2) ? -1 : 1) *
+               (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]));
+    }
+}
+
 #endif

@@ -1,0 +1,953 @@
+/* sdfile.c — reader for the planar subset of SD/FAST system description
+ * files (.sd), SPEC §2.
+ *
+ * Grammar, as read here:
+ *
+ *   file       := statement*
+ *   statement  := KEYWORD '=' values | 'prescribed' [ '=' numbers ]
+ *   values     := NAME | WORD | number+
+ *
+ * Tokens are words (maximal runs of characters other than white space, '='
+ * and '#') and '='; '#' starts a comment that runs to the end of the line.
+ * Statements are free-form: several may share a line and a statement's
+ * numbers are all the number-looking tokens that follow its '=', across
+ * line ends, up to the next keyword. Keywords and joint types are
+ * case-insensitive; body names are case-sensitive, but two bodies may not
+ * differ only in case, and `$ground` is matched in any case.
+ *
+ * Decisions the SD/FAST manual leaves to us (documented in evadyn(1)):
+ *   - bodytojoint / inbtojoint default to 0 0 0 when absent, inertia to 0,
+ *     and the pin axis of a pin joint to 0 0 1. `inb`, `joint` and `mass`
+ *     are required for every body.
+ *   - A pin axis must be 0 0 z with z > 0 (any positive length; SD/FAST
+ *     normalises it). 0 0 -1 is rejected rather than flipped.
+ *   - Vectors (gravity, bodytojoint, inbtojoint) take exactly 3 numbers and
+ *     the z component must be 0.
+ *   - inertia takes 3 numbers (principal moments Ixx Iyy Izz) or 9 (the
+ *     matrix by rows). In the 9-number form a bare '?' in an off-diagonal
+ *     position stands for its symmetric entry, which must then be a number;
+ *     given entries must be symmetric; diagonal entries must be >= 0. Only
+ *     Izz is kept.
+ *   - mass must be >= 0 (a massless body is allowed).
+ *   - A number is decimal: [+-] digits [. digits] [e [+-] digits], optionally
+ *     followed by '?'; hex, nan and inf are rejected, as are values that
+ *     overflow a double (underflow to zero is accepted).
+ *   - A bare '?' anywhere else (SD/FAST's "value given at run time") is
+ *     rejected: evadyn needs a value.
+ *   - `language = WORD` and `prefix = WORD` are accepted with no effect; the
+ *     word is optional (taken only when on the same line). `prescribed`
+ *     and `prescribed = numbers` are accepted with no effect.
+ *   - A statement may appear only once per body (`gravity` once per file);
+ *     `language`, `prefix` and `prescribed` may repeat.
+ *   - A weld joint may not have a `pin =` statement.
+ *   - Columns count bytes from 1 (a tab is one column).
+ *   - On error the model is left partly filled and must not be used.
+ */
+#include "sdfile.h"
+
+#include <assert.h>
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fileio.h"
+
+/* ---- small ASCII helpers (locale independent) ------------------------- */
+
+static int is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+static int is_alpha(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+static char to_lower(char c)
+{
+    return (c >= 'A' && c <= 'Z') ? (char)(c - 'A' + 'a') : c;
+}
+
+/* Case-insensitive: does s[0..n) equal the NUL-terminated word w? */
+static int word_eq(const char *s, size_t n, const char *w)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        if (w[i] == '\0' || to_lower(s[i]) != to_lower(w[i]))
+            return 0;
+    return w[n] == '\0';
+}
+
+/* ---- lexer ------------------------------------------------------------- */
+
+typedef enum { T_END, T_WORD, T_EQ } tok_kind;
+
+typedef struct {
+    tok_kind kind;
+    const char *s; /* start of the token in the text */
+    size_t len;    /* bytes */
+    int line;      /* 1-based */
+    int col;       /* 1-based byte column */
+} tok;
+
+typedef struct {
+    const char *p;          /* next unread character */
+    const char *line_start; /* first character of the current line */
+    int line;               /* 1-based current line */
+    int line_ok;            /* the current line's length has been checked */
+} lexer;
+
+typedef struct {
+    const char *fname; /* for diagnostics, never NULL */
+    eva_diag *d;
+    lexer lx;
+} ctx;
+
+/* A printable, bounded copy of a token for messages. */
+static const char *show(const char *s, size_t n, char buf[64])
+{
+    size_t i, k = 0;
+    for (i = 0; i < n && k < 40; i++) {
+        unsigned char c = (unsigned char)s[i];
+        buf[k++] = (c < 0x20 || c >= 0x7f) ? '?' : (char)c;
+    }
+    if (i < n) {
+        buf[k++] = '.';
+        buf[k++] = '.';
+        buf[k++] = '.';
+    }
+    buf[k] = '\0';
+    return buf;
+}
+
+static const char *show_tok(const tok *t, char buf[64])
+{
+    if (t->kind == T_END)
+        return "end of file";
+    return show(t->s, t->len, buf);
+}
+
+static int check_line(ctx *c)
+{
+    lexer *lx = &c->lx;
+    size_t n = strcspn(lx->line_start, "\n");
+    if (n > 0 && lx->line_start[n - 1] == '\r')
+        n--;
+    lx->line_ok = 1;
+    if (n > EVA_LINE_MAX)
+        return eva_diag_set(c->d, c->fname, lx->line, EVA_LINE_MAX + 1,
+                            "line is longer than the limit of %d characters", EVA_LINE_MAX);
+    return 0;
+}
+
+/* Next token into *t. Returns 0, or -1 with diag (line too long). */
+static int lex_next(ctx *c, tok *t)
+{
+    lexer *lx = &c->lx;
+    const char *p;
+    if (!lx->line_ok && check_line(c) < 0)
+        return -1;
+    for (;;) {
+        p = lx->p;
+        while (is_space(*p))
+            p++;
+        if (*p == '#')
+            while (*p && *p != '\n')
+                p++;
+        if (*p == '\n') {
+            lx->p = p + 1;
+            lx->line_start = lx->p;
+            lx->line++;
+            if (check_line(c) < 0)
+                return -1;
+            continue;
+        }
+        break;
+    }
+    t->s = p;
+    t->line = lx->line;
+    t->col = (int)(p - lx->line_start) + 1;
+    if (*p == '\0') {
+        t->kind = T_END;
+        t->len = 0;
+    } else if (*p == '=') {
+        t->kind = T_EQ;
+        t->len = 1;
+        p++;
+    } else {
+        t->kind = T_WORD;
+        while (*p && !is_space(*p) && *p != '\n' && *p != '=' && *p != '#')
+            p++;
+        t->len = (size_t)(p - t->s);
+    }
+    lx->p = p;
+    return 0;
+}
+
+/* Look at the next token without consuming it. */
+static int lex_peek(ctx *c, tok *t)
+{
+    lexer save = c->lx;
+    int r = lex_next(c, t);
+    c->lx = save;
+    return r;
+}
+
+/* ---- keywords ---------------------------------------------------------- */
+
+typedef enum {
+    KW_NONE = 0,
+    KW_GRAVITY,
+    KW_LANGUAGE,
+    KW_PREFIX,
+    KW_BODY,
+    KW_INB,
+    KW_JOINT,
+    KW_MASS,
+    KW_INERTIA,
+    KW_BTJ,
+    KW_ITJ,
+    KW_PIN,
+    KW_PRESCRIBED,
+    KW_LOOP,       /* rejected */
+    KW_CONSTRAINT, /* rejected */
+    KW_STAB,       /* rejected */
+    KW_COUNT
+} kw_id;
+
+static const struct {
+    const char *word;
+    kw_id id;
+} keywords[] = {
+    {"gravity", KW_GRAVITY},       {"language", KW_LANGUAGE},
+    {"prefix", KW_PREFIX},         {"body", KW_BODY},
+    {"inb", KW_INB},               {"inboard", KW_INB},
+    {"joint", KW_JOINT},           {"mass", KW_MASS},
+    {"inertia", KW_INERTIA},       {"bodytojoint", KW_BTJ},
+    {"btj", KW_BTJ},               {"inbtojoint", KW_ITJ},
+    {"itj", KW_ITJ},               {"pin", KW_PIN},
+    {"prescribed", KW_PRESCRIBED}, {"loop", KW_LOOP},
+    {"loops", KW_LOOP},            {"loopjoint", KW_LOOP},
+    {"constraint", KW_CONSTRAINT}, {"constraints", KW_CONSTRAINT},
+    {"stabvel", KW_STAB},          {"stabpos", KW_STAB},
+};
+
+static kw_id keyword_of(const tok *t)
+{
+    size_t i;
+    if (t->kind != T_WORD)
+        return KW_NONE;
+    for (i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
+        if (word_eq(t->s, t->len, keywords[i].word))
+            return keywords[i].id;
+    return KW_NONE;
+}
+
+#define SUBSET_BODIES \
+    "the planar subset supports a tree of bodies, each joined to its inboard " \
+    "body by one pin (about z) or weld"
+#define SUBSET_KEYWORDS \
+    "the planar subset supports gravity, language, prefix, body, inb, joint, " \
+    "mass, inertia, bodytojoint, inbtojoint, pin and prescribed"
+#define SUBSET_JOINTS "the planar subset supports pin (about z) and weld"
+#define SUBSET_PLANE "the planar subset supports vectors in the x-y plane only"
+
+/* ---- numbers ----------------------------------------------------------- */
+
+typedef struct {
+    double v;  /* value (0 when bare) */
+    int bare;  /* the token was a lone '?' */
+    int line;  /* where the token is */
+    int col;
+} num;
+
+#define NUM_CAP 10 /* one more than the largest count any statement takes */
+
+static int looks_numeric(const tok *t)
+{
+    char ch;
+    size_t i = 0;
+    if (t->kind != T_WORD)
+        return 0;
+    ch = t->s[0];
+    if (is_digit(ch) || ch == '+' || ch == '-' || ch == '.' || ch == '?')
+        return 1;
+    /* nan / inf / infinity, so that they get a "not finite" message */
+    while (i < t->len && is_alpha(t->s[i]))
+        i++;
+    return word_eq(t->s, i, "nan") || word_eq(t->s, i, "inf") ||
+           word_eq(t->s, i, "infinity");
+}
+
+static int parse_number(ctx *c, const tok *t, int allow_bare, num *out)
+{
+    const char *s = t->s;
+    size_t n = t->len, i = 0, j, digits = 0;
+    char buf[64], *end;
+    double v;
+    out->line = t->line;
+    out->col = t->col;
+    out->bare = 0;
+    out->v = 0.0;
+    if (n > 0 && s[n - 1] == '?')
+        n--;
+    if (n == 0) {
+        if (allow_bare) {
+            out->bare = 1;
+            return 0;
+        }
+        return eva_diag_set(c->d, c->fname, t->line, t->col,
+                            "a bare '?' (a value left to run time) is not supported here: "
+                            "evadyn needs a value, e.g. 1.5?");
+    }
+    j = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+    if (word_eq(s + j, n - j, "nan") || word_eq(s + j, n - j, "inf") ||
+        word_eq(s + j, n - j, "infinity"))
+        return eva_diag_set(c->d, c->fname, t->line, t->col,
+                            "'%s' is not a finite number: every value must be finite",
+                            show(s, t->len, buf));
+    /* [+-] (digits [. digits] | . digits) [(e|E) [+-] digits] */
+    i = j;
+    while (i < n && is_digit(s[i]))
+        i++, digits++;
+    if (i < n && s[i] == '.') {
+        i++;
+        while (i < n && is_digit(s[i]))
+            i++, digits++;
+    }
+    if (digits > 0 && i < n && (s[i] == 'e' || s[i] == 'E')) {
+        size_t k = i + 1, ed = 0;
+        if (k < n && (s[k] == '+' || s[k] == '-'))
+            k++;
+        while (k < n && is_digit(s[k]))
+            k++, ed++;
+        if (ed > 0)
+            i = k;
+    }
+    if (digits == 0)
+        return eva_diag_set(c->d, c->fname, t->line, t->col,
+                            "expected a number, found '%s': write a decimal number such as "
+                            "1.5, -2e-3 or 0.8?", show(s, t->len, buf));
+    if (i != n) {
+        char cb[64];
+        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)i,
+                            "unexpected '%s' after the number in '%s': expected a decimal "
+                            "number such as 1.5, -2e-3 or 0.8?", show(s + i, 1, cb),
+                            show(s, t->len, buf));
+    }
+    errno = 0;
+    v = strtod(s, &end);
+    if (end != s + n)
+        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)(end - s),
+                            "cannot read the number '%s'", show(s, t->len, buf));
+    if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
+        return eva_diag_set(c->d, c->fname, t->line, t->col,
+                            "number '%s' is out of range: every value must be a finite double",
+                            show(s, t->len, buf));
+    out->v = v;
+    return 0;
+}
+
+/* After `kw =`: read the numbers that follow, up to NUM_CAP of them (the
+ * statement then checks the count). */
+static int read_numbers(ctx *c, int allow_bare, num *out, int *count)
+{
+    tok t;
+    *count = 0;
+    while (*count < NUM_CAP) {
+        if (lex_peek(c, &t) < 0)
+            return -1;
+        if (!looks_numeric(&t))
+            break;
+        (void)lex_next(c, &t);
+        if (parse_number(c, &t, allow_bare, &out[*count]) < 0)
+            return -1;
+        (*count)++;
+    }
+    return 0;
+}
+
+/* ---- the parser -------------------------------------------------------- */
+
+typedef struct {
+    int active;              /* a body is open */
+    tok kw;                  /* its "body" keyword token */
+    char name[EVA_NAME_MAX]; /* its name */
+    int seen[KW_COUNT];      /* line of the first statement of each kind, 0 if none */
+    tok seen_tok[KW_COUNT];  /* that statement's keyword token */
+    int parent;              /* inboard index, -1 for $ground */
+    eva_joint_type joint;
+    double mass;             /* kg */
+    double izz;              /* kg*m^2 */
+    double btj[2];           /* m */
+    double itj[2];           /* m */
+} pending;
+
+typedef struct {
+    ctx c;
+    eva_model *m;
+    int gravity_line; /* line of the gravity statement, 0 if none */
+    pending b;
+} parser;
+
+static int expect_eq(parser *ps, const tok *kw)
+{
+    tok t;
+    char b1[64], b2[64];
+    if (lex_next(&ps->c, &t) < 0)
+        return -1;
+    if (t.kind == T_EQ)
+        return 0;
+    if (t.kind == T_END)
+        return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col + (int)kw->len,
+                            "expected '=' after '%s'", show_tok(kw, b1));
+    return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
+                        "expected '=' after '%s', found '%s'", show_tok(kw, b1),
+                        show_tok(&t, b2));
+}
+
+/* The token after '=' that must be a single word (name or type). */
+static int expect_word(parser *ps, const tok *kw, const tok *eq_end, const char *what,
+                       tok *t)
+{
+    char b1[64], b2[64];
+    if (lex_next(&ps->c, t) < 0)
+        return -1;
+    if (t->kind == T_WORD)
+        return 0;
+    if (t->kind == T_END)
+        return eva_diag_set(ps->c.d, ps->c.fname, eq_end->line, eq_end->col,
+                            "expected %s after '%s =', found end of file", what,
+                            show_tok(kw, b1));
+    return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
+                        "expected %s after '%s =', found '%s'", what, show_tok(kw, b1),
+                        show_tok(t, b2));
+}
+
+/* Position just after the '=' that was consumed last: for "missing value"
+ * diagnostics at end of file. */
+static tok after_last(parser *ps)
+{
+    tok t;
+    t.kind = T_END;
+    t.s = ps->c.lx.p;
+    t.len = 0;
+    t.line = ps->c.lx.line;
+    t.col = (int)(ps->c.lx.p - ps->c.lx.line_start) + 1;
+    return t;
+}
+
+static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
+                       const char *what)
+{
+    char b[64];
+    if (n > want)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[want].line, v[want].col,
+                            "too many numbers for '%s': it takes %s", show_tok(kw, b), what);
+    return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
+                        "'%s' takes %s, found %d", show_tok(kw, b), what, n);
+}
+
+/* Exactly 3 numbers, the z component 0. */
+static int read_plane_vector(parser *ps, const tok *kw, double out[2])
+{
+    num v[NUM_CAP];
+    int n;
+    char b[64];
+    if (read_numbers(&ps->c, 0, v, &n) < 0)
+        return -1;
+    if (n != 3)
+        return count_error(ps, kw, v, n, 3, "3 numbers (x y z)");
+    if (v[2].v != 0.0)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[2].line, v[2].col,
+                            "z component of '%s' must be 0: " SUBSET_PLANE, show_tok(kw, b));
+    out[0] = v[0].v;
+    out[1] = v[1].v;
+    return 0;
+}
+
+static int valid_name(parser *ps, const tok *t)
+{
+    char b[64];
+    size_t i;
+    int ok = is_alpha(t->s[0]) || t->s[0] == '_';
+    for (i = 1; ok && i < t->len; i++)
+        ok = is_alpha(t->s[i]) || is_digit(t->s[i]) || t->s[i] == '_';
+    if (!ok)
+        return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
+                            "body name '%s' is not valid: use letters, digits and '_', "
+                            "starting with a letter or '_'", show_tok(t, b));
+    if (t->len >= EVA_NAME_MAX)
+        return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
+                            "body name '%s' is longer than %d characters", show_tok(t, b),
+                            EVA_NAME_MAX - 1);
+    if (keyword_of(t) != KW_NONE)
+        return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
+                            "'%s' is a keyword, not a body name: expected a name after "
+                            "'body ='", show_tok(t, b));
+    return 0;
+}
+
+/* Body index whose name matches t in any case, -1 if none. */
+static int find_body_nocase(const eva_model *m, const tok *t)
+{
+    int k;
+    for (k = 0; k < m->nbody; k++)
+        if (word_eq(t->s, t->len, m->body[k].name))
+            return k;
+    return -1;
+}
+
+/* Close the open body: check it is complete and add it to the model. */
+static int commit_body(parser *ps)
+{
+    pending *b = &ps->b;
+    eva_diag *d = ps->c.d;
+    const char *f = ps->c.fname;
+    int k;
+    if (!b->active)
+        return 0;
+    b->active = 0;
+    if (!b->seen[KW_INB])
+        return eva_diag_set(d, f, b->kw.line, b->kw.col,
+                            "body '%s' has no 'inb =' statement: every body needs its inboard "
+                            "body ($ground or a body defined earlier)", b->name);
+    if (!b->seen[KW_JOINT])
+        return eva_diag_set(d, f, b->kw.line, b->kw.col,
+                            "body '%s' has no 'joint =' statement: every body needs a joint "
+                            "to its inboard body (pin or weld)", b->name);
+    if (!b->seen[KW_MASS])
+        return eva_diag_set(d, f, b->kw.line, b->kw.col,
+                            "body '%s' has no 'mass =' statement: every body needs a mass",
+                            b->name);
+    if (b->joint == EVA_JOINT_WELD && b->seen[KW_PIN])
+        return eva_diag_set(d, f, b->seen_tok[KW_PIN].line, b->seen_tok[KW_PIN].col,
+                            "body '%s' has a weld joint, which has no pin axis: remove "
+                            "'pin =' or make the joint a pin", b->name);
+    k = eva_model_add_body(ps->m, b->name, b->parent, b->joint, b->mass, b->izz, b->btj,
+                           b->itj, d);
+    if (k < 0) {
+        /* Limits were checked before; keep the position if it happens. */
+        d->line = b->kw.line;
+        d->col = b->kw.col;
+        return -1;
+    }
+    ps->m->body[k].line = b->kw.line;
+    return 0;
+}
+
+static int stmt_body(parser *ps, const tok *kw)
+{
+    tok name, eq;
+    char bn[64];
+    int k;
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    eq = after_last(ps);
+    if (expect_word(ps, kw, &eq, "a body name", &name) < 0)
+        return -1;
+    if (commit_body(ps) < 0)
+        return -1;
+    if (word_eq(name.s, name.len, "$ground"))
+        return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
+                            "'$ground' is reserved for the ground, not a body name");
+    if (valid_name(ps, &name) < 0)
+        return -1;
+    k = find_body_nocase(ps->m, &name);
+    if (k >= 0)
+        return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
+                            "duplicate body name '%s' (body '%s' is on line %d): every body "
+                            "needs its own name (names differing only in case count as the "
+                            "same)", show_tok(&name, bn), ps->m->body[k].name,
+                            ps->m->body[k].line);
+    if (ps->m->nbody >= EVA_MAX_BODIES)
+        return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
+                            "too many bodies: the limit is %d", EVA_MAX_BODIES);
+    memset(&ps->b, 0, sizeof ps->b);
+    ps->b.active = 1;
+    ps->b.kw = *kw;
+    memcpy(ps->b.name, name.s, name.len);
+    ps->b.name[name.len] = '\0';
+    ps->b.parent = -1;
+    ps->b.joint = EVA_JOINT_PIN;
+    return 0;
+}
+
+static int stmt_inb(parser *ps, const tok *kw)
+{
+    tok name, eq;
+    char b1[64];
+    int k;
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    eq = after_last(ps);
+    if (expect_word(ps, kw, &eq, "an inboard body name", &name) < 0)
+        return -1;
+    if (word_eq(name.s, name.len, "$ground")) {
+        ps->b.parent = -1;
+        return 0;
+    }
+    if (name.len == strlen(ps->b.name) && memcmp(name.s, ps->b.name, name.len) == 0)
+        return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
+                            "body '%s' cannot be its own inboard body: expected $ground or a "
+                            "body defined earlier", ps->b.name);
+    for (k = 0; k < ps->m->nbody; k++) {
+        const char *bn = ps->m->body[k].name;
+        if (name.len == strlen(bn) && memcmp(name.s, bn, name.len) == 0) {
+            ps->b.parent = k;
+            return 0;
+        }
+    }
+    k = find_body_nocase(ps->m, &name);
+    if (k >= 0)
+        return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
+                            "unknown inboard body '%s' (names are case-sensitive: did you "
+                            "mean '%s'?)", show_tok(&name, b1), ps->m->body[k].name);
+    return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
+                        "unknown inboard body '%s': expected $ground or a body defined "
+                        "earlier in the file", show_tok(&name, b1));
+}
+
+static int stmt_joint(parser *ps, const tok *kw)
+{
+    static const char *const unsupported[] = {
+        "slider", "sliding", "ujoint", "gimbal", "3dpin", "ball", "free", "sixdof",
+        "6dof", "bearing", "bushing", "cylinder", "cylindrical", "planar", "rslider",
+        "rpin", "rplanar", "rbearing", "rbushing", "rsixdof", "rfree", "rball",
+        "universal", "revolute", "prismatic", "translational",
+    };
+    tok t, eq;
+    char b1[64];
+    size_t i;
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    eq = after_last(ps);
+    if (expect_word(ps, kw, &eq, "a joint type (pin or weld)", &t) < 0)
+        return -1;
+    if (word_eq(t.s, t.len, "pin")) {
+        ps->b.joint = EVA_JOINT_PIN;
+        return 0;
+    }
+    if (word_eq(t.s, t.len, "weld")) {
+        ps->b.joint = EVA_JOINT_WELD;
+        return 0;
+    }
+    for (i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++)
+        if (word_eq(t.s, t.len, unsupported[i]))
+            return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
+                                "joint type '%s' is not supported: " SUBSET_JOINTS,
+                                show_tok(&t, b1));
+    return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
+                        "unknown joint type '%s': " SUBSET_JOINTS, show_tok(&t, b1));
+}
+
+static int stmt_mass(parser *ps, const tok *kw)
+{
+    num v[NUM_CAP];
+    int n;
+    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 0, v, &n) < 0)
+        return -1;
+    if (n != 1)
+        return count_error(ps, kw, v, n, 1, "1 number (kg)");
+    if (v[0].v < 0.0)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[0].line, v[0].col,
+                            "mass must not be negative");
+    ps->b.mass = v[0].v;
+    return 0;
+}
+
+static int stmt_inertia(parser *ps, const tok *kw)
+{
+    static const char *const entry[9] = {"Ixx", "Ixy", "Ixz", "Iyx", "Iyy",
+                                         "Iyz", "Izx", "Izy", "Izz"};
+    num v[NUM_CAP];
+    double a[9];
+    int n, i, r, col;
+    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 1, v, &n) < 0)
+        return -1;
+    if (n > 9)
+        return count_error(ps, kw, v, n, 9, "3 numbers (Ixx Iyy Izz) or 9 (the matrix by rows)");
+    if (n != 3 && n != 9)
+        return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
+                            "'inertia' takes 3 numbers (Ixx Iyy Izz) or 9 (the matrix by "
+                            "rows), found %d", n);
+    if (n == 3) {
+        for (i = 0; i < 3; i++) {
+            if (v[i].bare)
+                return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                    "a bare '?' stands only for a symmetric off-diagonal "
+                                    "entry of a 9-number inertia: expected a number");
+            if (v[i].v < 0.0)
+                return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                    "moment of inertia %s must not be negative",
+                                    entry[4 * i]);
+        }
+        ps->b.izz = v[2].v;
+        return 0;
+    }
+    for (i = 0; i < 9; i++) {
+        r = i / 3;
+        col = i % 3;
+        if (v[i].bare) {
+            int sym = col * 3 + r;
+            if (r == col)
+                return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                    "a bare '?' cannot stand for the diagonal entry %s: "
+                                    "expected a number", entry[i]);
+            if (v[sym].bare) {
+                const num *later = sym > i ? &v[sym] : &v[i];
+                return eva_diag_set(ps->c.d, ps->c.fname, later->line, later->col,
+                                    "%s and %s are both '?': a bare '?' stands for the "
+                                    "symmetric entry, which must be a number",
+                                    entry[i], entry[sym]);
+            }
+            a[i] = v[sym].v;
+        } else {
+            a[i] = v[i].v;
+        }
+    }
+    for (i = 0; i < 9; i++) {
+        int sym;
+        r = i / 3;
+        col = i % 3;
+        sym = col * 3 + r;
+        if (r == col && a[i] < 0.0)
+            return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                "moment of inertia %s must not be negative", entry[i]);
+        if (r > col) {
+            double x = a[i], y = a[sym];
+            double scale = fmax(1.0, fmax(fabs(x), fabs(y)));
+            if (fabs(x - y) > 1e-9 * scale)
+                return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                    "inertia is not symmetric: %s = %g but %s = %g",
+                                    entry[i], x, entry[sym], y);
+        }
+    }
+    ps->b.izz = a[8];
+    return 0;
+}
+
+static int stmt_pin(parser *ps, const tok *kw)
+{
+    num v[NUM_CAP];
+    int n, i;
+    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 0, v, &n) < 0)
+        return -1;
+    if (n != 3)
+        return count_error(ps, kw, v, n, 3, "3 numbers (the axis, 0 0 1)");
+    for (i = 0; i < 2; i++)
+        if (v[i].v != 0.0)
+            return eva_diag_set(ps->c.d, ps->c.fname, v[i].line, v[i].col,
+                                "tilted pin axis: the planar subset supports pins parallel "
+                                "to +z only (pin = 0 0 1)");
+    if (v[2].v < 0.0)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[2].line, v[2].col,
+                            "pin axis points along -z: the planar subset supports pins along "
+                            "+z only (write pin = 0 0 1; the angle is counter-clockwise "
+                            "about +z)");
+    if (v[2].v == 0.0)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[2].line, v[2].col,
+                            "pin axis is zero: the planar subset supports pins along +z "
+                            "(pin = 0 0 1)");
+    return 0;
+}
+
+static int stmt_gravity(parser *ps, const tok *kw)
+{
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    return read_plane_vector(ps, kw, ps->m->gravity);
+}
+
+/* language = WORD, prefix = WORD: the word is optional and taken only from
+ * the same line and when it is not a keyword. */
+static int stmt_ignored_word(parser *ps, const tok *kw)
+{
+    tok t, eq;
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    eq = after_last(ps);
+    if (lex_peek(&ps->c, &t) < 0)
+        return -1;
+    if (t.kind == T_WORD && t.line == eq.line && keyword_of(&t) == KW_NONE)
+        (void)lex_next(&ps->c, &t);
+    return 0;
+}
+
+/* prescribed, or prescribed = numbers (0/1 flags, '?' allowed). */
+static int stmt_prescribed(parser *ps, const tok *kw)
+{
+    tok t;
+    num v[NUM_CAP];
+    int n;
+    char b[64];
+    if (lex_peek(&ps->c, &t) < 0)
+        return -1;
+    if (t.kind != T_EQ)
+        return 0;
+    (void)lex_next(&ps->c, &t);
+    if (read_numbers(&ps->c, 1, v, &n) < 0)
+        return -1;
+    if (n == 0)
+        return count_error(ps, kw, v, n, 1, "flags (0, 1 or ?) after '='");
+    if (n >= NUM_CAP)
+        return eva_diag_set(ps->c.d, ps->c.fname, v[n - 1].line, v[n - 1].col,
+                            "too many numbers for '%s'", show_tok(kw, b));
+    return 0;
+}
+
+static int statement(parser *ps, const tok *kw)
+{
+    kw_id id = keyword_of(kw);
+    eva_diag *d = ps->c.d;
+    const char *f = ps->c.fname;
+    char b[64];
+    switch (id) {
+    case KW_NONE:
+        if (looks_numeric(kw))
+            return eva_diag_set(d, f, kw->line, kw->col,
+                                "unexpected number '%s': numbers belong after a keyword "
+                                "and '='", show_tok(kw, b));
+        return eva_diag_set(d, f, kw->line, kw->col, "unknown keyword '%s': " SUBSET_KEYWORDS,
+                            show_tok(kw, b));
+    case KW_LOOP:
+        return eva_diag_set(d, f, kw->line, kw->col,
+                            "loop joints are not supported: " SUBSET_BODIES);
+    case KW_CONSTRAINT:
+        return eva_diag_set(d, f, kw->line, kw->col,
+                            "constraints are not supported: " SUBSET_BODIES);
+    case KW_STAB:
+        return eva_diag_set(d, f, kw->line, kw->col,
+                            "'%s' is not supported: it tunes loop and constraint "
+                            "stabilisation, and " SUBSET_BODIES, show_tok(kw, b));
+    case KW_LANGUAGE:
+    case KW_PREFIX:
+        return stmt_ignored_word(ps, kw);
+    case KW_GRAVITY:
+        if (ps->gravity_line)
+            return eva_diag_set(d, f, kw->line, kw->col,
+                                "gravity is given twice (first on line %d)", ps->gravity_line);
+        ps->gravity_line = kw->line;
+        return stmt_gravity(ps, kw);
+    case KW_BODY:
+        return stmt_body(ps, kw);
+    default:
+        break;
+    }
+    /* Statements about the open body. */
+    if (!ps->b.active)
+        return eva_diag_set(d, f, kw->line, kw->col,
+                            "'%s' must follow a 'body = NAME' statement: each body's data "
+                            "come after its name", show_tok(kw, b));
+    if (id != KW_PRESCRIBED) {
+        if (ps->b.seen[id])
+            return eva_diag_set(d, f, kw->line, kw->col,
+                                "'%s' is given twice for body '%s' (first on line %d)",
+                                show_tok(kw, b), ps->b.name, ps->b.seen[id]);
+        ps->b.seen[id] = kw->line;
+        ps->b.seen_tok[id] = *kw;
+    }
+    switch (id) {
+    case KW_INB:
+        return stmt_inb(ps, kw);
+    case KW_JOINT:
+        return stmt_joint(ps, kw);
+    case KW_MASS:
+        return stmt_mass(ps, kw);
+    case KW_INERTIA:
+        return stmt_inertia(ps, kw);
+    case KW_BTJ:
+        if (expect_eq(ps, kw) < 0)
+            return -1;
+        return read_plane_vector(ps, kw, ps->b.btj);
+    case KW_ITJ:
+        if (expect_eq(ps, kw) < 0)
+            return -1;
+        return read_plane_vector(ps, kw, ps->b.itj);
+    case KW_PIN:
+        return stmt_pin(ps, kw);
+    case KW_PRESCRIBED:
+        return stmt_prescribed(ps, kw);
+    default:
+        assert(0 && "unhandled keyword");
+        return -1;
+    }
+}
+
+static int parse_all(parser *ps)
+{
+    tok t;
+    for (;;) {
+        if (lex_next(&ps->c, &t) < 0)
+            return -1;
+        if (t.kind == T_END)
+            break;
+        if (t.kind == T_EQ)
+            return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
+                                "unexpected '=': expected a keyword such as body, mass or "
+                                "inertia before it");
+        if (statement(ps, &t) < 0)
+            return -1;
+    }
+    if (commit_body(ps) < 0)
+        return -1;
+    if (ps->m->nbody == 0)
+        return eva_diag_set(ps->c.d, ps->c.fname, 0, 0,
+                            "no bodies: expected at least one 'body = NAME' statement");
+    return eva_model_finish(ps->m, ps->c.d);
+}
+
+int sdfile_parse(const char *text, const char *fname, eva_model *m, eva_diag *d)
+{
+    parser *ps;
+    locale_t cloc, old = (locale_t)0;
+    int r;
+    assert(text && m);
+    if (!fname)
+        fname = "";
+    eva_model_init(m);
+    snprintf(m->path, sizeof m->path, "%s", fname);
+    if (strlen(text) > (size_t)EVA_FILE_MAX)
+        return eva_diag_set(d, fname, 0, 0, "file is larger than the limit of %ld bytes",
+                            (long)EVA_FILE_MAX);
+    ps = calloc(1, sizeof *ps);
+    if (!ps)
+        return eva_diag_set(d, fname, 0, 0, "out of memory");
+    ps->c.fname = fname;
+    ps->c.d = d;
+    ps->c.lx.p = text;
+    ps->c.lx.line_start = text;
+    ps->c.lx.line = 1;
+    ps->m = m;
+    /* Numbers are read with '.' as the decimal point whatever the locale
+     * the program runs in (the explorer sets one for wide characters). */
+    cloc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    if (cloc)
+        old = uselocale(cloc);
+    r = parse_all(ps);
+    if (cloc) {
+        uselocale(old);
+        freelocale(cloc);
+    }
+    free(ps);
+    return r;
+}
+
+int sdfile_read(const char *path, eva_model *m, eva_diag *d)
+{
+    char *text = eva_read_file(path, d);
+    int r;
+    if (!text)
+        return -1;
+    r = sdfile_parse(text, path, m, d);
+    free(text);
+    return r;
+}
