@@ -67,6 +67,7 @@ typedef struct {
     int rhs_fail_joint;          /* coordinate, -1 none */
     double rhs_fail_t;           /* s */
     char rhs_fail_reason[160];   /* text, "" none */
+    char cvode_msg[160];         /* CVODE's last error message, "" none */
 } sim_ws;
 
 void sim_result_init(eva_result *r)
@@ -501,6 +502,18 @@ static int integrated_eval(sim_ws *w, double t, const double *yy)
     return resolved_rate_eval(w, t, yy, 1);
 }
 
+/* CVODE reports errors through this instead of printing them: the run's
+ * failure record carries the message. */
+static void cvode_error(int code, const char *module, const char *function, char *msg,
+                        void *user)
+{
+    sim_ws *w = user;
+    (void)code;
+    (void)module;
+    (void)function;
+    snprintf(w->cvode_msg, sizeof w->cvode_msg, "%s", msg);
+}
+
 /* Stage: an integrated run (compliant joints, or a redundant arm), CVODE
  * between output samples. */
 static void run_integrated(sim_ws *w, eva_result *r, long n)
@@ -540,7 +553,8 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
     cv = CVodeCreate(CV_ADAMS, ctx);
     if (!cv || CVodeInit(cv, nc > 0 ? rhs : rr_rhs, t0, y) != CV_SUCCESS ||
         CVodeSStolerances(cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
-        CVodeSetUserData(cv, w) != CV_SUCCESS) {
+        CVodeSetUserData(cv, w) != CV_SUCCESS ||
+        CVodeSetErrHandlerFn(cv, cvode_error, w) != CV_SUCCESS) {
         set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
         goto done;
     }
@@ -561,8 +575,9 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
                 /* CVODE gave up because the constraint could not be met. */
                 set_failure(w, w->rhs_fail_t, w->rhs_fail_joint, w->rhs_fail_reason);
             } else {
-                snprintf(why, sizeof why, "integrator failure (%s)",
-                         CVodeGetReturnFlagName(flag));
+                snprintf(why, sizeof why, "integrator failure (%s%s%.100s)",
+                         CVodeGetReturnFlagName(flag), w->cvode_msg[0] ? ": " : "",
+                         w->cvode_msg);
                 set_failure(w, tret, -1, why);
             }
             break;
