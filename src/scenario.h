@@ -44,6 +44,9 @@ typedef struct {
     int has_torque_limits;    /* 0: no strength data */
     double torque_limits[2];  /* N*m per side, min max (strength) */
     int line;                 /* line of the section header, 0 if none */
+    int implicit;             /* 1: added by scn_resolve() for a pin without a
+                               * section (fixed at 0 deg); never saved. A
+                               * scn_set() on the joint makes it explicit. */
 } eva_joint_cfg;
 
 typedef struct {
@@ -114,6 +117,9 @@ char *scn_format(const eva_scenario *s, const char *orig_text);
 /* Every settable key pattern, NULL-terminated ("trajectory.radius",
  * "joint.NAME.start", ...), for --help, the man page test and completion. */
 extern const char *const scn_key_list[];
+
+/* Index of the joint named `name` in s->joint[], -1 if none. */
+int scn_find_joint(const eva_scenario *s, const char *name);
 
 /* Text names of enum values. */
 const char *scn_mode_name(eva_mode m);

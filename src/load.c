@@ -1,0 +1,133 @@
+/* load.c — the one loading sequence: scenario file, --set overrides, model
+ * file, resolve; and where the default scenario lives. */
+#include "load.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "fileio.h"
+#include "sdfile.h"
+
+#ifndef EVA_DATADIR
+#define EVA_DATADIR "/usr/local/share/evadyn"
+#endif
+
+int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
+{
+    /* Work on copies so that a failure leaves the caller's scenario and
+     * model as they were (the session keeps going with them). */
+    eva_model *nm = malloc(sizeof *nm);
+    eva_scenario *ns = malloc(sizeof *ns);
+    char path[EVA_PATH_MAX];
+    int rc = -1;
+    if (!nm || !ns) {
+        eva_diag_set(d, NULL, 0, 0, "out of memory");
+        goto out;
+    }
+    *ns = *s;
+    if (!ns->model_file[0]) {
+        eva_diag_set(d, ns->path[0] ? ns->path : NULL, 0, 0,
+                     "key 'model.file': expected the path of an SD/FAST system description "
+                     "file, got nothing");
+        goto out;
+    }
+    scn_model_path(ns, path, sizeof path);
+    if (sdfile_read(path, nm, d))
+        goto out;
+    if (scn_resolve(ns, nm, d))
+        goto out;
+    *m = *nm;
+    *s = *ns;
+    rc = 0;
+out:
+    free(nm);
+    free(ns);
+    return rc;
+}
+
+int eva_load(const char *path, const char *const *sets, int nset, eva_scenario *s,
+             char **text_out, eva_model *m, eva_diag *d)
+{
+    eva_scenario *ns = malloc(sizeof *ns);
+    char *text = NULL;
+    int i;
+    if (text_out)
+        *text_out = NULL;
+    if (!ns)
+        return eva_diag_set(d, path, 0, 0, "out of memory");
+    if (scn_load(path, ns, &text, d))
+        goto fail;
+    for (i = 0; i < nset; i++) {
+        if (scn_set_assign(ns, sets[i], d)) {
+            char msg[sizeof d->msg];
+            snprintf(msg, sizeof msg, "%s", d->msg);
+            eva_diag_set(d, NULL, 0, 0, "--set %.200s: %s", sets[i], msg);
+            goto fail;
+        }
+    }
+    if (eva_reload_model(ns, m, d))
+        goto fail;
+    *s = *ns;
+    free(ns);
+    if (text_out)
+        *text_out = text;
+    else
+        free(text);
+    return 0;
+fail:
+    free(ns);
+    free(text);
+    return -1;
+}
+
+/* 1 when dir/name (or dir/name.eva) is a readable regular file; buf gets it. */
+static int try_dir(const char *dir, const char *name, char *buf, size_t n)
+{
+    static const char *const suffix[2] = {"", ".eva"};
+    size_t nl = strlen(name);
+    int i;
+    if (!dir || !*dir)
+        return 0;
+    for (i = 0; i < 2; i++) {
+        struct stat st;
+        int w;
+        if (i == 1 && nl >= 4 && strcmp(name + nl - 4, ".eva") == 0)
+            break;
+        w = snprintf(buf, n, "%s%s%s%s", dir, dir[strlen(dir) - 1] == '/' ? "" : "/", name,
+                     suffix[i]);
+        if (w < 0 || (size_t)w >= n)
+            continue;
+        if (stat(buf, &st) == 0 && S_ISREG(st.st_mode) && access(buf, R_OK) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+int eva_default_scenario(const char *argv0, const char *name, char *buf, size_t n)
+{
+    const char *env = getenv("EVADYN_PRESETS");
+    char dir[EVA_PATH_MAX];
+    if (!name || !*name || n == 0)
+        return -1;
+    /* 1. $EVADYN_PRESETS */
+    if (env && *env && try_dir(env, name, buf, n))
+        return 0;
+    /* 2. presets/ next to the binary (only when argv0 names a directory) */
+    if (argv0 && strchr(argv0, '/')) {
+        char pd[EVA_PATH_MAX + 16];
+        eva_dirname(argv0, dir, sizeof dir);
+        snprintf(pd, sizeof pd, "%s/presets", dir);
+        if (try_dir(pd, name, buf, n))
+            return 0;
+    }
+    /* 3. ./presets */
+    if (try_dir("presets", name, buf, n))
+        return 0;
+    /* 4. the installed share/evadyn */
+    if (try_dir(EVA_DATADIR, name, buf, n))
+        return 0;
+    buf[0] = '\0';
+    return -1;
+}

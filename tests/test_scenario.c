@@ -1,0 +1,1110 @@
+/* test_scenario.c — .eva files: the shipped presets hold the SPEC's numbers;
+ * malformed text is rejected at the right line and column with a message
+ * saying what was expected; --set and get agree; save -> load gives back
+ * exactly the same scenario (clean and comment-keeping formats); comments
+ * survive an edited save; resolve against a hand-built model (order,
+ * implicit joints, errors, idempotence); hostile input never crashes.
+ * Run from tests/ (presets are ../presets/). */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <dirent.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "fileio.h"
+#include "load.h"
+#include "model.h"
+#include "scenario.h"
+
+#define FIXED_PRESET "../presets/sts63-fixed.eva"
+#define COMPLIANT_PRESET "../presets/sts63-compliant.eva"
+
+/* Large values: keep them off the stack. */
+static eva_scenario S, T, U;
+static eva_model M;
+
+/* ------------------------------------------------------------------ */
+/* helpers                                                             */
+
+static int same_double(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+#define assert_same(a, b)                                                                \
+    do {                                                                                 \
+        double a_ = (a), b_ = (b);                                                       \
+        if (!same_double(a_, b_))                                                        \
+            fail_msg("%s = %.17g differs from %s = %.17g", #a, a_, #b, b_);              \
+    } while (0)
+
+static void assert_joint_equal(const eva_joint_cfg *a, const eva_joint_cfg *b)
+{
+    assert_string_equal(a->name, b->name);
+    assert_string_equal(a->body, b->body);
+    assert_same(a->start, b->start);
+    assert_int_equal(a->mode, b->mode);
+    assert_same(a->stiffness, b->stiffness);
+    assert_same(a->damping, b->damping);
+    assert_int_equal(a->has_rest, b->has_rest);
+    if (a->has_rest)
+        assert_same(a->rest, b->rest);
+    assert_int_equal(a->has_angle_limits, b->has_angle_limits);
+    if (a->has_angle_limits) {
+        assert_same(a->angle_limits[0], b->angle_limits[0]);
+        assert_same(a->angle_limits[1], b->angle_limits[1]);
+    }
+    assert_int_equal(a->has_torque_limits, b->has_torque_limits);
+    if (a->has_torque_limits) {
+        assert_same(a->torque_limits[0], b->torque_limits[0]);
+        assert_same(a->torque_limits[1], b->torque_limits[1]);
+    }
+}
+
+/* Every saved field equal (path, lines and coordinates aside); joints
+ * matched by name, implicit joints of `a` not expected in `b`. */
+static void assert_scn_equal(const eva_scenario *a, const eva_scenario *b)
+{
+    int i, na = 0, nb = 0;
+    assert_string_equal(a->name, b->name);
+    assert_string_equal(a->model_file, b->model_file);
+    assert_string_equal(a->endpoint, b->endpoint);
+    assert_int_equal(a->bilateral, b->bilateral);
+    assert_int_equal(a->traj.shape, b->traj.shape);
+    assert_same(a->traj.radius, b->traj.radius);
+    assert_same(a->traj.period, b->traj.period);
+    assert_same(a->traj.revolutions, b->traj.revolutions);
+    assert_int_equal(a->traj.direction, b->traj.direction);
+    assert_same(a->traj.center_angle, b->traj.center_angle);
+    assert_same(a->traj.ramp, b->traj.ramp);
+    assert_same(a->step, b->step);
+    assert_same(a->rtol, b->rtol);
+    assert_same(a->atol, b->atol);
+    for (i = 0; i < a->njoint; i++) {
+        int k;
+        if (a->joint[i].implicit)
+            continue;
+        na++;
+        k = scn_find_joint(b, a->joint[i].name);
+        if (k < 0)
+            fail_msg("joint '%s' missing after the round trip", a->joint[i].name);
+        assert_joint_equal(&a->joint[i], &b->joint[k]);
+    }
+    for (i = 0; i < b->njoint; i++)
+        nb += !b->joint[i].implicit;
+    assert_int_equal(na, nb);
+}
+
+static void load_ok(const char *path, eva_scenario *s, char **text)
+{
+    eva_diag d;
+    eva_diag_clear(&d);
+    if (scn_load(path, s, text, &d)) {
+        char buf[1200];
+        eva_diag_format(&d, buf, sizeof buf);
+        fail_msg("%s", buf);
+    }
+}
+
+static void set_ok(eva_scenario *s, const char *key, const char *value)
+{
+    eva_diag d;
+    eva_diag_clear(&d);
+    if (scn_set(s, key, value, &d))
+        fail_msg("scn_set(%s, %s): %s", key, value, d.msg);
+}
+
+static void parse_ok(const char *text, eva_scenario *s)
+{
+    eva_diag d;
+    eva_diag_clear(&d);
+    if (scn_parse(text, "t.eva", s, &d)) {
+        char buf[1200];
+        eva_diag_format(&d, buf, sizeof buf);
+        fail_msg("%s\n--- text ---\n%s", buf, text);
+    }
+}
+
+static const eva_joint_cfg *joint(const eva_scenario *s, const char *name)
+{
+    int i = scn_find_joint(s, name);
+    if (i < 0)
+        fail_msg("no joint '%s'", name);
+    return &s->joint[i];
+}
+
+static void check_joint(const eva_scenario *s, int i, const char *name, const char *body,
+                        double start, eva_mode mode, double amin, double amax, int has_t,
+                        double tmin, double tmax)
+{
+    const eva_joint_cfg *j = &s->joint[i];
+    assert_string_equal(j->name, name);
+    assert_string_equal(j->body, body);
+    assert_true(j->start == start);
+    assert_int_equal(j->mode, mode);
+    assert_int_equal(j->has_rest, 0);
+    assert_int_equal(j->has_angle_limits, 1);
+    assert_true(j->angle_limits[0] == amin);
+    assert_true(j->angle_limits[1] == amax);
+    assert_int_equal(j->has_torque_limits, has_t);
+    if (has_t) {
+        assert_true(j->torque_limits[0] == tmin);
+        assert_true(j->torque_limits[1] == tmax);
+    }
+    assert_int_equal(j->implicit, 0);
+}
+
+/* The SPEC §3 limits table, common to both presets. */
+static void check_limits_and_arms(const eva_scenario *s, double sh, double el, double wr)
+{
+    check_joint(s, 3, "shoulder", "upperarm", sh, EVA_MODE_DRIVEN, 0, 180, 1, -66.4, 71.2);
+    check_joint(s, 4, "elbow", "forearm", el, EVA_MODE_DRIVEN, 0, 130, 1, -48.1, 45.6);
+    check_joint(s, 5, "wrist", "hand", wr, EVA_MODE_DRIVEN, -28.3, 22.8, 1, -17.2, 13.1);
+}
+
+/* ------------------------------------------------------------------ */
+/* presets                                                             */
+
+static void test_preset_fixed(void **state)
+{
+    eva_mode f = EVA_MODE_FIXED;
+    (void)state;
+    load_ok(FIXED_PRESET, &S, NULL);
+    assert_string_equal(S.path, FIXED_PRESET);
+    assert_string_equal(S.name, "STS-63 Spartan handling, fixed lower body");
+    assert_string_equal(S.model_file, "astronaut.sd");
+    assert_string_equal(S.endpoint, "hand");
+    assert_int_equal(S.bilateral, 1);
+    assert_int_equal(S.traj.shape, EVA_SHAPE_CIRCLE);
+    assert_true(S.traj.radius == 0.15);
+    assert_true(S.traj.period == 10);
+    assert_true(S.traj.revolutions == 1);
+    assert_int_equal(S.traj.direction, EVA_DIR_CCW);
+    assert_true(S.traj.center_angle == 0);
+    assert_true(S.traj.ramp == 0);
+    assert_true(S.step == 0.01);
+    assert_true(S.rtol == 1e-8);
+    assert_true(S.atol == 1e-10);
+    assert_int_equal(S.njoint, 6);
+    check_joint(&S, 0, "ankle", "shank", 21, f, -40, 40, 0, 0, 0);
+    check_joint(&S, 1, "knee", "thigh", 48, f, 0, 120, 0, 0, 0);
+    check_joint(&S, 2, "hip", "trunk", -53.5, f, -70, 0, 0, 0, 0);
+    check_limits_and_arms(&S, 20, 125, 0);
+}
+
+static void test_preset_compliant(void **state)
+{
+    eva_mode c = EVA_MODE_COMPLIANT;
+    int i;
+    (void)state;
+    load_ok(COMPLIANT_PRESET, &S, NULL);
+    assert_string_equal(S.model_file, "astronaut.sd");
+    assert_string_equal(S.endpoint, "hand");
+    assert_int_equal(S.bilateral, 1);
+    assert_true(S.traj.radius == 0.075);
+    assert_true(S.traj.period == 20);
+    assert_true(S.traj.revolutions == 1);
+    assert_true(S.traj.ramp == 0);
+    assert_int_equal(S.njoint, 6);
+    check_joint(&S, 0, "ankle", "shank", 21, c, -40, 40, 0, 0, 0);
+    check_joint(&S, 1, "knee", "thigh", 48, c, 0, 120, 0, 0, 0);
+    check_joint(&S, 2, "hip", "trunk", -53.5, c, -70, 0, 0, 0, 0);
+    for (i = 0; i < 3; i++) {
+        assert_true(S.joint[i].stiffness == 150);
+        assert_true(S.joint[i].damping == 30);
+        assert_int_equal(S.joint[i].has_rest, 0); /* rest = start */
+    }
+    check_limits_and_arms(&S, 0, 90, 0);
+}
+
+/* ------------------------------------------------------------------ */
+/* malformed text                                                      */
+
+#define MODEL "[model]\nfile = a.sd\n"                  /* lines 1-2 */
+#define TRAJ "[trajectory]\nradius = 0.1\nperiod = 1\n" /* 3 lines */
+#define OK MODEL TRAJ                                   /* lines 1-5 */
+
+typedef struct {
+    const char *text;
+    int line, col;
+    const char *phrase;
+} bad_case;
+
+static const bad_case bad_cases[] = {
+    /* unknown key: column of the key */
+    {OK "[output]\n  stepp = 0.1\n", 7, 3, "unknown key 'output.stepp'"},
+    {OK "[joint.hip]\nbody = trunk\nstifness = 3\n", 8, 1, "unknown key 'joint.hip.stifness'"},
+    /* unknown section: column of its name */
+    {OK "[trajectry]\n", 6, 2, "unknown section [trajectry]"},
+    {OK "[joint]\n", 6, 2, "unknown section [joint]"},
+    {OK "[joint.]\n", 6, 2, "bad joint name"},
+    /* bad numbers: column of the value */
+    {MODEL "[trajectory]\nradius = abc\nperiod = 1\n", 4, 10,
+     "key 'trajectory.radius': expected a length in metres >= 0, got 'abc' (not a number)"},
+    {MODEL "[trajectory]\nradius = 0.1 m  # with a unit\nperiod = 1\n", 4, 10,
+     "got '0.1 m' (not a number)"},
+    {MODEL "[trajectory]\nradius = 0x1p-3\nperiod = 1\n", 4, 10, "not a number"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod =   nan\n", 5, 12,
+     "key 'trajectory.period': expected a time in seconds > 0, got 'nan' "
+     "(not a finite number)"},
+    {MODEL "[trajectory]\nradius = inf\nperiod = 1\n", 4, 10, "not a finite number"},
+    {MODEL "[trajectory]\nradius = -infinity\nperiod = 1\n", 4, 10, "not a finite number"},
+    {MODEL "[trajectory]\nradius = 1e999\nperiod = 1\n", 4, 10, "too large for a double"},
+    {MODEL "[trajectory]\nradius =\nperiod = 1\n", 4, 9, "got nothing"},
+    /* out of range */
+    {MODEL "[trajectory]\nradius = -0.1\nperiod = 1\n", 4, 10,
+     "expected a length in metres >= 0, got '-0.1' (out of range)"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod = 0\n", 5, 10,
+     "key 'trajectory.period': expected a time in seconds > 0, got '0'"},
+    {OK "[trajectory]\n", 6, 2, "duplicate section [trajectory] (first at line 3)"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod = 1\nrevolutions = -1\n", 6, 15,
+     "expected a number of revolutions > 0"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod = 1\ndirection = up\n", 6, 13,
+     "expected ccw or cw"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod = 1\nshape = square\n", 6, 9, "expected circle"},
+    {MODEL "[trajectory]\nradius = 0.1\nperiod = 1\nramp = -1\n", 6, 8,
+     "key 'trajectory.ramp'"},
+    {OK "[solver]\nrtol = 1\n", 7, 8, "expected a relative tolerance > 0 and < 1"},
+    {OK "[solver]\natol = 0\n", 7, 8, "expected an absolute tolerance > 0"},
+    {OK "[output]\nstep = -0.01\n", 7, 8, "key 'output.step': expected a time in seconds > 0"},
+    {"[model]\nfile = a.sd\nbilateral = maybe\n" TRAJ, 3, 13, "expected yes or no"},
+    {"[model]\nfile = a.sd\nendpoint = left hand\n" TRAJ, 3, 12, "expected a body name"},
+    {"[model]\nfile = a.sd # comment\nfile = b.sd\n" TRAJ, 3, 1,
+     "duplicate key 'model.file' (first given at line 2)"},
+    {OK "[joint.hip]\nbody = trunk\nstart = 400\n", 8, 9, "key 'joint.hip.start'"},
+    /* joints */
+    {OK "[joint.hip]\nbody = trunk\nmode = floppy\n", 8, 8,
+     "key 'joint.hip.mode': expected fixed, compliant or driven, got 'floppy'"},
+    {OK "[joint.hip]\nbody = trunk\nangle_limits = 40 -40\n", 8, 16,
+     "key 'joint.hip.angle_limits'"},
+    {OK "[joint.hip]\nbody = trunk\nangle_limits = 40 -40\n", 8, 16,
+     "min is greater than max"},
+    {OK "[joint.hip]\nbody = trunk\ntorque_limits = 5\n", 8, 17, "(one number)"},
+    {OK "[joint.hip]\nbody = trunk\ntorque_limits = 1 2 3\n", 8, 17, "more than two numbers"},
+    {OK "[joint.hip]\nbody = trunk\ntorque_limits = -5   x\n", 8, 22, "not a number"},
+    {OK "[joint.hip]\nbody = trunk\nstiffness = -1\n", 8, 13,
+     "expected a stiffness in N*m/rad >= 0"},
+    {OK "[joint.hip]\nbody = trunk\ndamping = 1e400\n", 8, 11, "too large"},
+    {OK "[joint.hip]\nstart = 3\n", 6, 1, "missing required key 'joint.hip.body'"},
+    {OK "[joint.hip]\nbody = trunk\nmode = compliant\nstiffness = 1\n", 6, 1,
+     "missing required key 'joint.hip.damping'"},
+    {OK "[joint.hip]\nbody = trunk\n[joint.hip]\nbody = thigh\n", 8, 2,
+     "duplicate section [joint.hip] (first at line 6)"},
+    {OK "[joint.hip]\nbody = trunk\nbody = thigh\n", 8, 1, "duplicate key 'joint.hip.body'"},
+    /* required keys and structure */
+    {TRAJ "[model]\nendpoint = hand\n", 4, 1, "missing required key 'model.file'"},
+    {MODEL "[trajectory]\nradius = 0.1\n", 3, 1, "missing required key 'trajectory.period'"},
+    {MODEL, 2, 1, "missing required key 'trajectory.radius'"},
+    {"radius = 0.1\n" OK, 1, 1, "comes before any [section] header"},
+    {OK "[output\n", 6, 8, "expected ']'"},
+    {OK "[output] step = 1\n", 6, 10, "unexpected text after ']'"},
+    {OK "[output]\nstep 0.1\n", 7, 6, "expected '=' after the key"},
+    {OK "[output]\n= 0.1\n", 7, 1, "expected a key before '='"},
+    {OK "[scenario]\nname = a\001b\n", 7, 8, "key 'scenario.name'"},
+};
+
+static void test_malformed(void **state)
+{
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; i++) {
+        const bad_case *c = &bad_cases[i];
+        eva_diag d;
+        eva_diag_clear(&d);
+        if (scn_parse(c->text, "bad.eva", &S, &d) == 0)
+            fail_msg("case %zu parsed:\n%s", i, c->text);
+        if (strcmp(d.file, "bad.eva") != 0 || d.line != c->line || d.col != c->col ||
+            !strstr(d.msg, c->phrase))
+            fail_msg("case %zu: got %s:%d:%d: %s\nwanted line %d col %d with \"%s\"\n%s", i,
+                     d.file, d.line, d.col, d.msg, c->line, c->col, c->phrase, c->text);
+    }
+}
+
+static void test_structure_limits(void **state)
+{
+    eva_diag d;
+    char *text = malloc(EVA_LINE_MAX * 2 + 200 * 70);
+    size_t n;
+    int i;
+    (void)state;
+    /* a line over EVA_LINE_MAX */
+    n = (size_t)sprintf(text, OK "[scenario]\nname = ");
+    memset(text + n, 'x', EVA_LINE_MAX);
+    text[n + EVA_LINE_MAX] = '\0';
+    assert_int_equal(scn_parse(text, "big.eva", &S, &d), -1);
+    assert_int_equal(d.line, 7);
+    assert_int_equal(d.col, EVA_LINE_MAX + 1);
+    assert_non_null(strstr(d.msg, "longer than"));
+    /* more joint sections than EVA_MAX_BODIES */
+    n = (size_t)sprintf(text, OK);
+    for (i = 0; i <= EVA_MAX_BODIES; i++)
+        n += (size_t)sprintf(text + n, "[joint.j%d]\nbody = b%d\n", i, i);
+    assert_int_equal(scn_parse(text, "many.eva", &S, &d), -1);
+    assert_int_equal(d.line, 6 + 2 * EVA_MAX_BODIES);
+    assert_non_null(strstr(d.msg, "too many joint sections"));
+    /* exactly EVA_MAX_BODIES is fine */
+    n = (size_t)sprintf(text, OK);
+    for (i = 0; i < EVA_MAX_BODIES; i++)
+        n += (size_t)sprintf(text + n, "[joint.j%d]\nbody = b%d\n", i, i);
+    parse_ok(text, &S);
+    assert_int_equal(S.njoint, EVA_MAX_BODIES);
+    /* a name too long for a joint */
+    sprintf(text, OK "[joint.%s]\nbody = x\n", "abcdefghijklmnopqrstuvwxyz0123456789");
+    assert_int_equal(scn_parse(text, "long.eva", &S, &d), -1);
+    assert_int_equal(d.line, 6);
+    assert_non_null(strstr(d.msg, "bad joint name"));
+    free(text);
+}
+
+/* What a file may look like: BOM, CR-LF, comments everywhere, blank lines,
+ * spacing, case of enumerated words, defaults. */
+static void test_lenient_forms(void **state)
+{
+    (void)state;
+    parse_ok("\xEF\xBB\xBF# a scenario\r\n\r\n  [ model ]   # the model\r\n"
+             "file=a b.sd\r\n[trajectory]\r\nradius\t=\t0.25#m\r\nperiod = 2.5e1\r\n"
+             "direction = CW\r\n[joint.hip]\r\nbody = trunk\r\nmode = Driven\r\n"
+             "rest =   # same as start\r\nangle_limits = \t-70\t 0 \r\ntorque_limits =\r\n",
+             &S);
+    assert_string_equal(S.model_file, "a b.sd");
+    assert_true(S.traj.radius == 0.25);
+    assert_true(S.traj.period == 25);
+    assert_int_equal(S.traj.direction, EVA_DIR_CW);
+    assert_int_equal(S.njoint, 1);
+    assert_int_equal(S.joint[0].mode, EVA_MODE_DRIVEN);
+    assert_int_equal(S.joint[0].has_rest, 0);
+    assert_int_equal(S.joint[0].has_angle_limits, 1);
+    assert_true(S.joint[0].angle_limits[0] == -70 && S.joint[0].angle_limits[1] == 0);
+    assert_int_equal(S.joint[0].has_torque_limits, 0);
+    assert_int_equal(S.joint[0].line, 9);
+    assert_int_equal(S.joint[0].q, -1);
+    /* defaults of keys not given */
+    assert_string_equal(S.name, "");
+    assert_string_equal(S.endpoint, "hand");
+    assert_int_equal(S.bilateral, 0);
+    assert_true(S.traj.revolutions == 1);
+    assert_true(S.traj.center_angle == 0);
+    assert_true(S.traj.ramp == 0);
+    assert_true(S.step == 0.01);
+    assert_true(S.rtol == 1e-8);
+    assert_true(S.atol == 1e-10);
+    assert_true(S.joint[0].start == 0);
+    assert_true(S.joint[0].stiffness == 0 && S.joint[0].damping == 0);
+}
+
+/* ------------------------------------------------------------------ */
+/* set / get                                                           */
+
+static void test_set_get(void **state)
+{
+    eva_diag d;
+    char buf[256];
+    (void)state;
+    load_ok(FIXED_PRESET, &S, NULL);
+
+    assert_int_equal(scn_set_assign(&S, "trajectory.radius=0.1", &d), 0);
+    assert_true(S.traj.radius == 0.1);
+    assert_int_equal(scn_get(&S, "trajectory.radius", buf, sizeof buf), 0);
+    assert_string_equal(buf, "0.1");
+    assert_int_equal(scn_set_assign(&S, " joint.hip.stiffness = 200 ", &d), 0);
+    assert_true(joint(&S, "hip")->stiffness == 200);
+    set_ok(&S, "joint.hip.mode", "compliant");
+    assert_int_equal(joint(&S, "hip")->mode, EVA_MODE_COMPLIANT);
+    set_ok(&S, "joint.hip.rest", "-50");
+    assert_int_equal(scn_get(&S, "joint.hip.rest", buf, sizeof buf), 0);
+    assert_string_equal(buf, "-50");
+    set_ok(&S, "joint.hip.rest", "");
+    assert_int_equal(joint(&S, "hip")->has_rest, 0);
+    assert_int_equal(scn_get(&S, "joint.hip.rest", buf, sizeof buf), 0);
+    assert_string_equal(buf, "");
+    set_ok(&S, "joint.wrist.torque_limits", "");
+    assert_int_equal(joint(&S, "wrist")->has_torque_limits, 0);
+    set_ok(&S, "joint.knee.torque_limits", "-10 10");
+    assert_int_equal(scn_get(&S, "joint.knee.torque_limits", buf, sizeof buf), 0);
+    assert_string_equal(buf, "-10 10");
+    set_ok(&S, "model.bilateral", "no");
+    assert_int_equal(scn_get(&S, "model.bilateral", buf, sizeof buf), 0);
+    assert_string_equal(buf, "no");
+    set_ok(&S, "solver.rtol", "1e-6");
+    assert_int_equal(scn_get(&S, "solver.rtol", buf, sizeof buf), 0);
+    assert_string_equal(buf, "1e-6");
+    assert_int_equal(scn_get(&S, "scenario.name", buf, sizeof buf), 0);
+    assert_string_equal(buf, "STS-63 Spartan handling, fixed lower body");
+
+    /* a new joint NAME creates the section with body = NAME */
+    set_ok(&S, "joint.neck.start", "5");
+    assert_int_equal(S.njoint, 7);
+    assert_string_equal(joint(&S, "neck")->body, "neck");
+    assert_int_equal(joint(&S, "neck")->mode, EVA_MODE_FIXED);
+    assert_int_equal(joint(&S, "neck")->q, -1);
+
+    /* errors leave the scenario as it was and name the key */
+    T = S;
+    eva_diag_clear(&d);
+    assert_int_equal(scn_set(&S, "trajectory.radius", "-1", &d), -1);
+    assert_string_equal(d.file, "");
+    assert_non_null(strstr(d.msg, "key 'trajectory.radius': expected a length in metres >= 0"));
+    assert_int_equal(scn_set(&S, "joint.new.mode", "floppy", &d), -1);
+    assert_non_null(strstr(d.msg, "key 'joint.new.mode': expected fixed, compliant or driven"));
+    assert_int_equal(scn_set(&S, "joint.hip.angle_limits", "10 0", &d), -1);
+    assert_int_equal(scn_set(&S, "scenario.name", "Test #3", &d), -1);
+    assert_int_equal(scn_set(&S, "trajectory.radiuss", "1", &d), -1);
+    assert_non_null(strstr(d.msg, "unknown key 'trajectory.radiuss'"));
+    assert_int_equal(scn_set(&S, "nosuch.key", "1", &d), -1);
+    assert_non_null(strstr(d.msg, "unknown key 'nosuch.key'"));
+    assert_int_equal(scn_set(&S, "joint.hip", "1", &d), -1);
+    assert_int_equal(scn_set(&S, "joint.hip.bogus", "1", &d), -1);
+    assert_int_equal(scn_set(&S, "joint.h]p.start", "1", &d), -1);
+    assert_int_equal(scn_set(&S, "radius", "1", &d), -1);
+    assert_int_equal(scn_set_assign(&S, "trajectory.radius", &d), -1);
+    assert_non_null(strstr(d.msg, "expected KEY=VALUE"));
+    assert_int_equal(scn_set_assign(&S, "=1", &d), -1);
+    assert_scn_equal(&T, &S);
+    assert_int_equal(T.njoint, S.njoint);
+
+    assert_int_equal(scn_get(&S, "joint.nosuch.start", buf, sizeof buf), -1);
+    assert_int_equal(scn_get(&S, "trajectory.nosuch", buf, sizeof buf), -1);
+}
+
+/* Every key of scn_key_list can be read, and setting what was read changes
+ * nothing; the list is exactly the keys a joint / section takes. */
+static void test_key_list(void **state)
+{
+    char key[80], val[EVA_PATH_MAX];
+    int i;
+    (void)state;
+    load_ok(COMPLIANT_PRESET, &S, NULL);
+    set_ok(&S, "joint.hip.rest", "-40");
+    for (i = 0; scn_key_list[i]; i++) {
+        const char *k = scn_key_list[i];
+        if (strncmp(k, "joint.NAME.", 11) == 0)
+            snprintf(key, sizeof key, "joint.hip.%s", k + 11);
+        else
+            snprintf(key, sizeof key, "%s", k);
+        if (scn_get(&S, key, val, sizeof val))
+            fail_msg("scn_get(%s) failed", key);
+        T = S;
+        set_ok(&T, key, val);
+        assert_scn_equal(&S, &T);
+    }
+    assert_int_equal(i, 22);
+}
+
+/* --set, then save and load: the override is what the file now says. */
+static void test_set_round_trip(void **state)
+{
+    const char *sets[] = {"trajectory.radius=0.123", "trajectory.direction=cw",
+                          "joint.elbow.start=100.25", "joint.ankle.mode=driven",
+                          "joint.extra.body=payload", "scenario.name=  renamed  "};
+    eva_diag d;
+    char *out;
+    size_t i;
+    (void)state;
+    load_ok(FIXED_PRESET, &S, NULL);
+    for (i = 0; i < sizeof sets / sizeof sets[0]; i++)
+        assert_int_equal(scn_set_assign(&S, sets[i], &d), 0);
+    assert_string_equal(S.name, "renamed");
+    out = scn_format(&S, NULL);
+    assert_non_null(out);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+    assert_true(T.traj.radius == 0.123);
+    assert_int_equal(T.traj.direction, EVA_DIR_CW);
+    assert_true(joint(&T, "elbow")->start == 100.25);
+    assert_string_equal(joint(&T, "extra")->body, "payload");
+    free(out);
+}
+
+/* Numbers come back bit for bit, in their shortest form. */
+static void test_number_round_trip(void **state)
+{
+    static const char *const shortest[][2] = {
+        {"0.15", "0.15"}, {"1e-08", "1e-8"}, {"1E-10", "1e-10"}, {"10", "10"},
+        {"0.1e1", "1"}, {"+2.50", "2.5"}, {"1e300", "1e300"}, {"0.30000000000000004",
+        "0.30000000000000004"}, {"123456789012345678", "1.2345678901234568e17"}, {"-0", "-0"},
+    };
+    uint64_t st = 12345;
+    char in[64], buf[64];
+    size_t i;
+    (void)state;
+    scn_defaults(&S);
+    for (i = 0; i < sizeof shortest / sizeof shortest[0]; i++) {
+        set_ok(&S, "trajectory.ramp", shortest[i][0]);
+        assert_int_equal(scn_get(&S, "trajectory.ramp", buf, sizeof buf), 0);
+        if (strcmp(buf, shortest[i][1]) != 0)
+            fail_msg("%s formatted as %s, wanted %s", shortest[i][0], buf, shortest[i][1]);
+    }
+    for (i = 0; i < 20000; i++) {
+        double v, back;
+        uint64_t bits;
+        st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+        bits = st & ~((uint64_t)1 << 63); /* positive */
+        memcpy(&v, &bits, sizeof v);
+        if (!isfinite(v))
+            continue;
+        snprintf(in, sizeof in, "%.17g", v);
+        set_ok(&S, "trajectory.radius", in);
+        assert_int_equal(scn_get(&S, "trajectory.radius", buf, sizeof buf), 0);
+        set_ok(&S, "trajectory.radius", buf);
+        back = S.traj.radius;
+        if (!same_double(back, v))
+            fail_msg("%.17g -> '%s' -> %.17g", v, buf, back);
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* save -> load                                                        */
+
+/* Edits covering every kind of value, including ones a file does not
+ * hold yet. */
+static void edit(eva_scenario *s)
+{
+    set_ok(s, "scenario.name", "edited: 0.1 + 0.2");
+    set_ok(s, "model.file", "../other/model file.sd");
+    set_ok(s, "model.endpoint", "payload");
+    set_ok(s, "model.bilateral", "no");
+    set_ok(s, "trajectory.radius", "0.30000000000000004");
+    set_ok(s, "trajectory.period", "7.7");
+    set_ok(s, "trajectory.revolutions", "2.5");
+    set_ok(s, "trajectory.direction", "cw");
+    set_ok(s, "trajectory.center_angle", "-90");
+    set_ok(s, "trajectory.ramp", "1.5");
+    set_ok(s, "output.step", "0.005");
+    set_ok(s, "solver.rtol", "1e-7");
+    set_ok(s, "solver.atol", "3e-12");
+    set_ok(s, "joint.ankle.mode", "compliant");  /* stiffness/damping must now be written */
+    set_ok(s, "joint.knee.rest", "45.5");        /* key the file lacks */
+    set_ok(s, "joint.hip.angle_limits", "");     /* limits removed */
+    set_ok(s, "joint.wrist.torque_limits", "-1e-3 1e300");
+    set_ok(s, "joint.elbow.start", "-0");
+    set_ok(s, "joint.shoulder.body", "upperarm");
+    set_ok(s, "joint.neck.body", "head");        /* a new section */
+    set_ok(s, "joint.neck.mode", "compliant");
+    set_ok(s, "joint.neck.stiffness", "0");
+    set_ok(s, "joint.neck.damping", "0");
+}
+
+static void test_save_load_clean(void **state)
+{
+    char *out;
+    (void)state;
+    load_ok(FIXED_PRESET, &S, NULL);
+    out = scn_format(&S, NULL);
+    assert_non_null(out);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+    /* the clean format says what the units are */
+    assert_non_null(strstr(out, "radius = 0.15              # m\n"));
+    assert_non_null(strstr(out, "\n[joint.wrist]\n"));
+    free(out);
+
+    edit(&S);
+    out = scn_format(&S, NULL);
+    assert_non_null(out);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+    free(out);
+    /* and from the compliant preset, and from bare defaults */
+    load_ok(COMPLIANT_PRESET, &S, NULL);
+    out = scn_format(&S, NULL);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+    free(out);
+    scn_defaults(&S);
+    set_ok(&S, "model.file", "m.sd");
+    out = scn_format(&S, NULL);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+    free(out);
+}
+
+/* Split text into lines (pointers into a copy). */
+static int split_lines(char *text, char **lines, int max)
+{
+    int n = 0;
+    char *p = text;
+    while (*p && n < max) {
+        char *nl = strchr(p, '\n');
+        lines[n++] = p;
+        if (!nl)
+            break;
+        *nl = '\0';
+        p = nl + 1;
+    }
+    return n;
+}
+
+static int has_line(char **lines, int n, const char *line)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (strcmp(lines[i], line) == 0)
+            return i;
+    return -1;
+}
+
+static void test_save_load_keep(void **state)
+{
+    char *orig = NULL, *out, *oc, *nc;
+    char *ol[200], *nl[200];
+    int no, nn, i, at, knee, hip;
+    (void)state;
+    load_ok(FIXED_PRESET, &S, &orig);
+    assert_non_null(orig);
+
+    /* unchanged: the text comes back byte for byte */
+    out = scn_format(&S, orig);
+    assert_non_null(out);
+    assert_string_equal(out, orig);
+    free(out);
+
+    /* edited: the same scenario comes back ... */
+    edit(&S);
+    out = scn_format(&S, orig);
+    assert_non_null(out);
+    parse_ok(out, &T);
+    assert_scn_equal(&S, &T);
+
+    /* ... every comment survives, unchanged lines are kept verbatim ... */
+    oc = strdup(orig);
+    nc = strdup(out);
+    no = split_lines(oc, ol, 200);
+    nn = split_lines(nc, nl, 200);
+    for (i = 0; i < no; i++) {
+        const char *hash = strchr(ol[i], '#');
+        int found = 0, k;
+        if (!hash)
+            continue;
+        for (k = 0; k < nn; k++)
+            if (strstr(nl[k], hash))
+                found = 1;
+        if (!found)
+            fail_msg("comment lost: %s", ol[i]);
+    }
+    assert_true(has_line(nl, nn, "# Lower body: fixed in the weightless neutral posture (study).")
+                >= 0);
+    assert_true(has_line(nl, nn, "shape = circle             # study") >= 0);
+    /* ... changed values are rewritten in place, comment kept in its column ... */
+    assert_true(has_line(nl, nn, "radius = 0.30000000000000004 # m (study)") >= 0);
+    assert_true(has_line(nl, nn, "period = 7.7               # s per revolution (study)") >= 0);
+    assert_true(has_line(nl, nn, "angle_limits =             # deg (SPEC table)") >= 0);
+    assert_true(has_line(nl, nn, "torque_limits = -0.001 1e300 # N*m per side (SPEC table)")
+                >= 0);
+    assert_true(has_line(nl, nn, "radius = 0.15              # m (study)") < 0);
+    /* ... keys the file lacked go at the end of their section ... */
+    at = has_line(nl, nn, "rest = 45.5                # deg, spring rest angle; empty = start");
+    knee = has_line(nl, nn, "[joint.knee]");
+    hip = has_line(nl, nn, "[joint.hip]");
+    assert_true(at > knee && at < hip);
+    assert_true(has_line(nl, nn, "stiffness = 0              # N*m/rad (per side if bilateral)")
+                > has_line(nl, nn, "[joint.ankle]"));
+    /* ... and new sections at the end */
+    at = has_line(nl, nn, "[joint.neck]");
+    assert_true(at > has_line(nl, nn, "[joint.wrist]"));
+    assert_true(has_line(nl, nn, "body = head                # the pin joint of this body") > at);
+    free(oc);
+    free(nc);
+
+    /* a long comment and a value that grows: the line stays within
+     * EVA_LINE_MAX (the comment moves above the key) */
+    {
+        char *big = malloc(EVA_LINE_MAX + 200), *o2, name[128];
+        size_t n = (size_t)sprintf(big, OK "[scenario]\nname = x   # ");
+        memset(big + n, 'c', EVA_LINE_MAX - 13);
+        strcpy(big + n + EVA_LINE_MAX - 13, "\n");
+        parse_ok(big, &U);
+        memset(name, 'n', 127);
+        name[127] = '\0';
+        set_ok(&U, "scenario.name", name);
+        o2 = scn_format(&U, big);
+        parse_ok(o2, &T);
+        assert_scn_equal(&U, &T);
+        assert_non_null(strstr(o2, "# cccc"));
+        free(o2);
+        free(big);
+        parse_ok(out, &T);
+    }
+
+    /* a second round on the saved text changes nothing more */
+    {
+        char *again = scn_format(&T, out);
+        assert_string_equal(again, out);
+        free(again);
+    }
+    free(out);
+    free(orig);
+}
+
+static void test_save_file(void **state)
+{
+    char dir[] = "/tmp/evadyn-scn-XXXXXX", path[256], *orig = NULL, *text = NULL;
+    eva_diag d;
+    DIR *dp;
+    struct dirent *de;
+    int entries = 0;
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/saved.eva", dir);
+    load_ok(COMPLIANT_PRESET, &S, &orig);
+    edit(&S);
+    assert_int_equal(scn_save(&S, orig, path, &d), 0);
+    load_ok(path, &T, &text);
+    assert_scn_equal(&S, &T);
+    assert_non_null(strstr(text, "# s per revolution (study)"));
+    /* overwrite with the clean form */
+    assert_int_equal(scn_save(&S, NULL, path, &d), 0);
+    load_ok(path, &U, NULL);
+    assert_scn_equal(&S, &U);
+    /* no temporary left behind */
+    dp = opendir(dir);
+    assert_non_null(dp);
+    while ((de = readdir(dp)))
+        if (strcmp(de->d_name, ".") && strcmp(de->d_name, ".."))
+            entries++;
+    closedir(dp);
+    assert_int_equal(entries, 1);
+    /* a directory that does not exist is an error, not a crash */
+    snprintf(path, sizeof path, "%s/no/such/dir.eva", dir);
+    assert_int_equal(scn_save(&S, NULL, path, &d), -1);
+    snprintf(path, sizeof path, "%s/saved.eva", dir);
+    unlink(path);
+    rmdir(dir);
+    free(orig);
+    free(text);
+}
+
+/* ------------------------------------------------------------------ */
+/* resolve                                                             */
+
+/* ground -pin- a -pin- b -weld- c ; a -pin- d (a branch): pins a, b, d. */
+static void build_model(eva_model *m)
+{
+    static const double z[2] = {0, 0}, v[2] = {0, -0.5};
+    eva_diag d;
+    eva_model_init(m);
+    assert_int_equal(eva_model_add_body(m, "a", -1, EVA_JOINT_PIN, 1, 0.1, v, z, &d), 0);
+    assert_int_equal(eva_model_add_body(m, "b", 0, EVA_JOINT_PIN, 1, 0.1, v, v, &d), 1);
+    assert_int_equal(eva_model_add_body(m, "c", 1, EVA_JOINT_WELD, 1, 0.1, v, v, &d), 2);
+    assert_int_equal(eva_model_add_body(m, "d", 0, EVA_JOINT_PIN, 1, 0.1, v, v, &d), 3);
+    assert_int_equal(eva_model_finish(m, &d), 0);
+    assert_int_equal(m->nq, 3);
+}
+
+#define RBASE "[model]\nfile = m.sd\nendpoint = c\n[trajectory]\nradius = 0.1\nperiod = 1\n"
+
+static void test_resolve(void **state)
+{
+    eva_diag d;
+    char *out;
+    (void)state;
+    build_model(&M);
+    parse_ok(RBASE "[joint.jd]\nbody = d\nstart = 30\nmode = driven\n"
+                   "[joint.ja]\nbody = a\nstart = 10\n",
+             &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    assert_int_equal(S.njoint, 3);
+    assert_string_equal(S.joint[0].name, "ja");
+    assert_true(S.joint[0].start == 10);
+    assert_int_equal(S.joint[0].implicit, 0);
+    /* pin b has no section: fixed at 0, named after its body, implicit */
+    assert_string_equal(S.joint[1].name, "b");
+    assert_string_equal(S.joint[1].body, "b");
+    assert_int_equal(S.joint[1].mode, EVA_MODE_FIXED);
+    assert_true(S.joint[1].start == 0);
+    assert_int_equal(S.joint[1].implicit, 1);
+    assert_int_equal(S.joint[1].line, 0);
+    assert_string_equal(S.joint[2].name, "jd");
+    assert_int_equal(S.joint[2].mode, EVA_MODE_DRIVEN);
+    assert_int_equal(S.joint[2].line, 7);
+    for (int i = 0; i < 3; i++)
+        assert_int_equal(S.joint[i].q, i);
+
+    /* idempotent */
+    T = S;
+    assert_int_equal(scn_resolve(&T, &M, &d), 0);
+    assert_int_equal(T.njoint, 3);
+    for (int i = 0; i < 3; i++) {
+        assert_joint_equal(&S.joint[i], &T.joint[i]);
+        assert_int_equal(T.joint[i].q, i);
+        assert_int_equal(T.joint[i].implicit, S.joint[i].implicit);
+    }
+
+    /* implicit joints are not saved ... */
+    out = scn_format(&S, NULL);
+    assert_null(strstr(out, "[joint.b]"));
+    assert_non_null(strstr(out, "[joint.ja]"));
+    free(out);
+    /* ... until they are edited */
+    set_ok(&T, "joint.b.start", "5");
+    assert_int_equal(T.joint[1].implicit, 0);
+    out = scn_format(&T, NULL);
+    assert_non_null(strstr(out, "[joint.b]\nbody = b"));
+    free(out);
+    assert_int_equal(scn_resolve(&T, &M, &d), 0);
+    assert_int_equal(T.njoint, 3);
+    assert_true(T.joint[1].start == 5);
+    assert_int_equal(T.joint[1].implicit, 0);
+
+    /* a joint added by --set after resolving is placed by the next resolve */
+    parse_ok(RBASE "[joint.ja]\nbody = a\n", &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    set_ok(&S, "joint.jb.body", "b");
+    set_ok(&S, "joint.jb.mode", "compliant");
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    assert_int_equal(S.njoint, 3);
+    assert_string_equal(S.joint[1].name, "jb");
+    assert_int_equal(S.joint[1].implicit, 0);
+    assert_int_equal(S.joint[2].implicit, 1);
+    assert_string_equal(S.joint[2].name, "d");
+
+    /* an implicit name already taken by an explicit joint gets a suffix */
+    parse_ok(RBASE "[joint.b]\nbody = d\n", &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    assert_string_equal(S.joint[1].name, "b_2");
+    assert_string_equal(S.joint[1].body, "b");
+    assert_string_equal(S.joint[2].name, "b");
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    assert_string_equal(S.joint[1].name, "b_2");
+}
+
+static void test_resolve_errors(void **state)
+{
+    eva_diag d;
+    (void)state;
+    build_model(&M);
+    /* no such body: at the joint's section line, naming the pin bodies */
+    parse_ok(RBASE "[joint.ja]\nbody = a\n[joint.jx]\nbody = x\n", &S);
+    T = S;
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_string_equal(d.file, "t.eva");
+    assert_int_equal(d.line, 9);
+    assert_int_equal(d.col, 1);
+    assert_non_null(strstr(d.msg, "joint 'jx'"));
+    assert_non_null(strstr(d.msg, "'x'"));
+    assert_non_null(strstr(d.msg, "a, b, d"));
+    assert_scn_equal(&T, &S); /* unchanged on failure */
+    assert_int_equal(S.joint[0].q, -1);
+    /* a welded body */
+    parse_ok(RBASE "[joint.jc]\nbody = c\n", &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_int_equal(d.line, 7);
+    assert_non_null(strstr(d.msg, "welded"));
+    assert_non_null(strstr(d.msg, "a, b, d"));
+    /* two joints on one body */
+    parse_ok(RBASE "[joint.j1]\nbody = b\n[joint.j2]\nbody = b\n", &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_int_equal(d.line, 9);
+    assert_non_null(strstr(d.msg, "'j1'"));
+    assert_non_null(strstr(d.msg, "'j2'"));
+    /* endpoint not a body */
+    parse_ok("[model]\nfile = m.sd\nendpoint = hand\n[trajectory]\nradius = 0.1\nperiod = 1\n",
+             &S);
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_non_null(strstr(d.msg, "model.endpoint"));
+    assert_non_null(strstr(d.msg, "'hand'"));
+    /* values out of range in a hand-edited struct */
+    parse_ok(RBASE, &S);
+    S.traj.radius = NAN;
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_non_null(strstr(d.msg, "trajectory.radius"));
+    parse_ok(RBASE "[joint.ja]\nbody = a\n", &S);
+    S.joint[0].angle_limits[0] = 5;
+    S.joint[0].angle_limits[1] = -5;
+    S.joint[0].has_angle_limits = 1;
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_int_equal(d.line, 7);
+    assert_non_null(strstr(d.msg, "joint.ja.angle_limits"));
+}
+
+static void test_model_path(void **state)
+{
+    char buf[EVA_PATH_MAX];
+    (void)state;
+    scn_defaults(&S);
+    snprintf(S.model_file, sizeof S.model_file, "astronaut.sd");
+    snprintf(S.path, sizeof S.path, "../presets/x.eva");
+    scn_model_path(&S, buf, sizeof buf);
+    assert_string_equal(buf, "../presets/astronaut.sd");
+    snprintf(S.path, sizeof S.path, "x.eva");
+    scn_model_path(&S, buf, sizeof buf);
+    assert_string_equal(buf, "astronaut.sd");
+    snprintf(S.path, sizeof S.path, "/x.eva");
+    scn_model_path(&S, buf, sizeof buf);
+    assert_string_equal(buf, "/astronaut.sd");
+    snprintf(S.path, sizeof S.path, "a/b/x.eva");
+    snprintf(S.model_file, sizeof S.model_file, "/abs/m.sd");
+    scn_model_path(&S, buf, sizeof buf);
+    assert_string_equal(buf, "/abs/m.sd");
+}
+
+/* ------------------------------------------------------------------ */
+/* load.c: the whole sequence with the shipped astronaut               */
+
+static void test_load_sequence(void **state)
+{
+    const char *sets[] = {"trajectory.radius=0.1", "joint.hip.mode=compliant",
+                          "joint.hip.stiffness=200", "joint.hip.damping=10"};
+    const char *bad[] = {"trajectory.radius=0.1", "trajectory.radius=abc"};
+    const char *badbody[] = {"joint.hip.body=payload"};
+    static const char *const order[] = {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"};
+    eva_diag d;
+    char *text = NULL, buf[EVA_PATH_MAX];
+    int i;
+    (void)state;
+    eva_diag_clear(&d);
+    if (eva_load(FIXED_PRESET, sets, 4, &S, &text, &M, &d)) {
+        eva_diag_format(&d, buf, sizeof buf);
+        fail_msg("%s", buf);
+    }
+    assert_non_null(text);
+    assert_int_equal(M.nq, 6);
+    assert_int_equal(S.njoint, 6);
+    for (i = 0; i < 6; i++) {
+        assert_string_equal(S.joint[i].name, order[i]);
+        assert_int_equal(S.joint[i].q, i);
+        assert_int_equal(M.body[M.q_body[i]].q, i);
+        assert_string_equal(M.body[M.q_body[i]].name, S.joint[i].body);
+    }
+    assert_true(S.traj.radius == 0.1);
+    assert_int_equal(joint(&S, "hip")->mode, EVA_MODE_COMPLIANT);
+    free(text);
+
+    /* a bad --set: no file, says which --set */
+    T = S;
+    assert_int_equal(eva_load(FIXED_PRESET, bad, 2, &S, NULL, &M, &d), -1);
+    assert_string_equal(d.file, "");
+    assert_non_null(strstr(d.msg, "--set trajectory.radius=abc: "));
+    assert_non_null(strstr(d.msg, "expected a length in metres >= 0"));
+    assert_scn_equal(&T, &S); /* untouched */
+    /* a --set naming a welded body fails at resolve */
+    assert_int_equal(eva_load(FIXED_PRESET, badbody, 1, &S, NULL, &M, &d), -1);
+    assert_non_null(strstr(d.msg, "welded"));
+    /* a missing scenario file */
+    assert_int_equal(eva_load("no-such.eva", NULL, 0, &S, NULL, &M, &d), -1);
+    assert_string_equal(d.file, "no-such.eva");
+
+    /* both presets load and resolve as they are */
+    assert_int_equal(eva_load(COMPLIANT_PRESET, NULL, 0, &S, NULL, &M, &d), 0);
+    assert_int_equal(S.njoint, 6);
+    for (i = 0; i < 6; i++)
+        assert_int_equal(S.joint[i].implicit, 0);
+    /* reload after editing model.file to something missing keeps the old model */
+    set_ok(&S, "model.file", "missing.sd");
+    T = S;
+    assert_int_equal(eva_reload_model(&S, &M, &d), -1);
+    assert_non_null(strstr(d.file, "missing.sd"));
+    assert_int_equal(M.nq, 6);
+}
+
+static void test_default_scenario(void **state)
+{
+    char buf[EVA_PATH_MAX];
+    (void)state;
+    setenv("EVADYN_PRESETS", "../presets", 1);
+    assert_int_equal(eva_default_scenario("/nonexistent/evadyn", "sts63-compliant.eva", buf,
+                                          sizeof buf), 0);
+    assert_string_equal(buf, "../presets/sts63-compliant.eva");
+    assert_int_equal(eva_default_scenario(NULL, "sts63-fixed", buf, sizeof buf), 0);
+    assert_string_equal(buf, "../presets/sts63-fixed.eva");
+    assert_int_equal(eva_default_scenario("x", "no-such-preset.eva", buf, sizeof buf), -1);
+    unsetenv("EVADYN_PRESETS");
+    /* next to the binary: argv0 ../build/evadyn -> ../build/presets (absent),
+     * ../x/evadyn with presets beside it */
+    assert_int_equal(eva_default_scenario("../presets/../evadyn", "sts63-fixed.eva", buf,
+                                          sizeof buf), 0);
+    assert_string_equal(buf, "../presets/../presets/sts63-fixed.eva");
+}
+
+/* ------------------------------------------------------------------ */
+/* hostile input                                                       */
+
+static void check_hostile(const char *text)
+{
+    eva_diag d;
+    eva_diag_clear(&d);
+    if (scn_parse(text, "fuzz.eva", &S, &d) == 0) {
+        char *out = scn_format(&S, text), *clean = scn_format(&S, NULL);
+        assert_non_null(out);
+        assert_non_null(clean);
+        parse_ok(out, &T);
+        assert_scn_equal(&S, &T);
+        parse_ok(clean, &T);
+        assert_scn_equal(&S, &T);
+        build_model(&M);
+        (void)scn_resolve(&S, &M, &d);
+        free(out);
+        free(clean);
+    } else {
+        assert_true(d.line > 0);
+        assert_true(d.msg[0] != '\0');
+    }
+}
+
+static void test_hostile(void **state)
+{
+    static const char alphabet[] = "[]=#.\n \t-+0123456789eE.xjointbodymodefixed\r\001\377";
+    char *orig = NULL, *buf;
+    uint64_t st = 99;
+    size_t n, i;
+    int round;
+    (void)state;
+    load_ok(COMPLIANT_PRESET, &S, &orig);
+    n = strlen(orig);
+    buf = malloc(n + 64);
+    for (round = 0; round < 3000; round++) {
+        int edits = 1 + round % 8, e;
+        memcpy(buf, orig, n + 1);
+        for (e = 0; e < edits; e++) {
+            size_t at;
+            st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+            at = (size_t)(st >> 33) % n;
+            buf[at] = alphabet[(st >> 17) % (sizeof alphabet - 1)];
+        }
+        check_hostile(buf);
+    }
+    for (round = 0; round < 2000; round++) {
+        size_t len = 1 + round % 60;
+        for (i = 0; i < len; i++) {
+            st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+            buf[i] = alphabet[(st >> 17) % (sizeof alphabet - 1)];
+        }
+        buf[len] = '\0';
+        check_hostile(buf);
+    }
+    check_hostile("");
+    check_hostile("\n\n\n");
+    free(buf);
+    free(orig);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_preset_fixed),
+        cmocka_unit_test(test_preset_compliant),
+        cmocka_unit_test(test_malformed),
+        cmocka_unit_test(test_structure_limits),
+        cmocka_unit_test(test_lenient_forms),
+        cmocka_unit_test(test_set_get),
+        cmocka_unit_test(test_key_list),
+        cmocka_unit_test(test_set_round_trip),
+        cmocka_unit_test(test_number_round_trip),
+        cmocka_unit_test(test_save_load_clean),
+        cmocka_unit_test(test_save_load_keep),
+        cmocka_unit_test(test_save_file),
+        cmocka_unit_test(test_resolve),
+        cmocka_unit_test(test_resolve_errors),
+        cmocka_unit_test(test_model_path),
+        cmocka_unit_test(test_load_sequence),
+        cmocka_unit_test(test_default_scenario),
+        cmocka_unit_test(test_hostile),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
