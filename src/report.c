@@ -1,0 +1,1084 @@
+/* report.c — outputs of a run: summary table, CSV, JSON, gnuplot script,
+ * OpenSim motion (.mot) and storage (.sto) files (SPEC §5).
+ *
+ * Every writer only reads the run (eva_report_in is all const) and writes to
+ * a stream; report_write_file() puts any of them behind an atomic write.
+ * Angles are reported in degrees, torques as the result holds them (per side
+ * for a bilateral model).
+ */
+#include "report.h"
+
+#include <assert.h>
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+#include "evadyn.h"
+#include "fileio.h"
+
+#define RAD2DEG (180.0 / 3.14159265358979323846)
+
+/* Number of instants drawn as stick figures in the posture figure. */
+#define POSTURE_INSTANTS 8
+
+/* ---------------------------------------------------------------------- */
+/* Shared helpers                                                          */
+
+/* Joint i's name: the scenario's section name, else the body's name. */
+static const char *jname(const eva_report_in *in, int i)
+{
+    if (in->scn && i < in->scn->njoint && in->scn->joint[i].name[0])
+        return in->scn->joint[i].name;
+    if (in->model && i < in->model->nq)
+        return in->model->body[in->model->q_body[i]].name;
+    return "?";
+}
+
+static const char *mode_word(eva_mode m)
+{
+    switch (m) {
+    case EVA_MODE_FIXED: return "fixed";
+    case EVA_MODE_COMPLIANT: return "compliant";
+    case EVA_MODE_DRIVEN: return "driven";
+    }
+    return "?";
+}
+
+static const char *jmode(const eva_report_in *in, int i)
+{
+    if (in->scn && i < in->scn->njoint)
+        return mode_word(in->scn->joint[i].mode);
+    return "fixed";
+}
+
+static const eva_joint_cfg *jcfg(const eva_report_in *in, int i)
+{
+    if (in->scn && i < in->scn->njoint)
+        return &in->scn->joint[i];
+    return NULL;
+}
+
+static int has_alim(const eva_report_in *in, int i)
+{
+    const eva_joint_cfg *c = jcfg(in, i);
+    return c && c->has_angle_limits;
+}
+
+static int has_tlim(const eva_report_in *in, int i)
+{
+    const eva_joint_cfg *c = jcfg(in, i);
+    return c && c->has_torque_limits;
+}
+
+static const char *scn_title(const eva_report_in *in)
+{
+    if (in->scn && in->scn->name[0])
+        return in->scn->name;
+    return "evadyn run";
+}
+
+static int per_side(const eva_report_in *in)
+{
+    return in->scn && in->scn->bilateral;
+}
+
+/* Joints reported: the result's, bounded by what the summary holds. */
+static int njoints(const eva_report_in *in)
+{
+    int nq = in->res->nq;
+    if (nq > EVA_MAX_BODIES)
+        nq = EVA_MAX_BODIES;
+    return nq < 0 ? 0 : nq;
+}
+
+/* Sample k of joint i; -0 printed as 0. */
+static double sample(const double *a, const eva_result *r, int k, int i)
+{
+    double v = a[(size_t)k * (size_t)r->nq + (size_t)i];
+    return v == 0.0 ? 0.0 : v;
+}
+
+/* Status word of one joint. */
+static const char *joint_status(const eva_joint_summary *js)
+{
+    if (js->angle_exceeded && js->torque_exceeded)
+        return "ANGLE+TORQUE";
+    if (js->angle_exceeded)
+        return "ANGLE";
+    if (js->torque_exceeded)
+        return "TORQUE";
+    return "ok";
+}
+
+static int count_exceeded(const eva_report_in *in)
+{
+    int i, c = 0;
+    for (i = 0; i < njoints(in); i++)
+        if (in->sum->joint[i].angle_exceeded || in->sum->joint[i].torque_exceeded)
+            c++;
+    return c;
+}
+
+/* ---------------------------------------------------------------------- */
+/* Table                                                                   */
+
+/* A number for a 6-wide table cell. */
+static void cell_num(char *buf, size_t n, double v)
+{
+    if (!isfinite(v)) {
+        snprintf(buf, n, "-");
+        return;
+    }
+    if (v == 0.0)
+        v = 0.0;    /* -0 as 0; a tiny negative stays "-0.0", below a 0 limit */
+    snprintf(buf, n, "%.1f", v);
+    if (strlen(buf) > 6)
+        snprintf(buf, n, "%.0f", v);
+    if (strlen(buf) > 6)
+        snprintf(buf, n, "%.0e", v);
+}
+
+static void limit_str(char *buf, size_t n, int has, const double lim[2])
+{
+    if (!has)
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "%.4g..%.4g", lim[0], lim[1]);
+}
+
+/* Centre `s` in a field of width w. */
+static void put_centered(FILE *out, const char *s, int w)
+{
+    int len = (int)strlen(s);
+    int left = len < w ? (w - len) / 2 : 0;
+    int right = len < w ? w - len - left : 0;
+    fprintf(out, "%*s%s%*s", left, "", s, right, "");
+}
+
+static void put_rule(FILE *out, int w)
+{
+    int i;
+    for (i = 0; i < w; i++)
+        fputc('-', out);
+    fputc('\n', out);
+}
+
+void report_table(const eva_report_in *in, FILE *out)
+{
+    const eva_result *r = in->res;
+    const eva_summary *sm = in->sum;
+    int nq = njoints(in), i, nw = 5, alw = 9, tlw = 10, sw = 6, gap, width, nbad;
+    char buf[64];
+    static const char *const group[4] = {"angle (deg)", "vel (deg/s)", "acc (deg/s^2)",
+                                         "torque (N*m)"};
+
+    for (i = 0; i < nq; i++) {
+        const eva_joint_cfg *c = jcfg(in, i);
+        int l = (int)strlen(jname(in, i));
+        if (l > nw)
+            nw = l;
+        limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        if ((int)strlen(buf) > alw)
+            alw = (int)strlen(buf);
+        limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        if ((int)strlen(buf) > tlw)
+            tlw = (int)strlen(buf);
+        l = (int)strlen(joint_status(&sm->joint[i]));
+        if (l > sw)
+            sw = l;
+    }
+    /* Two spaces before the limit and status columns when that fits in
+     * 120 columns, one otherwise. */
+    width = nw + 1 + 9 + 4 * 14 + alw + tlw + sw;
+    gap = width + 6 <= 120 ? 2 : 1;
+    width += 3 * gap;
+
+    /* Header. */
+    nbad = count_exceeded(in);
+    fprintf(out, "scenario  %s\n", scn_title(in));
+    fprintf(out, "run       %g s planned, %d samples", r->duration, sm->samples);
+    if (r->n > 0)
+        fprintf(out, " (t = %g .. %g s)", r->t[0], r->t[r->n - 1]);
+    fprintf(out, ", %s\n", r->compliant ? "compliant (integrated)" : "kinematic");
+    if (sm->failed)
+        fprintf(out, "status    FAILED%s\n", nbad ? " (limits exceeded before it stopped)" : "");
+    else if (nbad)
+        fprintf(out, "status    EXCEEDED: %d of %d joints past a limit\n", nbad, nq);
+    else
+        fprintf(out, "status    ok: every joint within its limits\n");
+    fprintf(out, "units     angle deg, velocity deg/s, acceleration deg/s^2, torque N*m%s\n",
+            per_side(in) ? " per side (limits too)" : "");
+    if (r->failed) {
+        fprintf(out, "run stopped at t = %g s: %s", r->fail_t,
+                r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        if (r->fail_joint >= 0 && r->fail_joint < nq)
+            fprintf(out, " (joint %s)", jname(in, r->fail_joint));
+        fputc('\n', out);
+    }
+    fputc('\n', out);
+
+    /* Column heads: quantity groups, then min/max. */
+    fprintf(out, "%-*s %-9s", nw, "", "");
+    for (i = 0; i < 4; i++) {
+        fputc(' ', out);
+        put_centered(out, group[i], 13);
+    }
+    fprintf(out, "%*s%-*s%*s%s\n", gap, "", alw, "angle lim", gap, "", "torque lim");
+    fprintf(out, "%-*s %-9s", nw, "joint", "mode");
+    for (i = 0; i < 4; i++)
+        fprintf(out, " %6s %6s", "min", "max");
+    fprintf(out, "%*s%-*s%*s%-*s%*s%s\n", gap, "", alw, "(deg)", gap, "", tlw, "(N*m)", gap, "",
+            "status");
+    put_rule(out, width);
+
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &sm->joint[i];
+        const eva_joint_cfg *c = jcfg(in, i);
+        const eva_range *rg[4];
+        int g;
+        rg[0] = &js->angle;
+        rg[1] = &js->velocity;
+        rg[2] = &js->acceleration;
+        rg[3] = &js->torque;
+        fprintf(out, "%-*s %-9s", nw, jname(in, i), jmode(in, i));
+        for (g = 0; g < 4; g++) {
+            char a[32], b[32];
+            cell_num(a, sizeof a, rg[g]->min);
+            cell_num(b, sizeof b, rg[g]->max);
+            fprintf(out, " %6s %6s", a, b);
+        }
+        limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        fprintf(out, "%*s%-*s", gap, "", alw, buf);
+        limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        fprintf(out, "%*s%-*s%*s%s\n", gap, "", tlw, buf, gap, "", joint_status(js));
+    }
+    put_rule(out, width);
+
+    /* Violations: when each started and how far past the band it went. */
+    if (nbad) {
+        fprintf(out, "limit violations:\n  %-*s  %-6s  %14s  %12s  %s\n", nw, "joint", "limit",
+                "first past (s)", "worst excess", "limits");
+        for (i = 0; i < nq; i++) {
+            const eva_joint_summary *js = &sm->joint[i];
+            const eva_joint_cfg *c = jcfg(in, i);
+            char worst[32];
+            if (js->angle_exceeded) {
+                limit_str(buf, sizeof buf, 1, c->angle_limits);
+                snprintf(worst, sizeof worst, "%.3g deg", js->angle_worst);
+                fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s deg\n", nw, jname(in, i), "angle",
+                        js->angle_first_s, worst, buf);
+            }
+            if (js->torque_exceeded) {
+                limit_str(buf, sizeof buf, 1, c->torque_limits);
+                snprintf(worst, sizeof worst, "%.3g N*m", js->torque_worst);
+                fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s N*m\n", nw, jname(in, i), "torque",
+                        js->torque_first_s, worst, buf);
+            }
+        }
+    } else if (!sm->failed) {
+        fprintf(out, "no limit exceeded (\"-\": no limit data for that joint)\n");
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+/* CSV                                                                     */
+
+static void csv_header(const eva_report_in *in, FILE *out, char sep, int with_target)
+{
+    int i;
+    fprintf(out, "t_s");
+    for (i = 0; i < njoints(in); i++) {
+        const char *n = jname(in, i);
+        fprintf(out, "%c%s_angle_deg%c%s_velocity_degps%c%s_acceleration_degps2%c%s_torque_Nm",
+                sep, n, sep, n, sep, n, sep, n);
+    }
+    fprintf(out, "%cendpoint_x_m%cendpoint_y_m%cendpoint_angle_deg", sep, sep, sep);
+    if (with_target)
+        fprintf(out, "%ctarget_x_m%ctarget_y_m", sep, sep);
+    fputc('\n', out);
+}
+
+static void csv_row(const eva_report_in *in, FILE *out, int k, char sep, int with_target)
+{
+    const eva_result *r = in->res;
+    int i;
+    fprintf(out, "%.9g", r->t[k]);
+    for (i = 0; i < njoints(in); i++)
+        fprintf(out, "%c%.9g%c%.9g%c%.9g%c%.9g", sep, sample(r->q, r, k, i) * RAD2DEG, sep,
+                sample(r->qd, r, k, i) * RAD2DEG, sep, sample(r->qdd, r, k, i) * RAD2DEG, sep,
+                sample(r->tau, r, k, i));
+    fprintf(out, "%c%.9g%c%.9g%c%.9g", sep, r->pose[3 * (size_t)k], sep,
+            r->pose[3 * (size_t)k + 1], sep, r->pose[3 * (size_t)k + 2] * RAD2DEG);
+    if (with_target) {
+        if (r->target)
+            fprintf(out, "%c%.9g%c%.9g", sep, r->target[3 * (size_t)k], sep,
+                    r->target[3 * (size_t)k + 1]);
+        else
+            fprintf(out, "%cnan%cnan", sep, sep);
+    }
+    fputc('\n', out);
+}
+
+void report_csv(const eva_report_in *in, FILE *out)
+{
+    int k;
+    csv_header(in, out, ',', 0);
+    for (k = 0; k < in->res->n; k++)
+        csv_row(in, out, k, ',', 0);
+}
+
+/* ---------------------------------------------------------------------- */
+/* JSON                                                                    */
+
+static void json_str(FILE *out, const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    fputc('"', out);
+    for (; *p; p++) {
+        switch (*p) {
+        case '"': fputs("\\\"", out); break;
+        case '\\': fputs("\\\\", out); break;
+        case '\b': fputs("\\b", out); break;
+        case '\f': fputs("\\f", out); break;
+        case '\n': fputs("\\n", out); break;
+        case '\r': fputs("\\r", out); break;
+        case '\t': fputs("\\t", out); break;
+        default:
+            if (*p < 0x20 || *p == 0x7f)
+                fprintf(out, "\\u%04x", *p);
+            else
+                fputc(*p, out);
+        }
+    }
+    fputc('"', out);
+}
+
+/* A JSON number; NaN and infinities (no samples) as null. */
+static void json_num(FILE *out, double v)
+{
+    if (!isfinite(v))
+        fputs("null", out);
+    else
+        fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
+}
+
+static void json_range(FILE *out, const char *key, const eva_range *r)
+{
+    fprintf(out, "\"%s\": {\"min\": ", key);
+    json_num(out, r->min);
+    fputs(", \"max\": ", out);
+    json_num(out, r->max);
+    fputc('}', out);
+}
+
+static void json_limits(FILE *out, const char *key, int has, const double lim[2])
+{
+    fprintf(out, "\"%s\": ", key);
+    if (!has) {
+        fputs("null", out);
+        return;
+    }
+    fputc('[', out);
+    json_num(out, lim[0]);
+    fputs(", ", out);
+    json_num(out, lim[1]);
+    fputc(']', out);
+}
+
+void report_json(const eva_report_in *in, FILE *out)
+{
+    const eva_result *r = in->res;
+    const eva_summary *sm = in->sum;
+    int nq = njoints(in), i;
+
+    fputs("{\n  \"scenario\": ", out);
+    json_str(out, scn_title(in));
+    fputs(",\n  \"status\": ", out);
+    json_str(out, sum_status(sm));
+    fputs(",\n  \"duration_s\": ", out);
+    json_num(out, r->duration);
+    fprintf(out, ",\n  \"samples\": %d", sm->samples);
+    fputs(",\n  \"end_s\": ", out);
+    if (r->n > 0)
+        json_num(out, r->t[r->n - 1]);
+    else
+        fputs("null", out);
+    fprintf(out, ",\n  \"bilateral\": %s", per_side(in) ? "true" : "false");
+    fprintf(out, ",\n  \"units\": {\"angle\": \"deg\", \"velocity\": \"deg/s\", "
+                 "\"acceleration\": \"deg/s^2\", \"torque\": \"%s\", \"time\": \"s\"}",
+            per_side(in) ? "N*m per side" : "N*m");
+    fputs(",\n  \"joints\": [", out);
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &sm->joint[i];
+        const eva_joint_cfg *c = jcfg(in, i);
+        int first = 1;
+        fputs(i ? ",\n    {" : "\n    {", out);
+        fputs("\"name\": ", out);
+        json_str(out, jname(in, i));
+        fputs(", \"mode\": ", out);
+        json_str(out, jmode(in, i));
+        fputs(", \"status\": ", out);
+        json_str(out, joint_status(js));
+        fputs(",\n     ", out);
+        json_range(out, "angle", &js->angle);
+        fputs(", ", out);
+        json_range(out, "velocity", &js->velocity);
+        fputs(",\n     ", out);
+        json_range(out, "acceleration", &js->acceleration);
+        fputs(", ", out);
+        json_range(out, "torque", &js->torque);
+        fputs(",\n     ", out);
+        json_limits(out, "angle_limits", c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        fputs(", ", out);
+        json_limits(out, "torque_limits", c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        fputs(",\n     \"violations\": [", out);
+        if (js->angle_exceeded) {
+            fputs("{\"quantity\": \"angle\", \"first_s\": ", out);
+            json_num(out, js->angle_first_s);
+            fputs(", \"worst\": ", out);
+            json_num(out, js->angle_worst);
+            fputc('}', out);
+            first = 0;
+        }
+        if (js->torque_exceeded) {
+            if (!first)
+                fputs(", ", out);
+            fputs("{\"quantity\": \"torque\", \"first_s\": ", out);
+            json_num(out, js->torque_first_s);
+            fputs(", \"worst\": ", out);
+            json_num(out, js->torque_worst);
+            fputc('}', out);
+        }
+        fputs("]}", out);
+    }
+    fputs(nq ? "\n  ],\n" : "],\n", out);
+    fputs("  \"failure\": ", out);
+    if (r->failed) {
+        fputs("{\"t_s\": ", out);
+        json_num(out, r->fail_t);
+        fputs(", \"joint\": ", out);
+        if (r->fail_joint >= 0 && r->fail_joint < nq)
+            json_str(out, jname(in, r->fail_joint));
+        else
+            fputs("null", out);
+        fputs(", \"reason\": ", out);
+        json_str(out, r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        fputc('}', out);
+    } else {
+        fputs("null", out);
+    }
+    fprintf(out, ",\n  \"solver\": {\"compliant\": %s, \"steps\": %ld, \"rhs_evals\": %ld, "
+                 "\"ik_iterations\": %ld}\n}\n",
+            r->compliant ? "true" : "false", r->steps, r->rhs_evals, r->ik_iterations);
+}
+
+/* ---------------------------------------------------------------------- */
+/* OpenSim motion / storage                                                */
+
+/* Text that must stay on one line (header and comment lines). */
+static void put_oneline(FILE *out, const char *s)
+{
+    for (; *s; s++)
+        fputc((unsigned char)*s < 0x20 ? ' ' : *s, out);
+}
+
+/* The Storage header's name line: the scenario name on one line. */
+static void storage_name(const eva_report_in *in, FILE *out)
+{
+    put_oneline(out, scn_title(in));
+    fputc('\n', out);
+}
+
+static void storage(const eva_report_in *in, FILE *out, int torques)
+{
+    const eva_result *r = in->res;
+    int nq = njoints(in), i, k;
+    storage_name(in, out);
+    fprintf(out, "version=1\nnRows=%d\nnColumns=%d\ninDegrees=%s\n", r->n, nq + 1,
+            torques ? "no" : "yes");
+    if (torques)
+        fprintf(out, "evadyn %s: joint torques in N*m%s\n", EVA_VERSION,
+                per_side(in) ? " per side" : "");
+    else
+        fprintf(out, "evadyn %s: joint angles in degrees\n", EVA_VERSION);
+    fprintf(out, "endheader\ntime");
+    for (i = 0; i < nq; i++)
+        fprintf(out, torques ? "\t%s_moment" : "\t%s", jname(in, i));
+    fputc('\n', out);
+    for (k = 0; k < r->n; k++) {
+        fprintf(out, "%.9g", r->t[k]);
+        for (i = 0; i < nq; i++)
+            fprintf(out, "\t%.9g",
+                    torques ? sample(r->tau, r, k, i) : sample(r->q, r, k, i) * RAD2DEG);
+        fputc('\n', out);
+    }
+}
+
+void report_mot(const eva_report_in *in, FILE *out)
+{
+    storage(in, out, 0);
+}
+
+void report_sto(const eva_report_in *in, FILE *out)
+{
+    storage(in, out, 1);
+}
+
+/* ---------------------------------------------------------------------- */
+/* gnuplot                                                                 */
+
+/* Body positions of the planar tree for one configuration (kept here so the
+ * report does not depend on the dynamics code; a handful of lines). */
+typedef struct {
+    double theta[EVA_MAX_BODIES];   /* rad, absolute body angle */
+    double com[EVA_MAX_BODIES][2];  /* m, body c.m. */
+    double jp[EVA_MAX_BODIES][2];   /* m, the body's inboard joint point */
+} fk_pos;
+
+static void fk(const eva_model *m, const eva_result *r, int k, fk_pos *p)
+{
+    int b;
+    for (b = 0; b < m->nbody; b++) {
+        const eva_body *bd = &m->body[b];
+        int par = bd->parent;
+        double thp = par >= 0 ? p->theta[par] : 0.0;
+        double cx = par >= 0 ? p->com[par][0] : 0.0, cy = par >= 0 ? p->com[par][1] : 0.0;
+        double c = cos(thp), s = sin(thp), ct, st;
+        double q = (bd->q >= 0 && bd->q < r->nq) ? sample(r->q, r, k, bd->q) : 0.0;
+        p->theta[b] = thp + q;
+        p->jp[b][0] = cx + c * bd->itj[0] - s * bd->itj[1];
+        p->jp[b][1] = cy + s * bd->itj[0] + c * bd->itj[1];
+        ct = cos(p->theta[b]);
+        st = sin(p->theta[b]);
+        p->com[b][0] = p->jp[b][0] - (ct * bd->btj[0] - st * bd->btj[1]);
+        p->com[b][1] = p->jp[b][1] - (st * bd->btj[0] + ct * bd->btj[1]);
+    }
+}
+
+/* A gnuplot double-quoted string. */
+static void gp_str(FILE *out, const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    fputc('"', out);
+    for (; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            fputc('\\', out);
+        fputc(*p < 0x20 ? ' ' : *p, out);
+    }
+    fputc('"', out);
+}
+
+/* Output path without extension: the script's path minus ".gp" (or
+ * ".gnuplot", ".plt"); "evadyn-plot" when the script goes to stdout. */
+static void gp_base(const char *target, char *buf, size_t n)
+{
+    static const char *const ext[] = {".gp", ".gnuplot", ".plt", ".plot"};
+    size_t len, i;
+    if (!target || !*target || strcmp(target, "-") == 0) {
+        snprintf(buf, n, "evadyn-plot");
+        return;
+    }
+    len = strlen(target);
+    for (i = 0; i < sizeof ext / sizeof ext[0]; i++) {
+        size_t el = strlen(ext[i]);
+        const char *slash = strrchr(target, '/');
+        size_t baselen = slash ? len - (size_t)(slash + 1 - target) : len;
+        if (baselen > el && strcmp(target + len - el, ext[i]) == 0) {
+            snprintf(buf, n, "%.*s", (int)(len - el), target);
+            return;
+        }
+    }
+    snprintf(buf, n, "%s", target);
+}
+
+/* An axis range covering the data and the limits, padded. */
+static void gp_range(double lo, double hi, int has_lim, const double lim[2], double *a,
+                     double *b)
+{
+    double span, pad;
+    if (!isfinite(lo) || !isfinite(hi)) {
+        lo = has_lim ? lim[0] : -1.0;
+        hi = has_lim ? lim[1] : 1.0;
+    }
+    if (has_lim) {
+        if (lim[0] < lo)
+            lo = lim[0];
+        if (lim[1] > hi)
+            hi = lim[1];
+    }
+    span = hi - lo;
+    if (span < 1e-9 * (fabs(lo) + fabs(hi)) || span < 1e-12) {
+        pad = fabs(lo) * 0.05;
+        if (pad < 1.0)
+            pad = 1.0;
+        *a = lo - pad;
+        *b = hi + pad;
+        return;
+    }
+    *a = lo - 0.08 * span;
+    *b = hi + 0.18 * span;  /* room for the key */
+}
+
+static void gp_panel_title(const eva_report_in *in, int i, char *buf, size_t n)
+{
+    const eva_joint_summary *js = &in->sum->joint[i];
+    int len = snprintf(buf, n, "%s (%s): ", jname(in, i), jmode(in, i));
+    if (len < 0 || (size_t)len >= n)
+        return;
+    if (!js->angle_exceeded && !js->torque_exceeded) {
+        snprintf(buf + len, n - (size_t)len, "ok");
+        return;
+    }
+    if (js->angle_exceeded) {
+        len += snprintf(buf + len, n - (size_t)len, "ANGLE from %.2f s (worst %.3g°)",
+                        js->angle_first_s, js->angle_worst);
+        if ((size_t)len >= n)
+            return;
+    }
+    if (js->torque_exceeded)
+        snprintf(buf + len, n - (size_t)len, "%sTORQUE from %.2f s (worst %.3g N·m)",
+                 js->angle_exceeded ? ", " : "", js->torque_first_s, js->torque_worst);
+}
+
+static void gp_header(const eva_report_in *in, const char *target, FILE *out, int width,
+                      int height)
+{
+    char base[EVA_PATH_MAX + 8], sbase[EVA_PATH_MAX + 8], shown[EVA_PATH_MAX], *c;
+    gp_base(target, base, sizeof base);
+    snprintf(sbase, sizeof sbase, "%s", base);
+    snprintf(shown, sizeof shown, "%s",
+             (target && *target && strcmp(target, "-") != 0) ? target : "FILE.gp");
+    for (c = shown; *c; c++)
+        if ((unsigned char)*c < 0x20)
+            *c = ' ';
+    for (c = sbase; *c; c++)
+        if ((unsigned char)*c < 0x20)
+            *c = ' ';
+    fprintf(out, "# evadyn %s: gnuplot script of the run of scenario \"", EVA_VERSION);
+    put_oneline(out, scn_title(in));
+    fprintf(out, "\"\n"
+                 "# Self-contained: every sample is in the datablocks below.\n"
+                 "#\n"
+                 "#   gnuplot %s\n"
+                 "#       writes %s.png (one panel per joint: angle and torque against time)\n"
+                 "#       and %s-posture.png (stick figures, payload and hand path)\n"
+                 "#   gnuplot -p %s\n"
+                 "#       the same, and keeps the figures open in windows when gnuplot's\n"
+                 "#       default terminal is interactive (qt, wxt, x11, aqua, windows)\n"
+                 "#   gnuplot -e 'fmt=\"svg\"' %s       svg (or \"pdf\") instead of png\n"
+                 "#   gnuplot -e 'out=\"file\"' %s      files only, never a window\n"
+                 "#   gnuplot -p -e 'out=\"window\"' %s windows only\n"
+                 "#\n"
+                 "# Settings: edit them here, or set them with -e before the script name.\n"
+                 "#   fmt            \"png\" (pngcairo), \"svg\" or \"pdf\" (pdfcairo)\n"
+                 "#   out            \"auto\" (files, plus windows when the default terminal is\n"
+                 "#                  interactive), \"file\" or \"window\"\n"
+                 "#   base           output path without extension (\"%s\"); relative to\n"
+                 "#                  the directory gnuplot runs in, like the script's own path\n"
+                 "#   width, height  figure size in pixels (pdf: 100 pixels to the inch)\n",
+            shown, sbase, sbase, shown, shown, shown, shown, sbase);
+    fprintf(out, "if (!exists(\"fmt\")) fmt = \"png\"\n");
+    fprintf(out, "if (!exists(\"out\")) out = \"auto\"\n");
+    fprintf(out, "if (!exists(\"base\")) base = ");
+    gp_str(out, base);
+    fprintf(out, "\nif (!exists(\"width\")) width = %d\n", width);
+    fprintf(out, "if (!exists(\"height\")) height = %d\n\n", height);
+}
+
+/* Terminal selection at the start of each figure; `id` is the window. */
+static void gp_terminal(FILE *out, const char *suffix, int id)
+{
+    fprintf(out,
+            "    if (dest eq \"file\") {\n"
+            "        if (ext eq \"svg\") {\n"
+            "            set terminal svg size width,height dynamic font \"sans,12\" noenhanced "
+            "background \"white\"\n"
+            "        } else {\n"
+            "            if (ext eq \"pdf\") {\n"
+            "                set terminal pdfcairo size width/100.0,height/100.0 font \"sans,10\" lw 1.5 "
+            "noenhanced\n"
+            "            } else {\n"
+            "                set terminal pngcairo size width,height font \"sans,12\" "
+            "noenhanced background \"white\"\n"
+            "            }\n"
+            "        }\n"
+            "        set output base.\"%s.\".ext\n"
+            "    } else {\n"
+            "        if (sizedwin) {\n"
+            "            eval sprintf(\"set terminal %%s %d size %%d,%%d noenhanced\", startterm, "
+            "winw, winh)\n"
+            "        } else {\n"
+            "            eval sprintf(\"set terminal %%s %d noenhanced\", startterm)\n"
+            "        }\n"
+            "    }\n",
+            suffix, id, id);
+}
+
+#define GP_ANGLE_RGB "#1f5fa8"
+#define GP_ANGLE_DARK "#0b2d5e"
+#define GP_TORQUE_RGB "#c8461e"
+#define GP_TORQUE_DARK "#7a1f06"
+
+static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int cols)
+{
+    const eva_result *r = in->res;
+    int nq = njoints(in), i;
+    char title[512];
+    double tend = r->duration;
+    if (r->n > 0 && r->t[r->n - 1] > tend)
+        tend = r->t[r->n - 1];
+    if (!(tend > 0.0))
+        tend = 1.0;
+
+    fprintf(out, "    reset\n"
+                 "    set encoding utf8\n"
+                 "    set grid xtics ytics lc rgb \"#e0e0e0\" lw 1 dt 1\n"
+                 "    set border lw 1.2\n"
+                 "    set xrange [0:%.9g]\n"
+                 "    set ytics nomirror tc rgb \"%s\"\n"
+                 "    set y2tics nomirror tc rgb \"%s\"\n"
+                 "    set ylabel \"angle (deg)\" tc rgb \"%s\"\n"
+                 "    set y2label \"torque (N·m%s)\" tc rgb \"%s\"\n"
+                 "    unset key\n",
+            tend, GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_RGB, per_side(in) ? " per side" : "",
+            GP_TORQUE_RGB);
+    if (r->failed)
+        fprintf(out, "    set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb "
+                     "\"#b00000\" lw 1.5 dt 3 front\n",
+                r->fail_t, r->fail_t);
+    /* One legend for all panels, under the figure title (screen labels and
+     * arrows, dropped again after the first panel). */
+    fprintf(out,
+            "    set arrow 101 from screen 0.20, screen 0.95 to screen 0.235, screen 0.95 "
+            "nohead lw 2.5 lc rgb \"%s\"\n"
+            "    set label 101 \"angle (left axis)\" at screen 0.24, screen 0.95 left\n"
+            "    set arrow 102 from screen 0.355, screen 0.95 to screen 0.39, screen 0.95 "
+            "nohead lw 2.5 lc rgb \"%s\"\n"
+            "    set label 102 \"torque (right axis)\" at screen 0.395, screen 0.95 left\n"
+            "    set arrow 103 from screen 0.52, screen 0.95 to screen 0.54, screen 0.95 "
+            "nohead lw 1.5 dt 2 lc rgb \"%s\"\n"
+            "    set arrow 104 from screen 0.545, screen 0.95 to screen 0.565, screen 0.95 "
+            "nohead lw 1.5 dt 2 lc rgb \"%s\"\n"
+            "    set label 103 \"limits (colour of their axis)\" at screen 0.57, screen 0.95 "
+            "left\n"
+            "    set label 104 \"samples past a limit\" at screen 0.74, screen 0.95 left "
+            "point pt 7 ps 0.8 lc rgb \"%s\" offset 1.2, 0\n",
+            GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_DARK);
+    if (r->failed)
+        fprintf(out,
+                "    set arrow 105 from screen 0.87, screen 0.95 to screen 0.89, screen 0.95 "
+                "nohead lw 1.5 dt 3 lc rgb \"#b00000\"\n"
+                "    set label 105 \"run stopped\" at screen 0.895, screen 0.95 left\n");
+    fprintf(out, "    set multiplot layout %d,%d rowsfirst margins 0.055, 0.945, 0.065, 0.89 "
+                 "spacing 0.1, %.3f title ",
+            rows, cols, rows > 3 ? 0.07 : 0.1);
+    snprintf(title, sizeof title, "%s: joint angles and torques%s, status %s", scn_title(in),
+             per_side(in) ? " per side" : "", sum_status(in->sum));
+    gp_str(out, title);
+    fprintf(out, " font \",15\"\n");
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &in->sum->joint[i];
+        const eva_joint_cfg *c = jcfg(in, i);
+        int ca = 2 + 4 * i, ct = 5 + 4 * i;
+        int ok = !js->angle_exceeded && !js->torque_exceeded;
+        double a0, a1, t0, t1;
+        int nplot = 0;
+        gp_range(js->angle.min, js->angle.max, has_alim(in, i), c ? c->angle_limits : NULL,
+                 &a0, &a1);
+        gp_range(js->torque.min, js->torque.max, has_tlim(in, i), c ? c->torque_limits : NULL,
+                 &t0, &t1);
+        gp_panel_title(in, i, title, sizeof title);
+        fprintf(out, "    # joint %d: %s (columns %d angle, %d torque)\n", i, jname(in, i), ca,
+                ct);
+        fprintf(out, "    set title ");
+        gp_str(out, title);
+        fprintf(out, " tc rgb \"%s\" font \",11\"\n", ok ? "#202020" : "#b00000");
+        if (i == nq - cols)   /* x label from the first panel with none below it */
+            fprintf(out, "    set xlabel \"t (s)\" offset 0, 0.5\n");
+        fprintf(out, "    set yrange [%.9g:%.9g]\n    set y2range [%.9g:%.9g]\n", a0, a1, t0, t1);
+        fprintf(out, "    plot ");
+        if (r->n > 0) {
+            fprintf(out, "$data using 1:%d axes x1y1 with lines lw 2 lc rgb \"%s\" "
+                         "title \"angle\", \\\n"
+                         "         $data using 1:%d axes x1y2 with lines lw 2 lc rgb \"%s\" "
+                         "title \"torque\"",
+                    ca, GP_ANGLE_RGB, ct, GP_TORQUE_RGB);
+            nplot += 2;
+        }
+        if (has_alim(in, i)) {
+            fprintf(out, "%s%.9g axes x1y1 with lines dt 2 lw 1.5 lc rgb \"%s\" "
+                         "title \"angle limits\", \\\n"
+                         "         %.9g axes x1y1 with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
+                    nplot ? ", \\\n         " : "", c->angle_limits[0], GP_ANGLE_RGB,
+                    c->angle_limits[1], GP_ANGLE_RGB);
+            nplot += 2;
+            if (js->angle_exceeded)
+                fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
+                             "NaN) axes x1y1 with points pt 7 ps 0.55 lc rgb \"%s\" "
+                             "title \"past angle limit\"",
+                        ca, c->angle_limits[0], ca, c->angle_limits[1], ca, GP_ANGLE_DARK);
+        }
+        if (has_tlim(in, i)) {
+            fprintf(out, "%s%.9g axes x1y2 with lines dt 2 lw 1.5 lc rgb \"%s\" "
+                         "title \"torque limits\", \\\n"
+                         "         %.9g axes x1y2 with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
+                    nplot ? ", \\\n         " : "", c->torque_limits[0], GP_TORQUE_RGB,
+                    c->torque_limits[1], GP_TORQUE_RGB);
+            nplot += 2;
+            if (js->torque_exceeded)
+                fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
+                             "NaN) axes x1y2 with points pt 7 ps 0.55 lc rgb \"%s\" "
+                             "title \"past torque limit\"",
+                        ct, c->torque_limits[0], ct, c->torque_limits[1], ct, GP_TORQUE_DARK);
+        }
+        if (!nplot)
+            fprintf(out, "NaN notitle");
+        fputc('\n', out);
+        if (i == 0)
+            fprintf(out, "    unset label 101; unset label 102; unset label 103; "
+                         "unset label 104; unset label 105\n"
+                         "    unset arrow 101; unset arrow 102; unset arrow 103; "
+                         "unset arrow 104; unset arrow 105\n");
+    }
+    fprintf(out, "    unset multiplot\n");
+}
+
+/* Sample index of instant s of nsel: spread evenly from t = 0; the last
+ * sample is included when the run failed (where it stopped matters), left
+ * out otherwise (a closed path ends where it began). */
+static int instant(const eva_result *r, int s, int nsel)
+{
+    int den = r->failed ? nsel - 1 : nsel;
+    if (den < 1)
+        return 0;
+    return (int)lround((double)s * (r->n - 1) / den);
+}
+
+/* Posture datablocks: stick figures at a few instants, joint points, the
+ * payload (welded leaf bodies) as a thick segment and a box. */
+static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
+{
+    const eva_model *m = in->model;
+    const eva_result *r = in->res;
+    int nsel = r->n < POSTURE_INSTANTS ? r->n : POSTURE_INSTANTS;
+    int haschild[EVA_MAX_BODIES];
+    int s, b, j;
+    fk_pos p;
+
+    *ninst = nsel;
+    memset(haschild, 0, sizeof haschild);
+    for (b = 0; b < m->nbody; b++)
+        if (m->body[b].parent >= 0)
+            haschild[m->body[b].parent] = 1;
+
+    fprintf(out, "# stick figures: x_m y_m t_s, one segment per pair of lines\n"
+                 "$posture << EOD\n");
+    for (s = 0; s < nsel; s++) {
+        int k = instant(r, s, nsel);
+        double t = r->t[k];
+        fk(m, r, k, &p);
+        for (b = 0; b < m->nbody; b++) {
+            int isleafweld = m->body[b].joint == EVA_JOINT_WELD && !haschild[b];
+            if (isleafweld)
+                continue;   /* the payload, drawn below */
+            for (j = b + 1; j < m->nbody; j++)
+                if (m->body[j].parent == b)
+                    fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
+                            p.jp[j][0], p.jp[j][1], t);
+            if (!haschild[b])
+                fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
+                        p.com[b][0], p.com[b][1], t);
+        }
+    }
+    fprintf(out, "EOD\n# joint points (pins): x_m y_m t_s\n$joints << EOD\n");
+    for (s = 0; s < nsel; s++) {
+        int k = instant(r, s, nsel);
+        fk(m, r, k, &p);
+        for (b = 0; b < m->nbody; b++)
+            if (m->body[b].joint == EVA_JOINT_PIN)
+                fprintf(out, "%.6f %.6f %.9g\n", p.jp[b][0], p.jp[b][1], r->t[k]);
+    }
+    fprintf(out, "EOD\n# payload: thick segment from its attachment to its c.m.; "
+                 "x_m y_m t_s\n$payload << EOD\n");
+    for (s = 0; s < nsel; s++) {
+        int k = instant(r, s, nsel);
+        double t = r->t[k];
+        fk(m, r, k, &p);
+        for (b = 0; b < m->nbody; b++) {
+            if (m->body[b].joint != EVA_JOINT_WELD || haschild[b])
+                continue;
+            fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
+                    p.com[b][0], p.com[b][1], t);
+        }
+    }
+    fprintf(out, "EOD\n# payload outline: a 0.3 m square about its c.m.; x_m y_m t_s\n"
+                 "$box << EOD\n");
+    for (s = 0; s < nsel; s++) {
+        int k = instant(r, s, nsel);
+        double t = r->t[k];
+        fk(m, r, k, &p);
+        for (b = 0; b < m->nbody; b++) {
+            double c, sn, hx = 0.15;
+            static const double corner[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+            int v;
+            if (m->body[b].joint != EVA_JOINT_WELD || haschild[b])
+                continue;
+            c = cos(p.theta[b]);
+            sn = sin(p.theta[b]);
+            for (v = 0; v < 5; v++) {
+                double x = hx * corner[v][0], y = hx * corner[v][1];
+                fprintf(out, "%.6f %.6f %.9g\n", p.com[b][0] + c * x - sn * y,
+                        p.com[b][1] + sn * x + c * y, t);
+            }
+            fputc('\n', out);
+        }
+    }
+    fprintf(out, "EOD\n# foot restraint: joint points on $ground, x_m y_m\n$ground << EOD\n");
+    for (b = 0; b < m->nbody; b++)
+        if (m->body[b].parent < 0)
+            fprintf(out, "%.6f %.6f\n", m->body[b].itj[0], m->body[b].itj[1]);
+    fprintf(out, "EOD\n\n");
+}
+
+/* Bodies drawn as the payload: welded bodies with nothing outboard. */
+static int payload_count(const eva_model *m)
+{
+    int b, j, n = 0;
+    for (b = 0; b < m->nbody; b++) {
+        int leaf = 1;
+        for (j = b + 1; j < m->nbody; j++)
+            if (m->body[j].parent == b)
+                leaf = 0;
+        if (leaf && m->body[b].joint == EVA_JOINT_WELD)
+            n++;
+    }
+    return n;
+}
+
+static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
+{
+    const eva_result *r = in->res;
+    int ex = 2 + 4 * njoints(in), ey = ex + 1;
+    int tx = ex + 3, ty = ex + 4;
+    char title[512];
+    double t0 = r->n > 0 ? r->t[0] : 0.0, t1 = r->n > 0 ? r->t[r->n - 1] : 1.0;
+    if (!(t1 > t0))
+        t1 = t0 + 1.0;
+    fprintf(out, "    reset\n"
+                 "    set encoding utf8\n"
+                 "    set size ratio -1\n"
+                 "    set grid lc rgb \"#e8e8e8\"\n"
+                 "    set xlabel \"x (m, anterior)\"\n"
+                 "    set ylabel \"y (m, superior)\"\n"
+                 "    set cbrange [%.9g:%.9g]\n"
+                 "    set cblabel \"t (s)\"\n"
+                 "    set palette defined (0 \"#9ecae1\", 0.5 \"#3182bd\", 1 \"#08306b\")\n"
+                 "    set key bottom right box opaque font \",11\"\n"
+                 "    set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n",
+            t0, t1);
+    snprintf(title, sizeof title, "%s: posture at %d instants (colour = time) and hand path",
+             scn_title(in), ninst);
+    fprintf(out, "    set title ");
+    gp_str(out, title);
+    fprintf(out, " font \",15\"\n");
+    if (r->n <= 0) {
+        fprintf(out, "    set label 1 \"no samples\" at graph 0.5, graph 0.5 center\n"
+                     "    set xrange [-1:1]\n    set yrange [-1:1]\n    unset colorbox\n"
+                     "    plot $ground using 1:2 with points pt 5 ps 2 lc rgb \"#606060\" "
+                     "title \"foot restraint\"\n");
+        return;
+    }
+    fprintf(out, "    plot $posture using 1:2:3 with lines lw 4 lc palette title \"body segments\", "
+                 "\\\n");
+    if (payload_count(in->model))
+        fprintf(out, "         $payload using 1:2:3 with lines lw 8 lc palette title \"payload\", "
+                     "\\\n"
+                     "         $box using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
+    fprintf(out, "         $joints using 1:2:3 with points pt 7 ps 1.1 lc palette notitle, \\\n"
+                 "         $data using %d:%d with lines dt 2 lw 1.5 lc rgb \"#909090\" "
+                 "title \"prescribed hand path\", \\\n"
+                 "         $data using %d:%d with lines lw 2 lc rgb \"#d62728\" "
+                 "title \"hand path (endpoint c.m.)\", \\\n"
+                 "         $ground using 1:2 with points pt 5 ps 2 lc rgb \"#606060\" "
+                 "title \"foot restraint\"\n",
+            tx, ty, ex, ey);
+}
+
+void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
+{
+    const eva_result *r = in->res;
+    int nq = njoints(in), k, ninst = 0;
+    int cols = nq <= 3 ? 1 : 2;
+    int rows = nq > 0 ? (nq + cols - 1) / cols : 1;
+    int width = 1600, height = 60 + 310 * rows;
+    if (height < 900)
+        height = 900;
+
+    gp_header(in, target, out, width, height);
+
+    fprintf(out, "# every sample; the columns of the CSV export, then the prescribed path\n"
+                 "# ");
+    csv_header(in, out, ' ', 1);
+    fprintf(out, "$data << EOD\n");
+    for (k = 0; k < r->n; k++)
+        csv_row(in, out, k, ' ', 1);
+    fprintf(out, "EOD\n\n");
+    if (in->model)
+        gp_posture_data(in, out, &ninst);
+
+    fprintf(out,
+            "# where the figures go\n"
+            "startterm = GPVAL_TERM\n"
+            "interactive = (startterm eq \"qt\" || startterm eq \"wxt\" || startterm eq \"x11\" "
+            "|| startterm eq \"aqua\" || startterm eq \"windows\")\n"
+            "sizedwin = (startterm eq \"qt\" || startterm eq \"wxt\" || startterm eq \"x11\")\n"
+            "winw = 1100\nwinh = 800\n"
+            "ext = (fmt eq \"svg\") ? \"svg\" : (fmt eq \"pdf\") ? \"pdf\" : \"png\"\n"
+            "dests = (out eq \"file\") ? \"file\" : (out eq \"window\") ? (interactive ? "
+            "\"window\" : \"file\") : (interactive ? \"file window\" : \"file\")\n"
+            "if (out eq \"window\" && !interactive) print \"evadyn plot: no interactive "
+            "terminal, writing files\"\n\n");
+
+    fprintf(out, "# figure 1: one panel per joint, angle (left axis) and torque (right axis)\n"
+                 "do for [dest in dests] {\n");
+    gp_terminal(out, "", 0);
+    gp_joint_panels(in, out, rows, cols);
+    fprintf(out, "    if (dest eq \"file\") { set output }\n}\n\n");
+
+    if (in->model) {
+        fprintf(out, "# figure 2: stick figures along the run, payload and hand path\n"
+                     "do for [dest in dests] {\n");
+        gp_terminal(out, "-posture", 1);
+        gp_posture_plot(in, out, ninst);
+        fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+/* Files                                                                   */
+
+int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,
+                      eva_diag *d)
+{
+    eva_atomic a;
+    if (eva_atomic_open(&a, path, d) != 0)
+        return -1;
+    switch (kind) {
+    case EVA_REPORT_TABLE: report_table(in, a.fp); break;
+    case EVA_REPORT_CSV: report_csv(in, a.fp); break;
+    case EVA_REPORT_JSON: report_json(in, a.fp); break;
+    case EVA_REPORT_GNUPLOT: report_gnuplot(in, path, a.fp); break;
+    case EVA_REPORT_MOT: report_mot(in, a.fp); break;
+    case EVA_REPORT_STO: report_sto(in, a.fp); break;
+    default:
+        eva_atomic_abort(&a);
+        assert(!"unknown report kind");
+        return eva_diag_set(d, path, 0, 0, "unknown report kind");
+    }
+    if (ferror(a.fp)) {
+        int e = errno;
+        eva_atomic_abort(&a);
+        return eva_diag_set(d, path, 0, 0, "write error: %s", strerror(e ? e : EIO));
+    }
+    return eva_atomic_commit(&a, d);
+}

@@ -1,0 +1,287 @@
+/* test_summary.c — extremes and limit checks on synthetic runs whose
+ * extremes and crossing times follow from their construction. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "summary.h"
+
+#define PI 3.14159265358979323846
+#define D2R (PI / 180.0)
+
+/* Construction of the synthetic run:
+ *   joint 0: angle  C0 + A0 sin(w t) deg, torque T0 cos(w t)
+ *   joint 1: angle  C1 + A1 sin(w t) deg, torque T1 sin(w t), no limits
+ *   joint 2: angle  C2 + A2 sin(w t) deg, torque 0, a narrow angle band
+ * with w = 2 pi / P, sampled every H seconds from 0 to 2 P. */
+#define P 4.0
+#define H 0.01
+#define NS 801          /* 2 P / H + 1 */
+#define C0 30.0
+#define A0 20.0
+#define T0 50.0
+#define C1 -10.0
+#define A1 5.0
+#define T1 7.0
+#define C2 0.0
+#define A2 10.0
+
+typedef struct {
+    eva_scenario s;
+    eva_result r;
+} fixture;
+
+static double w(void)
+{
+    return 2.0 * PI / P;
+}
+
+static void fill(eva_result *r, int nq, int n)
+{
+    int k, i;
+    memset(r, 0, sizeof *r);
+    r->nq = nq;
+    r->n = n;
+    r->cap = n;
+    r->duration = 2.0 * P;
+    r->t = calloc((size_t)n + 1, sizeof *r->t);
+    r->q = calloc((size_t)(n + 1) * nq, sizeof *r->q);
+    r->qd = calloc((size_t)(n + 1) * nq, sizeof *r->qd);
+    r->qdd = calloc((size_t)(n + 1) * nq, sizeof *r->qdd);
+    r->tau = calloc((size_t)(n + 1) * nq, sizeof *r->tau);
+    r->pose = calloc((size_t)(n + 1) * 3, sizeof *r->pose);
+    r->target = calloc((size_t)(n + 1) * 3, sizeof *r->target);
+    r->fail_joint = -1;
+    for (k = 0; k < n; k++) {
+        double t = k * H, sn = sin(w() * t), cs = cos(w() * t);
+        const double C[3] = {C0, C1, C2}, A[3] = {A0, A1, A2};
+        r->t[k] = t;
+        for (i = 0; i < nq; i++) {
+            size_t ix = (size_t)k * nq + i;
+            r->q[ix] = (C[i] + A[i] * sn) * D2R;
+            r->qd[ix] = A[i] * w() * cs * D2R;
+            r->qdd[ix] = -A[i] * w() * w() * sn * D2R;
+        }
+        r->tau[(size_t)k * nq + 0] = T0 * cs;
+        r->tau[(size_t)k * nq + 1] = T1 * sn;
+        r->tau[(size_t)k * nq + 2] = 0.0;
+    }
+}
+
+static void free_result(eva_result *r)
+{
+    free(r->t);
+    free(r->q);
+    free(r->qd);
+    free(r->qdd);
+    free(r->tau);
+    free(r->pose);
+    free(r->target);
+}
+
+static void joint(eva_scenario *s, int i, const char *name)
+{
+    eva_joint_cfg *j = &s->joint[i];
+    memset(j, 0, sizeof *j);
+    snprintf(j->name, sizeof j->name, "%s", name);
+    snprintf(j->body, sizeof j->body, "%s", name);
+    j->q = i;
+    j->mode = EVA_MODE_DRIVEN;
+}
+
+static int setup(void **state)
+{
+    fixture *f = calloc(1, sizeof *f);
+    eva_scenario *s = &f->s;
+    snprintf(s->name, sizeof s->name, "synthetic");
+    s->njoint = 3;
+    joint(s, 0, "a");
+    joint(s, 1, "b");
+    joint(s, 2, "c");
+    /* joint 0: only the upper angle limit is crossed (at sin = 1/2), only
+     * the lower torque limit (at cos = -0.8). */
+    s->joint[0].has_angle_limits = 1;
+    s->joint[0].angle_limits[0] = C0 - A0 - 1.0;
+    s->joint[0].angle_limits[1] = C0 + 0.5 * A0;
+    s->joint[0].has_torque_limits = 1;
+    s->joint[0].torque_limits[0] = -0.8 * T0;
+    s->joint[0].torque_limits[1] = 2.0 * T0;
+    /* joint 2: both sides of a narrow band are crossed. */
+    s->joint[2].has_angle_limits = 1;
+    s->joint[2].angle_limits[0] = C2 - 0.9 * A2;
+    s->joint[2].angle_limits[1] = C2 + 0.2 * A2;
+    fill(&f->r, 3, NS);
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+    free_result(&f->r);
+    free(f);
+    return 0;
+}
+
+/* First sample time strictly after t_cross. */
+static double first_sample_after(double t_cross)
+{
+    double k = ceil(t_cross / H - 1e-9);
+    if (k * H <= t_cross + 1e-12)
+        k += 1.0;
+    return k * H;
+}
+
+static void test_extremes(void **state)
+{
+    fixture *f = *state;
+    eva_summary sm;
+    double tol = 1e-9;
+    sum_compute(&f->s, &f->r, &sm);
+    assert_int_equal(sm.nq, 3);
+    assert_int_equal(sm.samples, NS);
+    assert_int_equal(sm.failed, 0);
+    /* Peaks of the sine fall on samples (t = P/4, 3P/4, ...). */
+    assert_true(fabs(sm.joint[0].angle.max - (C0 + A0)) < tol);
+    assert_true(fabs(sm.joint[0].angle.min - (C0 - A0)) < tol);
+    assert_true(fabs(sm.joint[1].angle.max - (C1 + A1)) < tol);
+    assert_true(fabs(sm.joint[1].angle.min - (C1 - A1)) < tol);
+    /* Velocity A w cos, extremes at t = 0 and P/2 (deg/s). */
+    assert_true(fabs(sm.joint[0].velocity.max - A0 * w()) < tol);
+    assert_true(fabs(sm.joint[0].velocity.min + A0 * w()) < tol);
+    /* Acceleration -A w^2 sin. */
+    assert_true(fabs(sm.joint[0].acceleration.min + A0 * w() * w()) < tol);
+    assert_true(fabs(sm.joint[0].acceleration.max - A0 * w() * w()) < tol);
+    /* Torque as reported, no unit change. */
+    assert_true(fabs(sm.joint[0].torque.max - T0) < tol);
+    assert_true(fabs(sm.joint[0].torque.min + T0) < tol);
+    assert_true(fabs(sm.joint[1].torque.max - T1) < tol);
+    assert_true(fabs(sm.joint[2].torque.max) < tol);
+}
+
+static void test_violations(void **state)
+{
+    fixture *f = *state;
+    eva_summary sm;
+    double tol = 1e-9, t_cross;
+    sum_compute(&f->s, &f->r, &sm);
+    assert_int_equal(sm.exceeded, 1);
+    assert_string_equal(sum_status(&sm), "exceeded");
+
+    /* joint 0 angle: above C0 + A0/2 once sin(w t) > 1/2. */
+    assert_int_equal(sm.joint[0].angle_exceeded, 1);
+    t_cross = asin(0.5) / w();
+    assert_true(fabs(sm.joint[0].angle_first_s - first_sample_after(t_cross)) < 1e-9);
+    assert_true(fabs(sm.joint[0].angle_worst - 0.5 * A0) < tol);
+
+    /* joint 0 torque: below -0.8 T0 once cos(w t) < -0.8. */
+    assert_int_equal(sm.joint[0].torque_exceeded, 1);
+    t_cross = acos(-0.8) / w();
+    assert_true(fabs(sm.joint[0].torque_first_s - first_sample_after(t_cross)) < 1e-9);
+    assert_true(fabs(sm.joint[0].torque_worst - 0.2 * T0) < tol);
+
+    /* joint 1 has no limits: never exceeded. */
+    assert_int_equal(sm.joint[1].angle_exceeded, 0);
+    assert_int_equal(sm.joint[1].torque_exceeded, 0);
+
+    /* joint 2: the upper side is crossed first (sin > 0.2) and worst
+     * (A - 0.2 A against 0.1 A below); no torque limits. */
+    assert_int_equal(sm.joint[2].angle_exceeded, 1);
+    t_cross = asin(0.2) / w();
+    assert_true(fabs(sm.joint[2].angle_first_s - first_sample_after(t_cross)) < 1e-9);
+    assert_true(fabs(sm.joint[2].angle_worst - 0.8 * A2) < tol);
+    assert_int_equal(sm.joint[2].torque_exceeded, 0);
+}
+
+static void test_ok_when_within(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_summary sm;
+    /* Limits exactly at the extremes: touching is not exceeding. */
+    s.joint[0].angle_limits[0] = C0 - A0;
+    s.joint[0].angle_limits[1] = C0 + A0;
+    s.joint[0].torque_limits[0] = -T0;
+    s.joint[0].torque_limits[1] = T0;
+    s.joint[2].has_angle_limits = 0;
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.exceeded, 0);
+    assert_int_equal(sm.joint[0].angle_exceeded, 0);
+    assert_int_equal(sm.joint[0].torque_exceeded, 0);
+    assert_string_equal(sum_status(&sm), "ok");
+}
+
+static void test_failed_partial(void **state)
+{
+    fixture *f = *state;
+    eva_result r = f->r;
+    eva_summary sm;
+    int kept = 180;  /* t = 0 .. 1.79 s: the first peak (t = 1) is in, the trough not */
+    r.n = kept;
+    r.failed = 1;
+    r.fail_t = kept * H;
+    r.fail_joint = 1;
+    snprintf(r.fail_reason, sizeof r.fail_reason, "target out of reach");
+    sum_compute(&f->s, &r, &sm);
+    assert_int_equal(sm.samples, kept);
+    assert_int_equal(sm.failed, 1);
+    assert_string_equal(sum_status(&sm), "failed");
+    assert_true(fabs(sm.joint[0].angle.max - (C0 + A0)) < 1e-9);
+    /* Over [0, 1.79] s the sine's minimum is at t = 0. */
+    assert_true(fabs(sm.joint[0].angle.min - C0) < 1e-9);
+    /* The violation that had begun is still reported. */
+    assert_int_equal(sm.joint[0].angle_exceeded, 1);
+    /* The torque crossing (cos < -0.8 from t = 1.59 s)... */
+    assert_true(acos(-0.8) / w() < (kept - 1) * H);
+    assert_int_equal(sm.joint[0].torque_exceeded, 1);
+    /* ...but its worst (cos = -1 at t = 2 s) was never reached. */
+    assert_true(sm.joint[0].torque_worst < 0.2 * T0 - 1e-6);
+    assert_true(fabs(sm.joint[0].torque_worst -
+                     (-0.8 * T0 - T0 * cos(w() * (kept - 1) * H))) < 1e-9);
+}
+
+static void test_failed_without_samples(void **state)
+{
+    fixture *f = *state;
+    eva_result r = f->r;
+    eva_summary sm;
+    r.n = 0;
+    r.failed = 1;
+    sum_compute(&f->s, &r, &sm);
+    assert_int_equal(sm.samples, 0);
+    assert_int_equal(sm.exceeded, 0);
+    assert_true(isnan(sm.joint[0].angle.min));
+    assert_true(isnan(sm.joint[0].torque.max));
+    assert_string_equal(sum_status(&sm), "failed");
+}
+
+static void test_more_joints_than_sections(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_summary sm;
+    /* An unresolved scenario with fewer sections: the rest have no limits. */
+    s.njoint = 1;
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.nq, 3);
+    assert_int_equal(sm.joint[2].angle_exceeded, 0);
+    assert_int_equal(sm.joint[0].angle_exceeded, 1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_extremes, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_violations, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_ok_when_within, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_failed_partial, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_failed_without_samples, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_more_joints_than_sections, setup, teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
