@@ -95,6 +95,19 @@ int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d)
         a->fp = stdout;
         return 0;
     }
+    {
+        /* A device or pipe (/dev/null, /dev/stdout, a fifo) is written in
+         * place: renaming a temporary over it would replace the device. */
+        struct stat st;
+        if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+            if (S_ISDIR(st.st_mode))
+                return eva_diag_set(d, path, 0, 0, "is a directory, expected a file");
+            a->fp = fopen(path, "w");
+            if (!a->fp)
+                return eva_diag_set(d, path, 0, 0, "cannot write: %s", strerror(errno));
+            return 0;
+        }
+    }
     eva_dirname(path, dir, sizeof dir);
     base = strrchr(path, '/');
     base = base ? base + 1 : path;
@@ -135,6 +148,14 @@ int eva_atomic_commit(eva_atomic *a, eva_diag *d)
         bad = fflush(stdout) != 0;
         a->fp = NULL;
         return bad ? eva_diag_set(d, NULL, 0, 0, "write error on standard output") : 0;
+    }
+    if (!a->tmp[0]) {
+        /* written in place (a device or pipe) */
+        bad = fflush(a->fp) != 0 || ferror(a->fp);
+        if (fclose(a->fp) != 0)
+            bad = 1;
+        a->fp = NULL;
+        return bad ? eva_diag_set(d, a->path, 0, 0, "write error: %s", strerror(errno)) : 0;
     }
     bad = fflush(a->fp) != 0 || ferror(a->fp);
     if (!bad)

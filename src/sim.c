@@ -12,6 +12,7 @@
  */
 #include "sim.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,7 +28,8 @@
 #include "trajectory.h"
 
 #define DEG (M_PI / 180.0)
-#define NSYS_MAX (EVA_MAX_BODIES + 3)
+#define SIM_MAX_STEPS 1000000L      /* integrator steps in one run (a few seconds) */
+#define SIM_MAX_STEPS_TEXT "1000000"
 
 /* Run workspace: what one run needs besides the const model and scenario. */
 typedef struct {
@@ -55,8 +57,8 @@ typedef struct {
     double target[3];            /* endpoint pose prescribed */
     kin_pos kp;                  /* positions at q */
     double t_prev;               /* s, time of the last accepted state */
-    /* compliant runs: the mixed system, column-major */
-    double sys[NSYS_MAX][NSYS_MAX];
+    /* compliant runs: the system of the compliant rows and the constraint */
+    double sys[EVA_MAX_BODIES][EVA_MAX_BODIES];
     double M[EVA_MAX_BODIES * EVA_MAX_BODIES];
     long ik_iters;               /* Newton iterations so far */
     /* the first failure */
@@ -297,19 +299,25 @@ static int kinematic_sample(sim_ws *w, double t)
 }
 
 /* The mixed problem of a compliant run at time t for compliant angles qc
- * and rates qdc: driven joints from the constraint, then all active
- * accelerations and the driven torques from
- *   [ M_AA  -S_D ] [qdd_A]   [ tau_spring - h_A ]
- *   [ J_A     0  ] [tau_D] = [ a - Jdot qd      ]
- * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
+ * and rates qdc: driven joints from the constraint, then the accelerations
+ * of the active joints A (compliant C, then driven D; fixed joints are
+ * locked) from
+ *   [ M_CA ] [qdd_A]   [ tau_spring - h_C ]   compliant rows of the equations of motion
+ *   [ J_A  ]         = [ a - Jdot qd      ]   endpoint acceleration
+ * This is the full system [M_AA -S_D; J_A 0] in (qdd_A, tau_D) without its
+ * driven rows: those are the only ones holding the unknown driven torques,
+ * so they fix nothing but those torques, which the caller takes from
+ * inverse dynamics afterwards. Solved by SUNDIALS' dense LU. Returns 0 or
+ * -1 after set_failure. */
 static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], h[EVA_MAX_BODIES];
-    double *cols[NSYS_MAX], z[NSYS_MAX];
-    sunindextype piv[NSYS_MAX];
-    int i, j, n, nq = w->nq, na = w->na;
+    double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES];
+    sunindextype piv[EVA_MAX_BODIES];
+    int i, j, nq = w->nq, na = w->na, nc = w->nc;
 
-    for (i = 0; i < w->nc; i++) {
+    assert(na == nc + 3); /* compliant runs have exactly three driven joints */
+    for (i = 0; i < nc; i++) {
         w->q[w->cmp[i]] = qc[i];
         w->qd[w->cmp[i]] = qdc[i];
     }
@@ -324,32 +332,26 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     dyn_mass_matrix_at(w->m, &w->kp, w->M);
     kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
 
-    n = na + 3;
-    for (j = 0; j < n; j++) {
+    /* The na x na system, column-major: sys[j][i] is row i, column j. */
+    for (j = 0; j < na; j++) {
+        int c = w->act[j];
         cols[j] = w->sys[j];
-        for (i = 0; i < n; i++)
-            w->sys[j][i] = 0.0;
+        for (i = 0; i < nc; i++)
+            w->sys[j][i] = w->M[w->cmp[i] * nq + c];
+        for (i = 0; i < 3; i++)
+            w->sys[j][nc + i] = J[i * nq + c];
     }
-    for (i = 0; i < na; i++) {
-        int r = w->act[i];
-        for (j = 0; j < na; j++)
-            w->sys[j][i] = w->M[r * nq + w->act[j]];
-        if (i >= w->nc)
-            w->sys[na + (i - w->nc)][i] = -1.0; /* unknown driven torque */
-        z[i] = -h[r];
-        if (i < w->nc)
-            z[i] += -w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r];
+    for (i = 0; i < nc; i++) {
+        int r = w->cmp[i];
+        z[i] = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r];
     }
-    for (i = 0; i < 3; i++) {
-        for (j = 0; j < na; j++)
-            w->sys[j][na + i] = J[i * nq + w->act[j]];
-        z[na + i] = a[i] - jdq[i];
-    }
-    if (SUNDlsMat_denseGETRF(cols, n, n, piv) != 0) {
+    for (i = 0; i < 3; i++)
+        z[nc + i] = a[i] - jdq[i];
+    if (SUNDlsMat_denseGETRF(cols, na, na, piv) != 0) {
         set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
         return -1;
     }
-    SUNDlsMat_denseGETRS(cols, n, piv, z);
+    SUNDlsMat_denseGETRS(cols, na, piv, z);
     for (i = 0; i < na; i++)
         w->qdd[w->act[i]] = z[i];
     return 0;
@@ -563,21 +565,36 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         set_failure(w, 0.0, -1, "cannot set up the CVODE nonlinear solver");
         goto done;
     }
-    CVodeSetMaxNumSteps(cv, 200000);
     CVodeSetStopTime(cv, r->duration);
 
     for (k = 1; k < n; k++) {
         double t = sample_time(w->s, r->duration, k, n), tret = 0.0;
-        int flag = CVode(cv, t, y, &tret, CV_NORMAL);
+        long used = 0;
+        int flag;
+        /* The whole run shares one step budget, so that a stiff joint fails
+         * in seconds instead of grinding through every sample. */
+        CVodeGetNumSteps(cv, &used);
+        CVodeSetMaxNumSteps(cv, SIM_MAX_STEPS - used < 200000 ? SIM_MAX_STEPS - used : 200000);
+        flag = CVode(cv, t, y, &tret, CV_NORMAL);
+        if (flag == CV_TOO_MUCH_WORK && CVodeGetNumSteps(cv, &used) == CV_SUCCESS &&
+            used >= SIM_MAX_STEPS && !w->rhs_fail_reason[0]) {
+            set_failure(w, tret, -1,
+                        "integrator failure: the run needs more than " SIM_MAX_STEPS_TEXT
+                        " steps (too stiff for the integrator: lower the stiffness or "
+                        "damping, or raise solver.rtol)");
+            break;
+        }
         if (flag < 0) {
             char why[160];
             if (w->rhs_fail_reason[0]) {
                 /* CVODE gave up because the constraint could not be met. */
                 set_failure(w, w->rhs_fail_t, w->rhs_fail_joint, w->rhs_fail_reason);
             } else {
+                char *flagname = CVodeGetReturnFlagName(flag); /* malloc'd by CVODE */
                 snprintf(why, sizeof why, "integrator failure (%s%s%.100s)",
-                         CVodeGetReturnFlagName(flag), w->cvode_msg[0] ? ": " : "",
+                         flagname ? flagname : "?", w->cvode_msg[0] ? ": " : "",
                          w->cvode_msg);
+                free(flagname);
                 set_failure(w, tret, -1, why);
             }
             break;

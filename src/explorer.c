@@ -1,0 +1,358 @@
+/* explorer.c — the explorer's entry point and main loop: load, run, draw,
+ * read a key (or a timer tick while playing), dispatch it through the key
+ * table, re-run after every edit, and restore the terminal on the way out. */
+#define _XOPEN_SOURCE_EXTENDED 1
+#define EVA_EXPLORER_INTERNAL
+#include "explorer.h"
+
+#include <curses.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "load.h"
+
+void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(st->msg, sizeof st->msg, fmt, ap);
+    va_end(ap);
+    st->msg_role = role;
+}
+
+/* Keep the cursor time inside the result and the joint inside the scenario. */
+static void clamp_view(xp_state *st)
+{
+    const eva_result *r = xp_result(st);
+    int nj = st->ses->scn.njoint;
+    if (st->joint >= nj)
+        st->joint = nj > 0 ? nj - 1 : 0;
+    if (st->joint < 0)
+        st->joint = 0;
+    if (r && r->n > 0) {
+        if (st->cursor_t > r->t[r->n - 1])
+            st->cursor_t = r->t[r->n - 1];
+        if (st->cursor_t < 0)
+            st->cursor_t = 0;
+    }
+}
+
+void xp_redraw(xp_state *st, int flags)
+{
+    if (st->lay.nq != st->ses->scn.njoint || st->lay.lines != LINES || st->lay.cols != COLS)
+        flags |= XD_LAYOUT;
+    if (flags & XD_LAYOUT) {
+        xd_layout(st);
+        erase();
+        flags |= XD_ALL;
+    }
+    if (st->lay.too_small) {
+        xd_draw_too_small(st);
+        refresh();
+        return;
+    }
+    xd_draw(st, flags);
+    refresh();
+}
+
+int xp_rerun(xp_state *st)
+{
+    eva_diag d;
+    if (!st->lay.too_small && st->lay.status.w > 0) {
+        xt_fill(st->lay.status.y, 0, st->lay.status.w, XR_WARN);
+        xt_put(st->lay.status.y, 0, st->lay.status.w, XR_WARN, " running...");
+        refresh();
+    }
+    ses_run(st->ses, &d); /* outcome and error live in the session */
+    clamp_view(st);
+    return XD_ALL;
+}
+
+/* After load, undo, redo or a command: re-set the view if a new scenario
+ * was loaded, and re-run when the scenario changed. */
+int xp_after_session_change(xp_state *st)
+{
+    eva_session *s = st->ses;
+    int flags = XD_ALL;
+    if (s->load_gen != st->seen_load) {
+        st->seen_load = s->load_gen;
+        st->save_confirmed = 0;
+        st->joint = 0;
+        st->cursor_t = 0;
+        st->playing = 0;
+        flags |= XD_LAYOUT; /* the joint count may differ */
+    }
+    if (s->loaded && (s->run_state == SES_RUN_NONE || s->run_gen != s->gen))
+        flags |= xp_rerun(st);
+    clamp_view(st);
+    return flags;
+}
+
+int xp_apply_set(xp_state *st, const char *key, const char *value)
+{
+    eva_diag d;
+    char b[700];
+    if (ses_set(st->ses, key, value, &d) != 0) {
+        eva_diag_format(&d, b, sizeof b);
+        xp_msg(st, XR_ERROR, "%s", b);
+        return XD_STATUS;
+    }
+    xp_msg(st, XR_NORMAL, "%s = %s", key, value[0] ? value : "(none)");
+    return xp_after_session_change(st);
+}
+
+/* First word of a command line. */
+static void first_word(const char *line, char *w, size_t n)
+{
+    size_t i = 0;
+    while (*line == ' ' || *line == '\t')
+        line++;
+    while (line[i] && line[i] != ' ' && line[i] != '\t' && i + 1 < n) {
+        w[i] = line[i];
+        i++;
+    }
+    w[i] = '\0';
+}
+
+int xp_run_command(xp_state *st, const char *line)
+{
+    eva_session *s = st->ses;
+    char word[32], b[700];
+    char *out = NULL;
+    size_t outlen = 0;
+    FILE *mem;
+    eva_diag d;
+    int rc, flags;
+    first_word(line, word, sizeof word);
+    if (!word[0])
+        return 0;
+    if (strcmp(word, "q") == 0 || strcmp(word, "quit") == 0) {
+        return xk_dispatch(st, 'q');
+    }
+    if (strcmp(word, "q!") == 0)
+        return XD_QUIT;
+    mem = open_memstream(&out, &outlen);
+    if (!mem) {
+        xp_msg(st, XR_ERROR, "out of memory");
+        return XD_STATUS;
+    }
+    rc = ses_command(s, line, mem, &d);
+    fclose(mem);
+    flags = xp_after_session_change(st);
+    if (rc < 0) {
+        eva_diag_format(&d, b, sizeof b);
+        xp_msg(st, XR_ERROR, "%s", b);
+    } else {
+        const char *nl = out ? strchr(out, '\n') : NULL;
+        int multi = nl && nl[1];
+        if (out && outlen > 0 && multi) {
+            char title[300];
+            snprintf(title, sizeof title, ":%s", line);
+            xk_pager(st, title, out, 0);
+            flags |= XD_LAYOUT;
+            xp_msg(st, XR_NORMAL, "done: %s", line);
+        } else if (out && outlen > 0) {
+            xp_msg(st, rc > 0 ? XR_WARN : XR_NORMAL, "%.*s", (int)(nl ? nl - out : (long)outlen),
+                   out);
+        } else if (strcmp(word, "save") == 0) {
+            const char *arg = line + strspn(line, " \t") + 4;
+            arg += strspn(arg, " \t");
+            xp_msg(st, XR_OK, "saved to %s", *arg ? arg : s->path);
+        } else {
+            xp_msg(st, XR_NORMAL, "done: %s", line);
+        }
+    }
+    free(out);
+    return flags;
+}
+
+static int handle_mouse(xp_state *st)
+{
+    MEVENT ev;
+    int row;
+    double t;
+    if (getmouse(&ev) != OK || st->lay.too_small)
+        return 0;
+    if (ev.bstate & BUTTON4_PRESSED)
+        return xk_dispatch(st, XK(KEY_UP));
+#ifdef BUTTON5_PRESSED
+    if (ev.bstate & BUTTON5_PRESSED)
+        return xk_dispatch(st, XK(KEY_DOWN));
+#endif
+    if (!(ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
+        return 0;
+    if (ev.x < st->lay.params.x + st->lay.params.w && ev.y >= st->lay.params.y &&
+        ev.y < st->lay.params.y + st->lay.params.h) {
+        st->focus = XP_PANE_PARAMS;
+        row = xd_param_row_at(st, ev.y);
+        if (row >= 0 && xpp_selectable(row))
+            st->param_row = row;
+        return XD_ALL;
+    }
+    if (ev.y >= st->lay.table.y && ev.y < st->lay.table.y + st->lay.table.h &&
+        ev.x >= st->lay.table.x) {
+        st->focus = XP_PANE_TABLE;
+        row = xd_table_joint_at(st, ev.y);
+        if (row >= 0)
+            st->joint = row;
+        return XD_ALL;
+    }
+    if (ev.y >= st->lay.trace.y && ev.y < st->lay.trace.y + st->lay.trace.h &&
+        ev.x >= st->lay.trace.x && ev.x < st->lay.trace.x + st->lay.trace.w) {
+        st->focus = XP_PANE_TRACE;
+        if (xd_trace_time_at(st, ev.x, &t) == 0)
+            st->cursor_t = t;
+        clamp_view(st);
+        return XD_ALL;
+    }
+    return 0;
+}
+
+/* One animation step: advance the cursor by the real time elapsed. */
+static int tick(xp_state *st)
+{
+    const eva_result *r = xp_result(st);
+    double now = ses_now_ms(), t1;
+    if (!st->playing || !r || r->n <= 1) {
+        st->playing = 0;
+        return 0;
+    }
+    t1 = r->t[r->n - 1];
+    st->cursor_t += (now - st->last_tick) / 1000.0 * st->speed;
+    st->last_tick = now;
+    if (st->cursor_t > t1)
+        st->cursor_t = 0; /* loop */
+    return XD_TRACE | XD_FIGURE;
+}
+
+static void die_by_signal(int sig)
+{
+    xt_restore();
+    signal(sig, SIG_DFL);
+    raise(sig);
+    _exit(128 + sig);
+}
+
+static int main_loop(xp_state *st)
+{
+    int flags = XD_ALL | XD_LAYOUT;
+    for (;;) {
+        int key, sig;
+        if (flags & XD_QUIT)
+            return 0;
+        if (flags)
+            xp_redraw(st, flags);
+        flags = 0;
+        timeout(st->playing ? 40 : 500);
+        if (xt_getkey(&key) != 0)
+            key = 0;
+        sig = xt_signal_pending();
+        if (sig)
+            die_by_signal(sig);
+        if (key == 0) {
+            flags = tick(st);
+            continue;
+        }
+        if (key == XK(KEY_RESIZE)) {
+            flags = XD_ALL | XD_LAYOUT;
+            continue;
+        }
+        if (st->lay.too_small) {
+            if (key == 'q')
+                flags = xk_dispatch(st, 'q');
+            else if (key == XK_CTRL('l'))
+                flags = XD_LAYOUT;
+            continue;
+        }
+        st->msg[0] = '\0';
+        if (key == XK(KEY_MOUSE)) {
+            flags = handle_mouse(st) | XD_STATUS;
+        } else {
+            flags = xk_dispatch(st, key);
+            if (flags < 0) {
+                if (key < 0x110000 && key >= 32)
+                    xp_msg(st, XR_DIM, "no action on that key (? shows the keys)");
+                flags = XD_STATUS;
+            }
+        }
+        sig = xt_signal_pending();
+        if (sig)
+            die_by_signal(sig);
+        if (st->playing)
+            flags |= tick(st);
+        flags |= XD_STATUS | XD_HEADER;
+    }
+}
+
+int explorer_main(const char *scenario_path, const char *argv0)
+{
+    xp_state *st;
+    eva_diag d;
+    char path[EVA_PATH_MAX];
+    const char *cs;
+    int rc;
+
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
+        fprintf(stderr, "evadyn: the explorer needs a terminal; use 'evadyn run' for headless "
+                        "runs\n");
+        return EVA_EXIT_INPUT;
+    }
+    setlocale(LC_ALL, "");
+    setlocale(LC_NUMERIC, "C"); /* scenario numbers are always written with '.' */
+    if (!scenario_path) {
+        if (eva_default_scenario(argv0, "sts63-compliant.eva", path, sizeof path) != 0) {
+            fprintf(stderr, "evadyn: no scenario given and the default sts63-compliant.eva "
+                            "was not found; give a scenario file\n");
+            return EVA_EXIT_INPUT;
+        }
+        scenario_path = path;
+    }
+    st = calloc(1, sizeof *st);
+    if (!st || !(st->ses = ses_new())) {
+        free(st);
+        fprintf(stderr, "evadyn: out of memory\n");
+        return EVA_EXIT_INPUT;
+    }
+    snprintf(st->argv0, sizeof st->argv0, "%s", argv0 ? argv0 : "evadyn");
+    if (ses_load(st->ses, scenario_path, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        ses_free(st->ses);
+        free(st);
+        return EVA_EXIT_INPUT;
+    }
+    cs = nl_langinfo(CODESET);
+    st->utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+    st->speed = 1.0;
+    st->param_row = 1;
+    st->seen_load = st->ses->load_gen;
+    ses_run(st->ses, &d);
+    /* start on the first joint past a limit, the interesting one */
+    if (st->ses->have_result) {
+        int j;
+        for (j = 0; j < st->ses->sum.nq; j++)
+            if (st->ses->sum.joint[j].angle_exceeded || st->ses->sum.joint[j].torque_exceeded) {
+                st->joint = j;
+                break;
+            }
+    }
+
+    xt_install_signals();
+    if (xt_init(st) != 0) {
+        ses_free(st->ses);
+        free(st);
+        return EVA_EXIT_INPUT;
+    }
+    rc = main_loop(st);
+    xt_restore();
+    xd_canvas_free(&st->trace_cv);
+    xd_canvas_free(&st->fig_cv);
+    ses_free(st->ses);
+    free(st);
+    return rc;
+}

@@ -1,0 +1,671 @@
+/* session.c — load/set/run/undo/save shared by `evadyn script` and the
+ * explorer. */
+#define _POSIX_C_SOURCE 200809L
+#include "session.h"
+
+#include <ctype.h>
+#include <limits.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "fileio.h"
+#include "load.h"
+
+const char ses_help_text[] =
+    "load FILE           read a scenario (.eva) and its model\n"
+    "set KEY VALUE       change a key (also KEY=VALUE), e.g. set trajectory.radius 0.1\n"
+    "get KEY             print a key's current value\n"
+    "run                 run the simulation and print its status\n"
+    "table               print the summary table\n"
+    "csv FILE|-          write the time series (CSV)\n"
+    "json FILE|-         write the summary (JSON)\n"
+    "gnuplot FILE        write a self-contained gnuplot script\n"
+    "mot FILE|-          write an OpenSim motion file (joint angles)\n"
+    "sto FILE|-          write an OpenSim storage file (joint torques)\n"
+    "save [FILE]         save the scenario (own file, or a copy to FILE)\n"
+    "undo                undo the last change\n"
+    "redo                redo what undo undid\n"
+    "help                this list\n";
+
+double ses_now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
+eva_session *ses_new(void)
+{
+    eva_session *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->hist = calloc(SES_HISTORY, sizeof *s->hist);
+    s->hgen = calloc(SES_HISTORY, sizeof *s->hgen);
+    if (!s->hist || !s->hgen) {
+        free(s->hist);
+        free(s->hgen);
+        free(s);
+        return NULL;
+    }
+    sim_result_init(&s->res);
+    sim_result_init(&s->work);
+    scn_defaults(&s->scn);
+    s->saved_pos = -1;
+    return s;
+}
+
+void ses_free(eva_session *s)
+{
+    if (!s)
+        return;
+    sim_result_free(&s->res);
+    sim_result_free(&s->work);
+    free(s->text);
+    free(s->hist);
+    free(s->hgen);
+    free(s);
+}
+
+static int need_loaded(const eva_session *s, eva_diag *d)
+{
+    if (s->loaded)
+        return 0;
+    return eva_diag_set(d, NULL, 0, 0, "no scenario loaded; start with 'load FILE'");
+}
+
+int ses_load(eva_session *s, const char *path, eva_diag *d)
+{
+    eva_scenario *scn = malloc(sizeof *scn);
+    eva_model *m = malloc(sizeof *m);
+    char *text = NULL;
+    if (!scn || !m) {
+        free(scn);
+        free(m);
+        return eva_diag_set(d, path, 0, 0, "out of memory");
+    }
+    if (strlen(path) >= sizeof s->path) {
+        free(scn);
+        free(m);
+        return eva_diag_set(d, NULL, 0, 0, "scenario path is too long");
+    }
+    if (eva_load(path, NULL, 0, scn, &text, m, d) != 0) {
+        free(scn);
+        free(m);
+        free(text);
+        return -1;
+    }
+    s->scn = *scn;
+    s->model = *m;
+    free(scn);
+    free(m);
+    free(s->text);
+    s->text = text;
+    snprintf(s->path, sizeof s->path, "%s", path);
+    s->loaded = 1;
+    s->gen = ++s->next_gen;
+    s->load_gen++;
+    s->hist[0] = s->scn;
+    s->hgen[0] = s->gen;
+    s->hcount = 1;
+    s->hpos = 0;
+    s->saved_pos = 0;
+    s->have_result = 0;
+    s->res_gen = 0;
+    s->run_state = SES_RUN_NONE;
+    s->run_gen = 0;
+    s->run_ms = 0;
+    eva_diag_clear(&s->run_err);
+    return 0;
+}
+
+/* Joints differ in number, names or bodies: the model must be re-resolved. */
+static int joints_changed(const eva_scenario *a, const eva_scenario *b)
+{
+    int i;
+    if (a->njoint != b->njoint)
+        return 1;
+    for (i = 0; i < a->njoint; i++)
+        if (strcmp(a->joint[i].name, b->joint[i].name) != 0 ||
+            strcmp(a->joint[i].body, b->joint[i].body) != 0)
+            return 1;
+    return 0;
+}
+
+/* Make `next` the current state, dropping any redo states. */
+static void push_state(eva_session *s, const eva_scenario *next)
+{
+    if (s->hpos + 1 >= SES_HISTORY) {
+        /* drop the oldest state */
+        memmove(&s->hist[0], &s->hist[1], (size_t)(SES_HISTORY - 1) * sizeof s->hist[0]);
+        memmove(&s->hgen[0], &s->hgen[1], (size_t)(SES_HISTORY - 1) * sizeof s->hgen[0]);
+        s->hpos--;
+        if (s->saved_pos >= 0)
+            s->saved_pos--;
+    }
+    s->hpos++;
+    s->hcount = s->hpos + 1;
+    if (s->saved_pos >= s->hcount)
+        s->saved_pos = -1;
+    s->scn = *next;
+    s->gen = ++s->next_gen;
+    s->hist[s->hpos] = s->scn;
+    s->hgen[s->hpos] = s->gen;
+}
+
+int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
+{
+    eva_scenario *c;
+    int rc = 0;
+    if (need_loaded(s, d))
+        return -1;
+    c = malloc(sizeof *c);
+    if (!c)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    *c = s->scn;
+    if (scn_set(c, key, value, d) != 0) {
+        rc = -1;
+    } else if (strcmp(c->model_file, s->scn.model_file) != 0 || joints_changed(c, &s->scn)) {
+        eva_model *m = malloc(sizeof *m);
+        if (!m)
+            rc = eva_diag_set(d, NULL, 0, 0, "out of memory");
+        else if (eva_reload_model(c, m, d) != 0)
+            rc = -1;
+        else
+            s->model = *m;
+        free(m);
+    } else if (scn_resolve(c, &s->model, d) != 0) {
+        rc = -1;
+    }
+    if (rc == 0)
+        push_state(s, c);
+    else
+        s->err = *d;
+    free(c);
+    return rc;
+}
+
+static void fail_diag(const eva_session *s, eva_diag *d)
+{
+    const eva_result *r = &s->res;
+    if (r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint)
+        eva_diag_set(d, NULL, 0, 0, "simulation failed at t=%.4g s (%s): %s", r->fail_t,
+                     s->res_scn.joint[r->fail_joint].name, r->fail_reason);
+    else
+        eva_diag_set(d, NULL, 0, 0, "simulation failed at t=%.4g s: %s", r->fail_t,
+                     r->fail_reason);
+}
+
+int ses_run(eva_session *s, eva_diag *d)
+{
+    double t0;
+    int rc;
+    if (need_loaded(s, d))
+        return -1;
+    t0 = ses_now_ms();
+    rc = sim_run(&s->model, &s->scn, &s->work, d);
+    s->run_ms = ses_now_ms() - t0;
+    s->run_gen = s->gen;
+    if (rc < 0) {
+        s->run_state = SES_RUN_INPUT;
+        s->run_err = *d;
+        s->err = *d;
+        return -1;
+    }
+    {
+        eva_result tmp = s->res;
+        s->res = s->work;
+        s->work = tmp;
+    }
+    s->res_scn = s->scn;
+    s->res_model = s->model;
+    s->res_gen = s->gen;
+    s->have_result = 1;
+    s->res_serial++;
+    sum_compute(&s->res_scn, &s->res, &s->sum);
+    eva_diag_clear(&s->run_err);
+    if (rc > 0 || s->res.failed) {
+        s->run_state = SES_RUN_FAILED;
+        fail_diag(s, d);
+        s->err = *d;
+        return 1;
+    }
+    s->run_state = SES_RUN_OK;
+    return 0;
+}
+
+int ses_ensure_run(eva_session *s, eva_diag *d)
+{
+    if (need_loaded(s, d))
+        return -1;
+    if (s->run_state == SES_RUN_NONE || s->run_gen != s->gen)
+        return ses_run(s, d);
+    switch (s->run_state) {
+    case SES_RUN_INPUT:
+        *d = s->run_err;
+        return -1;
+    case SES_RUN_FAILED:
+        fail_diag(s, d);
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+int ses_result_current(const eva_session *s)
+{
+    return s->loaded && s->have_result && s->res_gen == s->gen;
+}
+
+int ses_can_undo(const eva_session *s)
+{
+    return s->loaded && s->hpos > 0;
+}
+
+int ses_can_redo(const eva_session *s)
+{
+    return s->loaded && s->hpos + 1 < s->hcount;
+}
+
+/* Move to history state `pos`, re-reading the model if that state names
+ * another model file or other joints. */
+static int goto_state(eva_session *s, int pos, eva_diag *d)
+{
+    const eva_scenario *t = &s->hist[pos];
+    if (strcmp(t->model_file, s->scn.model_file) != 0 || joints_changed(t, &s->scn)) {
+        eva_scenario *c = malloc(sizeof *c);
+        eva_model *m = malloc(sizeof *m);
+        int rc = 0;
+        if (!c || !m) {
+            rc = eva_diag_set(d, NULL, 0, 0, "out of memory");
+        } else {
+            *c = *t;
+            if (eva_reload_model(c, m, d) != 0)
+                rc = -1;
+            else
+                s->model = *m;
+        }
+        free(c);
+        free(m);
+        if (rc)
+            return -1;
+    }
+    s->hpos = pos;
+    s->scn = s->hist[pos];
+    s->gen = s->hgen[pos];
+    return 0;
+}
+
+int ses_undo(eva_session *s, eva_diag *d)
+{
+    if (need_loaded(s, d))
+        return -1;
+    if (!ses_can_undo(s))
+        return eva_diag_set(d, NULL, 0, 0, "nothing to undo");
+    return goto_state(s, s->hpos - 1, d);
+}
+
+int ses_redo(eva_session *s, eva_diag *d)
+{
+    if (need_loaded(s, d))
+        return -1;
+    if (!ses_can_redo(s))
+        return eva_diag_set(d, NULL, 0, 0, "nothing to redo");
+    return goto_state(s, s->hpos + 1, d);
+}
+
+int ses_dirty(const eva_session *s)
+{
+    return s->loaded && s->hpos != s->saved_pos;
+}
+
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    if (strcmp(a, b) == 0)
+        return 1;
+    if (stat(a, &sa) != 0 || stat(b, &sb) != 0)
+        return 0;
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+/* Both paths' directories are the same directory. */
+static int same_dir(const char *a, const char *b)
+{
+    char da[EVA_PATH_MAX], db[EVA_PATH_MAX];
+    struct stat sa, sb;
+    eva_dirname(a, da, sizeof da);
+    eva_dirname(b, db, sizeof db);
+    if (strcmp(da, db) == 0)
+        return 1;
+    if (stat(da, &sa) != 0 || stat(db, &sb) != 0)
+        return 0;
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+int ses_save(eva_session *s, const char *path, eva_diag *d)
+{
+    int own;
+    if (need_loaded(s, d))
+        return -1;
+    if (!path || !*path) {
+        if (!s->path[0])
+            return eva_diag_set(d, NULL, 0, 0, "the scenario has no file yet; save FILE");
+        path = s->path;
+    }
+    own = same_file(path, s->path);
+    if (!own && !same_dir(path, s->scn.path) && s->scn.model_file[0] != '/') {
+        /* a copy in another directory: name the model so that it still
+         * loads from there */
+        eva_scenario *c = malloc(sizeof *c);
+        char mp[EVA_PATH_MAX], abs[PATH_MAX];
+        int rc;
+        if (!c)
+            return eva_diag_set(d, NULL, 0, 0, "out of memory");
+        *c = s->scn;
+        scn_model_path(&s->scn, mp, sizeof mp);
+        if (realpath(mp, abs) && strlen(abs) < sizeof c->model_file)
+            snprintf(c->model_file, sizeof c->model_file, "%s", abs);
+        rc = scn_save(c, s->text, path, d);
+        free(c);
+        return rc;
+    }
+    if (scn_save(&s->scn, s->text, path, d) != 0)
+        return -1;
+    own = same_file(path, s->path);
+    if (own) {
+        char *t = scn_format(&s->scn, s->text);
+        s->saved_pos = s->hpos;
+        if (t) {
+            free(s->text);
+            s->text = t;
+        }
+    }
+    return 0;
+}
+
+static eva_report_in report_in(const eva_session *s)
+{
+    eva_report_in in;
+    in.model = &s->res_model;
+    in.scn = &s->res_scn;
+    in.res = &s->res;
+    in.sum = &s->sum;
+    return in;
+}
+
+int ses_export(eva_session *s, eva_report_kind kind, const char *path, eva_diag *d)
+{
+    eva_report_in in;
+    eva_diag fd;
+    int rc = ses_ensure_run(s, d);
+    if (rc < 0)
+        return -1;
+    fd = *d;
+    in = report_in(s);
+    if (report_write_file(&in, kind, path, d) != 0)
+        return -1;
+    if (rc > 0)
+        *d = fd;
+    return rc;
+}
+
+int ses_export_stream(eva_session *s, eva_report_kind kind, const char *target, FILE *out,
+                      eva_diag *d)
+{
+    eva_report_in in;
+    int rc = ses_ensure_run(s, d);
+    if (rc < 0)
+        return -1;
+    in = report_in(s);
+    switch (kind) {
+    case EVA_REPORT_TABLE: report_table(&in, out); break;
+    case EVA_REPORT_CSV: report_csv(&in, out); break;
+    case EVA_REPORT_JSON: report_json(&in, out); break;
+    case EVA_REPORT_GNUPLOT: report_gnuplot(&in, target, out); break;
+    case EVA_REPORT_MOT: report_mot(&in, out); break;
+    case EVA_REPORT_STO: report_sto(&in, out); break;
+    }
+    fflush(out);
+    return rc;
+}
+
+/* ---- command parsing -------------------------------------------------- */
+
+static char *trim(char *p)
+{
+    char *e;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    e = p + strlen(p);
+    while (e > p && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
+        *--e = '\0';
+    return p;
+}
+
+/* Drop a trailing comment: '#' at the start or after a blank. */
+static void strip_comment(char *p)
+{
+    char *q;
+    for (q = p; *q; q++)
+        if (*q == '#' && (q == p || q[-1] == ' ' || q[-1] == '\t')) {
+            *q = '\0';
+            return;
+        }
+}
+
+/* "x" or 'x' -> x */
+static char *unquote(char *p)
+{
+    size_t n = strlen(p);
+    if (n >= 2 && (p[0] == '"' || p[0] == '\'') && p[n - 1] == p[0]) {
+        p[n - 1] = '\0';
+        return p + 1;
+    }
+    return p;
+}
+
+static const char *status_word(const eva_session *s)
+{
+    return s->run_state == SES_RUN_FAILED ? "failed" : sum_status(&s->sum);
+}
+
+static int print_run(eva_session *s, int rc, FILE *out)
+{
+    if (rc < 0)
+        return rc;
+    fprintf(out, "run: %s, %d samples, %.6g s of %.6g s\n", status_word(s), s->res.n,
+            s->res.n > 0 ? s->res.t[s->res.n - 1] : 0.0, s->res.duration);
+    return rc;
+}
+
+static const struct {
+    const char *name;
+    eva_report_kind kind;
+    int dash_ok;
+} export_cmds[] = {
+    { "csv", EVA_REPORT_CSV, 1 },
+    { "json", EVA_REPORT_JSON, 1 },
+    { "gnuplot", EVA_REPORT_GNUPLOT, 0 },
+    { "mot", EVA_REPORT_MOT, 1 },
+    { "sto", EVA_REPORT_STO, 1 },
+};
+
+static int command(eva_session *s, const char *line, FILE *out, eva_diag *d);
+
+int ses_command(eva_session *s, const char *line, FILE *out, eva_diag *d)
+{
+    int rc = command(s, line, out, d);
+    if (rc < 0)
+        s->err = *d;
+    return rc;
+}
+
+static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
+{
+    char buf[EVA_LINE_MAX + 1];
+    char *p, *cmd, *arg, *rest;
+    size_t i;
+    eva_diag_clear(d);
+    if (strlen(line) > EVA_LINE_MAX)
+        return eva_diag_set(d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
+    snprintf(buf, sizeof buf, "%s", line);
+    strip_comment(buf);
+    p = trim(buf);
+    if (!*p)
+        return 0;
+    cmd = p;
+    while (*p && *p != ' ' && *p != '\t')
+        p++;
+    if (*p)
+        *p++ = '\0';
+    rest = trim(p);
+
+    if (strcmp(cmd, "set") == 0) {
+        char *key = rest, *val = rest;
+        char kbuf[256];
+        while (*val && *val != ' ' && *val != '\t' && *val != '=')
+            val++;
+        if (val == key)
+            return eva_diag_set(d, NULL, 0, 0, "set needs KEY VALUE (or KEY=VALUE)");
+        if ((size_t)(val - key) >= sizeof kbuf)
+            return eva_diag_set(d, NULL, 0, 0, "key is too long");
+        memcpy(kbuf, key, (size_t)(val - key));
+        kbuf[val - key] = '\0';
+        while (*val == ' ' || *val == '\t')
+            val++;
+        if (*val == '=')
+            val++;
+        else if (!*val)
+            return eva_diag_set(d, NULL, 0, 0,
+                                "set %s needs a value (use %s= for an empty value)", kbuf, kbuf);
+        val = unquote(trim(val));
+        return ses_set(s, kbuf, val, d);
+    }
+    arg = unquote(rest);
+    if (strcmp(cmd, "help") == 0) {
+        fputs(ses_help_text, out);
+        return 0;
+    }
+    if (strcmp(cmd, "load") == 0) {
+        if (!*arg)
+            return eva_diag_set(d, NULL, 0, 0, "load needs a FILE");
+        return ses_load(s, arg, d);
+    }
+    if (strcmp(cmd, "get") == 0) {
+        char v[EVA_LINE_MAX];
+        if (need_loaded(s, d))
+            return -1;
+        if (!*arg)
+            return eva_diag_set(d, NULL, 0, 0, "get needs a KEY");
+        if (scn_get(&s->scn, arg, v, sizeof v) != 0)
+            return eva_diag_set(d, NULL, 0, 0, "unknown key '%s'", arg);
+        fprintf(out, "%s = %s\n", arg, v);
+        return 0;
+    }
+    if (strcmp(cmd, "run") == 0) {
+        if (*arg)
+            return eva_diag_set(d, NULL, 0, 0, "run takes no argument");
+        return print_run(s, ses_run(s, d), out);
+    }
+    if (strcmp(cmd, "table") == 0) {
+        if (*arg)
+            return eva_diag_set(d, NULL, 0, 0, "table takes no argument");
+        return ses_export_stream(s, EVA_REPORT_TABLE, "-", out, d);
+    }
+    for (i = 0; i < sizeof export_cmds / sizeof export_cmds[0]; i++) {
+        if (strcmp(cmd, export_cmds[i].name) != 0)
+            continue;
+        if (!*arg)
+            return eva_diag_set(d, NULL, 0, 0, "%s needs a FILE%s", cmd,
+                                export_cmds[i].dash_ok ? " (or - for standard output)" : "");
+        if (strcmp(arg, "-") == 0) {
+            if (!export_cmds[i].dash_ok)
+                return eva_diag_set(d, NULL, 0, 0,
+                                    "%s needs a FILE (its picture is written beside it)", cmd);
+            return ses_export_stream(s, export_cmds[i].kind, "-", out, d);
+        }
+        return ses_export(s, export_cmds[i].kind, arg, d);
+    }
+    if (strcmp(cmd, "save") == 0)
+        return ses_save(s, *arg ? arg : NULL, d);
+    if (strcmp(cmd, "undo") == 0 || strcmp(cmd, "redo") == 0) {
+        if (*arg)
+            return eva_diag_set(d, NULL, 0, 0, "%s takes no argument", cmd);
+        return cmd[0] == 'u' ? ses_undo(s, d) : ses_redo(s, d);
+    }
+    return eva_diag_set(d, NULL, 0, 0, "unknown command '%s' (try 'help')", cmd);
+}
+
+/* ---- scripts ----------------------------------------------------------- */
+
+static void script_msg(FILE *err, const char *name, int line, const eva_diag *d)
+{
+    char buf[EVA_PATH_MAX + 700];
+    eva_diag_format(d, buf, sizeof buf);
+    fprintf(err, "evadyn: %s:%d: %s\n", name, line, buf);
+}
+
+int ses_script(const char *path, FILE *out, FILE *err)
+{
+    FILE *fp;
+    const char *name;
+    eva_session *s;
+    char line[EVA_LINE_MAX + 2];
+    int lineno = 0, status = EVA_EXIT_OK;
+    eva_diag d;
+
+    if (strcmp(path, "-") == 0) {
+        fp = stdin;
+        name = "<stdin>";
+    } else {
+        fp = fopen(path, "r");
+        name = path;
+        if (!fp) {
+            fprintf(err, "evadyn: %s: cannot open: %s\n", path, strerror(errno));
+            return EVA_EXIT_INPUT;
+        }
+    }
+    s = ses_new();
+    if (!s) {
+        fprintf(err, "evadyn: out of memory\n");
+        if (fp != stdin)
+            fclose(fp);
+        return EVA_EXIT_INPUT;
+    }
+    while (fgets(line, sizeof line, fp)) {
+        size_t n = strlen(line);
+        int rc;
+        lineno++;
+        if (n > 0 && line[n - 1] != '\n' && !feof(fp)) {
+            int c;
+            while ((c = fgetc(fp)) != EOF && c != '\n')
+                ;
+            eva_diag_set(&d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
+            script_msg(err, name, lineno, &d);
+            status = EVA_EXIT_INPUT;
+            break;
+        }
+        rc = ses_command(s, line, out, &d);
+        fflush(out);
+        if (rc < 0) {
+            script_msg(err, name, lineno, &d);
+            status = EVA_EXIT_INPUT;
+            break;
+        }
+        if (rc > 0)
+            script_msg(err, name, lineno, &d);
+    }
+    if (status == EVA_EXIT_OK && ferror(fp)) {
+        fprintf(err, "evadyn: %s: read error\n", name);
+        status = EVA_EXIT_INPUT;
+    }
+    if (status == EVA_EXIT_OK && s->run_state == SES_RUN_FAILED)
+        status = EVA_EXIT_SIM;
+    if (fp != stdin)
+        fclose(fp);
+    ses_free(s);
+    return status;
+}

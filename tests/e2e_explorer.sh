@@ -1,0 +1,238 @@
+#!/bin/sh
+# End-to-end: the ncurses explorer driven in a headless tmux (SPEC §6):
+# the table shows, key edits and `:set` change the results, `?` help,
+# a too-small terminal and back, save/export, quit with and without unsaved
+# edits, SIGTERM and Ctrl-C, NO_COLOR, and a sane terminal after every exit.
+# Skips (exit 0) only when tmux is not installed.
+set -u
+EVADYN=${EVADYN:-../evadyn}
+if ! command -v tmux >/dev/null 2>&1; then
+    echo "SKIP e2e_explorer: tmux is not installed"
+    exit 0
+fi
+here=$(cd "$(dirname "$0")" && pwd)
+case $EVADYN in /*) ;; *) EVADYN=$(cd "$(dirname "$EVADYN")" && pwd)/$(basename "$EVADYN") ;; esac
+tmp=$(mktemp -d)
+# a private server (socket name) in a private directory, removed at the end
+TMUX_TMPDIR=$tmp
+export TMUX_TMPDIR
+unset TMUX
+sock=evadyn-test-$$
+T() { tmux -L "$sock" "$@"; }
+trap 'T kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $1"; }
+bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; echo "---- screen:"; cat "$tmp/screen"; echo "----"; fi; }
+
+# the scenario and its model in a scratch directory (the explorer saves and
+# exports there)
+cp "$here/../presets/sts63-fixed.eva" "$here/../presets/astronaut.sd" "$tmp/"
+scn=$tmp/sts63-fixed.eva
+
+lang=C
+if locale -a 2>/dev/null | grep -qi '^c\.utf-\{0,1\}8$'; then lang=C.UTF-8; fi
+
+screen() { T capture-pane -p -t e2e >"$tmp/screen" 2>/dev/null; }
+# wait_for PATTERN [TENTHS]: poll the pane until grep finds PATTERN
+wait_for() {
+    i=0
+    while [ "$i" -lt "${2:-60}" ]; do
+        screen
+        grep -q -- "$1" "$tmp/screen" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+# wait_gone PATTERN [TENTHS]
+wait_gone() {
+    i=0
+    while [ "$i" -lt "${2:-60}" ]; do
+        screen
+        grep -q -- "$1" "$tmp/screen" || return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+# wait until the explorer has exited and the shell is back in front
+wait_shell() {
+    i=0
+    while [ "$i" -lt 100 ]; do
+        c=$(T display-message -p -t e2e '#{pane_current_command}' 2>/dev/null)
+        [ "$c" = sh ] || [ "$c" = dash ] || [ "$c" = bash ] && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+# the terminal is sane: canonical mode and echo are on again
+tty_sane() {
+    rm -f "$tmp/stty"
+    T send-keys -t e2e "stty -a >$tmp/stty.tmp; mv $tmp/stty.tmp $tmp/stty" Enter
+    i=0
+    while [ ! -f "$tmp/stty" ] && [ "$i" -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+    [ -f "$tmp/stty" ] && grep -q '[^-]icanon' "$tmp/stty" && grep -q '[^-]echo ' "$tmp/stty" &&
+        ! grep -q -- '-icanon' "$tmp/stty" && ! grep -q -- ' -echo ' "$tmp/stty"
+}
+launch() { # launch [ENV=VALUE ...]: start the explorer in the pane, pid in $tmp/pid
+    rm -f "$tmp/pid"
+    T send-keys -t e2e "cd $tmp && $* sh -c 'echo \$\$ >$tmp/pid; exec \"$EVADYN\" \"$scn\"'" Enter
+}
+
+# --- not a terminal: a clear message and status 2
+"$EVADYN" "$scn" </dev/null >"$tmp/out" 2>"$tmp/err"
+rc=$?
+check "no terminal: exit 2" "[ $rc -eq 2 ]"
+check "no terminal: says to use evadyn run" "grep -q \"needs a terminal; use 'evadyn run'\" '$tmp/err'"
+
+if ! T -f /dev/null new-session -d -s e2e -x 120 -y 40 -c "$tmp" \
+    "env LANG=$lang LC_ALL= TERM=screen PS1='e2e\$ ' sh"; then
+    echo "FAIL tmux cannot start a server"
+    exit 1
+fi
+T set-option -g -t e2e status off >/dev/null 2>&1
+
+# --- opens and shows the limit table
+launch
+check "opens: limit table" "wait_for 'Limits'"
+check "opens: joint rows" "wait_for '6 wrist' && grep -q '1 ankle' '$tmp/screen'"
+check "opens: run status on the status line" "grep -q 'run [0-9]* ms' '$tmp/screen'"
+check "opens: colours in use" "T capture-pane -p -e -t e2e | grep -q \"\$(printf '\\033')\\[\\([0-9]*;\\)*[34][0-7]m\""
+wrist0=$(grep '6 wrist' "$tmp/screen")
+
+# --- an edit with keys: the radius row is selected; three small nudges down
+T send-keys -t e2e - - -
+check "keys: radius nudged to 0.135" "wait_for 'radius  *0.135 m'"
+check "keys: marked modified" "grep -q '\[modified\]' '$tmp/screen'"
+wrist1=$(grep '6 wrist' "$tmp/screen")
+check "keys: results changed" "[ \"\$wrist0\" != \"\$wrist1\" ]"
+
+# --- an edit with the command line
+T send-keys -t e2e : 'set trajectory.radius 0.05' Enter
+check ":set: radius shows 0.05" "wait_for 'radius  *0.05 m'"
+wrist2=$(grep '6 wrist' "$tmp/screen")
+check ":set: results changed" "[ \"\$wrist1\" != \"\$wrist2\" ]"
+
+# --- inline edit with Enter
+T send-keys -t e2e Enter C-u 0.08 Enter
+check "enter: radius typed in" "wait_for 'radius  *0.08 m'"
+
+# --- undo goes back to 0.05, redo to 0.08
+T send-keys -t e2e u
+check "undo: radius 0.05 again" "wait_for 'radius  *0.05 m'"
+T send-keys -t e2e U
+check "redo: radius 0.08 again" "wait_for 'radius  *0.08 m'"
+
+# --- a bad value is refused with a message and changes nothing
+T send-keys -t e2e : 'set trajectory.radius banana' Enter
+check "bad value: error shown" "wait_for 'trajectory.radius'"
+check "bad value: radius unchanged" "wait_for 'radius  *0.08 m'"
+
+# --- help
+T send-keys -t e2e '?'
+check "help: shown" "wait_for 'evadyn explorer help'"
+check "help: lists keys" "grep -q 'cycle the joint' '$tmp/screen' && grep -q 'undo' '$tmp/screen'"
+T send-keys -t e2e q
+check "help: closed again" "wait_gone 'evadyn explorer help' && wait_for 'Limits'"
+
+# --- a tiny terminal and back
+T resize-window -t e2e -x 40 -y 10
+check "tiny: too-small message" "wait_for 'terminal too small'"
+check "tiny: says the sizes" "grep -q 'need 80x24, have 40x10' '$tmp/screen'"
+T resize-window -t e2e -x 120 -y 40
+check "resize back: screen again" "wait_for 'Limits' && wait_gone 'terminal too small'"
+T resize-window -t e2e -x 80 -y 24
+check "80x24: table fits" "wait_for '6 wrist' && grep -q 'radius' '$tmp/screen'"
+T resize-window -t e2e -x 120 -y 40
+wait_for 'Limits' >/dev/null
+
+# --- quit with unsaved edits: asks; n stays
+T send-keys -t e2e q
+check "quit: asks about unsaved edits" "wait_for 'unsaved edits'"
+T send-keys -t e2e n
+check "quit n: still open" "wait_for 'not quitting' && wait_for 'Limits'"
+
+# --- save asks before overwriting the opened file
+T send-keys -t e2e s
+check "save: asks before overwriting" "wait_for 'overwrite'"
+T send-keys -t e2e y
+check "save: says where" "wait_for 'saved to $scn'"
+check "save: file has the edit" "grep -q '^radius = 0.08' '$scn'"
+check "save: comments kept" "grep -q '# deg, plantarflexion (study)' '$scn'"
+check "save: no longer modified" "wait_gone '\[modified\]'"
+
+# --- exports go to the current directory, named after the scenario
+T send-keys -t e2e g
+check "export gnuplot: status" "wait_for 'wrote gnuplot script'"
+check "export gnuplot: file" "[ -s '$tmp/sts63-fixed.gp' ]"
+T send-keys -t e2e c
+check "export csv: status" "wait_for 'wrote time series'"
+check "export csv: file" "head -n 1 '$tmp/sts63-fixed.csv' | grep -q '^t_s,'"
+
+# --- a few more keys: panes, joint selection, trace quantity, cursor, play
+T send-keys -t e2e Tab Up t t Right Right L
+check "keys: trace shows velocity" "wait_for 'velocity deg/s'"
+check "keys: cursor moved" "wait_for 't=[1-9][0-9.]* s'"
+T send-keys -t e2e ' '
+check "play: playing" "wait_for 'playing'"
+T send-keys -t e2e ' '
+check "pause: stopped" "wait_gone 'playing'"
+# wrist fixed leaves two driven joints: the run cannot start, the last good
+# result stays beside the error; undo makes it runnable again
+T send-keys -t e2e BTab BTab 6 m
+check "cannot run: error on the status line" "wait_for 'cannot run'"
+check "cannot run: last good result kept" "grep -q 'last good result' '$tmp/screen' && grep -q '6 wrist' '$tmp/screen'"
+T send-keys -t e2e u
+check "undo: runs again" "wait_for 'undone' && wait_gone 'cannot run'"
+check "undo: not modified" "wait_gone '\\[modified\\]'"
+
+# --- a mouse click on a joint row of the limit table selects that joint
+# (X10 mouse report: button 1 at column 41, row 6, 1-based, each plus 32)
+T send-keys -t e2e -l "$(printf '\033[M I&')"
+check "mouse: click selects joint 3" "wait_for 'joint hip 3/6'"
+
+# --- quit without edits: no question
+T send-keys -t e2e q
+check "quit: exits without asking" "wait_shell"
+check "quit: terminal sane" "tty_sane"
+
+# --- quit with unsaved edits and y discards them
+launch
+wait_for 'Limits' >/dev/null
+T send-keys -t e2e +
+wait_for '\[modified\]' >/dev/null
+T send-keys -t e2e q
+check "quit y: asks" "wait_for 'unsaved edits'"
+T send-keys -t e2e y
+check "quit y: exits" "wait_shell"
+check "quit y: file not touched" "grep -q '^radius = 0.08' '$scn'"
+check "quit y: terminal sane" "tty_sane"
+
+# --- SIGTERM restores the terminal
+launch
+wait_for 'Limits' >/dev/null
+i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
+check "SIGTERM: exits" "wait_shell"
+check "SIGTERM: terminal sane" "tty_sane"
+
+# --- Ctrl-C (SIGINT) too, mid-animation
+launch
+wait_for 'Limits' >/dev/null
+T send-keys -t e2e ' '
+sleep 0.2
+T send-keys -t e2e C-c
+check "Ctrl-C: exits" "wait_shell"
+check "Ctrl-C: terminal sane" "tty_sane"
+
+# --- NO_COLOR (any value): attributes only, no colours
+launch NO_COLOR=
+wait_for 'Limits' >/dev/null
+check "NO_COLOR: no colour codes" "! T capture-pane -p -e -t e2e | grep -q \"\$(printf '\\033')\\[\\([0-9]*;\\)*[34][0-7]m\""
+T send-keys -t e2e q
+check "NO_COLOR: quits" "wait_shell"
+
+[ "$fails" -eq 0 ] && echo "e2e_explorer: all passed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,739 @@
+/* test_session.c — the session layer: load/set/run/undo/redo/save/export,
+ * every scripted-session command, and scripts with their exit status.
+ * Runs with cwd = tests/ (presets at ../presets/). */
+#define _GNU_SOURCE
+#include <limits.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "evadyn.h"
+#include "session.h"
+
+#define FIXED "../presets/sts63-fixed.eva"
+#define COMPLIANT "../presets/sts63-compliant.eva"
+
+static char tmpdir[128];
+
+#define assert_double_equal(a, b, tol)                                                    \
+    do {                                                                                 \
+        double a_ = (a), b_ = (b);                                                       \
+        if (!(fabs(a_ - b_) <= (tol)))                                                   \
+            fail_msg("%s = %.17g, expected %.17g", #a, a_, b_);                          \
+    } while (0)
+
+static int setup_dir(void **state)
+{
+    (void)state;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/evadyn-test-session-XXXXXX");
+    return mkdtemp(tmpdir) ? 0 : -1;
+}
+
+static int teardown_dir(void **state)
+{
+    char cmd[PATH_MAX + 16];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void tmp_path(char *buf, size_t n, const char *name)
+{
+    assert_true(strlen(tmpdir) + strlen(name) + 2 <= n);
+    snprintf(buf, n, "%.127s/%.200s", tmpdir, name);
+}
+
+static eva_session *loaded(const char *path)
+{
+    eva_diag d;
+    eva_session *s = ses_new();
+    assert_non_null(s);
+    if (ses_load(s, path, &d) != 0)
+        fail_msg("cannot load %s: %s", path, d.msg);
+    return s;
+}
+
+/* Run a command, capture what it prints. Returns the command's status. */
+static int cmd(eva_session *s, const char *line, char **out, eva_diag *d)
+{
+    size_t len = 0;
+    FILE *mem;
+    int rc;
+    *out = NULL;
+    mem = open_memstream(out, &len);
+    assert_non_null(mem);
+    rc = ses_command(s, line, mem, d);
+    fclose(mem);
+    return rc;
+}
+
+/* Command that must succeed (status 0); returns its output (free it). */
+static char *ok(eva_session *s, const char *line)
+{
+    char *out;
+    eva_diag d;
+    int rc = cmd(s, line, &out, &d);
+    if (rc != 0)
+        fail_msg("'%s' returned %d: %s", line, rc, d.msg);
+    return out;
+}
+
+/* Command that must fail (-1); returns the diagnostic message. */
+static void fails(eva_session *s, const char *line, const char *msg_part)
+{
+    char *out;
+    eva_diag d;
+    int rc = cmd(s, line, &out, &d);
+    free(out);
+    if (rc != -1)
+        fail_msg("'%s' returned %d, expected -1", line, rc);
+    if (msg_part && !strstr(d.msg, msg_part))
+        fail_msg("'%s': message '%s' lacks '%s'", line, d.msg, msg_part);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    char *buf;
+    long n;
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    buf = malloc((size_t)n + 1);
+    assert_non_null(buf);
+    assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
+    buf[n] = '\0';
+    fclose(fp);
+    return buf;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    fclose(fp);
+}
+
+/* A copy of a preset in the temp dir, its model named by absolute path. */
+static void copy_preset(const char *preset, const char *name, char *out, size_t n)
+{
+    char model[PATH_MAX], set[PATH_MAX + 32];
+    eva_session *s = loaded(preset);
+    char *o;
+    assert_non_null(realpath("../presets/astronaut.sd", model));
+    snprintf(set, sizeof set, "set model.file %s", model);
+    free(ok(s, set));
+    tmp_path(out, n, name);
+    snprintf(set, sizeof set, "save %s", out);
+    o = ok(s, set);
+    free(o);
+    ses_free(s);
+}
+
+/* ---- load, set, undo, redo ------------------------------------------- */
+
+static void test_load(void **state)
+{
+    eva_session *s = ses_new();
+    eva_diag d;
+    (void)state;
+    assert_false(s->loaded);
+    assert_int_equal(ses_load(s, "no-such-file.eva", &d), -1);
+    assert_false(s->loaded);
+    assert_non_null(strstr(d.file, "no-such-file.eva"));
+    assert_int_equal(ses_load(s, FIXED, &d), 0);
+    assert_true(s->loaded);
+    assert_int_equal(s->scn.njoint, s->model.nq);
+    assert_true(s->scn.njoint >= 3);
+    assert_false(ses_dirty(s));
+    assert_false(ses_can_undo(s));
+    assert_false(ses_can_redo(s));
+    assert_false(s->have_result);
+    ses_free(s);
+}
+
+static void test_set_undo_exact(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_scenario *before = malloc(sizeof *before);
+    eva_diag d;
+    (void)state;
+    *before = s->scn;
+    assert_int_equal(ses_set(s, "trajectory.radius", "0.1", &d), 0);
+    assert_int_equal(ses_set(s, "joint.elbow.start", "110", &d), 0);
+    assert_double_equal(s->scn.traj.radius, 0.1, 0);
+    assert_true(ses_dirty(s));
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(ses_undo(s, &d), 0);
+    /* the exact value, byte for byte */
+    assert_memory_equal(&s->scn, before, sizeof *before);
+    assert_false(ses_dirty(s));
+    assert_int_equal(ses_undo(s, &d), -1);
+    assert_non_null(strstr(d.msg, "nothing to undo"));
+    /* redo re-applies both */
+    assert_int_equal(ses_redo(s, &d), 0);
+    assert_int_equal(ses_redo(s, &d), 0);
+    assert_double_equal(s->scn.traj.radius, 0.1, 0);
+    assert_double_equal(s->scn.joint[scn_find_joint(&s->scn, "elbow")].start, 110, 0);
+    assert_int_equal(ses_redo(s, &d), -1);
+    /* a new edit after undo drops the redo states */
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(ses_set(s, "trajectory.period", "12", &d), 0);
+    assert_false(ses_can_redo(s));
+    free(before);
+    ses_free(s);
+}
+
+static void test_set_error_changes_nothing(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_scenario *before = malloc(sizeof *before);
+    eva_diag d;
+    unsigned long gen = s->gen;
+    (void)state;
+    *before = s->scn;
+    assert_int_equal(ses_set(s, "trajectory.radius", "-1", &d), -1);
+    assert_int_equal(ses_set(s, "trajectory.radius", "abc", &d), -1);
+    assert_int_equal(ses_set(s, "no.such_key", "1", &d), -1);
+    assert_int_equal(ses_set(s, "joint.elbow.mode", "wobbly", &d), -1);
+    assert_int_equal(ses_set(s, "model.file", "no-such-model.sd", &d), -1);
+    assert_int_equal(ses_set(s, "model.endpoint", "nobody", &d), -1);
+    assert_memory_equal(&s->scn, before, sizeof *before);
+    assert_int_equal(s->gen, gen);
+    assert_false(ses_can_undo(s));
+    assert_false(ses_dirty(s));
+    free(before);
+    ses_free(s);
+}
+
+static void test_history_bound(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_diag d;
+    char v[32];
+    int i, undos = 0;
+    (void)state;
+    for (i = 1; i <= SES_HISTORY + 50; i++) {
+        snprintf(v, sizeof v, "%d", 5 + i);
+        assert_int_equal(ses_set(s, "trajectory.period", v, &d), 0);
+    }
+    while (ses_undo(s, &d) == 0)
+        undos++;
+    assert_int_equal(undos, SES_HISTORY - 1);
+    /* the oldest state kept is the one SES_HISTORY-1 edits back */
+    snprintf(v, sizeof v, "%d", 5 + 50 + 1);
+    assert_double_equal(s->scn.traj.period, atof(v), 0);
+    /* the loaded state was dropped, so nothing here is "as saved" */
+    assert_true(ses_dirty(s));
+    ses_free(s);
+}
+
+/* ---- runs --------------------------------------------------------------- */
+
+static double max_dist_from_start(const eva_result *r)
+{
+    double m = 0;
+    int k;
+    for (k = 0; k < r->n; k++) {
+        double dx = r->pose[k * 3] - r->pose[0], dy = r->pose[k * 3 + 1] - r->pose[1];
+        double dd = sqrt(dx * dx + dy * dy);
+        if (dd > m)
+            m = dd;
+    }
+    return m;
+}
+
+static void test_run_and_radius(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_diag d;
+    int k, i;
+    (void)state;
+    assert_int_equal(ses_run(s, &d), 0);
+    assert_int_equal(s->run_state, SES_RUN_OK);
+    assert_true(ses_result_current(s));
+    assert_true(s->res.n > 10);
+    assert_true(s->run_ms >= 0);
+    /* the hand goes round a circle: farthest from the start is a diameter */
+    assert_true(fabs(max_dist_from_start(&s->res) - 2 * s->scn.traj.radius) < 1e-6);
+    assert_int_equal(ses_set(s, "trajectory.radius", "0.05", &d), 0);
+    assert_false(ses_result_current(s));
+    assert_int_equal(ses_run(s, &d), 0);
+    assert_true(fabs(max_dist_from_start(&s->res) - 0.1) < 1e-6);
+    /* radius 0: the endpoint stays put and no joint moves */
+    assert_int_equal(ses_set(s, "trajectory.radius", "0", &d), 0);
+    assert_int_equal(ses_run(s, &d), 0);
+    assert_true(max_dist_from_start(&s->res) < 1e-9);
+    for (k = 0; k < s->res.n; k++)
+        for (i = 0; i < s->res.nq; i++)
+            assert_true(fabs(s->res.qd[k * s->res.nq + i]) < 1e-9);
+    ses_free(s);
+}
+
+static void test_run_failure_keeps_partial(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_diag d;
+    (void)state;
+    /* a 2 m circle is far beyond an arm's reach */
+    assert_int_equal(ses_set(s, "trajectory.radius", "1", &d), 0);
+    assert_int_equal(ses_run(s, &d), 1);
+    assert_int_equal(s->run_state, SES_RUN_FAILED);
+    assert_true(s->res.failed);
+    assert_true(s->have_result);
+    assert_true(ses_result_current(s));
+    assert_true(s->res.t[s->res.n - 1] < s->res.duration);
+    assert_non_null(strstr(d.msg, "simulation failed at t="));
+    /* ensure_run does not run again, it reports the same outcome */
+    {
+        unsigned long serial = s->res_serial;
+        assert_int_equal(ses_ensure_run(s, &d), 1);
+        assert_int_equal(s->res_serial, serial);
+    }
+    ses_free(s);
+}
+
+static void test_bad_input_keeps_last_good(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_diag d;
+    unsigned long serial;
+    double r0;
+    (void)state;
+    assert_int_equal(ses_run(s, &d), 0);
+    serial = s->res_serial;
+    r0 = s->res_scn.traj.radius;
+    /* two driven joints cannot make the hand follow a path */
+    assert_int_equal(ses_set(s, "joint.wrist.mode", "fixed", &d), 0);
+    assert_int_equal(ses_set(s, "trajectory.radius", "0.1", &d), 0);
+    assert_int_equal(ses_run(s, &d), -1);
+    assert_int_equal(s->run_state, SES_RUN_INPUT);
+    assert_true(s->run_err.msg[0] != '\0');
+    assert_true(s->have_result);
+    assert_int_equal(s->res_serial, serial);
+    assert_double_equal(s->res_scn.traj.radius, r0, 0);
+    assert_false(ses_result_current(s));
+    /* undoing the bad edit makes it runnable again */
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(ses_ensure_run(s, &d), 0);
+    ses_free(s);
+}
+
+static void test_compliant_runs(void **state)
+{
+    eva_session *s = loaded(COMPLIANT);
+    eva_diag d;
+    (void)state;
+    assert_int_equal(ses_run(s, &d), 0);
+    assert_true(s->res.compliant);
+    assert_int_equal(s->sum.nq, s->scn.njoint);
+    ses_free(s);
+}
+
+/* ---- save / load ----------------------------------------------------------- */
+
+static void test_save_load_roundtrip(void **state)
+{
+    char path[PATH_MAX], line[PATH_MAX + 16];
+    eva_session *s, *t;
+    eva_diag d;
+    char *text;
+    int i;
+    (void)state;
+    copy_preset(FIXED, "copy.eva", path, sizeof path);
+    s = loaded(path);
+    free(ok(s, "set trajectory.radius 0.12"));
+    free(ok(s, "set joint.elbow.start=115"));
+    free(ok(s, "set joint.hip.mode compliant"));
+    free(ok(s, "set joint.hip.stiffness 200"));
+    free(ok(s, "set joint.hip.damping 20"));
+    free(ok(s, "set joint.knee.torque_limits -80 80"));
+    free(ok(s, "set scenario.name \"round trip\""));
+    assert_true(ses_dirty(s));
+    assert_int_equal(ses_save(s, NULL, &d), 0);
+    assert_false(ses_dirty(s));
+    /* comments of the original file survive */
+    text = slurp(path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "# deg, plantarflexion (study)"));
+    free(text);
+    t = loaded(path);
+    for (i = 0; scn_key_list[i]; i++) {
+        const char *k = scn_key_list[i];
+        char a[EVA_LINE_MAX], b[EVA_LINE_MAX];
+        if (strstr(k, "NAME"))
+            continue;
+        assert_int_equal(scn_get(&s->scn, k, a, sizeof a), 0);
+        assert_int_equal(scn_get(&t->scn, k, b, sizeof b), 0);
+        assert_string_equal(a, b);
+    }
+    assert_int_equal(t->scn.njoint, s->scn.njoint);
+    for (i = 0; i < s->scn.njoint; i++) {
+        static const char *const jk[] = { "body", "start", "mode", "stiffness", "damping",
+                                          "rest", "angle_limits", "torque_limits" };
+        size_t k;
+        for (k = 0; k < sizeof jk / sizeof jk[0]; k++) {
+            char key[80], a[EVA_LINE_MAX], b[EVA_LINE_MAX];
+            snprintf(key, sizeof key, "joint.%s.%s", s->scn.joint[i].name, jk[k]);
+            assert_int_equal(scn_get(&s->scn, key, a, sizeof a), 0);
+            assert_int_equal(scn_get(&t->scn, key, b, sizeof b), 0);
+            assert_string_equal(a, b);
+        }
+    }
+    assert_string_equal(t->scn.name, "round trip");
+    /* "save FILE" writes a copy and keeps the session's own file */
+    free(ok(s, "set trajectory.period 11"));
+    tmp_path(line, sizeof line, "other.eva");
+    {
+        char c[PATH_MAX + 40];
+        snprintf(c, sizeof c, "save %s", line);
+        free(ok(s, c));
+    }
+    assert_true(ses_dirty(s));
+    assert_string_equal(s->path, path);
+    ses_free(t);
+    t = loaded(line);
+    assert_double_equal(t->scn.traj.period, 11, 0);
+    ses_free(t);
+    ses_free(s);
+}
+
+/* ---- commands ---------------------------------------------------------------- */
+
+static void test_commands(void **state)
+{
+    eva_session *s = ses_new();
+    char *out, path[PATH_MAX], line[PATH_MAX + 32];
+    char *text;
+    eva_diag d;
+    (void)state;
+    /* blank lines and comments */
+    out = ok(s, "");
+    assert_true(!out || !*out);
+    free(out);
+    free(ok(s, "   # a comment"));
+    free(ok(s, "\t"));
+    /* help lists every command */
+    out = ok(s, "help");
+    assert_non_null(strstr(out, "load FILE"));
+    assert_non_null(strstr(out, "gnuplot FILE"));
+    assert_non_null(strstr(out, "undo"));
+    free(out);
+    /* nothing loaded yet */
+    fails(s, "run", "no scenario loaded");
+    fails(s, "table", "no scenario loaded");
+    fails(s, "load", "needs a FILE");
+    fails(s, "load nowhere.eva", "cannot open");
+    free(ok(s, "load " FIXED "   # trailing comment"));
+    /* get / set */
+    out = ok(s, "get trajectory.radius");
+    assert_string_equal(out, "trajectory.radius = 0.15\n");
+    free(out);
+    free(ok(s, "set trajectory.radius 0.1"));
+    free(ok(s, "set trajectory.period=12"));
+    free(ok(s, "set trajectory.revolutions = 2"));
+    out = ok(s, "get trajectory.radius");
+    assert_string_equal(out, "trajectory.radius = 0.1\n");
+    free(out);
+    out = ok(s, "get trajectory.revolutions");
+    assert_string_equal(out, "trajectory.revolutions = 2\n");
+    free(out);
+    free(ok(s, "set joint.knee.torque_limits="));
+    out = ok(s, "get joint.knee.torque_limits");
+    assert_string_equal(out, "joint.knee.torque_limits = \n");
+    free(out);
+    fails(s, "set trajectory.radius", "needs a value");
+    fails(s, "set", "set needs KEY VALUE");
+    fails(s, "set trajectory.radius -3", "trajectory.radius");
+    fails(s, "get", "needs a KEY");
+    fails(s, "get no.such", "unknown key");
+    /* undo / redo */
+    free(ok(s, "undo"));
+    out = ok(s, "get joint.knee.torque_limits");
+    assert_string_equal(out, "joint.knee.torque_limits = \n");
+    free(out);
+    free(ok(s, "undo"));
+    free(ok(s, "undo"));
+    free(ok(s, "undo"));
+    fails(s, "undo", "nothing to undo");
+    free(ok(s, "redo"));
+    out = ok(s, "get trajectory.radius");
+    assert_string_equal(out, "trajectory.radius = 0.1\n");
+    free(out);
+    fails(s, "undo now", "takes no argument");
+    /* table runs first when needed */
+    assert_false(ses_result_current(s));
+    out = ok(s, "table");
+    assert_true(ses_result_current(s));
+    assert_non_null(strstr(out, "elbow"));
+    assert_non_null(strstr(out, "wrist"));
+    free(out);
+    /* run prints a status line */
+    out = ok(s, "run");
+    assert_true(strncmp(out, "run: ", 5) == 0);
+    free(out);
+    fails(s, "run fast", "takes no argument");
+    /* csv/json to standard output */
+    out = ok(s, "csv -");
+    assert_true(strncmp(out, "t_s,", 4) == 0);
+    free(out);
+    out = ok(s, "json -");
+    assert_non_null(strstr(out, "\"status\""));
+    free(out);
+    fails(s, "csv", "needs a FILE");
+    fails(s, "gnuplot -", "needs a FILE");
+    /* files */
+    tmp_path(path, sizeof path, "out.csv");
+    snprintf(line, sizeof line, "csv %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    assert_true(strncmp(text, "t_s,", 4) == 0);
+    free(text);
+    tmp_path(path, sizeof path, "out.json");
+    snprintf(line, sizeof line, "json %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "\"joints\""));
+    free(text);
+    tmp_path(path, sizeof path, "out.gp");
+    snprintf(line, sizeof line, "gnuplot %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "plot"));
+    free(text);
+    tmp_path(path, sizeof path, "out.mot");
+    snprintf(line, sizeof line, "mot %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    free(text);
+    tmp_path(path, sizeof path, "out.sto");
+    snprintf(line, sizeof line, "sto %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    free(text);
+    fails(s, "csv /no/such/dir/x.csv", NULL);
+    /* save */
+    tmp_path(path, sizeof path, "saved.eva");
+    snprintf(line, sizeof line, "save %s", path);
+    free(ok(s, line));
+    text = slurp(path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "radius = 0.1"));
+    free(text);
+    /* a copy saved in another directory still finds its model */
+    snprintf(line, sizeof line, "load %s", path);
+    free(ok(s, line));
+    out = ok(s, "run");
+    assert_true(strncmp(out, "run: ", 5) == 0);
+    free(out);
+    /* unknown */
+    fails(s, "frobnicate", "unknown command 'frobnicate'");
+    (void)d;
+    ses_free(s);
+}
+
+static void test_failure_command_status(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    char *out;
+    eva_diag d;
+    (void)state;
+    free(ok(s, "set trajectory.radius 1"));
+    assert_int_equal(cmd(s, "run", &out, &d), 1);
+    assert_true(strncmp(out, "run: failed", 11) == 0);
+    assert_non_null(strstr(d.msg, "simulation failed"));
+    free(out);
+    /* reports of the partial run are still written */
+    assert_int_equal(cmd(s, "json -", &out, &d), 1);
+    assert_non_null(strstr(out, "\"failed\""));
+    free(out);
+    /* a run that cannot start is an error */
+    free(ok(s, "set trajectory.radius 0.1"));
+    free(ok(s, "set joint.wrist.mode fixed"));
+    assert_int_equal(cmd(s, "table", &out, &d), -1);
+    free(out);
+    ses_free(s);
+}
+
+/* ---- scripts ------------------------------------------------------------------ */
+
+static int script(const char *text, char **out, char **err)
+{
+    char path[PATH_MAX];
+    size_t lo = 0, le = 0;
+    FILE *fo, *fe;
+    int rc;
+    tmp_path(path, sizeof path, "script.txt");
+    write_file(path, text);
+    fo = open_memstream(out, &lo);
+    fe = open_memstream(err, &le);
+    rc = ses_script(path, fo, fe);
+    fclose(fo);
+    fclose(fe);
+    return rc;
+}
+
+static void test_script_ok(void **state)
+{
+    char *out, *err;
+    (void)state;
+    assert_int_equal(script("# a scripted session\n"
+                            "load " FIXED "\n"
+                            "\n"
+                            "set trajectory.radius 0.05\n"
+                            "get trajectory.radius\n"
+                            "run\n"
+                            "table\n",
+                            &out, &err),
+                     0);
+    assert_non_null(strstr(out, "trajectory.radius = 0.05"));
+    assert_non_null(strstr(out, "run: "));
+    assert_string_equal(err, "");
+    free(out);
+    free(err);
+}
+
+static void test_script_error_line(void **state)
+{
+    char *out, *err, expect[PATH_MAX + 64];
+    (void)state;
+    assert_int_equal(script("load " FIXED "\n"
+                            "set trajectory.radius 0.1\n"
+                            "set trajectory.radius banana\n"
+                            "get trajectory.radius\n",
+                            &out, &err),
+                     EVA_EXIT_INPUT);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
+    assert_true(strncmp(err, expect, strlen(expect)) == 0);
+    assert_non_null(strstr(err, "trajectory.radius"));
+    /* stopped at the first error: line 4 did not run */
+    assert_null(strstr(out, "trajectory.radius ="));
+    free(out);
+    free(err);
+    /* an unknown command, and a command before any load */
+    assert_int_equal(script("\n# nothing yet\nrun\n", &out, &err), EVA_EXIT_INPUT);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: no scenario loaded", tmpdir);
+    assert_true(strncmp(err, expect, strlen(expect)) == 0);
+    free(out);
+    free(err);
+    /* a bad scenario file names both places */
+    {
+        char bad[256], text[300];
+        tmp_path(bad, sizeof bad, "bad.eva");
+        write_file(bad, "[scenario]\nname = x\n[trajectory]\nradius = -2\n");
+        snprintf(text, sizeof text, "load %s\n", bad);
+        assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
+        snprintf(expect, sizeof expect, "evadyn: %s/script.txt:1: %s", tmpdir, bad);
+        assert_true(strncmp(err, expect, strlen(expect)) == 0);
+        free(out);
+        free(err);
+    }
+    /* a run that cannot start stops the script */
+    assert_int_equal(script("load " FIXED "\nset joint.wrist.mode fixed\nrun\nget "
+                            "trajectory.radius\n",
+                            &out, &err),
+                     EVA_EXIT_INPUT);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
+    assert_true(strncmp(err, expect, strlen(expect)) == 0);
+    assert_null(strstr(out, "trajectory.radius ="));
+    free(out);
+    free(err);
+}
+
+static void test_script_sim_failure(void **state)
+{
+    char *out, *err, expect[PATH_MAX + 64];
+    (void)state;
+    /* a failed run is reported and the script goes on; status 3 at the end */
+    assert_int_equal(script("load " FIXED "\n"
+                            "set trajectory.radius 1\n"
+                            "run\n"
+                            "get trajectory.radius\n",
+                            &out, &err),
+                     EVA_EXIT_SIM);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: simulation failed at t=", tmpdir);
+    assert_true(strncmp(err, expect, strlen(expect)) == 0);
+    assert_non_null(strstr(out, "trajectory.radius = 1"));
+    free(out);
+    free(err);
+    /* when a later run succeeds, the status is 0 again */
+    assert_int_equal(script("load " FIXED "\n"
+                            "set trajectory.radius 1\n"
+                            "run\n"
+                            "undo\n"
+                            "run\n",
+                            &out, &err),
+                     EVA_EXIT_OK);
+    free(out);
+    free(err);
+}
+
+static void test_script_missing_file(void **state)
+{
+    char *out = NULL, *err = NULL;
+    size_t lo = 0, le = 0;
+    FILE *fo = open_memstream(&out, &lo), *fe = open_memstream(&err, &le);
+    (void)state;
+    assert_int_equal(ses_script("/no/such/script", fo, fe), EVA_EXIT_INPUT);
+    fclose(fo);
+    fclose(fe);
+    assert_true(strncmp(err, "evadyn: /no/such/script: ", 25) == 0);
+    free(out);
+    free(err);
+}
+
+static void test_script_long_line(void **state)
+{
+    char *text = malloc(EVA_LINE_MAX + 200), *out, *err, expect[PATH_MAX + 64];
+    (void)state;
+    strcpy(text, "load " FIXED "\nset scenario.name ");
+    memset(text + strlen(text), 'x', EVA_LINE_MAX + 10);
+    strcpy(text + strlen("load " FIXED "\nset scenario.name ") + EVA_LINE_MAX + 10, "\nrun\n");
+    assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:2: line is longer", tmpdir);
+    assert_true(strncmp(err, expect, strlen(expect)) == 0);
+    free(text);
+    free(out);
+    free(err);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_load),
+        cmocka_unit_test(test_set_undo_exact),
+        cmocka_unit_test(test_set_error_changes_nothing),
+        cmocka_unit_test(test_history_bound),
+        cmocka_unit_test(test_run_and_radius),
+        cmocka_unit_test(test_run_failure_keeps_partial),
+        cmocka_unit_test(test_bad_input_keeps_last_good),
+        cmocka_unit_test(test_compliant_runs),
+        cmocka_unit_test(test_save_load_roundtrip),
+        cmocka_unit_test(test_commands),
+        cmocka_unit_test(test_failure_command_status),
+        cmocka_unit_test(test_script_ok),
+        cmocka_unit_test(test_script_error_line),
+        cmocka_unit_test(test_script_sim_failure),
+        cmocka_unit_test(test_script_missing_file),
+        cmocka_unit_test(test_script_long_line),
+    };
+    return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
+}
