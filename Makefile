@@ -68,7 +68,7 @@ run: deps $(EVADYN)
 	./$(EVADYN) presets/sts63-compliant.eva
 
 test: deps $(EVADYN) $(TESTBINS)
-	@EVADYN=$(abspath $(EVADYN)) sh tests/run_tests.sh $(BUILD)/tests
+	@EVADYN=$(abspath $(EVADYN)) sh tests/run_tests.sh $(abspath $(BUILD)/tests)
 
 bench: deps $(EVADYN) $(BENCHBIN)
 	@$(BENCHBIN)
@@ -85,5 +85,58 @@ install: $(EVADYN)
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/evadyn $(DESTDIR)$(MANDIR)/evadyn.1
 	rm -rf $(DESTDIR)$(DATADIR)
+
+# ---- hostile input: sanitizers and fuzzing (issue #6) -------------------
+#   make sanitize   everything with ASan+UBSan in build-san/, whole test suite
+#   make fuzz       libFuzzer harnesses (clang) in build-fuzz/, each run for
+#                   FUZZ_SECONDS; crashes land in build-fuzz/crash-NAME-*
+.PHONY: sanitize-bins fuzz-bins
+SAN_BUILD    ?= build-san
+SAN_FLAGS     = -fsanitize=address,undefined -fno-omit-frame-pointer \
+                -fno-sanitize-recover=all
+SAN_ENV       = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 EVADYN_SANITIZE=1
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_NAMES    = sdfile scenario script
+FUZZ_MAXLEN_sdfile   = 4096
+FUZZ_MAXLEN_scenario = 4096
+FUZZ_MAXLEN_script   = 2048
+FUZZ_OPTS    ?=
+
+sanitize: deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) EVADYN=$(SAN_BUILD)/evadyn OPT=-O1 \
+	    EXTRA_CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)" sanitize-bins
+	@$(SAN_ENV) EVADYN=$(abspath $(SAN_BUILD)/evadyn) sh tests/run_tests.sh $(abspath $(SAN_BUILD)/tests)
+
+sanitize-bins: $(EVADYN) $(TESTBINS)
+
+fuzz:
+	@EVADYN_EXTRA_PKGS="clang libclang-rt-14-dev $(EVADYN_EXTRA_PKGS)" sh .ci/install-deps
+	@$(MAKE) --no-print-directory CC=$(FUZZ_CC) BUILD=$(FUZZ_BUILD) OPT=-O1 \
+	    EXTRA_CFLAGS="-fsanitize=fuzzer-no-link $(SAN_FLAGS)" fuzz-bins
+	@for n in $(FUZZ_NAMES); do \
+	    case $$n in sdfile) len=$(FUZZ_MAXLEN_sdfile);; scenario) len=$(FUZZ_MAXLEN_scenario);; \
+	        *) len=$(FUZZ_MAXLEN_script);; esac; \
+	    mkdir -p $(FUZZ_BUILD)/corpus-$$n; \
+	    echo "fuzz $$n: $(FUZZ_SECONDS) s, max_len $$len"; \
+	    $(FUZZ_BUILD)/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=$$len -timeout=20 \
+	        -rss_limit_mb=2048 -print_final_stats=1 -dict=fuzz/$$n.dict \
+	        -artifact_prefix=$(FUZZ_BUILD)/crash-$$n- $(FUZZ_OPTS) \
+	        $(FUZZ_BUILD)/corpus-$$n fuzz/corpus/$$n tests/fuzz-regress/$$n \
+	        2>$(FUZZ_BUILD)/fuzz-$$n.log || { tail -60 $(FUZZ_BUILD)/fuzz-$$n.log; \
+	        echo "fuzz $$n: FAILED; add the crash input to tests/fuzz-regress/$$n/"; exit 1; }; \
+	    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|cov:' \
+	        $(FUZZ_BUILD)/fuzz-$$n.log | tail -4; \
+	done
+
+fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz_%)
+
+$(BUILD)/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_targets.h $(BUILD)/libevadyn.a
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
+
+# The replay test shares the harnesses' entry points.
+$(BUILD)/tests/test_fuzz_regress: fuzz/fuzz_targets.h
 
 -include $(OBJS:.o=.d)

@@ -57,7 +57,8 @@ done
 check "json: status exceeded" "grep -q '\"status\": *\"exceeded\"' '$tmp/f.json'"
 check "json: 1001 samples" "grep -q '\"samples\": *1001' '$tmp/f.json'"
 check "json: no failure" "grep -q '\"failure\": *null' '$tmp/f.json'"
-check "json: hip has no torque data" "tr -d '\n' < '$tmp/f.json' | grep -q '\"name\": *\"hip\"[^}]*}[^]]*\"torque_limits\": *null'"
+check "json: hip has no torque data" "tr -d '\n' < '$tmp/f.json' | sed 's/\"name\"/\\
+&/g' | grep '\"name\": *\"hip\"' | grep -q '\"torque_limits\": *null'"
 check "json: balanced braces" "[ \$(tr -cd '{' < '$tmp/f.json' | wc -c) -eq \$(tr -cd '}' < '$tmp/f.json' | wc -c) ]"
 
 # --- --check: 1 when exceeded, 0 when within limits
