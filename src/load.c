@@ -128,6 +128,19 @@ int eva_default_scenario(const char *argv0, const char *name, char *buf, size_t 
     /* 4. the installed share/evadyn */
     if (try_dir(EVA_DATADIR, name, buf, n))
         return 0;
+    /* 5. share/evadyn beside the running binary's bin/, so that an install
+     * under another PREFIX still finds its presets */
+    {
+        char exe[EVA_PATH_MAX], pd[EVA_PATH_MAX + 32];
+        ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+        if (len > 0) {
+            exe[len] = '\0';
+            eva_dirname(exe, dir, sizeof dir);
+            snprintf(pd, sizeof pd, "%s/../share/evadyn", dir);
+            if (try_dir(pd, name, buf, n))
+                return 0;
+        }
+    }
     buf[0] = '\0';
     return -1;
 }
