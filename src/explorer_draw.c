@@ -4,6 +4,7 @@
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
+#include "kinematics.h"
 
 #include <curses.h>
 #include <math.h>
@@ -812,30 +813,18 @@ static void draw_trace(xp_state *st)
 
 /* ---- stick figure --------------------------------------------------------- */
 
-/* Forward kinematics over the model: joint point P and c.m. C of every body
- * for angles q (rad). theta_k = sum of pin angles up the chain;
- * P_k = C_parent + R(theta_parent) itj_k (ground: itj_k); C_k = P_k - R(theta_k) btj_k. */
+/* Joint point P and c.m. C of every body for angles q (rad), from the
+ * model's forward kinematics. */
 static void fk(const eva_model *m, const double *q, double P[][2], double C[][2])
 {
-    double th[EVA_MAX_BODIES];
+    kin_pos kp;
     int k;
+    kin_positions(m, q, &kp);
     for (k = 0; k < m->nbody; k++) {
-        const eva_body *b = &m->body[k];
-        double tp = b->parent >= 0 ? th[b->parent] : 0.0, c, s;
-        th[k] = tp + (b->joint == EVA_JOINT_PIN && b->q >= 0 ? q[b->q] : 0.0);
-        c = cos(tp);
-        s = sin(tp);
-        if (b->parent < 0) {
-            P[k][0] = b->itj[0];
-            P[k][1] = b->itj[1];
-        } else {
-            P[k][0] = C[b->parent][0] + c * b->itj[0] - s * b->itj[1];
-            P[k][1] = C[b->parent][1] + s * b->itj[0] + c * b->itj[1];
-        }
-        c = cos(th[k]);
-        s = sin(th[k]);
-        C[k][0] = P[k][0] - (c * b->btj[0] - s * b->btj[1]);
-        C[k][1] = P[k][1] - (s * b->btj[0] + c * b->btj[1]);
+        P[k][0] = kp.jp[k][0];
+        P[k][1] = kp.jp[k][1];
+        C[k][0] = kp.com[k][0];
+        C[k][1] = kp.com[k][1];
     }
 }
 

@@ -15,6 +15,7 @@
 
 #include "evadyn.h"
 #include "fileio.h"
+#include "kinematics.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
 
@@ -527,32 +528,10 @@ void report_sto(const eva_report_in *in, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* gnuplot                                                                 */
 
-/* Body positions of the planar tree for one configuration (kept here so the
- * report does not depend on the dynamics code; a handful of lines). */
-typedef struct {
-    double theta[EVA_MAX_BODIES];   /* rad, absolute body angle */
-    double com[EVA_MAX_BODIES][2];  /* m, body c.m. */
-    double jp[EVA_MAX_BODIES][2];   /* m, the body's inboard joint point */
-} fk_pos;
-
-static void fk(const eva_model *m, const eva_result *r, int k, fk_pos *p)
+/* Body positions at sample k of a run. */
+static void fk(const eva_model *m, const eva_result *r, int k, kin_pos *p)
 {
-    int b;
-    for (b = 0; b < m->nbody; b++) {
-        const eva_body *bd = &m->body[b];
-        int par = bd->parent;
-        double thp = par >= 0 ? p->theta[par] : 0.0;
-        double cx = par >= 0 ? p->com[par][0] : 0.0, cy = par >= 0 ? p->com[par][1] : 0.0;
-        double c = cos(thp), s = sin(thp), ct, st;
-        double q = (bd->q >= 0 && bd->q < r->nq) ? sample(r->q, r, k, bd->q) : 0.0;
-        p->theta[b] = thp + q;
-        p->jp[b][0] = cx + c * bd->itj[0] - s * bd->itj[1];
-        p->jp[b][1] = cy + s * bd->itj[0] + c * bd->itj[1];
-        ct = cos(p->theta[b]);
-        st = sin(p->theta[b]);
-        p->com[b][0] = p->jp[b][0] - (ct * bd->btj[0] - st * bd->btj[1]);
-        p->com[b][1] = p->jp[b][1] - (st * bd->btj[0] + ct * bd->btj[1]);
-    }
+    kin_positions(m, r->q + (size_t)k * (size_t)r->nq, p);
 }
 
 /* A gnuplot double-quoted string. */
@@ -863,7 +842,7 @@ static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
     int nsel = r->n < POSTURE_INSTANTS ? r->n : POSTURE_INSTANTS;
     int haschild[EVA_MAX_BODIES];
     int s, b, j;
-    fk_pos p;
+    kin_pos p;
 
     *ninst = nsel;
     memset(haschild, 0, sizeof haschild);
