@@ -94,8 +94,12 @@ uninstall:
 SAN_BUILD    ?= build-san
 SAN_FLAGS     = -fsanitize=address,undefined -fno-omit-frame-pointer \
                 -fno-sanitize-recover=all
-SAN_ENV       = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
-                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 EVADYN_SANITIZE=1
+# Reports go to files as well as changing the exit status (86), so that a
+# test that expects a failure status cannot hide one.
+SAN_LOG       = $(abspath $(SAN_BUILD))/san-report
+SAN_ENV       = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:exitcode=86:log_path=$(SAN_LOG) \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86:log_path=$(SAN_LOG) \
+                EVADYN_SANITIZE=1
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
@@ -108,7 +112,10 @@ FUZZ_OPTS    ?=
 sanitize: deps
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) EVADYN=$(SAN_BUILD)/evadyn OPT=-O1 \
 	    EXTRA_CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)" sanitize-bins
-	@$(SAN_ENV) EVADYN=$(abspath $(SAN_BUILD)/evadyn) sh tests/run_tests.sh $(abspath $(SAN_BUILD)/tests)
+	@rm -f $(SAN_LOG).*
+	@$(SAN_ENV) EVADYN=$(abspath $(SAN_BUILD)/evadyn) sh tests/run_tests.sh $(abspath $(SAN_BUILD)/tests); \
+	    rc=$$?; if ls $(SAN_LOG).* >/dev/null 2>&1; then cat $(SAN_LOG).*; \
+	    echo "sanitize: FAILED, sanitizer reports above ($(SAN_LOG).*)"; exit 1; fi; exit $$rc
 
 sanitize-bins: $(EVADYN) $(TESTBINS)
 
@@ -124,7 +131,7 @@ fuzz:
 	    $(FUZZ_BUILD)/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=$$len -timeout=20 \
 	        -rss_limit_mb=2048 -print_final_stats=1 -dict=fuzz/$$n.dict \
 	        -artifact_prefix=$(FUZZ_BUILD)/crash-$$n- $(FUZZ_OPTS) \
-	        $(FUZZ_BUILD)/corpus-$$n fuzz/corpus/$$n tests/fuzz-regress/$$n \
+	        $(FUZZ_BUILD)/corpus-$$n fuzz/corpus/$$n $$(ls -d tests/fuzz-regress/$$n 2>/dev/null) \
 	        2>$(FUZZ_BUILD)/fuzz-$$n.log || { tail -60 $(FUZZ_BUILD)/fuzz-$$n.log; \
 	        echo "fuzz $$n: FAILED; add the crash input to tests/fuzz-regress/$$n/"; exit 1; }; \
 	    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|cov:' \

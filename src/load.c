@@ -20,7 +20,7 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
      * model as they were (the session keeps going with them). */
     eva_model *nm = malloc(sizeof *nm);
     eva_scenario *ns = malloc(sizeof *ns);
-    char path[EVA_PATH_MAX];
+    char path[2 * EVA_PATH_MAX + 2];
     int rc = -1;
     if (!nm || !ns) {
         eva_diag_set(d, NULL, 0, 0, "out of memory");
@@ -34,6 +34,13 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
         goto out;
     }
     scn_model_path(ns, path, sizeof path);
+    if (strlen(path) >= EVA_PATH_MAX) {
+        /* Beside a deep scenario: refuse rather than read a truncated path. */
+        eva_diag_set(d, ns->path[0] ? ns->path : NULL, 0, 0,
+                     "key 'model.file': the model's path is longer than %d characters",
+                     EVA_PATH_MAX - 1);
+        goto out;
+    }
     if (sdfile_read(path, nm, d))
         goto out;
     if (scn_resolve(ns, nm, d))
@@ -55,6 +62,11 @@ int eva_load(const char *path, const char *const *sets, int nset, eva_scenario *
     int i;
     if (text_out)
         *text_out = NULL;
+    if (strlen(path) >= EVA_PATH_MAX) {
+        free(ns);
+        return eva_diag_set(d, NULL, 0, 0, "scenario path is longer than %d characters: %.60s...",
+                            EVA_PATH_MAX - 1, path);
+    }
     if (!ns)
         return eva_diag_set(d, path, 0, 0, "out of memory");
     if (scn_load(path, ns, &text, d))

@@ -284,14 +284,34 @@ void report_table(const eva_report_in *in, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* CSV                                                                     */
 
+/* sep, then NAME_suffix as one field: quoted (RFC 4180) when a joint name
+ * holds the separator or a double quote. */
+static void csv_name(FILE *out, char sep, const char *name, const char *suffix)
+{
+    fputc(sep, out);
+    if (!strchr(name, sep) && !strchr(name, '"')) {
+        fprintf(out, "%s_%s", name, suffix);
+        return;
+    }
+    fputc('"', out);
+    for (; *name; name++) {
+        if (*name == '"')
+            fputc('"', out);
+        fputc(*name, out);
+    }
+    fprintf(out, "_%s\"", suffix);
+}
+
 static void csv_header(const eva_report_in *in, FILE *out, char sep, int with_target)
 {
     int i;
     fprintf(out, "t_s");
     for (i = 0; i < njoints(in); i++) {
         const char *n = jname(in, i);
-        fprintf(out, "%c%s_angle_deg%c%s_velocity_degps%c%s_acceleration_degps2%c%s_torque_Nm",
-                sep, n, sep, n, sep, n, sep, n);
+        csv_name(out, sep, n, "angle_deg");
+        csv_name(out, sep, n, "velocity_degps");
+        csv_name(out, sep, n, "acceleration_degps2");
+        csv_name(out, sep, n, "torque_Nm");
     }
     fprintf(out, "%cendpoint_x_m%cendpoint_y_m%cendpoint_angle_deg", sep, sep, sep);
     if (with_target)
@@ -534,13 +554,15 @@ static void fk(const eva_model *m, const eva_result *r, int k, kin_pos *p)
     kin_positions(m, r->q + (size_t)k * (size_t)r->nq, p);
 }
 
-/* A gnuplot double-quoted string. */
+/* A gnuplot double-quoted string. A backquote is escaped too: gnuplot runs
+ * `...` as a shell command even inside double quotes, so a scenario name
+ * must not be able to put one there. */
 static void gp_str(FILE *out, const char *s)
 {
     const unsigned char *p = (const unsigned char *)s;
     fputc('"', out);
     for (; *p; p++) {
-        if (*p == '"' || *p == '\\')
+        if (*p == '"' || *p == '\\' || *p == '`')
             fputc('\\', out);
         fputc(*p < 0x20 ? ' ' : *p, out);
     }

@@ -31,7 +31,9 @@
  *   - mass must be >= 0 (a massless body is allowed).
  *   - A number is decimal: [+-] digits [. digits] [e [+-] digits], optionally
  *     followed by '?'; hex, nan and inf are rejected, as are values that
- *     overflow a double (underflow to zero is accepted).
+ *     overflow a double (underflow to zero is accepted) and magnitudes above
+ *     SD_VALUE_MAX, so that every sum and product of a model (total mass,
+ *     c.m., mass matrix) stays finite.
  *   - A bare '?' anywhere else (SD/FAST's "value given at run time") is
  *     rejected: evadyn needs a value.
  *   - `language = WORD` and `prefix = WORD` are accepted with no effect; the
@@ -270,6 +272,7 @@ typedef struct {
 } num;
 
 #define NUM_CAP 10 /* one more than the largest count any statement takes */
+#define SD_VALUE_MAX 1e12 /* largest magnitude of any number (SI units) */
 
 static int looks_numeric(const tok *t)
 {
@@ -352,6 +355,10 @@ static int parse_number(ctx *c, const tok *t, int allow_bare, num *out)
         return eva_diag_set(c->d, c->fname, t->line, t->col,
                             "number '%s' is out of range: every value must be a finite double",
                             show(s, t->len, buf));
+    if (fabs(v) > SD_VALUE_MAX)
+        return eva_diag_set(c->d, c->fname, t->line, t->col,
+                            "number '%s' is out of range: evadyn takes values up to %g in "
+                            "magnitude (SI units)", show(s, t->len, buf), SD_VALUE_MAX);
     out->v = v;
     return 0;
 }

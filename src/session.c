@@ -639,11 +639,17 @@ int ses_script(const char *path, FILE *out, FILE *err)
         size_t n = strlen(line);
         int rc;
         lineno++;
-        if (n > 0 && line[n - 1] != '\n' && !feof(fp)) {
+        if (n == 0 || (line[n - 1] != '\n' && !feof(fp))) {
+            /* fgets stops early only at a newline, the end or a full
+             * buffer: anything else is a NUL byte inside the line. */
             int c;
-            while ((c = fgetc(fp)) != EOF && c != '\n')
-                ;
-            eva_diag_set(&d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
+            if (n + 1 < sizeof line) {
+                eva_diag_set(&d, NULL, 0, 0, "line contains a NUL byte; expected text");
+            } else {
+                while ((c = fgetc(fp)) != EOF && c != '\n')
+                    ;
+                eva_diag_set(&d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
+            }
             script_msg(err, name, lineno, &d);
             status = EVA_EXIT_INPUT;
             break;

@@ -1,0 +1,884 @@
+/* fuzz_targets.h — the entry points shared by the libFuzzer harnesses
+ * (fuzz/fuzz_NAME.c) and the regression replay test
+ * (tests/test_fuzz_regress.c), so that a crashing input found by the fuzzer
+ * replays through exactly the same code in `make test`.
+ *
+ *   ft_init(root)     once: read the presets under root/presets, make a
+ *                     sandbox directory for the script target
+ *   ft_sdfile(...)    .sd text -> sdfile_parse; a model that parses must be
+ *                     sane, and a short kinematic run on it must end cleanly
+ *   ft_scenario(...)  .eva text, then NUL, then up to FT_MAX_SETS lines of
+ *                     "KEY=VALUE" (scn_set_assign) or "KEY VALUE" (scn_set);
+ *                     every formatted scenario must re-parse to equal values
+ *                     (and format to the same text again); resolved against
+ *                     the default astronaut, a short run must end cleanly
+ *   ft_script(...)    scripted-session lines (ses_command) against a session
+ *                     loaded from a sandbox copy of sts63-fixed.eva
+ *   ft_cleanup()      remove the sandbox
+ *
+ * Inputs are text up to the first NUL (files with a NUL never reach the
+ * parsers: eva_read_file rejects them). A violated invariant prints what
+ * went wrong and calls abort(): libFuzzer records the input as a crash, the
+ * replay test dies with it.
+ *
+ * The script target keeps the fuzzer off the real file system: every file a
+ * command names (load, save, csv, json, gnuplot, mot, sto, and the value of
+ * `set model.file`) is mapped to a fixed name inside the sandbox, which is
+ * reset before every input. Runs are budgeted (FT_MAX_RUNS per input, at most
+ * FT_MAX_SAMPLES samples, no integrated run with extreme stiffness or
+ * tolerances) so that the fuzzer spends its time on input handling rather
+ * than on long, valid simulations; the e2e tests cover those.
+ *
+ * Everything is static inline so that each harness compiles only what it
+ * uses without warnings.
+ */
+#ifndef EVA_FUZZ_TARGETS_H
+#define EVA_FUZZ_TARGETS_H
+
+#include <dirent.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "diag.h"
+#include "evadyn.h"
+#include "fileio.h"
+#include "model.h"
+#include "report.h"
+#include "scenario.h"
+#include "sdfile.h"
+#include "session.h"
+#include "sim.h"
+#include "summary.h"
+
+#define FT_MAX_SETS 8          /* scn_set calls per scenario input */
+#define FT_MAX_LINES 64        /* session commands per script input */
+#define FT_MAX_RUNS 2          /* simulations per script input */
+#define FT_MAX_SAMPLES 401L    /* samples a fuzzed run may ask for */
+#define FT_RUN_SAMPLES 64L     /* samples of the runs the parser targets try */
+
+typedef struct {
+    int ready;                 /* ft_init succeeded */
+    char root[EVA_PATH_MAX];   /* source tree (holds presets/) */
+    char box[EVA_PATH_MAX];    /* sandbox directory, "" when none */
+    char *model_text;          /* presets/astronaut.sd */
+    char *fixed_text;          /* presets/sts63-fixed.eva */
+    char *compliant_text;      /* presets/sts63-compliant.eva */
+    eva_model *astronaut;      /* parsed model_text */
+    FILE *devnull;             /* where reports go */
+} ft_global;
+
+static ft_global ft;
+
+/* A violated invariant: say what and where, then abort (a crash for
+ * libFuzzer, a failed test for the replay). */
+#define FT_REQUIRE(cond, ...)                                                     \
+    do {                                                                          \
+        if (!(cond)) {                                                            \
+            fprintf(stderr, "fuzz invariant failed at %s:%d: %s\n  ", __FILE__,   \
+                    __LINE__, #cond);                                             \
+            fprintf(stderr, __VA_ARGS__);                                         \
+            fputc('\n', stderr);                                                  \
+            abort();                                                              \
+        }                                                                         \
+    } while (0)
+
+/* ---- helpers ---------------------------------------------------------- */
+
+/* The input up to its first NUL, as a malloc'd C string; *used gets the
+ * bytes consumed including the NUL (size when there is none). */
+static inline char *ft_cstr(const uint8_t *data, size_t size, size_t *used)
+{
+    const uint8_t *nul = memchr(data, 0, size);
+    size_t n = nul ? (size_t)(nul - data) : size;
+    char *s = malloc(n + 1);
+    if (!s)
+        abort();
+    memcpy(s, data, n);
+    s[n] = '\0';
+    if (used)
+        *used = nul ? n + 1 : size;
+    return s;
+}
+
+static inline int ft_count_lines(const char *text)
+{
+    int n = 1;
+    for (; *text; text++)
+        n += *text == '\n';
+    return n;
+}
+
+/* A diagnostic from a failed reader: a message, a sane position. */
+static inline void ft_check_diag(const eva_diag *d, const char *fname, const char *text)
+{
+    FT_REQUIRE(d->msg[0] != '\0', "empty diagnostic message");
+    FT_REQUIRE(d->line >= 0 && d->col >= 0, "negative position %d:%d", d->line, d->col);
+    FT_REQUIRE(d->col <= EVA_LINE_MAX + 2, "column %d past the line limit", d->col);
+    FT_REQUIRE(memchr(d->msg, '\n', strlen(d->msg)) == NULL, "newline in message '%s'",
+               d->msg);
+    if (text) {
+        FT_REQUIRE(d->line <= ft_count_lines(text), "line %d past the end (%d lines): %s",
+                   d->line, ft_count_lines(text), d->msg);
+    }
+    if (fname && d->line > 0)
+        FT_REQUIRE(strcmp(d->file, fname) == 0, "diagnostic names '%s', expected '%s'",
+                   d->file, fname);
+}
+
+static inline int ft_finite2(const double v[2])
+{
+    return isfinite(v[0]) && isfinite(v[1]);
+}
+
+static inline void ft_check_model(const eva_model *m)
+{
+    int k, nq = 0;
+    FT_REQUIRE(m->nbody >= 1 && m->nbody <= EVA_MAX_BODIES, "nbody %d", m->nbody);
+    FT_REQUIRE(m->nq >= 1 && m->nq <= m->nbody, "nq %d of %d bodies", m->nq, m->nbody);
+    FT_REQUIRE(ft_finite2(m->gravity), "gravity not finite");
+    FT_REQUIRE(isfinite(m->total_mass) && m->total_mass >= 0.0, "total mass %g",
+               m->total_mass);
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        size_t len = strnlen(b->name, EVA_NAME_MAX);
+        FT_REQUIRE(len > 0 && len < EVA_NAME_MAX, "body %d: bad name", k);
+        FT_REQUIRE(b->parent >= -1 && b->parent < k, "body %d: parent %d", k, b->parent);
+        FT_REQUIRE(isfinite(b->mass) && b->mass >= 0.0, "body %s: mass %g", b->name,
+                   b->mass);
+        FT_REQUIRE(isfinite(b->izz) && b->izz >= 0.0, "body %s: izz %g", b->name, b->izz);
+        FT_REQUIRE(ft_finite2(b->btj) && ft_finite2(b->itj), "body %s: vector", b->name);
+        if (b->joint == EVA_JOINT_PIN) {
+            FT_REQUIRE(b->q == nq && m->q_body[nq] == k, "body %s: coordinate", b->name);
+            nq++;
+        } else {
+            FT_REQUIRE(b->q == -1, "weld body %s has a coordinate", b->name);
+        }
+    }
+    FT_REQUIRE(nq == m->nq, "pins %d, nq %d", nq, m->nq);
+}
+
+/* The checks every scenario value must pass (a file could hold it). */
+static inline void ft_check_scenario(const eva_scenario *s)
+{
+    int i;
+    FT_REQUIRE(s->njoint >= 0 && s->njoint <= EVA_MAX_BODIES, "njoint %d", s->njoint);
+    FT_REQUIRE(memchr(s->name, 0, sizeof s->name) && memchr(s->model_file, 0,
+               sizeof s->model_file) && memchr(s->endpoint, 0, sizeof s->endpoint),
+               "unterminated text");
+    FT_REQUIRE(isfinite(s->traj.radius) && s->traj.radius >= 0, "radius %g", s->traj.radius);
+    FT_REQUIRE(isfinite(s->traj.period) && s->traj.period > 0, "period %g", s->traj.period);
+    FT_REQUIRE(isfinite(s->traj.revolutions) && s->traj.revolutions > 0, "revolutions %g",
+               s->traj.revolutions);
+    FT_REQUIRE(isfinite(s->traj.center_angle) && isfinite(s->traj.ramp) &&
+               s->traj.ramp >= 0, "center_angle/ramp");
+    FT_REQUIRE(isfinite(s->step) && s->step > 0, "step %g", s->step);
+    FT_REQUIRE(s->rtol > 0 && s->rtol < 1 && isfinite(s->atol) && s->atol > 0, "tolerances");
+    for (i = 0; i < s->njoint; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        FT_REQUIRE(memchr(j->name, 0, sizeof j->name) && memchr(j->body, 0, sizeof j->body),
+                   "joint %d: unterminated name", i);
+        FT_REQUIRE(j->name[0], "joint %d: empty name", i);
+        FT_REQUIRE(isfinite(j->start) && fabs(j->start) <= 360, "joint %s: start", j->name);
+        FT_REQUIRE(isfinite(j->stiffness) && j->stiffness >= 0 && isfinite(j->damping) &&
+                   j->damping >= 0, "joint %s: stiffness/damping", j->name);
+        FT_REQUIRE(!j->has_rest || (isfinite(j->rest) && fabs(j->rest) <= 360),
+                   "joint %s: rest", j->name);
+        FT_REQUIRE(!j->has_angle_limits || (ft_finite2(j->angle_limits) &&
+                   j->angle_limits[0] <= j->angle_limits[1]), "joint %s: angle limits",
+                   j->name);
+        FT_REQUIRE(!j->has_torque_limits || (ft_finite2(j->torque_limits) &&
+                   j->torque_limits[0] <= j->torque_limits[1]), "joint %s: torque limits",
+                   j->name);
+    }
+}
+
+/* Same values (paths and line numbers aside); implicit joints (added by
+ * scn_resolve, never saved) are left out of a when skip_implicit. Returns
+ * NULL when equal, else what differs. */
+static inline const char *ft_scn_diff(const eva_scenario *a, const eva_scenario *b,
+                                      int skip_implicit)
+{
+    int i, na = 0;
+    if (strcmp(a->name, b->name) != 0)
+        return "scenario.name";
+    if (strcmp(a->model_file, b->model_file) != 0)
+        return "model.file";
+    if (strcmp(a->endpoint, b->endpoint) != 0)
+        return "model.endpoint";
+    if (a->bilateral != b->bilateral)
+        return "model.bilateral";
+    if (a->traj.shape != b->traj.shape || a->traj.radius != b->traj.radius ||
+        a->traj.period != b->traj.period || a->traj.revolutions != b->traj.revolutions ||
+        a->traj.direction != b->traj.direction ||
+        a->traj.center_angle != b->traj.center_angle || a->traj.ramp != b->traj.ramp)
+        return "trajectory";
+    if (a->step != b->step || a->rtol != b->rtol || a->atol != b->atol)
+        return "output/solver";
+    for (i = 0; i < a->njoint; i++) {
+        const eva_joint_cfg *x = &a->joint[i], *y;
+        int k;
+        if (skip_implicit && x->implicit)
+            continue;
+        na++;
+        k = scn_find_joint(b, x->name);
+        if (k < 0)
+            return "a joint is missing";
+        y = &b->joint[k];
+        if (strcmp(x->body, y->body) != 0 || x->start != y->start || x->mode != y->mode ||
+            x->stiffness != y->stiffness || x->damping != y->damping ||
+            x->has_rest != y->has_rest || (x->has_rest && x->rest != y->rest) ||
+            x->has_angle_limits != y->has_angle_limits ||
+            (x->has_angle_limits && (x->angle_limits[0] != y->angle_limits[0] ||
+                                     x->angle_limits[1] != y->angle_limits[1])) ||
+            x->has_torque_limits != y->has_torque_limits ||
+            (x->has_torque_limits && (x->torque_limits[0] != y->torque_limits[0] ||
+                                      x->torque_limits[1] != y->torque_limits[1])))
+            return "joint values";
+    }
+    for (i = 0; i < b->njoint; i++)
+        if (b->joint[i].implicit)
+            return "implicit joint in a parsed scenario";
+    if (na != b->njoint)
+        return "joint count";
+    return NULL;
+}
+
+/* Fields of a CSV line (RFC 4180 quotes). */
+static inline int ft_csv_fields(const char *line)
+{
+    int n = 1, quoted = 0;
+    for (; *line && *line != '\n'; line++) {
+        if (*line == '"')
+            quoted = !quoted;
+        else if (*line == ',' && !quoted)
+            n++;
+    }
+    return n;
+}
+
+/* No text of the scenario may escape its field: the CSV header has its
+ * columns, and no gnuplot command holds a bare backquote (gnuplot runs
+ * `...` as a shell command, even inside double quotes). */
+static inline void ft_check_reports(const eva_report_in *in)
+{
+    char *buf = NULL, *line;
+    size_t len = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    int want = 1 + 4 * in->model->nq + 3;
+    if (!mem)
+        abort();
+    report_csv(in, mem);
+    fclose(mem);
+    FT_REQUIRE(ft_csv_fields(buf) == want, "CSV header has %d fields, expected %d: %.200s",
+               ft_csv_fields(buf), want, buf);
+    free(buf);
+    buf = NULL;
+    mem = open_memstream(&buf, &len);
+    if (!mem)
+        abort();
+    report_gnuplot(in, "fuzz.gp", mem);
+    fclose(mem);
+    for (line = buf; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
+        const char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '#')
+            continue;
+        for (; *p && *p != '\n'; p++) {
+            const char *q = p;
+            while (q > line && q[-1] == '\\')
+                q--;
+            FT_REQUIRE(*p != '`' || (p - q) % 2 == 1,
+                       "bare backquote in a gnuplot command: %.120s", line);
+        }
+    }
+    free(buf);
+}
+
+/* A result as sim_run leaves it, and the reports on it. */
+static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
+                                   const eva_result *r, long want_n)
+{
+    eva_summary *sum = malloc(sizeof *sum);
+    eva_report_in in;
+    int i;
+    if (!sum)
+        abort();
+    FT_REQUIRE(r->n >= 0 && r->n <= r->cap && r->nq == m->nq, "n %d cap %d", r->n, r->cap);
+    if (!r->failed)
+        FT_REQUIRE(r->n == want_n, "complete run with %d of %ld samples", r->n, want_n);
+    else
+        FT_REQUIRE(r->fail_reason[0] && r->fail_joint >= -1 && r->fail_joint < m->nq,
+                   "failure record");
+    for (i = 1; i < r->n; i++)
+        FT_REQUIRE(r->t[i] > r->t[i - 1], "sample times not increasing at %d", i);
+    sum_compute(s, r, sum);
+    in.model = m;
+    in.scn = s;
+    in.res = r;
+    in.sum = sum;
+    report_table(&in, ft.devnull);
+    report_json(&in, ft.devnull);
+    report_mot(&in, ft.devnull);
+    report_sto(&in, ft.devnull);
+    ft_check_reports(&in);
+    free(sum);
+}
+
+/* A short run when the scenario is cheap: kinematic (exactly three driven
+ * joints, nothing compliant) and at most FT_RUN_SAMPLES samples. */
+static inline void ft_short_run(const eva_model *m, const eva_scenario *s)
+{
+    eva_result r;
+    eva_diag d;
+    long n;
+    int i, nd = 0, nc = 0, rc;
+    eva_diag_clear(&d);
+    if (sim_check(m, s, &d) != 0) {
+        ft_check_diag(&d, NULL, NULL);
+        return;
+    }
+    for (i = 0; i < s->njoint; i++) {
+        nd += s->joint[i].mode == EVA_MODE_DRIVEN;
+        nc += s->joint[i].mode == EVA_MODE_COMPLIANT;
+    }
+    n = sim_sample_count(s, NULL, &d);
+    if (n < 0 || n > FT_RUN_SAMPLES || nc > 0 || nd != 3)
+        return;
+    sim_result_init(&r);
+    rc = sim_run(m, s, &r, &d);
+    FT_REQUIRE(rc >= 0, "sim_run refused a checked scenario: %s", d.msg);
+    ft_check_result(m, s, &r, n);
+    sim_result_free(&r);
+}
+
+/* ---- set-up ----------------------------------------------------------- */
+
+static inline int ft_write(const char *dir, const char *name, const char *text)
+{
+    char path[EVA_PATH_MAX * 2];
+    FILE *fp;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    fp = fopen(path, "w");
+    if (!fp)
+        return -1;
+    fputs(text, fp);
+    return fclose(fp);
+}
+
+/* Empty the sandbox. */
+static inline void ft_box_clear(void)
+{
+    DIR *dir;
+    struct dirent *e;
+    if (!ft.box[0] || !(dir = opendir(ft.box)))
+        return;
+    while ((e = readdir(dir))) {
+        char path[EVA_PATH_MAX * 2];
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", ft.box, e->d_name);
+        unlink(path);
+    }
+    closedir(dir);
+}
+
+/* The sandbox as every script input starts (whatever the last input
+ * saved over them): the presets as a.eva (fixed) and b.eva (compliant)
+ * beside astronaut.sd, and a malformed bad.sd. */
+static inline void ft_box_reset(void)
+{
+    ft_box_clear();
+    if (ft_write(ft.box, "a.eva", ft.fixed_text) || ft_write(ft.box, "b.eva", ft.compliant_text) ||
+        ft_write(ft.box, "astronaut.sd", ft.model_text) ||
+        ft_write(ft.box, "bad.sd", "body = upperarm inb = $ground joint = slider\n"))
+        FT_REQUIRE(0, "cannot write the sandbox %s", ft.box);
+}
+
+static inline void ft_cleanup(void)
+{
+    if (ft.box[0]) {
+        ft_box_clear();
+        rmdir(ft.box);
+        ft.box[0] = '\0';
+    }
+    free(ft.model_text);
+    free(ft.fixed_text);
+    free(ft.compliant_text);
+    free(ft.astronaut);
+    if (ft.devnull)
+        fclose(ft.devnull);
+    memset(&ft, 0, sizeof ft);
+}
+
+/* Read the presets under root and make the sandbox. Returns 0, or -1 with a
+ * message on stderr. */
+static inline int ft_init(const char *root)
+{
+    char path[EVA_PATH_MAX + 64];
+    eva_diag d;
+    const char *tmp = getenv("TMPDIR");
+    struct stat st;
+    if (ft.ready)
+        return 0;
+    memset(&ft, 0, sizeof ft);
+    snprintf(ft.root, sizeof ft.root, "%s", root && *root ? root : ".");
+    eva_diag_clear(&d);
+    snprintf(path, sizeof path, "%s/presets/astronaut.sd", ft.root);
+    ft.model_text = eva_read_file(path, &d);
+    snprintf(path, sizeof path, "%s/presets/sts63-fixed.eva", ft.root);
+    ft.fixed_text = ft.model_text ? eva_read_file(path, &d) : NULL;
+    snprintf(path, sizeof path, "%s/presets/sts63-compliant.eva", ft.root);
+    ft.compliant_text = ft.fixed_text ? eva_read_file(path, &d) : NULL;
+    ft.astronaut = malloc(sizeof *ft.astronaut);
+    ft.devnull = fopen("/dev/null", "w");
+    if (!ft.compliant_text || !ft.astronaut || !ft.devnull ||
+        sdfile_parse(ft.model_text, "astronaut.sd", ft.astronaut, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        fprintf(stderr, "fuzz: cannot set up from %s (set EVADYN_SRCDIR to the source tree)\n",
+                ft.root);
+        ft_cleanup();
+        return -1;
+    }
+    /* tmpfs when there is one: the atomic writes fsync. */
+    if (!tmp || !*tmp)
+        tmp = stat("/dev/shm", &st) == 0 && S_ISDIR(st.st_mode) && access("/dev/shm", W_OK) == 0
+                  ? "/dev/shm"
+                  : "/tmp";
+    snprintf(ft.box, sizeof ft.box, "%s/evadyn-fuzz-XXXXXX", tmp);
+    if (!mkdtemp(ft.box)) {
+        fprintf(stderr, "fuzz: cannot make a sandbox under %s\n", tmp);
+        ft.box[0] = '\0';
+        ft_cleanup();
+        return -1;
+    }
+    ft.ready = 1;
+    return 0;
+}
+
+/* ---- target: .sd files ------------------------------------------------ */
+
+static inline int ft_sdfile(const uint8_t *data, size_t size)
+{
+    char *text = ft_cstr(data, size, NULL);
+    eva_model *m = malloc(sizeof *m);
+    eva_scenario *s = malloc(sizeof *s);
+    eva_diag d;
+    if (!m || !s)
+        abort();
+    eva_diag_clear(&d);
+    if (sdfile_parse(text, "fuzz.sd", m, &d) != 0) {
+        ft_check_diag(&d, "fuzz.sd", text);
+    } else {
+        int i, k;
+        ft_check_model(m);
+        eva_model_print(m, ft.devnull);
+        /* The last body follows a small, quick circle on the last three
+         * pins; the other pins are fixed at 0. */
+        scn_defaults(s);
+        snprintf(s->name, sizeof s->name, "fuzz");
+        snprintf(s->model_file, sizeof s->model_file, "fuzz.sd");
+        snprintf(s->endpoint, sizeof s->endpoint, "%s", m->body[m->nbody - 1].name);
+        s->traj.radius = 0.01;
+        s->traj.period = 1.0;
+        s->step = 0.125;
+        for (i = m->nq - 3 < 0 ? 0 : m->nq - 3; i < m->nq; i++) {
+            eva_joint_cfg *j = &s->joint[s->njoint++];
+            k = m->q_body[i];
+            memset(j, 0, sizeof *j);
+            snprintf(j->name, sizeof j->name, "%s", m->body[k].name);
+            snprintf(j->body, sizeof j->body, "%s", m->body[k].name);
+            j->q = -1;
+            j->mode = EVA_MODE_DRIVEN;
+            j->start = 10.0 * (i % 3 + 1);
+        }
+        if (scn_resolve(s, m, &d) != 0) {
+            ft_check_diag(&d, NULL, NULL);
+        } else {
+            FT_REQUIRE(s->njoint == m->nq, "resolved %d joints of %d", s->njoint, m->nq);
+            ft_short_run(m, s);
+        }
+    }
+    free(s);
+    free(m);
+    free(text);
+    return 0;
+}
+
+/* ---- target: .eva files and --set ------------------------------------- */
+
+/* Format s (clean, or keeping orig's layout), re-parse, compare; then format
+ * the re-parsed scenario against that text: it must come back unchanged. */
+static inline void ft_round_trip(const eva_scenario *s, const char *orig)
+{
+    eva_scenario *b = malloc(sizeof *b);
+    eva_diag d;
+    char *out, *again;
+    const char *diff;
+    if (!b)
+        abort();
+    out = scn_format(s, orig);
+    FT_REQUIRE(out != NULL, "scn_format returned NULL");
+    eva_diag_clear(&d);
+    if (scn_parse(out, "formatted.eva", b, &d) != 0) {
+        fprintf(stderr, "---- formatted scenario (%s) ----\n%s---- end ----\n",
+                orig ? "keeping the layout" : "clean", out);
+        FT_REQUIRE(0, "formatted scenario does not re-parse: %s:%d:%d: %s", d.file, d.line,
+                   d.col, d.msg);
+    }
+    diff = ft_scn_diff(s, b, 0);
+    if (diff)
+        fprintf(stderr, "---- formatted scenario ----\n%s---- end ----\n", out);
+    FT_REQUIRE(diff == NULL, "re-parsed scenario differs (%s)", diff);
+    again = scn_format(b, out);
+    FT_REQUIRE(again != NULL, "scn_format returned NULL");
+    if (strcmp(again, out) != 0)
+        fprintf(stderr, "---- first ----\n%s---- second ----\n%s---- end ----\n", out, again);
+    FT_REQUIRE(strcmp(again, out) == 0, "formatting is not stable (%s)",
+               orig ? "keeping the layout" : "clean");
+    free(again);
+    free(out);
+    free(b);
+}
+
+/* Every key reads back with scn_get and sets again to the same value. */
+static inline void ft_get_set(const eva_scenario *s)
+{
+    eva_scenario *t = malloc(sizeof *t);
+    char key[EVA_NAME_MAX + 40], v[EVA_PATH_MAX + 8];
+    eva_diag d;
+    int i, k;
+    if (!t)
+        abort();
+    *t = *s;
+    for (k = 0; scn_key_list[k]; k++) {
+        const char *pat = scn_key_list[k];
+        int joint = strncmp(pat, "joint.NAME.", 11) == 0;
+        for (i = 0; i < (joint ? s->njoint : 1); i++) {
+            if (joint)
+                snprintf(key, sizeof key, "joint.%s.%s", s->joint[i].name, pat + 11);
+            else
+                snprintf(key, sizeof key, "%s", pat);
+            FT_REQUIRE(scn_get(s, key, v, sizeof v) == 0, "scn_get(%s) failed", key);
+            FT_REQUIRE(scn_set(t, key, v, &d) == 0, "scn_set(%s, '%s') of its own value: %s",
+                       key, v, d.msg);
+        }
+    }
+    FT_REQUIRE(ft_scn_diff(s, t, 0) == NULL, "get/set changed %s", ft_scn_diff(s, t, 0));
+    free(t);
+}
+
+static inline int ft_scenario(const uint8_t *data, size_t size)
+{
+    size_t used;
+    char *text = ft_cstr(data, size, &used);
+    char *tail = ft_cstr(data + used, size - used, NULL);
+    eva_scenario *s = malloc(sizeof *s), *r = malloc(sizeof *r);
+    eva_diag d;
+    char *line, *next;
+    int nops = 0, changed = 0;
+    if (!s || !r)
+        abort();
+    if (!memchr(data, 0, size)) { /* no tail: no edits */
+        free(tail);
+        tail = NULL;
+    }
+    eva_diag_clear(&d);
+    if (scn_parse(text, "fuzz.eva", s, &d) != 0) {
+        ft_check_diag(&d, "fuzz.eva", text);
+        goto out;
+    }
+    ft_check_scenario(s);
+    ft_round_trip(s, NULL);
+    ft_round_trip(s, text);
+    /* The tail: one edit a line. */
+    for (line = tail; line && nops < FT_MAX_SETS; line = next, nops++) {
+        int rc;
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        *r = *s;
+        if (strchr(line, '=')) {
+            rc = scn_set_assign(s, line, &d);
+        } else {
+            char *val = strchr(line, ' ');
+            if (val)
+                *val++ = '\0';
+            rc = scn_set(s, line, val, &d);
+        }
+        if (rc != 0) {
+            ft_check_diag(&d, NULL, NULL);
+            FT_REQUIRE(ft_scn_diff(r, s, 0) == NULL, "a failed set changed the scenario");
+        } else {
+            changed = 1;
+        }
+        ft_check_scenario(s);
+    }
+    if (changed) {
+        ft_round_trip(s, NULL);
+        ft_round_trip(s, text);
+    }
+    ft_get_set(s);
+    /* Resolved against the default astronaut. */
+    *r = *s;
+    if (scn_resolve(r, ft.astronaut, &d) != 0) {
+        ft_check_diag(&d, NULL, NULL);
+    } else {
+        int i;
+        FT_REQUIRE(r->njoint == ft.astronaut->nq, "resolved %d joints", r->njoint);
+        for (i = 0; i < r->njoint; i++)
+            FT_REQUIRE(r->joint[i].q == i, "joint %d has coordinate %d", i, r->joint[i].q);
+        ft_short_run(ft.astronaut, r);
+    }
+out:
+    free(r);
+    free(s);
+    free(tail);
+    free(text);
+    return 0;
+}
+
+/* ---- target: scripted sessions ---------------------------------------- */
+
+static inline uint32_t ft_hash(const char *s)
+{
+    uint32_t h = 2166136261u;
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
+}
+
+/* Same tokenising as ses_command. */
+static inline char *ft_trim(char *p)
+{
+    char *e;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    e = p + strlen(p);
+    while (e > p && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
+        *--e = '\0';
+    return p;
+}
+
+static inline void ft_strip_comment(char *p)
+{
+    char *q;
+    for (q = p; *q; q++)
+        if (*q == '#' && (q == p || q[-1] == ' ' || q[-1] == '\t')) {
+            *q = '\0';
+            return;
+        }
+}
+
+static inline char *ft_unquote(char *p)
+{
+    size_t n = strlen(p);
+    if (n >= 2 && (p[0] == '"' || p[0] == '\'') && p[n - 1] == p[0]) {
+        p[n - 1] = '\0';
+        return p + 1;
+    }
+    return p;
+}
+
+/* A sandbox file for a name the input gave: words in the name pick the
+ * obvious file, anything else hashes onto the list. */
+static inline void ft_map(const char *arg, const char *const *names, int n, char *out,
+                          size_t len)
+{
+    const char *pick = names[ft_hash(arg) % (uint32_t)n];
+    if (strstr(arg, "compliant"))
+        pick = "b.eva";
+    else if (strstr(arg, "fixed"))
+        pick = "a.eva";
+    else if (strstr(arg, "astronaut"))
+        pick = "astronaut.sd";
+    snprintf(out, len, "%s/%s", ft.box, pick);
+}
+
+/* Would this command run a simulation, and may it? */
+static inline int ft_run_allowed(const eva_session *s, const char *cmd, int *runs)
+{
+    eva_diag d;
+    long n;
+    int i;
+    if (!s->loaded)
+        return 1; /* fails at once: nothing loaded */
+    if (strcmp(cmd, "run") != 0 && s->run_state != SES_RUN_NONE && s->run_gen == s->gen)
+        return 1; /* the last result (or failure) is reused */
+    eva_diag_clear(&d);
+    n = sim_sample_count(&s->scn, NULL, &d);
+    if (n < 0)
+        return 1; /* refused before any work */
+    if (*runs >= FT_MAX_RUNS || n > FT_MAX_SAMPLES)
+        return 0;
+    for (i = 0; i < s->scn.njoint; i++) {
+        const eva_joint_cfg *j = &s->scn.joint[i];
+        if (j->mode == EVA_MODE_COMPLIANT && (j->stiffness > 1e6 || j->damping > 1e6))
+            return 0;
+    }
+    if (s->scn.rtol < 1e-10 || s->scn.atol < 1e-12)
+        return 0;
+    (*runs)++;
+    return 1;
+}
+
+/* Rewrite one input line for the sandbox into out. Returns 0 to skip the
+ * line, 1 to run out. *saved gets the file a save command writes ("" when
+ * not a save). */
+static inline int ft_script_line(const eva_session *s, const char *line, char *out, size_t n,
+                                 int *runs, char *saved, size_t sn)
+{
+    static const char *const loads[] = {"a.eva", "b.eva", "s0.eva", "s1.eva", "none.eva",
+                                        "astronaut.sd", "bad.sd", "nodir/x.eva"};
+    static const char *const saves[] = {"s0.eva", "s1.eva", "a.eva", "nodir/x.eva"};
+    static const char *const models[] = {"astronaut.sd", "bad.sd", "none.sd", "a.eva"};
+    static const char *const exports[] = {"csv", "json", "gnuplot", "mot", "sto"};
+    char buf[EVA_LINE_MAX + 1], *p, *cmd, *rest, *arg, path[EVA_PATH_MAX * 2];
+    size_t i;
+    saved[0] = '\0';
+    snprintf(out, n, "%s", line);
+    if (strlen(line) > EVA_LINE_MAX)
+        return 1; /* refused as too long */
+    snprintf(buf, sizeof buf, "%s", line);
+    ft_strip_comment(buf);
+    p = ft_trim(buf);
+    if (!*p)
+        return 1;
+    cmd = p;
+    while (*p && *p != ' ' && *p != '\t')
+        p++;
+    if (*p)
+        *p++ = '\0';
+    rest = ft_trim(p);
+    if (strcmp(cmd, "set") == 0) {
+        char *val = rest;
+        while (*val && *val != ' ' && *val != '\t' && *val != '=')
+            val++;
+        if ((size_t)(val - rest) != strlen("model.file") ||
+            strncmp(rest, "model.file", (size_t)(val - rest)) != 0)
+            return 1;
+        while (*val == ' ' || *val == '\t')
+            val++;
+        if (*val == '=')
+            val++;
+        else if (!*val)
+            return 1; /* "needs a value" */
+        val = ft_unquote(ft_trim(val));
+        if (!*val)
+            return 1; /* empty model file: refused */
+        ft_map(val, models, 4, path, sizeof path);
+        /* relative to the scenario, which lives in the sandbox */
+        snprintf(out, n, "set model.file=%s", path + strlen(ft.box) + 1);
+        return 1;
+    }
+    arg = ft_unquote(rest);
+    if (strcmp(cmd, "load") == 0) {
+        if (!*arg)
+            return 1;
+        ft_map(arg, loads, 8, path, sizeof path);
+        snprintf(out, n, "load %s", path);
+        return 1;
+    }
+    if (strcmp(cmd, "save") == 0) {
+        if (!*arg) {
+            snprintf(saved, sn, "%s", s->path);
+            return 1;
+        }
+        ft_map(arg, saves, 4, path, sizeof path);
+        snprintf(out, n, "save %s", path);
+        snprintf(saved, sn, "%s", path);
+        return 1;
+    }
+    if (strcmp(cmd, "run") == 0 || strcmp(cmd, "table") == 0)
+        return ft_run_allowed(s, cmd, runs);
+    for (i = 0; i < sizeof exports / sizeof exports[0]; i++) {
+        if (strcmp(cmd, exports[i]) != 0)
+            continue;
+        if (!*arg)
+            return 1;
+        if (!ft_run_allowed(s, cmd, runs))
+            return 0;
+        if (strcmp(arg, "-") != 0) {
+            const char *outs[3] = {"out", "out2", "nodir/out"};
+            char name[64];
+            snprintf(name, sizeof name, "%s.%s", outs[ft_hash(arg) % 3], exports[i]);
+            snprintf(out, n, "%s %s/%s", exports[i], ft.box, name);
+        }
+        return 1;
+    }
+    return 1;
+}
+
+static inline void ft_check_session(const eva_session *s)
+{
+    int i;
+    if (!s->loaded)
+        return;
+    FT_REQUIRE(s->hpos >= 0 && s->hpos < s->hcount && s->hcount <= SES_HISTORY,
+               "history %d of %d", s->hpos, s->hcount);
+    FT_REQUIRE(s->saved_pos >= -1 && s->saved_pos < s->hcount, "saved_pos %d", s->saved_pos);
+    FT_REQUIRE(s->scn.njoint == s->model.nq, "%d joints on %d pins", s->scn.njoint,
+               s->model.nq);
+    for (i = 0; i < s->scn.njoint; i++)
+        FT_REQUIRE(s->scn.joint[i].q == i, "joint %d has coordinate %d", i, s->scn.joint[i].q);
+    ft_check_scenario(&s->scn);
+    if (s->have_result) {
+        FT_REQUIRE(s->res.n >= 0 && s->res.n <= s->res.cap && s->res.nq == s->res_model.nq,
+                   "result %d of %d", s->res.n, s->res.cap);
+        FT_REQUIRE(s->sum.samples == s->res.n, "summary of %d samples, result %d",
+                   s->sum.samples, s->res.n);
+    }
+}
+
+static inline int ft_script(const uint8_t *data, size_t size)
+{
+    char *text = ft_cstr(data, size, NULL);
+    char *line, *next, *cmdline = malloc(EVA_LINE_MAX + 2 * EVA_PATH_MAX);
+    char saved[EVA_PATH_MAX * 2], start[EVA_PATH_MAX * 2];
+    eva_session *s = ses_new();
+    eva_scenario *back = malloc(sizeof *back);
+    eva_diag d;
+    int nlines = 0, runs = 0;
+    if (!s || !back || !cmdline)
+        abort();
+    ft_box_reset();
+    snprintf(start, sizeof start, "%s/a.eva", ft.box);
+    eva_diag_clear(&d);
+    FT_REQUIRE(ses_load(s, start, &d) == 0, "cannot load the sandbox preset: %s", d.msg);
+    for (line = text; line && nlines < FT_MAX_LINES; line = next, nlines++) {
+        int rc;
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        if (!ft_script_line(s, line, cmdline, EVA_LINE_MAX + 2 * EVA_PATH_MAX, &runs, saved,
+                            sizeof saved))
+            continue;
+        rc = ses_command(s, cmdline, ft.devnull, &d);
+        if (rc < 0)
+            ft_check_diag(&d, NULL, NULL);
+        else if (rc > 0)
+            FT_REQUIRE(d.msg[0], "a failed run without a message");
+        ft_check_session(s);
+        /* What was saved reads back as the session's scenario. */
+        if (rc == 0 && saved[0]) {
+            FT_REQUIRE(scn_load(saved, back, NULL, &d) == 0,
+                       "saved scenario %s does not load: %s:%d:%d: %s", saved, d.file, d.line,
+                       d.col, d.msg);
+            FT_REQUIRE(ft_scn_diff(&s->scn, back, 1) == NULL, "saved scenario differs (%s)",
+                       ft_scn_diff(&s->scn, back, 1));
+        }
+    }
+    ses_free(s);
+    free(back);
+    free(cmdline);
+    free(text);
+    return 0;
+}
+
+#endif
