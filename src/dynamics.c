@@ -1,13 +1,17 @@
 /* dynamics.c — Kane's method for a planar tree of pins and welds. */
 #include "dynamics.h"
 
+#include <stdint.h>
+
 void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
                     const double *qdd, double *tau)
 {
     kin_vel kv;
     kin_acc ka;
-    double f[EVA_MAX_BODIES][2]; /* N, m_k (a_k - g): inertia minus gravity */
-    int k, r;
+    double f[EVA_MAX_BODIES][2];  /* N, m_k (a_k - g): inertia minus gravity */
+    double Fs[EVA_MAX_BODIES][2]; /* N, sum of f over the body's subtree */
+    double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */
+    int k;
 
     /* Stage 1: accelerations of every c.m. and body from (q, qd, qdd). */
     kin_velocities(m, kp, qd, &kv);
@@ -18,22 +22,30 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
     }
 
     /* Stage 2: Kane's equations, tau_r = -F*_r - (F_r - tau_r), summed over
-     * the bodies whose partial velocities for r are not zero. With
-     * v_kr = ez x d, d = c_k - P_r:  f.v_kr = d_x f_y - d_y f_x. */
-    for (r = 0; r < m->nq; r++) {
-        int jb = m->q_body[r];
-        uint64_t sub = m->body[jb].submask;
-        double t = 0.0;
-        const double px = kp->jp[jb][0], py = kp->jp[jb][1];
-        for (k = jb; k < m->nbody; k++) {
-            double dx, dy;
-            if (!(sub & ((uint64_t)1 << k)))
-                continue;
-            dx = kp->com[k][0] - px;
-            dy = kp->com[k][1] - py;
-            t += dx * f[k][1] - dy * f[k][0] + m->body[k].izz * ka.alpha[k];
+     * the bodies whose partial velocities for r are not zero, the subtree
+     * of pin r. With v_kr = ez x d, d = c_k - P_r: f.v_kr = d_x f_y - d_y f_x,
+     * the moment of f_k about P_r. So tau_r is the moment about P_r of the
+     * subtree's f_k plus its Izz_k alpha_k, gathered in one pass from the
+     * tips inward (bodies come after their inboard body): each body's
+     * subtree sum Fs (N) and moment Ns about its own joint point (N*m),
+     * moved to the inboard joint point by Ns_p += Ns_k + (P_k - P_p) x Fs_k. */
+    for (k = 0; k < m->nbody; k++) {
+        double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
+        Fs[k][0] = f[k][0];
+        Fs[k][1] = f[k][1];
+        Ns[k] = dx * f[k][1] - dy * f[k][0] + m->body[k].izz * ka.alpha[k];
+    }
+    for (k = m->nbody - 1; k >= 0; k--) {
+        const eva_body *b = &m->body[k];
+        if (b->q >= 0)
+            tau[b->q] = Ns[k];
+        if (b->parent >= 0) {
+            int p = b->parent;
+            double dx = kp->jp[k][0] - kp->jp[p][0], dy = kp->jp[k][1] - kp->jp[p][1];
+            Ns[p] += Ns[k] + dx * Fs[k][1] - dy * Fs[k][0];
+            Fs[p][0] += Fs[k][0];
+            Fs[p][1] += Fs[k][1];
         }
-        tau[r] = t;
     }
 }
 
@@ -47,29 +59,49 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
 
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
 {
+    /* M_rs = sum_k m_k v_kr.v_ks + Izz_k over the bodies k that both pins
+     * move. With v_kr = ez x (c_k - P_r), v_kr.v_ks = (c_k - P_r).(c_k - P_s).
+     * When pin r lies inboard of pin s (or r = s) those bodies are the
+     * subtree of s, and writing c_k - P_r = (c_k - P_s) + (P_s - P_r):
+     *   M_rs = A_s + (P_s - P_r).B_s,
+     *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
+     * sums over the subtree of s. Pins on different branches share no body:
+     * M_rs = 0. So one pass over the subtrees, then nq^2 products. */
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
     int nq = m->nq, r, s, k;
-    for (r = 0; r < nq * nq; r++)
-        M[r] = 0.0;
-    /* Sum over bodies of the partial-velocity products; only pins that
-     * move body k contribute. */
-    for (k = 0; k < m->nbody; k++) {
-        const eva_body *b = &m->body[k];
-        double vx[EVA_MAX_BODIES], vy[EVA_MAX_BODIES];
-        int idx[EVA_MAX_BODIES], n = 0, i, j;
-        for (r = 0; r < nq; r++) {
-            if (b->qmask & ((uint64_t)1 << r)) {
-                int jb = m->q_body[r];
-                vx[n] = -(kp->com[k][1] - kp->jp[jb][1]);
-                vy[n] = kp->com[k][0] - kp->jp[jb][0];
-                idx[n++] = r;
-            }
+    for (s = 0; s < nq; s++) {
+        int jb = m->q_body[s];
+        uint64_t sub = m->body[jb].submask;
+        const double px = kp->jp[jb][0], py = kp->jp[jb][1];
+        double a = 0.0, bx = 0.0, by = 0.0;
+        for (k = jb; k < m->nbody; k++) {
+            double dx, dy, mk;
+            if (!(sub & ((uint64_t)1 << k)))
+                continue;
+            mk = m->body[k].mass;
+            dx = kp->com[k][0] - px;
+            dy = kp->com[k][1] - py;
+            a += mk * (dx * dx + dy * dy) + m->body[k].izz;
+            bx += mk * dx;
+            by += mk * dy;
         }
-        for (i = 0; i < n; i++)
-            for (j = 0; j < n; j++) {
-                r = idx[i];
-                s = idx[j];
-                M[r * nq + s] += b->mass * (vx[i] * vx[j] + vy[i] * vy[j]) + b->izz;
+        A[s] = a;
+        B[s][0] = bx;
+        B[s][1] = by;
+    }
+    for (s = 0; s < nq; s++) {
+        int sb = m->q_body[s];
+        uint64_t moves_s = m->body[sb].qmask; /* pins inboard of s, and s */
+        M[s * nq + s] = A[s];
+        for (r = 0; r < s; r++) {
+            double v = 0.0;
+            if (moves_s & ((uint64_t)1 << r)) {
+                int rb = m->q_body[r];
+                v = A[s] + (kp->jp[sb][0] - kp->jp[rb][0]) * B[s][0] +
+                    (kp->jp[sb][1] - kp->jp[rb][1]) * B[s][1];
             }
+            M[r * nq + s] = M[s * nq + r] = v;
+        }
     }
 }
 

@@ -74,6 +74,42 @@ static void gram(const ik_problem *pr, double cols[][3], double lambda, double g
         }
 }
 
+/* The last square factorisation, per thread (sweeps run in parallel): the
+ * caller solves several right-hand sides with one Jacobian (a sample's rates
+ * and then its accelerations; a compliant run's constraint), and the LU is
+ * the dearest part of each solve. Reused only for bit-identical columns. */
+static _Thread_local struct {
+    int valid;              /* 1 once the fields below hold a factorisation */
+    double cols[3][3];      /* the scaled columns factorised */
+    double lu[3][3];        /* their LU (SUNDIALS layout, column-major) */
+    sunindextype piv[3];    /* pivots */
+    double cond;            /* conditioning, 0 when exactly singular */
+} lu_memo;
+
+/* Factorise the square scaled columns into lu_memo (unless already there);
+ * returns the conditioning measure from the pivots (0 when singular). */
+static double factor_square(double cols[][3])
+{
+    double *ap[3], umin, umax;
+    int j;
+    if (lu_memo.valid && memcmp(lu_memo.cols, cols, sizeof lu_memo.cols) == 0)
+        return lu_memo.cond;
+    memcpy(lu_memo.cols, cols, sizeof lu_memo.cols);
+    memcpy(lu_memo.lu, cols, sizeof lu_memo.lu);
+    lu_memo.valid = 1;
+    for (j = 0; j < 3; j++)
+        ap[j] = lu_memo.lu[j];
+    if (SUNDlsMat_denseGETRF(ap, 3, 3, lu_memo.piv) != 0)
+        return lu_memo.cond = 0.0;
+    umin = umax = fabs(lu_memo.lu[0][0]);
+    for (j = 1; j < 3; j++) {
+        double u = fabs(lu_memo.lu[j][j]);
+        umin = u < umin ? u : umin;
+        umax = u > umax ? u : umax;
+    }
+    return lu_memo.cond = umax > 0.0 ? umin / umax : 0.0;
+}
+
 /* Solve the scaled system, minimum norm, with optional damping lambda.
  * Returns the conditioning measure (0 when exactly singular). */
 static double solve_scaled(const ik_problem *pr, double cols[][3], const double bs[3],
@@ -83,25 +119,13 @@ static double solve_scaled(const ik_problem *pr, double cols[][3], const double 
     int j;
     if (pr->nd == 3 && lambda == 0.0) {
         /* Square: LU with partial pivoting; conditioning from the pivots. */
-        double a[3][3];
-        sunindextype piv[3];
-        double b[3] = {bs[0], bs[1], bs[2]}, umin, umax;
-        for (j = 0; j < 3; j++) {
-            a[j][0] = cols[j][0];
-            a[j][1] = cols[j][1];
-            a[j][2] = cols[j][2];
-            ap[j] = a[j];
-        }
-        if (SUNDlsMat_denseGETRF(ap, 3, 3, piv) != 0)
+        double b[3] = {bs[0], bs[1], bs[2]};
+        cond = factor_square(cols);
+        if (cond == 0.0)
             return 0.0;
-        umin = umax = fabs(a[0][0]);
-        for (j = 1; j < 3; j++) {
-            double u = fabs(a[j][j]);
-            umin = u < umin ? u : umin;
-            umax = u > umax ? u : umax;
-        }
-        cond = umax > 0.0 ? umin / umax : 0.0;
-        SUNDlsMat_denseGETRS(ap, 3, piv, b);
+        for (j = 0; j < 3; j++)
+            ap[j] = lu_memo.lu[j];
+        SUNDlsMat_denseGETRS(ap, 3, lu_memo.piv, b);
         for (j = 0; j < 3; j++)
             x[j] = b[j];
         return cond;
@@ -247,9 +271,17 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
     e = residual(pr, kp, target, r);
     for (it = 0; it < pr->max_iter; it++) {
         double big = 0.0, alpha = 1.0, lambda = 0.0;
-        int k, improved = 0;
-        if (e < pr->tol)
+        int k, improved = 0, tries = 12;
+        /* Converged. A start already within the tolerance (a warm start
+         * predicted over a tiny step) still takes one Newton step, so the
+         * answer is polished to rounding level instead of carrying the
+         * start's error: an integrator calling this from its right-hand
+         * side needs a smooth function of time, not one that is only good
+         * to the tolerance. */
+        if (e < pr->tol && (it > 0 || e == 0.0))
             break;
+        if (e < pr->tol)
+            tries = 1; /* polishing: no backtracking below rounding level */
         /* Newton step on the analytic Jacobian; damped where singular. */
         kin_jacobian(m, kp, pr->endpoint, J);
         scaled_columns(pr, J, nq, cols);
@@ -269,7 +301,7 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
         if (big > pr->max_step)
             alpha = pr->max_step / big;
         memcpy(qtry, q, sizeof(double) * (size_t)nq);
-        for (k = 0; k < 12; k++) {
+        for (k = 0; k < tries; k++) {
             double rt[3], et;
             for (j = 0; j < pr->nd; j++)
                 qtry[pr->d[j]] = q[pr->d[j]] + alpha * dx[j];

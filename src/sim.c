@@ -37,10 +37,9 @@ typedef struct {
     const eva_scenario *s;       /* the resolved scenario */
     int nq;                      /* coordinates */
     int endpoint;                /* endpoint body */
-    int nd, nc, na;              /* driven, compliant, active (= nd + nc) joints */
+    int nd, nc;                  /* driven, compliant joints */
     int drv[EVA_MAX_BODIES];     /* driven coordinates */
     int cmp[EVA_MAX_BODIES];     /* compliant coordinates */
-    int act[EVA_MAX_BODIES];     /* active coordinates: compliant then driven */
     double q0[EVA_MAX_BODIES];   /* rad, start angles */
     double rest[EVA_MAX_BODIES]; /* rad, spring rest angles */
     double kk[EVA_MAX_BODIES];   /* N*m/rad, spring stiffness on the model (lumped) */
@@ -57,7 +56,8 @@ typedef struct {
     double target[3];            /* endpoint pose prescribed */
     kin_pos kp;                  /* positions at q */
     double t_prev;               /* s, time of the last accepted state */
-    /* compliant runs: the system of the compliant rows and the constraint */
+    double cond;                 /* conditioning of the arm there, 0..1 (ik_lsolve) */
+    /* compliant runs: the reduced system of the compliant rows */
     double sys[EVA_MAX_BODIES][EVA_MAX_BODIES];
     double M[EVA_MAX_BODIES * EVA_MAX_BODIES];
     long ik_iters;               /* Newton iterations so far */
@@ -197,11 +197,6 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
         return eva_diag_set(d, s->path, 0, 0,
                             "a run with compliant joints needs exactly three driven joints "
                             "(the redundant case has no unique motion); driven now: %s", names);
-    for (i = 0; i < w->nc; i++)
-        w->act[i] = w->cmp[i];
-    for (i = 0; i < w->nd; i++)
-        w->act[w->nc + i] = w->drv[i];
-    w->na = w->nc + w->nd;
     return 0;
 }
 
@@ -259,7 +254,7 @@ static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
         for (i = 0; i < w->nc; i++)
             b[r] -= J[r * nq + w->cmp[i]] * w->qd[w->cmp[i]];
     }
-    if (ik_lsolve(&w->ik, J, nq, b, x, NULL) != 0) {
+    if (ik_lsolve(&w->ik, J, nq, b, x, &w->cond) != 0) {
         set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
         return -1;
     }
@@ -268,18 +263,28 @@ static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
     return 0;
 }
 
-/* One sample of a kinematic run at time t. */
-static int kinematic_sample(sim_ws *w, double t)
+/* Warm start of the next solve at time t: the driven joints moved on from
+ * the last solved state (at t_prev, an output step or an integrator step
+ * ago) with its rates and accelerations, so Newton starts close (one
+ * iteration, usually). */
+static void predict_driven(sim_ws *w, double t)
 {
-    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], b[3], x[EVA_MAX_BODIES];
     double dt = t - w->t_prev;
     int i;
-    /* Predict the driven joints from the last sample's rates, so Newton
-     * starts close (one or two iterations). */
     for (i = 0; i < w->nd; i++) {
         int r = w->drv[i];
         w->q[r] += w->qd[r] * dt + 0.5 * w->qdd[r] * dt * dt;
     }
+}
+
+#define MIXED_PREDICT_COND 0.05 /* conditioning above which compliant runs predict */
+
+/* One sample of a kinematic run at time t. */
+static int kinematic_sample(sim_ws *w, double t)
+{
+    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], b[3], x[EVA_MAX_BODIES];
+    int i;
+    predict_driven(w, t);
     traj_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
@@ -300,30 +305,41 @@ static int kinematic_sample(sim_ws *w, double t)
 
 /* The mixed problem of a compliant run at time t for compliant angles qc
  * and rates qdc: driven joints from the constraint, then the accelerations
- * of the active joints A (compliant C, then driven D; fixed joints are
- * locked) from
- *   [ M_CA ] [qdd_A]   [ tau_spring - h_C ]   compliant rows of the equations of motion
- *   [ J_A  ]         = [ a - Jdot qd      ]   endpoint acceleration
+ * of the active joints (compliant C, driven D; fixed joints are locked) from
+ *   M_CC qdd_C + M_CD qdd_D = tau_spring - h_C    compliant rows of the equations of motion
+ *   J_C  qdd_C + J_D  qdd_D = a - Jdot qd         endpoint acceleration
  * This is the full system [M_AA -S_D; J_A 0] in (qdd_A, tau_D) without its
- * driven rows: those are the only ones holding the unknown driven torques,
+ * driven rows: they are the only ones holding the unknown driven torques,
  * so they fix nothing but those torques, which the caller takes from
- * inverse dynamics afterwards. Solved by SUNDIALS' dense LU. Returns 0 or
- * -1 after set_failure. */
+ * inverse dynamics afterwards. With J_D square (three driven joints) the
+ * constraint gives
+ *   qdd_D = g + G qdd_C,   J_D g = a - Jdot qd,   J_D G = -J_C,
+ * (solved with the arm's factorisation, ik_lsolve, as for the rates) and
+ * the compliant rows become the nc x nc system
+ *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
+ * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
 static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], h[EVA_MAX_BODIES];
+    double b[3], g[3], G[EVA_MAX_BODIES][3];
     double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES];
     sunindextype piv[EVA_MAX_BODIES];
-    int i, j, nq = w->nq, na = w->na, nc = w->nc;
+    int i, j, k, nq = w->nq, nc = w->nc;
 
-    assert(na == nc + 3); /* compliant runs have exactly three driven joints */
+    assert(w->nd == 3); /* classify(): compliant runs have three driven joints */
     for (i = 0; i < nc; i++) {
         w->q[w->cmp[i]] = qc[i];
         w->qd[w->cmp[i]] = qdc[i];
     }
+    /* Warm start only while the arm is well conditioned: near a
+     * singularity the rates grow without bound and a prediction could carry
+     * the arm across to the other posture that reaches the same target. */
+    if (w->cond > MIXED_PREDICT_COND)
+        predict_driven(w, t);
     traj_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
+    w->t_prev = t;
 
     /* Bias forces h = ID(q, qd, 0) and the mass matrix. */
     for (i = 0; i < nq; i++)
@@ -332,36 +348,71 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     dyn_mass_matrix_at(w->m, &w->kp, w->M);
     kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
 
-    /* The na x na system, column-major: sys[j][i] is row i, column j. */
-    for (j = 0; j < na; j++) {
-        int c = w->act[j];
-        cols[j] = w->sys[j];
-        for (i = 0; i < nc; i++)
-            w->sys[j][i] = w->M[w->cmp[i] * nq + c];
-        for (i = 0; i < 3; i++)
-            w->sys[j][nc + i] = J[i * nq + c];
+    /* The constraint: g, and G column by column. */
+    for (k = 0; k < 3; k++)
+        b[k] = a[k] - jdq[k];
+    if (ik_lsolve(&w->ik, J, nq, b, g, NULL) != 0)
+        goto singular;
+    for (i = 0; i < nc; i++) {
+        for (k = 0; k < 3; k++)
+            b[k] = -J[k * nq + w->cmp[i]];
+        if (ik_lsolve(&w->ik, J, nq, b, G[i], NULL) != 0)
+            goto singular;
     }
+
+    /* The compliant rows, reduced (column-major: sys[j][i] is row i). */
     for (i = 0; i < nc; i++) {
         int r = w->cmp[i];
+        const double *Mr = &w->M[r * nq];
         z[i] = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r];
+        for (k = 0; k < 3; k++)
+            z[i] -= Mr[w->drv[k]] * g[k];
+        for (j = 0; j < nc; j++) {
+            double sij = Mr[w->cmp[j]];
+            for (k = 0; k < 3; k++)
+                sij += Mr[w->drv[k]] * G[j][k];
+            w->sys[j][i] = sij;
+        }
     }
-    for (i = 0; i < 3; i++)
-        z[nc + i] = a[i] - jdq[i];
-    if (SUNDlsMat_denseGETRF(cols, na, na, piv) != 0) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
-        return -1;
+    for (j = 0; j < nc; j++)
+        cols[j] = w->sys[j];
+    if (SUNDlsMat_denseGETRF(cols, nc, nc, piv) != 0)
+        goto singular;
+    SUNDlsMat_denseGETRS(cols, nc, piv, z);
+    for (i = 0; i < nc; i++)
+        w->qdd[w->cmp[i]] = z[i];
+    for (k = 0; k < 3; k++) {
+        double x = g[k];
+        for (i = 0; i < nc; i++)
+            x += G[i][k] * z[i];
+        w->qdd[w->drv[k]] = x;
     }
-    SUNDlsMat_denseGETRS(cols, na, piv, z);
-    for (i = 0; i < na; i++)
-        w->qdd[w->act[i]] = z[i];
     return 0;
+
+singular:
+    set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+    return -1;
 }
 
 /* Copy the workspace state into sample i of the result. */
-static void store(const sim_ws *w, eva_result *r, double t)
+static int store(sim_ws *w, eva_result *r, double t)
 {
     int i, nq = w->nq;
     long k = r->n;
+    /* Overflow (e.g. an absurdly fast path) is numerical trouble, not a
+     * result: stop before a non-finite sample gets into the output. */
+    for (i = 0; i < nq; i++)
+        if (!isfinite(w->q[i]) || !isfinite(w->qd[i]) || !isfinite(w->qdd[i]) ||
+            !isfinite(w->tau[i] * w->scale)) {
+            set_failure(w, t, i, "joint values overflow (the motion is too fast or too "
+                                 "large for double precision)");
+            return -1;
+        }
+    if (!isfinite(w->pose[0]) || !isfinite(w->pose[1]) || !isfinite(w->pose[2])) {
+        set_failure(w, t, -1, "endpoint pose overflows (the path is too large for double "
+                              "precision)");
+        return -1;
+    }
     r->t[k] = t;
     for (i = 0; i < nq; i++) {
         r->q[k * nq + i] = w->q[i];
@@ -374,6 +425,7 @@ static void store(const sim_ws *w, eva_result *r, double t)
         r->target[k * 3 + i] = w->target[i];
     }
     r->n++;
+    return 0;
 }
 
 /* CVODE right-hand side: y = [qc, qdc], ydot = [qdc, qddc]. */
@@ -489,9 +541,8 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
     long i;
     for (i = 0; i < n; i++) {
         double t = sample_time(w->s, r->duration, i, n);
-        if (kinematic_sample(w, t) != 0)
+        if (kinematic_sample(w, t) != 0 || store(w, r, t) != 0)
             return;
-        store(w, r, t);
     }
 }
 
@@ -548,7 +599,8 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
     if (integrated_eval(w, t0, yy) != 0)
         goto done;
     dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
-    store(w, r, t0);
+    if (store(w, r, t0) != 0)
+        goto done;
 
     /* Adams-Moulton with fixed-point iteration: the leg dynamics (and the
      * resolved rates) are slow and smooth, so no Jacobian is needed. */
@@ -579,8 +631,8 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         if (flag == CV_TOO_MUCH_WORK && CVodeGetNumSteps(cv, &used) == CV_SUCCESS &&
             used >= SIM_MAX_STEPS && !w->rhs_fail_reason[0]) {
             set_failure(w, tret, -1,
-                        "integrator failure: the run needs more than " SIM_MAX_STEPS_TEXT
-                        " steps (too stiff for the integrator: lower the stiffness or "
+                        "integrator failure: more than " SIM_MAX_STEPS_TEXT " steps (a very "
+                        "long run or stiff joints: shorten the run, lower stiffness or "
                         "damping, or raise solver.rtol)");
             break;
         }
@@ -604,7 +656,8 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         if (integrated_eval(w, t, yy) != 0)
             break;
         dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
-        store(w, r, t);
+        if (store(w, r, t) != 0)
+            break;
     }
     {
         long steps = 0, nfe = 0;

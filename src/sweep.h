@@ -1,7 +1,122 @@
 /* sweep.h — parameter sweeps: every combination of one or two varied keys,
- * run in parallel, with the worst peak-to-limit ratio of each joint. */
+ * run in parallel, with the worst peak-to-limit ratio of each joint.
+ *
+ * A sweep is a grid: axis 0 (the first --vary, "key1") varies fastest, so
+ * combination `index` has key1 value index % n1 and key2 value index / n1.
+ * Each combination (a "cell") is the base scenario with the varied keys set
+ * (scn_set), run by sim_run and summarised by sum_compute; the cell keeps
+ * the outcome and, for every joint, the ratios of its peaks to its limits.
+ *
+ * Ratio of a quantity (angle in deg, or reported torque in N*m per side) to
+ * its limit band [lo, hi] over a run whose extremes are vmin and vmax
+ * (sweep_band_ratio):
+ *   - band strictly around zero (lo < 0 < hi): the fraction of the way from
+ *     zero to the limit on the side reached, max(vmax/hi, vmin/lo);
+ *   - otherwise (zero on or outside the band, e.g. knee 0..120 deg): the
+ *     distance from the band's middle in half-widths,
+ *     max(vmax - mid, mid - vmin) / half, mid = (lo+hi)/2, half = (hi-lo)/2.
+ * Either way the ratio is 1 exactly at a limit and above 1 only when a
+ * sample lies outside the band, so ratio > 1 <=> that limit is exceeded.
+ * A band of zero width gives 1 when every sample sits on it, else +inf.
+ */
 #ifndef EVA_SWEEP_H
 #define EVA_SWEEP_H
+
+#include <stdio.h>
+#include "diag.h"
+#include "model.h"
+#include "scenario.h"
+
+#define SWEEP_MAX_AXES 2         /* varied keys */
+#define SWEEP_MAX_N 100000       /* values of one key */
+#define SWEEP_MAX_CELLS 1000000L /* combinations of one sweep */
+#define SWEEP_MAX_JOBS 256       /* worker threads */
+
+typedef struct {
+    char key[160];     /* scenario key, "trajectory.radius", "joint.hip.stiffness" */
+    double from, to;   /* first and last value (key units), inclusive */
+    int n;             /* values, >= 1; n == 1 means `from` alone */
+} sweep_axis;
+
+typedef enum {
+    SWEEP_OK = 0,       /* ran to the end, every joint within its limits */
+    SWEEP_EXCEEDED = 1, /* ran to the end, some limit exceeded */
+    SWEEP_FAILED = 2,   /* stopped early (numerical trouble); ratios from the samples kept */
+    SWEEP_INVALID = 3   /* could not run: bad value for the key, or the scenario cannot run */
+} sweep_status;
+
+typedef struct {
+    sweep_status status;  /* outcome */
+    int limiting_joint;   /* column (joint of the base scenario) of the worst ratio, -1 none */
+    int limiting_qty;     /* 0 angle, 1 torque (when limiting_joint >= 0) */
+    double worst;         /* largest ratio over joints and quantities, NAN when none */
+    double fail_t;        /* s, where a failed run stopped */
+    char reason[240];     /* failed: the reason (and joint); invalid: the diagnostic */
+} sweep_cell;
+
+/* What to run. */
+typedef struct {
+    const eva_scenario *base; /* loaded and resolved (--set applied); read only */
+    const eva_model *model;   /* its model; read only, shared by the workers */
+    int nax;                  /* varied keys, 1 or 2 */
+    sweep_axis ax[SWEEP_MAX_AXES];
+    int jobs;                 /* worker threads (>= 1); capped at the cells to run */
+    long first, count;        /* the slice of the index range to run */
+    int progress;             /* 1: show progress on stderr (about 10 updates a second) */
+} sweep_spec;
+
+/* What came out: cells first .. first+count-1 of the grid. */
+typedef struct {
+    int nj;                   /* joints per cell, the base scenario's (model order) */
+    char (*jname)[EVA_NAME_MAX]; /* [nj] their names */
+    long first, count;        /* the slice */
+    sweep_cell *cell;         /* [count] */
+    double *ratio;            /* [count * nj * 2]: joint j's angle ratio at [2j], torque at
+                               * [2j+1]; NAN where the joint has no such limit (or no samples) */
+    double seconds;           /* s, wall-clock time of the slice */
+} sweep_result;
+
+/* Parse "KEY=FROM:TO:N" into ax. Returns 0, or -1 with diag ("expected ...",
+ * without the "--vary ARG:" prefix, which the caller adds). */
+int sweep_parse_axis(const char *spec, sweep_axis *ax, eva_diag *d);
+
+/* Combinations of the axes (product of their n). */
+long sweep_total(const sweep_axis *ax, int nax);
+
+/* Value i of an axis, linearly spaced, the last exactly `to`; and the same
+ * as the text given to scn_set and printed ("%.12g", so `evadyn run --set
+ * KEY=TEXT` reproduces a cell exactly). */
+double sweep_value(const sweep_axis *ax, int i);
+void sweep_value_text(const sweep_axis *ax, int i, char *buf, size_t n);
+
+/* Ratio of the extremes [vmin, vmax] to the band lim = {lo, hi} (above). */
+double sweep_band_ratio(const double lim[2], double vmin, double vmax);
+
+/* Slice I (1-based) of N of `total` combinations: contiguous blocks,
+ * [floor((I-1)*total/N), floor(I*total/N)). */
+void sweep_shard(long total, int i, int n, long *first, long *count);
+
+/* Run the slice with sp->jobs threads. Each worker has its own scenario
+ * copy and result (allocated once, reused across its cells); the model is
+ * shared unless a varied key is model.file, then each cell re-reads it.
+ * Invalid and failing cells are results, not errors. Returns 0, or -1 with
+ * diag (out of memory, threads). Free with sweep_result_free. */
+int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d);
+
+void sweep_result_free(sweep_result *r);
+
+/* CSV, one row per cell in index order; the header line first when
+ * `header`. Columns: index,KEY1[,KEY2],status,limiting_joint,
+ * limiting_quantity,worst_ratio, then NAME_angle_ratio,NAME_torque_ratio for
+ * every joint (empty when the joint has no such limit). */
+void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *out);
+
+/* Terminal report: the status map (rows key2, columns key1), the boundary
+ * (largest key1 within limits at each key2) and a count of each outcome. */
+void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out);
+
+/* Status word: "ok", "exceeded", "failed", "invalid". */
+const char *sweep_status_name(sweep_status s);
 
 /* `evadyn sweep ...` with argv[0] = "sweep". Returns the exit status. */
 int sweep_main(int argc, char **argv);

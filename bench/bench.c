@@ -1,0 +1,293 @@
+/* bench.c — `make bench`: how fast the core is, against the targets.
+ *
+ * Every figure is the median of repeated timings (CLOCK_MONOTONIC), printed
+ * beside its target, with the best (fastest) repetition next to it: on a
+ * shared machine the median moves with other work, the best much less.
+ * Nothing here passes or fails on time: the figures depend on the machine,
+ * so they are printed only. Run from the top of the tree (scenarios are read
+ * from presets/).
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dynamics.h"
+#include "kinematics.h"
+#include "load.h"
+#include "model.h"
+#include "scenario.h"
+#include "sdfile.h"
+#include "session.h"
+#include "sim.h"
+#include "summary.h"
+#include "sweep.h"
+
+#define MAX_REPS 256
+
+typedef struct {
+    double med;  /* median of the repetitions */
+    double best; /* fastest repetition */
+} timing;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Median and best of n repetitions, each scaled by `scale`. */
+static timing summarise(double *v, int n, double scale)
+{
+    timing t;
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    t.med = scale * (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+    t.best = scale * v[0];
+    return t;
+}
+
+static void fmt(double v, char *buf, size_t n)
+{
+    if (isnan(v))
+        snprintf(buf, n, "n/a");
+    else
+        snprintf(buf, n, v < 10 ? "%.3g" : "%.1f", v);
+}
+
+/* One row of the table: figure, median, best, unit, target ("" if none). */
+static void row(const char *what, timing t, const char *unit, const char *target,
+                const char *note)
+{
+    char m[32], b[32];
+    fmt(t.med, m, sizeof m);
+    fmt(t.best, b, sizeof b);
+    printf("  %-42s %8s %8s %-8s %-9s %s\n", what, m, b, unit, target, note ? note : "");
+}
+
+/* Deterministic uniform numbers in [lo, hi). */
+static double urand(uint64_t *st, double lo, double hi)
+{
+    *st = *st * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (double)(*st >> 11) / 9007199254740992.0;
+}
+
+static volatile double sink; /* keeps results alive */
+
+/* ns per inverse dynamics on the astronaut at random states: dyn_inverse
+ * (positions from q, so trigonometry included) or, with `at`, dyn_inverse_at
+ * on positions computed beforehand. */
+static timing bench_inverse(const eva_model *m, int at)
+{
+    enum { NSTATE = 256 }; /* one repetition: every state once, tens of us */
+    static double q[NSTATE][EVA_MAX_BODIES], qd[NSTATE][EVA_MAX_BODIES],
+        qdd[NSTATE][EVA_MAX_BODIES];
+    static kin_pos kp[NSTATE];
+    double tau[EVA_MAX_BODIES], t[MAX_REPS], acc = 0.0;
+    uint64_t st = 12345;
+    int i, j, rep, reps = 201;
+    for (i = 0; i < NSTATE; i++) {
+        for (j = 0; j < m->nq; j++) {
+            q[i][j] = urand(&st, -M_PI, M_PI);
+            qd[i][j] = urand(&st, -2.0, 2.0);
+            qdd[i][j] = urand(&st, -5.0, 5.0);
+        }
+        kin_positions(m, q[i], &kp[i]);
+    }
+    for (rep = 0; rep < reps; rep++) {
+        double t0 = now_s();
+        for (i = 0; i < NSTATE; i++) {
+            if (at)
+                dyn_inverse_at(m, &kp[i], qd[i], qdd[i], tau);
+            else
+                dyn_inverse(m, q[i], qd[i], qdd[i], tau);
+            acc += tau[0];
+        }
+        t[rep] = now_s() - t0;
+    }
+    sink = acc;
+    return summarise(t, reps, 1e9 / NSTATE);
+}
+
+/* Wall time of sim_run (s), and the samples of a run. */
+static timing bench_run(const eva_model *m, const eva_scenario *s, int reps, long *samples,
+                        int *failed)
+{
+    eva_result r;
+    eva_diag d;
+    double t[MAX_REPS];
+    timing none = {NAN, NAN};
+    int rep;
+    sim_result_init(&r);
+    *samples = 0;
+    *failed = 0;
+    for (rep = 0; rep < reps; rep++) {
+        double t0 = now_s();
+        int rc = sim_run(m, s, &r, &d);
+        t[rep] = now_s() - t0;
+        if (rc < 0) {
+            eva_diag_print(&d, stderr);
+            sim_result_free(&r);
+            return none;
+        }
+        *samples = r.n;
+        *failed = r.failed;
+    }
+    sim_result_free(&r);
+    return summarise(t, reps, 1.0);
+}
+
+static timing scaled(timing t, double k)
+{
+    t.med *= k;
+    t.best *= k;
+    return t;
+}
+
+static int load(const char *path, eva_scenario *s, eva_model *m)
+{
+    eva_diag d;
+    if (eva_load(path, NULL, 0, s, NULL, m, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        return -1;
+    }
+    return 0;
+}
+
+int main(void)
+{
+    eva_model *m = malloc(sizeof *m);
+    eva_scenario *fixed = malloc(sizeof *fixed), *comp = malloc(sizeof *comp);
+    eva_model *mf = malloc(sizeof *mf), *mc = malloc(sizeof *mc);
+    eva_diag d;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN), n;
+    double loadavg[1];
+    timing v;
+    int failed;
+    char note[160];
+
+    if (!m || !fixed || !comp || !mf || !mc)
+        return 1;
+    if (cores < 1)
+        cores = 1;
+    if (sdfile_read("presets/astronaut.sd", m, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        fprintf(stderr, "bench: run from the top of the tree (make bench)\n");
+        return 1;
+    }
+    if (load("presets/sts63-fixed.eva", fixed, mf) || load("presets/sts63-compliant.eva", comp, mc))
+        return 1;
+
+    printf("evadyn benchmark: median and best of repeated runs; %ld online CPU%s", cores,
+           cores == 1 ? "" : "s");
+    if (getloadavg(loadavg, 1) == 1)
+        printf("; load average %.2f at start", loadavg[0]);
+    printf("\n(other work on the machine inflates the medians; targets are goals, not "
+           "checks)\n\n");
+    printf("  %-42s %8s %8s %-8s %-9s %s\n", "figure", "median", "best", "unit", "target",
+           "notes");
+
+    /* Inverse dynamics. */
+    v = bench_inverse(m, 0);
+    snprintf(note, sizeof note, "%d bodies, %d joints, random states", m->nbody, m->nq);
+    row("inverse dynamics (dyn_inverse)", v, "ns", "< 100", note);
+    v = bench_inverse(m, 1);
+    row("  without positions (dyn_inverse_at)", v, "ns", "",
+        "the difference is kin_positions: a sincos per pin");
+
+    /* Kinematic run: sts63-fixed. */
+    v = bench_run(mf, fixed, 51, &n, &failed);
+    snprintf(note, sizeof note, "%ld samples%s", n, failed ? ", run failed" : "");
+    row("kinematic sample (sts63-fixed)", scaled(v, 1e9 / (double)n), "ns", "< 350", note);
+    row("kinematic run (sts63-fixed)", scaled(v, 1e3), "ms", "", note);
+
+    /* Compliant run: sts63-compliant. */
+    v = bench_run(mc, comp, 21, &n, &failed);
+    snprintf(note, sizeof note, "%ld samples%s", n, failed ? ", run failed" : "");
+    row("compliant sample (sts63-compliant)", scaled(v, 1e9 / (double)n), "ns", "", note);
+    row("compliant run (sts63-compliant)", scaled(v, 1e3), "ms", "< 5", note);
+
+    /* Sweep throughput: 50 x 50 radius by period of sts63-compliant. */
+    {
+        sweep_spec sp;
+        sweep_result res;
+        double t[3];
+        int rep, reps = 3;
+        long counts[4] = {0, 0, 0, 0}, k;
+        memset(&sp, 0, sizeof sp);
+        sp.base = comp;
+        sp.model = mc;
+        sp.nax = 2;
+        snprintf(sp.ax[0].key, sizeof sp.ax[0].key, "trajectory.radius");
+        sp.ax[0].from = 0.025;
+        sp.ax[0].to = 0.15;
+        sp.ax[0].n = 50;
+        snprintf(sp.ax[1].key, sizeof sp.ax[1].key, "trajectory.period");
+        sp.ax[1].from = 10;
+        sp.ax[1].to = 40;
+        sp.ax[1].n = 50;
+        sp.jobs = (int)cores;
+        sp.first = 0;
+        sp.count = sweep_total(sp.ax, sp.nax);
+        for (rep = 0; rep < reps; rep++) {
+            if (sweep_run(&sp, &res, &d) != 0) {
+                eva_diag_print(&d, stderr);
+                return 1;
+            }
+            t[rep] = res.seconds;
+            if (rep == reps - 1)
+                for (k = 0; k < res.count; k++)
+                    counts[res.cell[k].status]++;
+            sweep_result_free(&res);
+        }
+        v = summarise(t, reps, 1.0);
+        snprintf(note, sizeof note,
+                 "radius 0.025..0.15 m x period 10..40 s, %d jobs: %ld ok, %ld exceeded, "
+                 "%ld failed",
+                 sp.jobs, counts[0], counts[1], counts[2]);
+        row("sweep 50x50 sts63-compliant, total", v, "s", "< 10", note);
+        v.med = (double)sp.count / v.med;
+        v.best = (double)sp.count / v.best;
+        row("sweep 50x50 sts63-compliant, throughput", v, "cells/s", "", "");
+    }
+
+    /* Explorer edit-to-result: ses_set + ses_run, the session part. The
+     * explorer's drawing needs a live curses screen and has no off-screen
+     * entry point, so it is not timed. */
+    {
+        eva_session *ses = ses_new();
+        double t[MAX_REPS];
+        int rep, reps = 21;
+        if (!ses || ses_load(ses, "presets/sts63-compliant.eva", &d) != 0) {
+            eva_diag_print(&d, stderr);
+            return 1;
+        }
+        for (rep = 0; rep < reps; rep++) {
+            double t0 = now_s();
+            if (ses_set(ses, "trajectory.radius", rep % 2 ? "0.075" : "0.08", &d) != 0 ||
+                ses_run(ses, &d) < 0) {
+                eva_diag_print(&d, stderr);
+                return 1;
+            }
+            t[rep] = now_s() - t0;
+        }
+        ses_free(ses);
+        row("explorer edit-to-result (ses_set+ses_run)", summarise(t, reps, 1e3), "ms", "",
+            "sts63-compliant; drawing not timed (needs a terminal)");
+    }
+    free(m);
+    free(mf);
+    free(mc);
+    free(fixed);
+    free(comp);
+    return 0;
+}

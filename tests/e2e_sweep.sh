@@ -1,0 +1,130 @@
+#!/bin/sh
+# End-to-end: `evadyn sweep` as a planner or a CI job would call it — the
+# CSV's rows and columns, shards that concatenate to the whole, --jobs that
+# never change the bytes, the terminal map, and exit status 2 for bad input.
+set -u
+EVADYN=${EVADYN:-../evadyn}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $1"; }
+bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+
+fixed=../presets/sts63-fixed.eva
+vary="--vary trajectory.radius=0.05:0.3:4 --vary trajectory.period=5:20:3"
+
+# --- the whole grid to a CSV file; the map on stdout
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --csv "$tmp/out" >"$tmp/map" 2>"$tmp/err"
+rc=$?
+check "sweep: exit 0 (failed cells are results)" "[ $rc -eq 0 ]"
+check "sweep: nothing on stderr when it is not a terminal" "[ ! -s '$tmp/err' ]"
+hdr="index,trajectory.radius,trajectory.period,status,limiting_joint,limiting_quantity,worst_ratio"
+for j in ankle knee hip shoulder elbow wrist; do hdr="$hdr,${j}_angle_ratio,${j}_torque_ratio"; done
+check "csv: exact header" "[ \"\$(head -n 1 '$tmp/out')\" = '$hdr' ]"
+check "csv: 12 combinations + header" "[ \$(wc -l < '$tmp/out') -eq 13 ]"
+check "csv: 19 fields per row" "awk -F, 'NF != 19 { bad = 1 } END { exit bad }' '$tmp/out'"
+check "csv: rows in index order 0..11" \
+    "awk -F, 'NR > 1 && \$1 != NR - 2 { bad = 1 } END { exit bad }' '$tmp/out'"
+check "csv: radius varies fastest, ends at TO exactly" \
+    "[ \"\$(sed -n '2p;5p;14p' '$tmp/out' | cut -d, -f2 | tr '\n' ' ')\" = '0.05 0.3 ' ] &&
+     [ \"\$(sed -n 13p '$tmp/out' | cut -d, -f2,3)\" = '0.3,20' ]"
+check "csv: status words only" \
+    "awk -F, 'NR > 1 && \$4 !~ /^(ok|exceeded|failed|invalid)\$/ { bad = 1 } END { exit bad }' '$tmp/out'"
+# a row's status agrees with its worst ratio: ok <=> every ratio <= 1
+check "csv: ok rows have worst_ratio <= 1, exceeded rows > 1" \
+    "awk -F, 'NR > 1 && ((\$4 == \"ok\" && \$7 > 1) || (\$4 == \"exceeded\" && \$7 <= 1)) { bad = 1 } END { exit bad }' '$tmp/out'"
+# the worst ratio is the largest of the joint columns, and names its column
+check "csv: worst_ratio is the largest joint ratio" \
+    "awk -F, 'NR == 1 { for (i = 8; i <= NF; i++) h[i] = \$i; next }
+              \$7 != \"\" { m = -1; c = 0; for (i = 8; i <= NF; i++) if (\$i != \"\" && \$i + 0 > m) { m = \$i + 0; c = i }
+                          if (m != \$7 + 0 || h[c] != \$5 \"_\" \$6 \"_ratio\") bad = 1 }
+              END { exit bad }' '$tmp/out'"
+check "csv: the legs have no torque limits (empty)" \
+    "awk -F, 'NR > 1 && (\$9 != \"\" || \$11 != \"\" || \$13 != \"\") { bad = 1 } END { exit bad }' '$tmp/out'"
+# each row equals a single run with the same settings
+row=$(sed -n 6p "$tmp/out")     # index 4: radius 0.05, period 12.5
+r=$(echo "$row" | cut -d, -f2); p=$(echo "$row" | cut -d, -f3); st=$(echo "$row" | cut -d, -f4)
+"$EVADYN" run "$fixed" --set trajectory.radius="$r" --set trajectory.period="$p" --json "$tmp/one.json" >/dev/null 2>&1
+check "csv: a row's status equals evadyn run's" "grep -q \"\\\"status\\\": *\\\"$st\\\"\" '$tmp/one.json'"
+
+check "map: axis keys named" "grep -q 'columns: trajectory.radius' '$tmp/map' && grep -q 'rows:    trajectory.period' '$tmp/map'"
+check "map: three rows of four cells" \
+    "[ \$(grep -cE '^ *(5|12.5|20)  [.XF?]( [.XF?]){3}\$' '$tmp/map') -eq 3 ]"
+check "map: the boundary per period" \
+    "grep -q 'largest trajectory.radius within limits at each trajectory.period' '$tmp/map'"
+check "map: outcome counts add up to 12" \
+    "grep -E '^[0-9]+ ok, [0-9]+ exceeded, [0-9]+ failed, [0-9]+ invalid\$' '$tmp/map' |
+     awk '{ exit !(\$1 + \$3 + \$5 + \$7 == 12) }'"
+
+# --- --jobs never changes the bytes
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --jobs 1 --csv "$tmp/j1" >/dev/null 2>&1
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --jobs 2 --csv "$tmp/j2" >/dev/null 2>&1
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --jobs=5 --csv "$tmp/j5" >/dev/null 2>&1
+check "jobs: 1 and 2 give identical CSV" "cmp -s '$tmp/j1' '$tmp/j2'"
+check "jobs: 5 (more than cores) identical too" "cmp -s '$tmp/j1' '$tmp/j5'"
+check "jobs: equal to the default" "cmp -s '$tmp/j1' '$tmp/out'"
+
+# --- shards concatenate to the whole; header only in shard 1
+for i in 1 2 3 4 5; do
+    # shellcheck disable=SC2086
+    "$EVADYN" sweep "$fixed" $vary --shard "$i/5" --csv "$tmp/s$i" >/dev/null 2>&1 || bad "shard $i/5 exit status"
+done
+cat "$tmp/s1" "$tmp/s2" "$tmp/s3" "$tmp/s4" "$tmp/s5" >"$tmp/cat"
+check "shards: 1/5..5/5 concatenated equal the whole" "cmp -s '$tmp/cat' '$tmp/out'"
+check "shards: only shard 1 has the header" \
+    "head -n 1 '$tmp/s1' | grep -q '^index,' && ! grep -q '^index,' '$tmp/s2' '$tmp/s3' '$tmp/s4' '$tmp/s5'"
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --shard 13/20 --csv "$tmp/empty" >/dev/null 2>&1
+check "shards: more shards than cells gives empty slices" "[ \$? -eq 0 ] && [ ! -s '$tmp/empty' ]"
+
+# --- --csv - writes the CSV alone to stdout
+"$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.1:3 --csv - >"$tmp/stdout" 2>/dev/null
+check "csv -: header and 3 rows on stdout, no map" \
+    "[ \$(wc -l < '$tmp/stdout') -eq 4 ] && head -n 1 '$tmp/stdout' | grep -q '^index,trajectory.radius,status,'"
+check "one key: single map row and a boundary" \
+    "\"\$EVADYN\" sweep '$fixed' --vary trajectory.radius=0.05:0.1:3 | grep -q '^largest trajectory.radius within limits: '"
+
+# --- invalid values are marked, not fatal
+"$EVADYN" sweep "$fixed" --vary trajectory.radius=-0.1:0.1:3 --csv "$tmp/inv" >"$tmp/invmap" 2>&1
+rc=$?
+check "invalid cells: exit 0" "[ $rc -eq 0 ]"
+check "invalid cells: marked invalid in the CSV" "sed -n 2p '$tmp/inv' | grep -q '^0,-0.1,invalid,'"
+check "invalid cells: '?' in the map, reason given" \
+    "grep -q '^? ' '$tmp/invmap' && grep -q 'first invalid cell.*trajectory.radius' '$tmp/invmap'"
+
+# --- usage and input errors: exit 2, "evadyn: --vary ..." messages
+expect2() { # NAME PATTERN ARGS...
+    name=$1; pat=$2; shift 2
+    "$EVADYN" sweep "$@" >"$tmp/o" 2>"$tmp/e"
+    rc=$?
+    check "$name: exit 2" "[ $rc -eq 2 ]"
+    check "$name: message" "grep -q -- '$pat' '$tmp/e'"
+    check "$name: nothing on stdout" "[ ! -s '$tmp/o' ]"
+}
+expect2 "two fields" "^evadyn: --vary trajectory.radius=0.1:0.2: " "$fixed" --vary trajectory.radius=0.1:0.2
+expect2 "no =" "^evadyn: --vary trajectory.radius: " "$fixed" --vary trajectory.radius
+expect2 "bad number" "^evadyn: --vary trajectory.radius=x:1:3: .*FROM" "$fixed" --vary trajectory.radius=x:1:3
+expect2 "N zero" "^evadyn: --vary trajectory.radius=0:1:0: .*N" "$fixed" --vary trajectory.radius=0:1:0
+expect2 "N not whole" "^evadyn: --vary trajectory.radius=0:1:2.5: " "$fixed" --vary trajectory.radius=0:1:2.5
+expect2 "unknown key" "^evadyn: --vary trajectory.radios=0:1:2: .*radios" "$fixed" --vary trajectory.radios=0:1:2
+expect2 "unknown joint" "^evadyn: --vary joint.toe.start=0:1:2: no joint .toe. in the scenario" "$fixed" --vary joint.toe.start=0:1:2
+expect2 "three keys" "one or two keys" "$fixed" --vary trajectory.radius=0:1:2 \
+    --vary trajectory.period=5:6:2 --vary joint.hip.start=-50:-40:2
+expect2 "same key twice" "varied twice" "$fixed" --vary trajectory.radius=0:1:2 --vary trajectory.radius=0:2:2
+expect2 "no --vary" "needs --vary" "$fixed"
+expect2 "no scenario" "needs a scenario" --vary trajectory.radius=0:1:2
+expect2 "bad shard" "--shard 0/3" "$fixed" --vary trajectory.radius=0:1:2 --shard 0/3
+expect2 "shard past N" "--shard 4/3" "$fixed" --vary trajectory.radius=0:1:2 --shard 4/3
+expect2 "bad jobs" "--jobs" "$fixed" --vary trajectory.radius=0:1:2 --jobs 0
+expect2 "unknown option" "unknown option" "$fixed" --vary trajectory.radius=0:1:2 --bogus
+expect2 "missing scenario file" "nonexistent.eva" nonexistent.eva --vary trajectory.radius=0:1:2
+expect2 "bad --set" "--set" "$fixed" --vary trajectory.radius=0:1:2 --set trajectory.bogus=1
+expect2 "unwritable csv" "cannot write" "$fixed" --vary trajectory.radius=0:1:2 --csv "$tmp/no/such/dir/x.csv"
+
+echo "e2e_sweep: $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,485 @@
+/* test_sweep.c — parameter sweeps: the ratio definition's closed forms,
+ * --vary parsing and spacing, shards that tile the grid, and sweeps that
+ * agree with single runs of the same settings, whatever the number of jobs
+ * or shards. Runs from tests/ (presets in ../presets). */
+#include "testutil.h"
+
+#include <stdlib.h>
+
+#include "load.h"
+#include "sim.h"
+#include "summary.h"
+#include "sweep.h"
+
+#define FIXED "../presets/sts63-fixed.eva"
+#define COMPLIANT "../presets/sts63-compliant.eva"
+
+typedef struct {
+    eva_scenario *s;
+    eva_model *m;
+} loaded;
+
+static loaded load_preset(const char *path)
+{
+    loaded l;
+    eva_diag d;
+    l.s = malloc(sizeof *l.s);
+    l.m = malloc(sizeof *l.m);
+    assert_non_null(l.s);
+    assert_non_null(l.m);
+    if (eva_load(path, NULL, 0, l.s, NULL, l.m, &d) != 0)
+        fail_msg("cannot load %s: %s", path, d.msg);
+    return l;
+}
+
+static void unload(loaded *l)
+{
+    free(l->s);
+    free(l->m);
+}
+
+/* A spec over the whole grid of one or two axes. */
+static sweep_spec spec2(const loaded *l, const char *a0, const char *a1, int jobs)
+{
+    sweep_spec sp;
+    eva_diag d;
+    memset(&sp, 0, sizeof sp);
+    sp.base = l->s;
+    sp.model = l->m;
+    assert_int_equal(sweep_parse_axis(a0, &sp.ax[0], &d), 0);
+    sp.nax = 1;
+    if (a1) {
+        assert_int_equal(sweep_parse_axis(a1, &sp.ax[1], &d), 0);
+        sp.nax = 2;
+    }
+    sp.jobs = jobs;
+    sp.first = 0;
+    sp.count = sweep_total(sp.ax, sp.nax);
+    return sp;
+}
+
+/* The whole of a stream written so far, as a malloc'd string. */
+static char *slurp(FILE *f)
+{
+    long len;
+    char *buf;
+    assert_int_equal(fflush(f), 0);
+    len = ftell(f);
+    assert_true(len >= 0);
+    buf = malloc((size_t)len + 1);
+    assert_non_null(buf);
+    rewind(f);
+    assert_int_equal(fread(buf, 1, (size_t)len, f), (size_t)len);
+    buf[len] = '\0';
+    fclose(f);
+    return buf;
+}
+
+/* The CSV of a result as a malloc'd string. */
+static char *csv_text(const sweep_spec *sp, const sweep_result *r, int header)
+{
+    FILE *f = tmpfile();
+    assert_non_null(f);
+    sweep_csv(sp, r, header, f);
+    return slurp(f);
+}
+
+/* ---- the ratio: 1 exactly at a limit, above 1 only outside ---------- */
+
+static void test_band_ratio_closed_forms(void **state)
+{
+    const double wrist_tq[2] = {-17.2, 13.1}; /* around zero */
+    const double knee[2] = {0.0, 120.0};      /* zero on the edge */
+    const double hip[2] = {-70.0, 0.0};
+    const double off[2] = {10.0, 30.0};       /* zero outside */
+    const double point[2] = {5.0, 5.0};
+    (void)state;
+    /* around zero: the fraction of the way to the limit on the side reached */
+    assert_close(sweep_band_ratio(wrist_tq, -17.2, 13.1), 1.0, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, -8.6, 0.0), 0.5, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, -1.0, 6.55), 0.5, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, -1.0, 26.2), 2.0, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, 2.0, 3.0), 3.0 / 13.1, 1e-15); /* one-sided */
+    /* zero on the edge: half-widths from the middle */
+    assert_close(sweep_band_ratio(knee, 60.0, 60.0), 0.0, 1e-15);
+    assert_close(sweep_band_ratio(knee, 30.0, 90.0), 0.5, 1e-15);
+    assert_close(sweep_band_ratio(knee, 0.0, 120.0), 1.0, 1e-15);
+    assert_close(sweep_band_ratio(knee, -12.0, 60.0), 1.2, 1e-15);
+    assert_close(sweep_band_ratio(hip, -53.5, -53.5), 18.5 / 35.0, 1e-15);
+    assert_close(sweep_band_ratio(off, 20.0, 40.0), 2.0, 1e-15);
+    /* limits given max first are the same band */
+    {
+        const double rev[2] = {120.0, 0.0};
+        assert_close(sweep_band_ratio(rev, -12.0, 60.0), 1.2, 1e-15);
+    }
+    /* a band of zero width: on it 1, off it infinite */
+    assert_close(sweep_band_ratio(point, 5.0, 5.0), 1.0, 0.0);
+    assert_true(isinf(sweep_band_ratio(point, 5.0, 5.1)));
+    /* no samples */
+    assert_true(isnan(sweep_band_ratio(knee, NAN, NAN)));
+}
+
+/* Over many random bands and ranges: ratio > 1 exactly when the range
+ * leaves the band, and the ratio grows with the excursion. */
+static void test_band_ratio_matches_exceeded(void **state)
+{
+    uint64_t rng = 99;
+    int k;
+    (void)state;
+    for (k = 0; k < 20000; k++) {
+        double lim[2], lo, hi, a, b, vmin, vmax, r, r2;
+        lo = tu_rand(&rng, -100, 100);
+        hi = lo + tu_rand(&rng, 0.1, 100);
+        if (k % 3 == 0) { /* zero on an edge */
+            hi -= lo;
+            lo = 0.0;
+        } else if (k % 3 == 1) {
+            lo -= hi;
+            hi = 0.0;
+        }
+        lim[0] = lo;
+        lim[1] = hi;
+        a = tu_rand(&rng, -150, 150);
+        b = tu_rand(&rng, -150, 150);
+        vmin = a < b ? a : b;
+        vmax = a < b ? b : a;
+        r = sweep_band_ratio(lim, vmin, vmax);
+        if (vmin < lo || vmax > hi)
+            assert_true(r > 1.0);
+        else
+            assert_true(r <= 1.0);
+        r2 = sweep_band_ratio(lim, vmin - 1.0, vmax + 1.0);
+        assert_true(r2 >= r);
+    }
+}
+
+/* ---- axes and shards ------------------------------------------------ */
+
+static void test_parse_axis(void **state)
+{
+    sweep_axis ax;
+    eva_diag d;
+    char buf[64];
+    (void)state;
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0.05:0.3:6", &ax, &d), 0);
+    assert_string_equal(ax.key, "trajectory.radius");
+    assert_int_equal(ax.n, 6);
+    assert_close(sweep_value(&ax, 0), 0.05, 0.0);
+    assert_close(sweep_value(&ax, 5), 0.3, 0.0); /* the last is TO exactly */
+    assert_close(sweep_value(&ax, 2), 0.15, 1e-15);
+    sweep_value_text(&ax, 2, buf, sizeof buf);
+    assert_string_equal(buf, "0.15");
+    /* decreasing ranges and a single value */
+    assert_int_equal(sweep_parse_axis("joint.hip.stiffness=300:100:3", &ax, &d), 0);
+    assert_close(sweep_value(&ax, 1), 200.0, 1e-12);
+    assert_int_equal(sweep_parse_axis("trajectory.period=7:99:1", &ax, &d), 0);
+    assert_close(sweep_value(&ax, 0), 7.0, 0.0);
+    /* bad syntax */
+    assert_int_equal(sweep_parse_axis("trajectory.radius", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("=0:1:2", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:2:3", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=a:1:2", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1e999:2", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:0", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:2.5", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:", &ax, &d), -1);
+    assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:-3", &ax, &d), -1);
+}
+
+/* Shards are contiguous, in order, tile [0, total) and differ in size by
+ * at most one. */
+static void test_shards_tile(void **state)
+{
+    static const long totals[] = {1, 2, 7, 12, 100, 2500, 99991};
+    size_t t;
+    (void)state;
+    for (t = 0; t < sizeof totals / sizeof totals[0]; t++) {
+        int n;
+        for (n = 1; n <= 13; n++) {
+            long next = 0, lo = totals[t], hi = 0;
+            int i;
+            for (i = 1; i <= n; i++) {
+                long first, count;
+                sweep_shard(totals[t], i, n, &first, &count);
+                assert_int_equal(first, next);
+                assert_true(count >= 0);
+                next = first + count;
+                lo = count < lo ? count : lo;
+                hi = count > hi ? count : hi;
+            }
+            assert_int_equal(next, totals[t]);
+            assert_true(hi - lo <= 1);
+        }
+    }
+}
+
+/* ---- sweeps against single runs --------------------------------------- */
+
+/* Run one cell by hand: the base scenario with the keys set as the sweep
+ * prints them, sim_run, sum_compute; then check the sweep's cell. */
+static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const sweep_result *r,
+                               long index)
+{
+    eva_scenario *s = malloc(sizeof *s);
+    const sweep_cell *c = &r->cell[index - r->first];
+    const double *ratio = &r->ratio[(size_t)(index - r->first) * 2 * (size_t)r->nj];
+    eva_result res;
+    eva_summary sum;
+    eva_diag d;
+    long rest = index;
+    int a, j, rc, worst_j = -1, worst_q = 0;
+    double worst = NAN;
+    assert_non_null(s);
+    *s = *l->s;
+    for (a = 0; a < sp->nax; a++) {
+        char val[64];
+        snprintf(val, sizeof val, "%.12g", sweep_value(&sp->ax[a], (int)(rest % sp->ax[a].n)));
+        rest /= sp->ax[a].n;
+        if (scn_set(s, sp->ax[a].key, val, &d) != 0) {
+            assert_int_equal(c->status, SWEEP_INVALID);
+            free(s);
+            return;
+        }
+    }
+    sim_result_init(&res);
+    rc = sim_run(l->m, s, &res, &d);
+    if (rc < 0) {
+        assert_int_equal(c->status, SWEEP_INVALID);
+        goto out;
+    }
+    sum_compute(s, &res, &sum);
+    if (res.failed)
+        assert_int_equal(c->status, SWEEP_FAILED);
+    else
+        assert_int_equal(c->status, sum.exceeded ? SWEEP_EXCEEDED : SWEEP_OK);
+    /* The ratios, from the summary's extremes by the documented rule,
+     * written out here independently of sweep_band_ratio. */
+    for (j = 0; j < s->njoint; j++) {
+        const eva_joint_cfg *jc = &s->joint[j];
+        const eva_joint_summary *js = &sum.joint[j];
+        int q;
+        for (q = 0; q < 2; q++) {
+            int has = q ? jc->has_torque_limits : jc->has_angle_limits;
+            const double *lim = q ? jc->torque_limits : jc->angle_limits;
+            double vmin = q ? js->torque.min : js->angle.min;
+            double vmax = q ? js->torque.max : js->angle.max;
+            int exceeded = q ? js->torque_exceeded : js->angle_exceeded;
+            double expect;
+            if (!has) {
+                assert_true(isnan(ratio[2 * j + q]));
+                continue;
+            }
+            if (lim[0] < 0 && lim[1] > 0)
+                expect = fmax(vmax / lim[1], vmin / lim[0]);
+            else
+                expect = fmax(vmax - 0.5 * (lim[0] + lim[1]), 0.5 * (lim[0] + lim[1]) - vmin) /
+                         (0.5 * (lim[1] - lim[0]));
+            assert_close(ratio[2 * j + q], expect, 1e-12 * (1 + fabs(expect)));
+            /* and it says what the summary says */
+            assert_int_equal(ratio[2 * j + q] > 1.0, exceeded);
+            if (isnan(worst) || expect > worst) {
+                worst = expect;
+                worst_j = j;
+                worst_q = q;
+            }
+        }
+    }
+    assert_int_equal(c->limiting_joint, worst_j);
+    if (worst_j >= 0) {
+        assert_int_equal(c->limiting_qty, worst_q);
+        assert_close(c->worst, worst, 1e-12 * (1 + fabs(worst)));
+    }
+out:
+    sim_result_free(&res);
+    free(s);
+}
+
+static void test_cells_equal_single_runs_fixed(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, "trajectory.radius=0.05:0.3:4", "trajectory.period=5:20:3", 2);
+    sweep_result r;
+    eva_diag d;
+    long k, seen[4] = {0, 0, 0, 0};
+    (void)state;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    assert_int_equal(r.count, 12);
+    assert_int_equal(r.nj, 6);
+    for (k = 0; k < r.count; k++) {
+        check_cell_by_hand(&l, &sp, &r, k);
+        seen[r.cell[k].status]++;
+    }
+    /* the grid spans the interesting outcomes: within limits, past them,
+     * and out of reach */
+    assert_true(seen[SWEEP_OK] > 0);
+    assert_true(seen[SWEEP_EXCEEDED] > 0);
+    assert_true(seen[SWEEP_FAILED] > 0);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
+static void test_cells_equal_single_runs_compliant(void **state)
+{
+    loaded l = load_preset(COMPLIANT);
+    sweep_spec sp = spec2(&l, "joint.hip.stiffness=100:400:3", "trajectory.radius=0.05:0.1:2", 2);
+    sweep_result r;
+    eva_diag d;
+    long k;
+    (void)state;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    assert_int_equal(r.count, 6);
+    for (k = 0; k < r.count; k++)
+        check_cell_by_hand(&l, &sp, &r, k);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
+/* Values the key does not accept are marked invalid, not fatal. */
+static void test_invalid_cells(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, "trajectory.radius=-0.1:0.1:3", NULL, 2);
+    sweep_result r;
+    eva_diag d;
+    (void)state;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    assert_int_equal(r.cell[0].status, SWEEP_INVALID);
+    assert_non_null(strstr(r.cell[0].reason, "trajectory.radius"));
+    assert_true(isnan(r.cell[0].worst));
+    assert_int_equal(r.cell[0].limiting_joint, -1);
+    assert_int_not_equal(r.cell[1].status, SWEEP_INVALID);
+    assert_int_not_equal(r.cell[2].status, SWEEP_INVALID);
+    check_cell_by_hand(&l, &sp, &r, 1);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
+/* A joint key varies like any other: the held wrist angle of the fixed
+ * preset's start posture, each cell against its own run. */
+static void test_joint_key_cells(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, "joint.wrist.start=-10:10:3", NULL, 3);
+    sweep_result r;
+    eva_diag d;
+    long k;
+    (void)state;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    for (k = 0; k < r.count; k++)
+        check_cell_by_hand(&l, &sp, &r, k);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
+/* The number of jobs never changes the bytes. */
+static void test_jobs_identical_csv(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp1 = spec2(&l, "trajectory.radius=0.05:0.3:5", "trajectory.period=5:20:4", 1);
+    sweep_spec sp2 = sp1, sp7 = sp1;
+    sweep_result r1, r2, r7;
+    eva_diag d;
+    char *c1, *c2, *c7;
+    (void)state;
+    sp2.jobs = 2;
+    sp7.jobs = 7;
+    assert_int_equal(sweep_run(&sp1, &r1, &d), 0);
+    assert_int_equal(sweep_run(&sp2, &r2, &d), 0);
+    assert_int_equal(sweep_run(&sp7, &r7, &d), 0);
+    c1 = csv_text(&sp1, &r1, 1);
+    c2 = csv_text(&sp2, &r2, 1);
+    c7 = csv_text(&sp7, &r7, 1);
+    assert_string_equal(c1, c2);
+    assert_string_equal(c1, c7);
+    free(c1);
+    free(c2);
+    free(c7);
+    sweep_result_free(&r1);
+    sweep_result_free(&r2);
+    sweep_result_free(&r7);
+    unload(&l);
+}
+
+/* Shards, header only in the first, concatenate to the whole sweep. */
+static void test_shards_concatenate(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec whole = spec2(&l, "trajectory.radius=0.05:0.3:4", "trajectory.period=5:20:3", 2);
+    sweep_result r;
+    eva_diag d;
+    char *all, *joined;
+    int i, n = 5;
+    FILE *f;
+    (void)state;
+    assert_int_equal(sweep_run(&whole, &r, &d), 0);
+    all = csv_text(&whole, &r, 1);
+    sweep_result_free(&r);
+    f = tmpfile();
+    assert_non_null(f);
+    for (i = 1; i <= n; i++) {
+        sweep_spec sp = whole;
+        sweep_shard(sweep_total(sp.ax, sp.nax), i, n, &sp.first, &sp.count);
+        assert_int_equal(sweep_run(&sp, &r, &d), 0);
+        sweep_csv(&sp, &r, i == 1, f);
+        sweep_result_free(&r);
+    }
+    joined = slurp(f);
+    assert_string_equal(all, joined);
+    /* one header line, then index order 0..11 */
+    {
+        const char *p = all;
+        long want = 0;
+        p = strchr(p, '\n') + 1;
+        while (*p) {
+            assert_int_equal(strtol(p, NULL, 10), want++);
+            p = strchr(p, '\n') + 1;
+        }
+        assert_int_equal(want, 12);
+    }
+    free(all);
+    free(joined);
+    unload(&l);
+}
+
+/* The CSV's header names the keys and every joint's two ratios. */
+static void test_csv_header(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, "trajectory.radius=0.1:0.1:1", "trajectory.period=10:10:1", 1);
+    sweep_result r;
+    eva_diag d;
+    char *c;
+    const char *want =
+        "index,trajectory.radius,trajectory.period,status,limiting_joint,limiting_quantity,"
+        "worst_ratio,ankle_angle_ratio,ankle_torque_ratio,knee_angle_ratio,knee_torque_ratio,"
+        "hip_angle_ratio,hip_torque_ratio,shoulder_angle_ratio,shoulder_torque_ratio,"
+        "elbow_angle_ratio,elbow_torque_ratio,wrist_angle_ratio,wrist_torque_ratio\n";
+    (void)state;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    c = csv_text(&sp, &r, 1);
+    assert_memory_equal(c, want, strlen(want));
+    /* legs have no strength data: their torque ratios are empty */
+    assert_non_null(strstr(c + strlen(want), ",0.525,,"));
+    free(c);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_band_ratio_closed_forms),
+        cmocka_unit_test(test_band_ratio_matches_exceeded),
+        cmocka_unit_test(test_parse_axis),
+        cmocka_unit_test(test_shards_tile),
+        cmocka_unit_test(test_cells_equal_single_runs_fixed),
+        cmocka_unit_test(test_cells_equal_single_runs_compliant),
+        cmocka_unit_test(test_invalid_cells),
+        cmocka_unit_test(test_joint_key_cells),
+        cmocka_unit_test(test_jobs_identical_csv),
+        cmocka_unit_test(test_shards_concatenate),
+        cmocka_unit_test(test_csv_header),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
