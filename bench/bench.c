@@ -21,6 +21,7 @@
 #include "model.h"
 #include "scenario.h"
 #include "sdfile.h"
+#include "explorer.h"
 #include "session.h"
 #include "sim.h"
 #include "summary.h"
@@ -260,29 +261,25 @@ int main(void)
         row("sweep 50x50 sts63-compliant, throughput", v, "cells/s", "", "");
     }
 
-    /* Explorer edit-to-result: ses_set + ses_run, the session part. The
-     * explorer's drawing needs a live curses screen and has no off-screen
-     * entry point, so it is not timed. */
+    /* Explorer edit-to-redraw: a radius edit, the re-run and the redraw of
+     * every pane on an off-screen 120x40 xterm, for both presets. */
     {
-        eva_session *ses = ses_new();
-        double t[MAX_REPS];
-        int rep, reps = 21;
-        if (!ses || ses_load(ses, "presets/sts63-compliant.eva", &d) != 0) {
-            eva_diag_print(&d, stderr);
-            return 1;
-        }
-        for (rep = 0; rep < reps; rep++) {
-            double t0 = now_s();
-            if (ses_set(ses, "trajectory.radius", rep % 2 ? "0.075" : "0.08", &d) != 0 ||
-                ses_run(ses, &d) < 0) {
-                eva_diag_print(&d, stderr);
+        static const char *const presets[2] = {"presets/sts63-fixed.eva",
+                                               "presets/sts63-compliant.eva"};
+        int k;
+        for (k = 0; k < 2; k++) {
+            double t[MAX_REPS];
+            int reps = 21;
+            char name[96];
+            if (explorer_bench_redraw(presets[k], "xterm-256color", 40, 120, reps, t) != 0 &&
+                explorer_bench_redraw(presets[k], "xterm", 40, 120, reps, t) != 0)
                 return 1;
-            }
-            t[rep] = now_s() - t0;
+            snprintf(name, sizeof name, "explorer edit-to-redraw (%s)", k ? "compliant" : "fixed");
+            for (reps = 0; reps < 21; reps++)
+                t[reps] *= 1e-3; /* ms -> s for summarise */
+            row(name, summarise(t, 21, 1e3), "ms", "< 16",
+                "set radius, re-run, redraw all panes (120x40, output to /dev/null)");
         }
-        ses_free(ses);
-        row("explorer edit-to-result (ses_set+ses_run)", summarise(t, reps, 1e3), "ms", "",
-            "sts63-compliant; drawing not timed (needs a terminal)");
     }
     free(m);
     free(mf);

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "load.h"
@@ -350,6 +351,70 @@ int explorer_main(const char *scenario_path, const char *argv0)
     }
     rc = main_loop(st);
     xt_restore();
+    xd_canvas_free(&st->trace_cv);
+    xd_canvas_free(&st->fig_cv);
+    ses_free(st->ses);
+    free(st);
+    return rc;
+}
+
+int explorer_bench_redraw(const char *scenario_path, const char *type, int lines, int cols,
+                          int reps, double *ms)
+{
+    xp_state *st;
+    eva_diag d;
+    FILE *out, *in;
+    int i, rc = 0;
+
+    /* Stage 1: a session and a result, as explorer_main has them. */
+    st = calloc(1, sizeof *st);
+    if (!st || !(st->ses = ses_new())) {
+        free(st);
+        fprintf(stderr, "evadyn: out of memory\n");
+        return -1;
+    }
+    if (ses_load(st->ses, scenario_path, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        ses_free(st->ses);
+        free(st);
+        return -1;
+    }
+    st->utf8 = 1;
+    st->speed = 1.0;
+    st->param_row = 1;
+    st->seen_load = st->ses->load_gen;
+    ses_run(st->ses, &d);
+
+    /* Stage 2: a curses screen whose output goes nowhere, at a fixed size. */
+    out = fopen("/dev/null", "w");
+    in = fopen("/dev/null", "r");
+    if (!out || !in || xt_init_on(st, type, out, in) != 0) {
+        if (out)
+            fclose(out);
+        if (in)
+            fclose(in);
+        ses_free(st->ses);
+        free(st);
+        return -1;
+    }
+    resizeterm(lines, cols);
+    xp_redraw(st, XD_LAYOUT);
+
+    /* Stage 3: edit, re-run, redraw — what one key press costs. */
+    for (i = 0; i < reps; i++) {
+        struct timespec t0, t1;
+        int flags;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        flags = xp_apply_set(st, "trajectory.radius", i % 2 ? "0.075" : "0.08");
+        xp_redraw(st, flags);
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        ms[i] = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-6;
+        if (st->ses->run_state == SES_RUN_INPUT)
+            rc = -1;
+    }
+    xt_restore();
+    fclose(out);
+    fclose(in);
     xd_canvas_free(&st->trace_cv);
     xd_canvas_free(&st->fig_cv);
     ses_free(st->ses);

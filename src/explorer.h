@@ -18,9 +18,18 @@
  * process with that signal. */
 int explorer_main(const char *scenario_path, const char *argv0);
 
+/* Off-screen timing for `make bench`: open the scenario on a terminal of
+ * `type` (e.g. "xterm-256color") and lines x cols that writes to /dev/null,
+ * then `reps` times change trajectory.radius between two values and redraw,
+ * as a key press would. ms[i] receives each edit-to-redraw time (ms).
+ * Returns 0, or -1 with a message on stderr. */
+int explorer_bench_redraw(const char *scenario_path, const char *type, int lines, int cols,
+                          int reps, double *ms);
+
 #ifdef EVA_EXPLORER_INTERNAL
 
 #include <stddef.h>
+#include <stdio.h>
 #include "session.h"
 
 #define XP_MIN_COLS 80
@@ -120,6 +129,8 @@ int xp_cursor_sample(const xp_state *st);
 
 /* ---- explorer_term.c ---- */
 int xt_init(xp_state *st);           /* 0, or -1 (message printed) */
+/* xt_init on a given terminal type and streams (off-screen benchmarks). */
+int xt_init_on(xp_state *st, const char *type, FILE *out, FILE *in);
 void xt_restore(void);               /* idempotent; safe after a failed init */
 int xt_signal_pending(void);         /* signal number caught, 0 if none */
 void xt_install_signals(void);

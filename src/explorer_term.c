@@ -106,8 +106,13 @@ static void set_roles(int colour)
 
 int xt_init(xp_state *st)
 {
+    return xt_init_on(st, NULL, stdout, stdin);
+}
+
+int xt_init_on(xp_state *st, const char *type, FILE *out, FILE *in)
+{
     const char *nc = getenv("NO_COLOR");
-    screen = newterm(NULL, stdout, stdin);
+    screen = newterm(type, out, in);
     if (!screen) {
         const char *term = getenv("TERM");
         fprintf(stderr, "evadyn: cannot use the terminal (TERM=%s); use 'evadyn run' for "

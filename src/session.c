@@ -367,7 +367,7 @@ int ses_save(eva_session *s, const char *path, eva_diag *d)
         *c = s->scn;
         scn_model_path(&s->scn, mp, sizeof mp);
         if (realpath(mp, abs) && strlen(abs) < sizeof c->model_file)
-            snprintf(c->model_file, sizeof c->model_file, "%s", abs);
+            memcpy(c->model_file, abs, strlen(abs) + 1);
         rc = scn_save(c, s->text, path, d);
         free(c);
         return rc;
