@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -232,12 +233,39 @@ static int tick(xp_state *st)
     return XD_TRACE | XD_FIGURE;
 }
 
-static void die_by_signal(int sig)
+/* Ended by a signal: keep unsaved edits in the recovery file (no lost work),
+ * restore the terminal, say where they went, and die by the same signal. */
+static void die_by_signal(xp_state *st, int sig)
 {
+    char rec[EVA_PATH_MAX + 16];
+    int kept = 0;
+    if (ses_dirty(st->ses) && st->ses->path[0]) {
+        eva_diag d;
+        ses_recovery_path(st->ses->path, rec, sizeof rec);
+        kept = ses_save(st->ses, rec, &d) == 0;
+    }
     xt_restore();
+    if (kept)
+        fprintf(stderr, "evadyn: unsaved edits written to %s\n", rec);
     signal(sig, SIG_DFL);
     raise(sig);
     _exit(128 + sig);
+}
+
+/* A recovery file left by a session that was killed: say how to restore it. */
+static void note_recovery(xp_state *st)
+{
+    char rec[EVA_PATH_MAX + 16];
+    struct stat rs, ss;
+    ses_recovery_path(st->ses->path, rec, sizeof rec);
+    if (stat(rec, &rs) != 0)
+        return;
+    if (stat(st->ses->path, &ss) == 0 && ss.st_mtime > rs.st_mtime)
+        return; /* saved since */
+    xp_msg(st, XR_WARN,
+           "unsaved edits of an earlier session are in %s: restore with :load %s then "
+           ":save %s",
+           rec, rec, st->ses->path);
 }
 
 static int main_loop(xp_state *st)
@@ -255,7 +283,7 @@ static int main_loop(xp_state *st)
             key = 0;
         sig = xt_signal_pending();
         if (sig)
-            die_by_signal(sig);
+            die_by_signal(st, sig);
         if (key == 0) {
             flags = tick(st);
             continue;
@@ -284,7 +312,7 @@ static int main_loop(xp_state *st)
         }
         sig = xt_signal_pending();
         if (sig)
-            die_by_signal(sig);
+            die_by_signal(st, sig);
         if (st->playing)
             flags |= tick(st);
         flags |= XD_STATUS | XD_HEADER;
@@ -343,6 +371,7 @@ int explorer_main(const char *scenario_path, const char *argv0)
             }
     }
 
+    note_recovery(st);
     xt_install_signals();
     if (xt_init(st) != 0) {
         ses_free(st->ses);

@@ -316,6 +316,11 @@ int ses_redo(eva_session *s, eva_diag *d)
     return goto_state(s, s->hpos + 1, d);
 }
 
+void ses_recovery_path(const char *path, char *buf, size_t n)
+{
+    snprintf(buf, n, "%s.recover", path);
+}
+
 int ses_dirty(const eva_session *s)
 {
     return s->loaded && s->hpos != s->saved_pos;

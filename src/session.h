@@ -113,6 +113,10 @@ int ses_can_redo(const eva_session *s);
 /* 1 when the scenario differs from what was loaded or last saved to path. */
 int ses_dirty(const eva_session *s);
 
+/* Where unsaved edits of the scenario file `path` are kept when the
+ * explorer is ended by a signal: "PATH.recover". */
+void ses_recovery_path(const char *path, char *buf, size_t n);
+
 /* Save the scenario (comment-preserving). path NULL or "" = the session's
  * own path (clears the dirty flag); another path writes a copy there and
  * the session keeps its own path. Returns 0 or -1 with diag. */

@@ -218,6 +218,27 @@ kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
 check "SIGTERM: exits" "wait_shell"
 check "SIGTERM: terminal sane" "tty_sane"
 
+# --- SIGTERM with unsaved edits: they go to the recovery file, the
+# scenario file is untouched, and the next start says how to restore them
+launch
+wait_for 'Limits' >/dev/null
+T send-keys -t e2e : 'set trajectory.radius 0.11' Enter
+wait_for 'radius  *0.11 m' >/dev/null
+i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
+check "SIGTERM unsaved: exits" "wait_shell"
+check "SIGTERM unsaved: says where the edits went" "wait_for 'unsaved edits written to .*sts63-fixed.eva.recover'"
+check "SIGTERM unsaved: recovery file holds the edit" "grep -q '^radius = 0.11' '$scn.recover'"
+check "SIGTERM unsaved: scenario untouched" "! grep -q '^radius = 0.11' '$scn'"
+check "SIGTERM unsaved: terminal sane" "tty_sane"
+launch
+check "next start: tells how to restore" "wait_for 'earlier session'"
+T send-keys -t e2e : "load $scn.recover" Enter
+check "restore: recovered radius loaded" "wait_for 'radius  *0.11 m'"
+T send-keys -t e2e q
+wait_shell >/dev/null
+rm -f "$scn.recover"
+
 # --- Ctrl-C (SIGINT) too, mid-animation
 launch
 wait_for 'Limits' >/dev/null
