@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cliopt.h"
 #include "diag.h"
 #include "evadyn.h"
 #include "explorer.h"
@@ -53,32 +54,6 @@ static const char usage_text[] =
     "3 the simulation could not be carried out.\n"
     "Scenario keys, model format, explorer keys: see evadyn(1).\n";
 
-static int usage_error(const char *fmt, const char *arg)
-{
-    fprintf(stderr, "evadyn: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\nTry 'evadyn --help'.\n");
-    return EVA_EXIT_INPUT;
-}
-
-/* An option's value: "--opt VALUE" or "--opt=VALUE". */
-static const char *opt_value(int argc, char **argv, int *i, const char *name)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == '\0' || a[n] == '=');
-}
-
 typedef struct {
     eva_report_kind kind;  /* what to write */
     const char *path;      /* where, "-" stdout */
@@ -117,20 +92,20 @@ static int cmd_run(int argc, char **argv)
             check = 1;
             continue;
         }
-        if (is_opt(a, "--set")) {
-            if (!(v = opt_value(argc, argv, &i, "--set")))
-                return usage_error("%s needs KEY=VALUE", a);
+        if (cli_is_opt(a, "--set")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--set")))
+                return cli_usage_error("%s needs KEY=VALUE", a);
             if (nset >= (int)(sizeof sets / sizeof sets[0]))
-                return usage_error("too many --set options (limit %s)", "256");
+                return cli_usage_error("too many --set options (limit %s)", "256");
             sets[nset++] = v;
             continue;
         }
         for (k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
-            if (is_opt(a, kinds[k].opt)) {
-                if (!(v = opt_value(argc, argv, &i, kinds[k].opt)) || !*v)
-                    return usage_error("%s needs a file name", kinds[k].opt);
+            if (cli_is_opt(a, kinds[k].opt)) {
+                if (!(v = cli_opt_value(argc, argv, &i, kinds[k].opt)) || !*v)
+                    return cli_usage_error("%s needs a file name", kinds[k].opt);
                 if (nout >= (int)(sizeof outs / sizeof outs[0]))
-                    return usage_error("too many outputs%s", "");
+                    return cli_usage_error("too many outputs%s", "");
                 outs[nout].kind = kinds[k].kind;
                 outs[nout].path = v;
                 nout++;
@@ -141,13 +116,13 @@ static int cmd_run(int argc, char **argv)
         if (matched)
             continue;
         if (a[0] == '-' && a[1] != '\0')
-            return usage_error("unknown option '%s' for 'run'", a);
+            return cli_usage_error("unknown option '%s' for 'run'", a);
         if (scn_path)
-            return usage_error("one scenario per run; extra argument '%s'", a);
+            return cli_usage_error("one scenario per run; extra argument '%s'", a);
         scn_path = a;
     }
     if (!scn_path)
-        return usage_error("'run' needs a scenario file%s", "");
+        return cli_usage_error("'run' needs a scenario file%s", "");
     if (!table && nout == 0)
         table = 1;
 
@@ -219,7 +194,7 @@ static int cmd_model(int argc, char **argv)
     eva_model *m;
     eva_diag d;
     if (argc != 3)
-        return usage_error("'model' needs exactly one .sd file%s", "");
+        return cli_usage_error("'model' needs exactly one .sd file%s", "");
     m = malloc(sizeof *m);
     if (!m)
         return EVA_EXIT_INPUT;
@@ -254,15 +229,15 @@ int main(int argc, char **argv)
         return cmd_model(argc, argv);
     if (cmd && strcmp(cmd, "script") == 0) {
         if (argc != 3)
-            return usage_error("'script' needs one file (or - for standard input)%s", "");
+            return cli_usage_error("'script' needs one file (or - for standard input)%s", "");
         return ses_script(argv[2], stdout, stderr);
     }
     if (cmd && strcmp(cmd, "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
     if (cmd && cmd[0] == '-')
-        return usage_error("unknown option '%s'", cmd);
+        return cli_usage_error("unknown option '%s'", cmd);
     if (argc > 2)
-        return usage_error("the explorer takes one scenario; extra argument '%s'", argv[2]);
+        return cli_usage_error("the explorer takes one scenario; extra argument '%s'", argv[2]);
 
     /* The explorer, on the given scenario or the installed default. */
     if (!cmd) {

@@ -22,6 +22,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cliopt.h"
 #include "evadyn.h"
 #include "fileio.h"
 #include "load.h"
@@ -678,32 +679,6 @@ void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
 /* ------------------------------------------------------------------ */
 /* The command                                                         */
 
-static int usage_error(const char *fmt, const char *arg)
-{
-    fprintf(stderr, "evadyn: ");
-    fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\nTry 'evadyn --help'.\n");
-    return EVA_EXIT_INPUT;
-}
-
-/* An option's value: "--opt VALUE" or "--opt=VALUE"; NULL when missing. */
-static const char *opt_value(int argc, char **argv, int *i, const char *name)
-{
-    size_t n = strlen(name);
-    const char *a = argv[*i];
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == '\0' || a[n] == '=');
-}
-
 /* A whole number in [lo, hi] filling s. */
 static int parse_int(const char *s, long lo, long hi, long *out)
 {
@@ -769,11 +744,11 @@ int sweep_main(int argc, char **argv)
     /* Stage 1: the command line. */
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v;
-        if (is_opt(a, "--vary")) {
-            if (!(v = opt_value(argc, argv, &i, "--vary")))
-                return usage_error("%s needs KEY=FROM:TO:N", "--vary");
+        if (cli_is_opt(a, "--vary")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--vary")))
+                return cli_usage_error("%s needs KEY=FROM:TO:N", "--vary");
             if (sp.nax >= SWEEP_MAX_AXES)
-                return usage_error("--vary %s: a sweep varies one or two keys", v);
+                return cli_usage_error("--vary %s: a sweep varies one or two keys", v);
             if (sweep_parse_axis(v, &sp.ax[sp.nax], &d) != 0) {
                 fprintf(stderr, "evadyn: --vary %s: %s\n", v, d.msg);
                 return EVA_EXIT_INPUT;
@@ -784,48 +759,48 @@ int sweep_main(int argc, char **argv)
                 return EVA_EXIT_INPUT;
             }
             vary_spec[sp.nax++] = v;
-        } else if (is_opt(a, "--set")) {
-            if (!(v = opt_value(argc, argv, &i, "--set")))
-                return usage_error("%s needs KEY=VALUE", "--set");
+        } else if (cli_is_opt(a, "--set")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--set")))
+                return cli_usage_error("%s needs KEY=VALUE", "--set");
             if (nset >= (int)(sizeof sets / sizeof sets[0]))
-                return usage_error("too many --set options (limit %s)", "256");
+                return cli_usage_error("too many --set options (limit %s)", "256");
             sets[nset++] = v;
-        } else if (is_opt(a, "--jobs")) {
-            if (!(v = opt_value(argc, argv, &i, "--jobs")) ||
+        } else if (cli_is_opt(a, "--jobs")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--jobs")) ||
                 parse_int(v, 1, SWEEP_MAX_JOBS, &jobs) != 0)
-                return usage_error("--jobs needs a whole number of workers from 1 to %s",
+                return cli_usage_error("--jobs needs a whole number of workers from 1 to %s",
                                    "256");
-        } else if (is_opt(a, "--csv")) {
-            if (!(v = opt_value(argc, argv, &i, "--csv")) || !*v)
-                return usage_error("%s needs a file name (or - for standard output)", "--csv");
+        } else if (cli_is_opt(a, "--csv")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--csv")) || !*v)
+                return cli_usage_error("%s needs a file name (or - for standard output)", "--csv");
             csv_path = v;
-        } else if (is_opt(a, "--shard")) {
+        } else if (cli_is_opt(a, "--shard")) {
             const char *slash;
             long si, sn;
             char part[32];
-            if (!(v = opt_value(argc, argv, &i, "--shard")))
-                return usage_error("%s needs I/N, e.g. 2/4", "--shard");
+            if (!(v = cli_opt_value(argc, argv, &i, "--shard")))
+                return cli_usage_error("%s needs I/N, e.g. 2/4", "--shard");
             slash = strchr(v, '/');
             if (!slash || (size_t)(slash - v) >= sizeof part)
-                return usage_error("--shard %s: expected I/N, e.g. 2/4", v);
+                return cli_usage_error("--shard %s: expected I/N, e.g. 2/4", v);
             memcpy(part, v, (size_t)(slash - v));
             part[slash - v] = '\0';
             if (parse_int(slash + 1, 1, 1000000, &sn) != 0 || parse_int(part, 1, sn, &si) != 0)
-                return usage_error("--shard %s: expected I/N with 1 <= I <= N", v);
+                return cli_usage_error("--shard %s: expected I/N with 1 <= I <= N", v);
             shard_i = (int)si;
             shard_n = (int)sn;
         } else if (a[0] == '-' && a[1] != '\0') {
-            return usage_error("unknown option '%s' for 'sweep'", a);
+            return cli_usage_error("unknown option '%s' for 'sweep'", a);
         } else {
             if (scn_path)
-                return usage_error("one scenario per sweep; extra argument '%s'", a);
+                return cli_usage_error("one scenario per sweep; extra argument '%s'", a);
             scn_path = a;
         }
     }
     if (!scn_path)
-        return usage_error("'sweep' needs a scenario file%s", "");
+        return cli_usage_error("'sweep' needs a scenario file%s", "");
     if (sp.nax == 0)
-        return usage_error("'sweep' needs --vary KEY=FROM:TO:N (one or two)%s", "");
+        return cli_usage_error("'sweep' needs --vary KEY=FROM:TO:N (one or two)%s", "");
     total = sweep_total(sp.ax, sp.nax);
     if (total > SWEEP_MAX_CELLS) {
         char lim[32];
