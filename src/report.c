@@ -720,6 +720,26 @@ static void gp_terminal(FILE *out, const char *suffix, int id)
 #define GP_TORQUE_RGB "#c8461e"
 #define GP_TORQUE_DARK "#7a1f06"
 
+/* The two dashed limit lines of one quantity on its axes ("x1y1" angle,
+ * "x1y2" torque), and, when the joint went past them, points on the samples
+ * of data column `col` outside the band. `nplot` says whether a plot clause
+ * came before. Returns the plot clauses added. */
+static int gp_limit_plots(FILE *out, int nplot, const char *axes, const char *what,
+                          const double lim[2], int col, int exceeded, const char *rgb,
+                          const char *dark)
+{
+    fprintf(out, "%s%.9g axes %s with lines dt 2 lw 1.5 lc rgb \"%s\" "
+                 "title \"%s limits\", \\\n"
+                 "         %.9g axes %s with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
+            nplot ? ", \\\n         " : "", lim[0], axes, rgb, what, lim[1], axes, rgb);
+    if (exceeded)
+        fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
+                     "NaN) axes %s with points pt 7 ps 0.55 lc rgb \"%s\" "
+                     "title \"past %s limit\"",
+                col, lim[0], col, lim[1], col, axes, dark, what);
+    return 2;
+}
+
 static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int cols)
 {
     const eva_result *r = in->res;
@@ -806,32 +826,12 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int co
                     ca, GP_ANGLE_RGB, ct, GP_TORQUE_RGB);
             nplot += 2;
         }
-        if (has_alim(in, i)) {
-            fprintf(out, "%s%.9g axes x1y1 with lines dt 2 lw 1.5 lc rgb \"%s\" "
-                         "title \"angle limits\", \\\n"
-                         "         %.9g axes x1y1 with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
-                    nplot ? ", \\\n         " : "", c->angle_limits[0], GP_ANGLE_RGB,
-                    c->angle_limits[1], GP_ANGLE_RGB);
-            nplot += 2;
-            if (js->angle_exceeded)
-                fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
-                             "NaN) axes x1y1 with points pt 7 ps 0.55 lc rgb \"%s\" "
-                             "title \"past angle limit\"",
-                        ca, c->angle_limits[0], ca, c->angle_limits[1], ca, GP_ANGLE_DARK);
-        }
-        if (has_tlim(in, i)) {
-            fprintf(out, "%s%.9g axes x1y2 with lines dt 2 lw 1.5 lc rgb \"%s\" "
-                         "title \"torque limits\", \\\n"
-                         "         %.9g axes x1y2 with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
-                    nplot ? ", \\\n         " : "", c->torque_limits[0], GP_TORQUE_RGB,
-                    c->torque_limits[1], GP_TORQUE_RGB);
-            nplot += 2;
-            if (js->torque_exceeded)
-                fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
-                             "NaN) axes x1y2 with points pt 7 ps 0.55 lc rgb \"%s\" "
-                             "title \"past torque limit\"",
-                        ct, c->torque_limits[0], ct, c->torque_limits[1], ct, GP_TORQUE_DARK);
-        }
+        if (has_alim(in, i))
+            nplot += gp_limit_plots(out, nplot, "x1y1", "angle", c->angle_limits, ca,
+                                    js->angle_exceeded, GP_ANGLE_RGB, GP_ANGLE_DARK);
+        if (has_tlim(in, i))
+            nplot += gp_limit_plots(out, nplot, "x1y2", "torque", c->torque_limits, ct,
+                                    js->torque_exceeded, GP_TORQUE_RGB, GP_TORQUE_DARK);
         if (!nplot)
             fprintf(out, "NaN notitle");
         fputc('\n', out);
