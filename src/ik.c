@@ -110,6 +110,33 @@ static double factor_square(double cols[][3])
     return lu_memo.cond = umax > 0.0 ? umin / umax : 0.0;
 }
 
+/* Wide (or damped) system by Cholesky: x = A^T ys, ys = (A A^T + lambda I)^-1 bs.
+ * ys (may be NULL) receives ys. Returns the conditioning measure from the
+ * Cholesky pivots (0 when not positive definite). */
+static double solve_gram(const ik_problem *pr, double cols[][3], const double bs[3],
+                         double lambda, double *x, double ys[3])
+{
+    double g[3][3], y[3] = {bs[0], bs[1], bs[2]}, *ap[3], lmin, lmax;
+    int j;
+    gram(pr, cols, lambda, g);
+    for (j = 0; j < 3; j++)
+        ap[j] = g[j];
+    if (SUNDlsMat_densePOTRF(ap, 3) != 0)
+        return 0.0;
+    lmin = lmax = g[0][0];
+    for (j = 1; j < 3; j++) {
+        lmin = g[j][j] < lmin ? g[j][j] : lmin;
+        lmax = g[j][j] > lmax ? g[j][j] : lmax;
+    }
+    SUNDlsMat_densePOTRS(ap, 3, y);
+    for (j = 0; j < pr->nd; j++)
+        x[j] = cols[j][0] * y[0] + cols[j][1] * y[1] + cols[j][2] * y[2];
+    if (ys)
+        for (j = 0; j < 3; j++)
+            ys[j] = y[j];
+    return lmax > 0.0 ? lmin / lmax : 0.0;
+}
+
 /* Solve the scaled system, minimum norm, with optional damping lambda.
  * Returns the conditioning measure (0 when exactly singular). */
 static double solve_scaled(const ik_problem *pr, double cols[][3], const double bs[3],
@@ -129,25 +156,8 @@ static double solve_scaled(const ik_problem *pr, double cols[][3], const double 
         for (j = 0; j < 3; j++)
             x[j] = b[j];
         return cond;
-    } else {
-        /* Wide (or damped): x = A^T (A A^T + lambda I)^-1 b by Cholesky. */
-        double g[3][3], y[3] = {bs[0], bs[1], bs[2]}, lmin, lmax;
-        gram(pr, cols, lambda, g);
-        for (j = 0; j < 3; j++)
-            ap[j] = g[j];
-        if (SUNDlsMat_densePOTRF(ap, 3) != 0)
-            return 0.0;
-        lmin = lmax = g[0][0];
-        for (j = 1; j < 3; j++) {
-            lmin = g[j][j] < lmin ? g[j][j] : lmin;
-            lmax = g[j][j] > lmax ? g[j][j] : lmax;
-        }
-        cond = lmax > 0.0 ? lmin / lmax : 0.0;
-        SUNDlsMat_densePOTRS(ap, 3, y);
-        for (j = 0; j < pr->nd; j++)
-            x[j] = cols[j][0] * y[0] + cols[j][1] * y[1] + cols[j][2] * y[2];
-        return cond;
     }
+    return solve_gram(pr, cols, bs, lambda, x, NULL);
 }
 
 int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
@@ -167,28 +177,14 @@ int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], 
 int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b[3],
                    double *x, double y[3])
 {
-    double cols[EVA_MAX_BODIES][3], g[3][3], *ap[3], ys[3], lmin, lmax;
-    int j;
+    double cols[EVA_MAX_BODIES][3], bs[3], ys[3];
     scaled_columns(pr, J, nq, cols);
-    gram(pr, cols, 0.0, g);
-    for (j = 0; j < 3; j++)
-        ap[j] = g[j];
-    if (SUNDlsMat_densePOTRF(ap, 3) != 0)
-        return -1;
-    lmin = lmax = g[0][0];
-    for (j = 1; j < 3; j++) {
-        lmin = g[j][j] < lmin ? g[j][j] : lmin;
-        lmax = g[j][j] > lmax ? g[j][j] : lmax;
-    }
-    if (!(lmax > 0.0) || lmin / lmax < pr->sing_tol)
+    bs[0] = b[0] / pr->len;
+    bs[1] = b[1] / pr->len;
+    bs[2] = b[2];
+    if (solve_gram(pr, cols, bs, 0.0, x, ys) < pr->sing_tol)
         return -1;
     /* A_s = S J with S = diag(1/len, 1/len, 1): x = A_s^T ys, y = S ys. */
-    ys[0] = b[0] / pr->len;
-    ys[1] = b[1] / pr->len;
-    ys[2] = b[2];
-    SUNDlsMat_densePOTRS(ap, 3, ys);
-    for (j = 0; j < pr->nd; j++)
-        x[j] = cols[j][0] * ys[0] + cols[j][1] * ys[1] + cols[j][2] * ys[2];
     y[0] = ys[0] / pr->len;
     y[1] = ys[1] / pr->len;
     y[2] = ys[2];

@@ -233,6 +233,12 @@ static void set_failure(sim_ws *w, double t, int joint, const char *reason)
     snprintf(w->fail_reason, sizeof w->fail_reason, "%s", reason);
 }
 
+/* The arm is singular at t: record it against the joint responsible. */
+static void fail_singular(sim_ws *w, double t)
+{
+    set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+}
+
 /* Solve the driven joints for the target at t (others as in w->q) and
  * their rates given the other joints' rates in w->qd. Fills kp, target,
  * pose; returns 0 or -1 after set_failure. */
@@ -255,7 +261,7 @@ static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
             b[r] -= J[r * nq + w->cmp[i]] * w->qd[w->cmp[i]];
     }
     if (ik_lsolve(&w->ik, J, nq, b, x, &w->cond) != 0) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        fail_singular(w, t);
         return -1;
     }
     for (i = 0; i < w->nd; i++)
@@ -293,7 +299,7 @@ static int kinematic_sample(sim_ws *w, double t)
     for (i = 0; i < 3; i++)
         b[i] = a[i] - jdq[i];
     if (ik_lsolve(&w->ik, J, w->nq, b, x, NULL) != 0) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        fail_singular(w, t);
         return -1;
     }
     for (i = 0; i < w->nd; i++)
@@ -390,7 +396,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     return 0;
 
 singular:
-    set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+    fail_singular(w, t);
     return -1;
 }
 
@@ -428,6 +434,18 @@ static int store(sim_ws *w, eva_result *r, double t)
     return 0;
 }
 
+/* A right-hand side failed: remember why in rhs_fail_*, clear the run's
+ * failure, and return 1 so that CVODE retries with a smaller step; the
+ * reason is reported only if CVODE gives up. */
+static int defer_failure(sim_ws *w)
+{
+    w->rhs_fail_t = w->fail_t;
+    w->rhs_fail_joint = w->fail_joint;
+    memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
+    w->fail_reason[0] = '\0';
+    return 1;
+}
+
 /* CVODE right-hand side: y = [qc, qdc], ydot = [qdc, qddc]. */
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
@@ -436,12 +454,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     double *yd = N_VGetArrayPointer(ydot);
     int i, nc = w->nc;
     if (mixed_eval(w, t, yy, yy + nc) != 0) {
-        /* Remember why, and let CVODE retry with a smaller step. */
-        w->rhs_fail_t = w->fail_t;
-        w->rhs_fail_joint = w->fail_joint;
-        memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
-        w->fail_reason[0] = '\0';
-        return 1;
+        return defer_failure(w);
     }
     for (i = 0; i < nc; i++) {
         yd[i] = yy[nc + i];
@@ -483,7 +496,7 @@ static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_
         ww[r] = v[r] + RR_GAIN * e[r];
     kin_jacobian(w->m, &w->kp, w->endpoint, J);
     if (ik_lsolve_dual(&w->ik, J, nq, ww, x, y) != 0) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        fail_singular(w, t);
         return -1;
     }
     for (i = 0; i < nd; i++)
@@ -509,7 +522,7 @@ static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_
         for (i = 0; i < nd; i++)
             b[r] -= J[r * nq + w->drv[i]] * z[i];
     if (ik_lsolve(&w->ik, J, nq, b, u, NULL) != 0) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+        fail_singular(w, t);
         return -1;
     }
     for (i = 0; i < nd; i++)
@@ -524,11 +537,7 @@ static int rr_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     double *yd = N_VGetArrayPointer(ydot);
     int i;
     if (resolved_rate_eval(w, t, yy, 0) != 0) {
-        w->rhs_fail_t = w->fail_t;
-        w->rhs_fail_joint = w->fail_joint;
-        memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
-        w->fail_reason[0] = '\0';
-        return 1;
+        return defer_failure(w);
     }
     for (i = 0; i < w->nd; i++)
         yd[i] = w->qd[w->drv[i]];
