@@ -1557,7 +1557,7 @@ static char *format_keep(const eva_scenario *s, const char *orig, const eva_scen
                 c.drop = 1;
             }
             if (!c.drop) {
-                sb_add(&b, p, len);
+                sb_add(&b, p, raw);
                 sb_str(&b, "\n");
             }
             continue;
@@ -1566,10 +1566,10 @@ static char *format_keep(const eva_scenario *s, const char *orig, const eva_scen
             continue;
         if (ls.kind == LN_BLANK) {
             if (c.sec < 0) {
-                sb_add(&b, p, len);
+                sb_add(&b, p, raw);
                 sb_str(&b, "\n");
             } else {
-                sb_add(&pend, p, len);
+                sb_add(&pend, p, raw);
                 sb_str(&pend, "\n");
             }
             continue;
@@ -1592,7 +1592,7 @@ static char *format_keep(const eva_scenario *s, const char *orig, const eva_scen
             get_value(o, oj, (key_id)k, a, sizeof a);
             get_value(s, sj, (key_id)k, v, sizeof v);
             if (strcmp(a, v) == 0) {
-                sb_add(&b, p, len);
+                sb_add(&b, p, raw);
                 sb_str(&b, "\n");
             } else {
                 rewrite_line(&b, p, len, &ls, v);
