@@ -20,7 +20,8 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include "dynamics.h"
 #include "ik.h"
@@ -30,6 +31,7 @@
 #define DEG (M_PI / 180.0)
 #define SIM_MAX_STEPS 1000000L      /* integrator steps in one run (a few seconds) */
 #define SIM_MAX_STEPS_TEXT "1000000"
+#define SIM_SQRT_EPS 1.4901161193847656e-08 /* sqrt(DBL_EPSILON), difference quotients */
 
 /* Run workspace: what one run needs besides the const model and scenario. */
 typedef struct {
@@ -544,6 +546,40 @@ static int rr_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     return 0;
 }
 
+/* Jacobian of the right-hand side for CVODE's Newton iteration, by forward
+ * differences of rhs() (or rr_rhs()). CVODE's own difference quotients
+ * scale each increment by the absolute tolerance when a component is near
+ * zero, and the legs start at rest: with atol = 1e-10 the rate increments
+ * fell to 1e-21, below the rounding of the accelerations, the damping
+ * columns came out zero and the run converged to a wrong solution (1% off
+ * after 10 ms, then an error-test failure). Here each increment is
+ * sqrt(eps) times the component or its natural unit (1 rad, 1 rad/s),
+ * whichever is larger. */
+static int fd_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix Jac, void *user,
+                       N_Vector tmp1, N_Vector tmp2, N_Vector tmp3)
+{
+    sim_ws *w = user;
+    double *yy = N_VGetArrayPointer(y);
+    const double *f0 = N_VGetArrayPointer(fy), *f1 = N_VGetArrayPointer(tmp1);
+    sunindextype n = N_VGetLength(y), i, j;
+    (void)tmp2;
+    (void)tmp3;
+    for (j = 0; j < n; j++) {
+        double save = yy[j], inc = SIM_SQRT_EPS * (fabs(save) > 1.0 ? fabs(save) : 1.0);
+        double *col = SUNDenseMatrix_Column(Jac, j);
+        int rc;
+        yy[j] = save + inc;
+        inc = yy[j] - save; /* the increment actually represented */
+        rc = w->nc > 0 ? rhs(t, y, tmp1, user) : rr_rhs(t, y, tmp1, user);
+        yy[j] = save;
+        if (rc != 0)
+            return rc; /* recoverable: CVODE retries with a smaller step */
+        for (i = 0; i < n; i++)
+            col[i] = (f1[i] - f0[i]) / inc;
+    }
+    return 0;
+}
+
 /* Stage: the kinematic run, sample by sample. */
 static void run_kinematic(sim_ws *w, eva_result *r, long n)
 {
@@ -582,7 +618,8 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
 {
     SUNContext ctx = NULL;
     N_Vector y = NULL;
-    SUNNonlinearSolver nls = NULL;
+    SUNMatrix A = NULL;
+    SUNLinearSolver ls = NULL;
     void *cv = NULL;
     double *yy, t0 = 0.0;
     int i, nc = w->nc, ny = nc > 0 ? 2 * nc : w->nd;
@@ -611,9 +648,13 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
     if (store(w, r, t0) != 0)
         goto done;
 
-    /* Adams-Moulton with fixed-point iteration: the leg dynamics (and the
-     * resolved rates) are slow and smooth, so no Jacobian is needed. */
-    cv = CVodeCreate(CV_ADAMS, ctx);
+    /* BDF with Newton iteration on a dense Jacobian (ny is at most twice
+     * the joints). The legs are mildly stiff: damping over the small
+     * effective inertia the arm constraint leaves gives modes near
+     * -35 1/s, where Adams at high order is held to sub-millisecond steps
+     * by stability (40,000 steps of 0.8 ms were seen on a 38 s run); BDF
+     * takes the steps accuracy asks for. */
+    cv = CVodeCreate(CV_BDF, ctx);
     if (!cv || CVodeInit(cv, nc > 0 ? rhs : rr_rhs, t0, y) != CV_SUCCESS ||
         CVodeSStolerances(cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
         CVodeSetUserData(cv, w) != CV_SUCCESS ||
@@ -621,9 +662,11 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
         goto done;
     }
-    nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
-    if (!nls || CVodeSetNonlinearSolver(cv, nls) != CV_SUCCESS) {
-        set_failure(w, 0.0, -1, "cannot set up the CVODE nonlinear solver");
+    A = SUNDenseMatrix(ny, ny, ctx);
+    ls = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
+    if (!ls || CVodeSetLinearSolver(cv, ls, A) != CV_SUCCESS ||
+        CVodeSetJacFn(cv, fd_jacobian) != CV_SUCCESS) {
+        set_failure(w, 0.0, -1, "cannot set up the CVODE linear solver");
         goto done;
     }
     CVodeSetStopTime(cv, r->duration);
@@ -678,8 +721,10 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
 done:
     if (cv)
         CVodeFree(&cv);
-    if (nls)
-        SUNNonlinSolFree(nls);
+    if (ls)
+        SUNLinSolFree(ls);
+    if (A)
+        SUNMatDestroy(A);
     if (y)
         N_VDestroy(y);
     SUNContext_Free(&ctx);
