@@ -480,6 +480,40 @@ static void test_rtol_convergence(void **state)
     sim_result_free(&r);
 }
 
+/* Legs starting at rest under a tight absolute tolerance (the presets'
+ * rtol 1e-8, atol 1e-10) on a fast circle: the run completes and agrees
+ * with a much tighter one. Difference quotients scaled by atol vanish for
+ * components at zero; with them this run went wrong within 10 ms and
+ * stopped at 0.034 s with an error-test failure. */
+static void test_rest_start_tight_atol(void **state)
+{
+    eva_scenario s;
+    eva_result ref, r;
+    eva_diag d;
+    double e = 0;
+    long i;
+    int j;
+    (void)state;
+    sim_result_init(&ref);
+    sim_result_init(&r);
+    compliant_scenario(&s, 150, 30);
+    s.traj.radius = 0.0505;
+    s.traj.period = 10;
+    s.rtol = 1e-11;
+    s.atol = 1e-13;
+    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    s.rtol = 1e-8;
+    s.atol = 1e-10;
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(r.n, ref.n);
+    for (i = 0; i < r.n; i++)
+        for (j = ANKLE; j <= HIP; j++)
+            e = fmax(e, fabs(r.q[i * 6 + j] - ref.q[i * 6 + j]));
+    assert_true(e < 1e-6);
+    sim_result_free(&ref);
+    sim_result_free(&r);
+}
+
 static void test_compliant_needs_three(void **state)
 {
     eva_scenario s;
@@ -515,6 +549,7 @@ int main(void)
         cmocka_unit_test(test_stiff_limit),
         cmocka_unit_test(test_zero_path_rest),
         cmocka_unit_test(test_rtol_convergence),
+        cmocka_unit_test(test_rest_start_tight_atol),
         cmocka_unit_test(test_compliant_needs_three),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
