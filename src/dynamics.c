@@ -3,37 +3,27 @@
 
 #include <stdint.h>
 
-void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
-                    const double *qdd, double *tau)
+void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau)
 {
-    kin_vel kv;
-    kin_acc ka;
-    double f[EVA_MAX_BODIES][2];  /* N, m_k (a_k - g): inertia minus gravity */
-    double Fs[EVA_MAX_BODIES][2]; /* N, sum of f over the body's subtree */
+    double Fs[EVA_MAX_BODIES][2]; /* N, sum over the body's subtree of m_k (a_k - g) */
     double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */
     int k;
 
-    /* Stage 1: accelerations of every c.m. and body from (q, qd, qdd). */
-    kin_velocities(m, kp, qd, &kv);
-    kin_accelerations(m, kp, &kv, qdd, &ka);
+    /* Kane's equations, tau_r = -F*_r - (F_r - tau_r), summed over the
+     * bodies whose partial velocities for r are not zero, the subtree of
+     * pin r. With v_kr = ez x d, d = c_k - P_r and f_k = m_k (a_k - g):
+     * f_k.v_kr = d_x f_y - d_y f_x, the moment of f_k about P_r. So tau_r is
+     * the moment about P_r of the subtree's f_k plus its Izz_k alpha_k,
+     * gathered in one pass from the tips inward (bodies come after their
+     * inboard body): each body's subtree sum Fs and moment Ns about its own
+     * joint point, moved to the inboard joint point by
+     * Ns_p += Ns_k + (P_k - P_p) x Fs_k. */
     for (k = 0; k < m->nbody; k++) {
-        f[k][0] = m->body[k].mass * (ka.acc[k][0] - m->gravity[0]);
-        f[k][1] = m->body[k].mass * (ka.acc[k][1] - m->gravity[1]);
-    }
-
-    /* Stage 2: Kane's equations, tau_r = -F*_r - (F_r - tau_r), summed over
-     * the bodies whose partial velocities for r are not zero, the subtree
-     * of pin r. With v_kr = ez x d, d = c_k - P_r: f.v_kr = d_x f_y - d_y f_x,
-     * the moment of f_k about P_r. So tau_r is the moment about P_r of the
-     * subtree's f_k plus its Izz_k alpha_k, gathered in one pass from the
-     * tips inward (bodies come after their inboard body): each body's
-     * subtree sum Fs (N) and moment Ns about its own joint point (N*m),
-     * moved to the inboard joint point by Ns_p += Ns_k + (P_k - P_p) x Fs_k. */
-    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
         double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
-        Fs[k][0] = f[k][0];
-        Fs[k][1] = f[k][1];
-        Ns[k] = dx * f[k][1] - dy * f[k][0] + m->body[k].izz * ka.alpha[k];
+        Fs[k][0] = b->mass * (ka->acc[k][0] - m->gravity[0]);
+        Fs[k][1] = b->mass * (ka->acc[k][1] - m->gravity[1]);
+        Ns[k] = dx * Fs[k][1] - dy * Fs[k][0] + b->izz * ka->alpha[k];
     }
     for (k = m->nbody - 1; k >= 0; k--) {
         const eva_body *b = &m->body[k];
@@ -47,6 +37,17 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
             Fs[p][1] += Fs[k][1];
         }
     }
+}
+
+void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
+                    const double *qdd, double *tau)
+{
+    kin_vel kv;
+    kin_acc ka;
+    /* Accelerations of every c.m. and body from (q, qd, qdd), then Kane. */
+    kin_velocities(m, kp, qd, &kv);
+    kin_accelerations(m, kp, &kv, qdd, &ka);
+    dyn_inverse_from(m, kp, &ka, tau);
 }
 
 void dyn_inverse(const eva_model *m, const double *q, const double *qd, const double *qdd,
@@ -66,39 +67,43 @@ void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
      *   M_rs = A_s + (P_s - P_r).B_s,
      *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
      * sums over the subtree of s. Pins on different branches share no body:
-     * M_rs = 0. So one pass over the subtrees, then nq^2 products. */
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
+     * M_rs = 0. A and B of every body's subtree about its own joint point
+     * come from one pass from the tips inward, a child's moved to its
+     * parent's joint point P_p with d = P_k - P_p:
+     *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
+     * (m_k the subtree mass); then nq^2 products. */
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], S[EVA_MAX_BODIES];
     int nq = m->nq, r, s, k;
-    for (s = 0; s < nq; s++) {
-        int jb = m->q_body[s];
-        uint64_t sub = m->body[jb].submask;
-        const double px = kp->jp[jb][0], py = kp->jp[jb][1];
-        double a = 0.0, bx = 0.0, by = 0.0;
-        for (k = jb; k < m->nbody; k++) {
-            double dx, dy, mk;
-            if (!(sub & ((uint64_t)1 << k)))
-                continue;
-            mk = m->body[k].mass;
-            dx = kp->com[k][0] - px;
-            dy = kp->com[k][1] - py;
-            a += mk * (dx * dx + dy * dy) + m->body[k].izz;
-            bx += mk * dx;
-            by += mk * dy;
-        }
-        A[s] = a;
-        B[s][0] = bx;
-        B[s][1] = by;
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
+        S[k] = b->mass;
+        B[k][0] = b->mass * dx;
+        B[k][1] = b->mass * dy;
+        A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
+    }
+    for (k = m->nbody - 1; k >= 0; k--) {
+        int p = m->body[k].parent;
+        double dx, dy;
+        if (p < 0)
+            continue;
+        dx = kp->jp[k][0] - kp->jp[p][0];
+        dy = kp->jp[k][1] - kp->jp[p][1];
+        A[p] += A[k] + 2.0 * (dx * B[k][0] + dy * B[k][1]) + (dx * dx + dy * dy) * S[k];
+        B[p][0] += B[k][0] + dx * S[k];
+        B[p][1] += B[k][1] + dy * S[k];
+        S[p] += S[k];
     }
     for (s = 0; s < nq; s++) {
         int sb = m->q_body[s];
         uint64_t moves_s = m->body[sb].qmask; /* pins inboard of s, and s */
-        M[s * nq + s] = A[s];
+        M[s * nq + s] = A[sb];
         for (r = 0; r < s; r++) {
             double v = 0.0;
             if (moves_s & ((uint64_t)1 << r)) {
                 int rb = m->q_body[r];
-                v = A[s] + (kp->jp[sb][0] - kp->jp[rb][0]) * B[s][0] +
-                    (kp->jp[sb][1] - kp->jp[rb][1]) * B[s][1];
+                v = A[sb] + (kp->jp[sb][0] - kp->jp[rb][0]) * B[sb][0] +
+                    (kp->jp[sb][1] - kp->jp[rb][1]) * B[sb][1];
             }
             M[r * nq + s] = M[s * nq + r] = v;
         }

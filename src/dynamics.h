@@ -22,7 +22,12 @@
 void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
                     const double *qdd, double *tau);
 
-/* Same, computing the positions from q. */
+/* Joint torques (N*m) for given body accelerations ka (from
+ * kin_accelerations at positions kp): Kane's equations alone, for callers
+ * that already have the accelerations. */
+void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau);
+
+/* Same as dyn_inverse_at, computing the positions from q. */
 void dyn_inverse(const eva_model *m, const double *q, const double *qd, const double *qdd,
                  double *tau);
 

@@ -160,18 +160,33 @@ static double solve_scaled(const ik_problem *pr, double cols[][3], const double 
     return solve_gram(pr, cols, bs, lambda, x, NULL);
 }
 
-int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
-              double *cond)
+int ik_lsolve_n(const ik_problem *pr, const double *J, int nq, int nrhs, const double (*b)[3],
+                double (*x)[EVA_MAX_BODIES], double *cond)
 {
-    double cols[EVA_MAX_BODIES][3], bs[3], c;
+    double cols[EVA_MAX_BODIES][3], c = 1.0;
+    int k;
+    /* One set of scaled columns for every right-hand side; the square
+     * factorisation is remembered across them (factor_square). */
     scaled_columns(pr, J, nq, cols);
-    bs[0] = b[0] / pr->len;
-    bs[1] = b[1] / pr->len;
-    bs[2] = b[2];
-    c = solve_scaled(pr, cols, bs, 0.0, x);
+    for (k = 0; k < nrhs; k++) {
+        double bs[3] = {b[k][0] / pr->len, b[k][1] / pr->len, b[k][2]};
+        c = solve_scaled(pr, cols, bs, 0.0, x[k]);
+        if (c < pr->sing_tol)
+            break;
+    }
     if (cond)
         *cond = c;
     return c < pr->sing_tol ? -1 : 0;
+}
+
+int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
+              double *cond)
+{
+    double xs[1][EVA_MAX_BODIES];
+    const double(*bb)[3] = (const double(*)[3])b;
+    int rc = ik_lsolve_n(pr, J, nq, 1, bb, xs, cond);
+    memcpy(x, xs[0], sizeof(double) * (size_t)pr->nd);
+    return rc;
 }
 
 int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b[3],

@@ -51,6 +51,11 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
 int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
               double *cond);
 
+/* The same for nrhs right-hand sides b[k] with one Jacobian: x[k] holds
+ * the solution for b[k]. Returns 0, or -1 when singular. */
+int ik_lsolve_n(const ik_problem *pr, const double *J, int nq, int nrhs, const double (*b)[3],
+                double (*x)[EVA_MAX_BODIES], double *cond);
+
 /* Minimum-norm solution as above, computed as x = J_D^T y with
  * y = (J_D J_D^T)^-1 b, and y returned too (units of b per (m/rad)^2): the
  * resolved-rate acceleration needs it. Returns 0, or -1 when singular. */

@@ -5,7 +5,9 @@
  * (no compliant joint) or integrate the compliant joints with CVODE while
  * the driven joints follow the endpoint constraint exactly. Every sample
  * ends with inverse dynamics for all joints, so each torque — driven,
- * spring, or what holding a fixed joint takes — comes from one place.
+ * spring, or what holding a fixed joint takes — comes from the equations
+ * of motion (Kane's passes, or M qdd + h where a compliant evaluation has
+ * M and h already).
  *
  * The workspace is allocated once per run; nothing in the per-sample or
  * right-hand-side path allocates.
@@ -290,23 +292,29 @@ static void predict_driven(sim_ws *w, double t)
 /* One sample of a kinematic run at time t. */
 static int kinematic_sample(sim_ws *w, double t)
 {
-    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], b[3], x[EVA_MAX_BODIES];
+    double J[3 * EVA_MAX_BODIES], v[3], a[3], b[3], x[EVA_MAX_BODIES];
+    kin_vel kv;
+    kin_acc ka;
     int i;
     predict_driven(w, t);
     traj_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
-    /* J_D qdd_D = a - Jdot qd */
-    kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
-    for (i = 0; i < 3; i++)
-        b[i] = a[i] - jdq[i];
+    /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
+     * qdd = 0; the velocities serve that and inverse dynamics alike. */
+    kin_velocities(w->m, &w->kp, w->qd, &kv);
+    kin_accelerations(w->m, &w->kp, &kv, NULL, &ka);
+    for (i = 0; i < 2; i++)
+        b[i] = a[i] - ka.acc[w->endpoint][i];
+    b[2] = a[2];
     if (ik_lsolve(&w->ik, J, w->nq, b, x, NULL) != 0) {
         fail_singular(w, t);
         return -1;
     }
     for (i = 0; i < w->nd; i++)
         w->qdd[w->drv[i]] = x[i];
-    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
+    kin_accelerations(w->m, &w->kp, &kv, w->qdd, &ka);
+    dyn_inverse_from(w->m, &w->kp, &ka, w->tau);
     w->t_prev = t;
     return 0;
 }
@@ -328,11 +336,15 @@ static int kinematic_sample(sim_ws *w, double t)
  * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
 static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
 {
-    double J[3 * EVA_MAX_BODIES], v[3], a[3], jdq[3], h[EVA_MAX_BODIES];
-    double b[3], g[3], G[EVA_MAX_BODIES][3];
+    double J[3 * EVA_MAX_BODIES], v[3], a[3], h[EVA_MAX_BODIES];
+    double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
+    double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
     double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES];
     sunindextype piv[EVA_MAX_BODIES];
+    kin_vel kv;
+    kin_acc ka;
     int i, j, k, nq = w->nq, nc = w->nc;
+    const double *g = gG[0];
 
     assert(w->nd == 3); /* classify(): compliant runs have three driven joints */
     for (i = 0; i < nc; i++) {
@@ -349,24 +361,22 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
         return -1;
     w->t_prev = t;
 
-    /* Bias forces h = ID(q, qd, 0) and the mass matrix. */
-    for (i = 0; i < nq; i++)
-        w->qdd[i] = 0.0;
-    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, h);
+    /* Bias forces h = ID(q, qd, 0) and the mass matrix. The accelerations
+     * at qdd = 0 give both h and the endpoint's Jdot qd. */
+    kin_velocities(w->m, &w->kp, w->qd, &kv);
+    kin_accelerations(w->m, &w->kp, &kv, NULL, &ka);
+    dyn_inverse_from(w->m, &w->kp, &ka, h);
     dyn_mass_matrix_at(w->m, &w->kp, w->M);
-    kin_jdot_qdot(w->m, &w->kp, w->qd, w->endpoint, jdq);
 
-    /* The constraint: g, and G column by column. */
-    for (k = 0; k < 3; k++)
-        b[k] = a[k] - jdq[k];
-    if (ik_lsolve(&w->ik, J, nq, b, g, NULL) != 0)
-        goto singular;
-    for (i = 0; i < nc; i++) {
+    /* The constraint: g and G, all with the arm's one factorisation. */
+    rhs3[0][0] = a[0] - ka.acc[w->endpoint][0];
+    rhs3[0][1] = a[1] - ka.acc[w->endpoint][1];
+    rhs3[0][2] = a[2];
+    for (i = 0; i < nc; i++)
         for (k = 0; k < 3; k++)
-            b[k] = -J[k * nq + w->cmp[i]];
-        if (ik_lsolve(&w->ik, J, nq, b, G[i], NULL) != 0)
-            goto singular;
-    }
+            rhs3[1 + i][k] = -J[k * nq + w->cmp[i]];
+    if (ik_lsolve_n(&w->ik, J, nq, 1 + nc, (const double(*)[3])rhs3, gG, NULL) != 0)
+        goto singular;
 
     /* The compliant rows, reduced (column-major: sys[j][i] is row i). */
     for (i = 0; i < nc; i++) {
@@ -378,7 +388,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
         for (j = 0; j < nc; j++) {
             double sij = Mr[w->cmp[j]];
             for (k = 0; k < 3; k++)
-                sij += Mr[w->drv[k]] * G[j][k];
+                sij += Mr[w->drv[k]] * gG[1 + j][k];
             w->sys[j][i] = sij;
         }
     }
@@ -392,8 +402,16 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     for (k = 0; k < 3; k++) {
         double x = g[k];
         for (i = 0; i < nc; i++)
-            x += G[i][k] * z[i];
+            x += gG[1 + i][k] * z[i];
         w->qdd[w->drv[k]] = x;
+    }
+    /* Every joint's torque, tau = M qdd + h: inverse dynamics, linear in
+     * qdd, from the pieces already at hand. */
+    for (i = 0; i < nq; i++) {
+        double tq = h[i];
+        for (j = 0; j < nq; j++)
+            tq += w->M[i * nq + j] * w->qdd[j];
+        w->tau[i] = tq;
     }
     return 0;
 
@@ -592,12 +610,16 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
 }
 
 /* State at time t from the integrator's vector: mixed (compliant) or
- * resolved-rate (redundant) evaluation, accelerations included. */
+ * resolved-rate (redundant) evaluation, accelerations and torques
+ * included. */
 static int integrated_eval(sim_ws *w, double t, const double *yy)
 {
     if (w->nc > 0)
         return mixed_eval(w, t, yy, yy + w->nc);
-    return resolved_rate_eval(w, t, yy, 1);
+    if (resolved_rate_eval(w, t, yy, 1) != 0)
+        return -1;
+    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
+    return 0;
 }
 
 /* CVODE reports errors through this instead of printing them: the run's
@@ -644,7 +666,6 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         yy[i] = w->q0[w->drv[i]];
     if (integrated_eval(w, t0, yy) != 0)
         goto done;
-    dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
     if (store(w, r, t0) != 0)
         goto done;
 
@@ -707,7 +728,6 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         /* The output sample: the exact constraint at t, then torques. */
         if (integrated_eval(w, t, yy) != 0)
             break;
-        dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
         if (store(w, r, t) != 0)
             break;
     }
