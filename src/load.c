@@ -2,6 +2,7 @@
  * file, resolve; and where the default scenario lives. */
 #include "load.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -21,6 +22,7 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
     eva_model *nm = malloc(sizeof *nm);
     eva_scenario *ns = malloc(sizeof *ns);
     char path[2 * EVA_PATH_MAX + 2];
+    struct stat st;
     int rc = -1;
     if (!nm || !ns) {
         eva_diag_set(d, NULL, 0, 0, "out of memory");
@@ -40,6 +42,18 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
                      "key 'model.file': the model's path is longer than %d characters",
                      EVA_PATH_MAX - 1);
         goto out;
+    }
+    /* A model file that is not there is the scenario's mistake: point at
+     * its model.file line. Errors inside the model file keep their own
+     * file, line and column. */
+    if (ns->model_line > 0) {
+        int missing = stat(path, &st) != 0;
+        if (missing || S_ISDIR(st.st_mode)) {
+            eva_diag_set(d, ns->path, ns->model_line, ns->model_col,
+                         "key 'model.file': %.300s: %s", path,
+                         missing ? strerror(errno) : "a directory, not a model file");
+            goto out;
+        }
     }
     if (sdfile_read(path, nm, d))
         goto out;

@@ -958,6 +958,10 @@ static int parse_into(const char *text, const char *fname, parse_state *ps, eva_
             val[ls.val_len] = '\0';
             if (set_value(s, j, (key_id)k, val, err, sizeof err, &epos))
                 FAIL(ls.val + epos + 1, "key '%s': %s", kb, err);
+            if (k == K_FILE) {
+                s->model_line = lineno;
+                s->model_col = (int)ls.val + 1;
+            }
         }
     }
     ps->nlines = lineno;
@@ -1135,6 +1139,8 @@ int scn_set(eva_scenario *s, const char *key, const char *value, eva_diag *d)
     } else {
         full_key(NULL, r.k, kb, sizeof kb);
         rc = set_value(s, NULL, r.k, val, err, sizeof err, &epos);
+        if (rc == 0 && r.k == K_FILE)
+            s->model_line = s->model_col = 0; /* no longer the file's value */
     }
     free(val);
     if (rc)

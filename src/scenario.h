@@ -63,6 +63,8 @@ typedef struct {
     char path[EVA_PATH_MAX];       /* scenario file it was read from, "" if none */
     char name[128];                /* [scenario] name */
     char model_file[EVA_PATH_MAX]; /* [model] file, relative to the scenario file */
+    int model_line, model_col;     /* where the model.file value was read, 0 when
+                                    * set otherwise (--set, an edit, a default) */
     char endpoint[EVA_NAME_MAX];   /* [model] endpoint body */
     int bilateral;                 /* [model] bilateral: torques/limits per side */
     eva_trajectory_cfg traj;       /* [trajectory] */

@@ -142,7 +142,7 @@ if [ $root -eq 1 ]; then
 else
     case_ "unreadable file" file unreadable.eva        "Permission denied"              run unreadable.eva
 fi
-case_ "missing model file" file nosuch.sd              "No such file"                   run missing-model.eva
+case_ "missing model file" pos  missing-model.eva      "model.file.*nosuch.sd.*No such file" run missing-model.eva
 case_ "joint on a missing body" pos missing-joint-body.eva "no body 'forarm'"           run missing-joint-body.eva
 case_ "missing endpoint"   file missing-endpoint.eva   "no body 'hnd'"                  run missing-endpoint.eva
 case_ "duplicate section"  pos  duplicate-section.eva  "duplicate section"              run duplicate-section.eva
