@@ -7,6 +7,7 @@
  * so they are printed only. Run from the top of the tree (scenarios are read
  * from presets/).
  */
+#define _GNU_SOURCE /* sincos */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -14,6 +15,8 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+#include <sundials/sundials_dense.h>
 
 #include "dynamics.h"
 #include "kinematics.h"
@@ -65,14 +68,19 @@ static void fmt(double v, char *buf, size_t n)
         snprintf(buf, n, v < 10 ? "%.3g" : "%.1f", v);
 }
 
-/* One row of the table: figure, median, best, unit, target ("" if none). */
+/* One row of the table: figure, median, best, unit, target ("" if none;
+ * "< X" otherwise, and the median is then marked met or missed), note. */
 static void row(const char *what, timing t, const char *unit, const char *target,
                 const char *note)
 {
     char m[32], b[32];
+    const char *verdict = "";
     fmt(t.med, m, sizeof m);
     fmt(t.best, b, sizeof b);
-    printf("  %-42s %8s %8s %-8s %-9s %s\n", what, m, b, unit, target, note ? note : "");
+    if (target[0] == '<' && !isnan(t.med))
+        verdict = t.med < strtod(target + 1, NULL) ? "met" : "missed";
+    printf("  %-42s %8s %8s %-8s %-7s %-6s %s\n", what, m, b, unit, target, verdict,
+           note ? note : "");
 }
 
 /* Deterministic uniform numbers in [lo, hi). */
@@ -117,6 +125,59 @@ static timing bench_inverse(const eva_model *m, int at)
     }
     sink = acc;
     return summarise(t, reps, 1e9 / NSTATE);
+}
+
+/* ns per sincos of an angle of the size a body's absolute angle reaches
+ * (sums of six pins in [-pi, pi]). */
+static timing bench_sincos(void)
+{
+    enum { N = 1024 };
+    static double x[N];
+    double t[MAX_REPS], acc = 0.0;
+    uint64_t st = 777;
+    int i, rep, reps = 101;
+    for (i = 0; i < N; i++)
+        x[i] = urand(&st, -6.0 * M_PI, 6.0 * M_PI);
+    for (rep = 0; rep < reps; rep++) {
+        double t0 = now_s();
+        for (i = 0; i < N; i++) {
+            double sn, cn;
+            sincos(x[i], &sn, &cn);
+            acc += sn + cn;
+        }
+        t[rep] = now_s() - t0;
+    }
+    sink = acc;
+    return summarise(t, reps, 1e9 / N);
+}
+
+/* ns per factorisation and solve of a 3x3 system with SUNDIALS' dense
+ * routines (the arm's Jacobian columns; different matrices each time). */
+static timing bench_lu3(void)
+{
+    enum { N = 1024 };
+    static double a[N][3][3];
+    double t[MAX_REPS], acc = 0.0, lu[3][3], *cols[3] = {lu[0], lu[1], lu[2]};
+    sunindextype piv[3];
+    uint64_t st = 4242;
+    int i, j, k, rep, reps = 101;
+    for (i = 0; i < N; i++)
+        for (j = 0; j < 3; j++)
+            for (k = 0; k < 3; k++)
+                a[i][j][k] = urand(&st, -1.0, 1.0) + (j == k ? 2.0 : 0.0);
+    for (rep = 0; rep < reps; rep++) {
+        double t0 = now_s();
+        for (i = 0; i < N; i++) {
+            double b[3] = {1.0, 2.0, 3.0};
+            memcpy(lu, a[i], sizeof lu);
+            if (SUNDlsMat_denseGETRF(cols, 3, 3, piv) == 0)
+                SUNDlsMat_denseGETRS(cols, 3, piv, b);
+            acc += b[0];
+        }
+        t[rep] = now_s() - t0;
+    }
+    sink = acc;
+    return summarise(t, reps, 1e9 / N);
 }
 
 /* Wall time of sim_run (s), and the samples of a run. */
@@ -194,8 +255,8 @@ int main(void)
         printf("; load average %.2f at start", loadavg[0]);
     printf("\n(other work on the machine inflates the medians; targets are goals, not "
            "checks)\n\n");
-    printf("  %-42s %8s %8s %-8s %-9s %s\n", "figure", "median", "best", "unit", "target",
-           "notes");
+    printf("  %-42s %8s %8s %-8s %-7s %-6s %s\n", "figure", "median", "best", "unit", "target",
+           "", "notes");
 
     /* Inverse dynamics. */
     v = bench_inverse(m, 0);
@@ -204,6 +265,12 @@ int main(void)
     v = bench_inverse(m, 1);
     row("  without positions (dyn_inverse_at)", v, "ns", "",
         "the difference is kin_positions: a sincos per pin");
+
+    /* What the figures above and below are built from, as Debian ships it. */
+    row("  libm sincos, one angle", bench_sincos(), "ns", "",
+        "one per pin in dyn_inverse (random angles up to 6 pi)");
+    row("  SUNDIALS 3x3 LU + solve", bench_lu3(), "ns", "",
+        "two per kinematic sample: Newton step, then rates and accelerations");
 
     /* Kinematic run: sts63-fixed. */
     v = bench_run(mf, fixed, 51, &n, &failed);
