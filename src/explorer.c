@@ -382,6 +382,7 @@ int explorer_main(const char *scenario_path, const char *argv0)
     xt_restore();
     xd_canvas_free(&st->trace_cv);
     xd_canvas_free(&st->fig_cv);
+    xs_free(st);
     ses_free(st->ses);
     free(st);
     return rc;
@@ -446,6 +447,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
     fclose(in);
     xd_canvas_free(&st->trace_cv);
     xd_canvas_free(&st->fig_cv);
+    xs_free(st);
     ses_free(st->ses);
     free(st);
     return rc;

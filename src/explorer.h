@@ -7,6 +7,7 @@
  *   explorer_draw.c    layout, panes (parameters, limit table, trace, figure)
  *   explorer_keys.c    the key table, its handlers, line editor, prompts, pager
  *   explorer_params.c  the editable parameter rows
+ *   explorer_sweep.c   the sweep view: map of the feasible region over marked keys
  */
 #ifndef EVA_EXPLORER_H
 #define EVA_EXPLORER_H
@@ -31,6 +32,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
 #include <stddef.h>
 #include <stdio.h>
 #include "session.h"
+#include "sweep.h"
 
 #define XP_MIN_COLS 80
 #define XP_MIN_LINES 24
@@ -114,6 +116,16 @@ typedef struct {
     unsigned long fig_serial;        /* result serial the figure bounds belong to */
     double fig_lo[2], fig_hi[2];     /* m, scene bounds over the whole run */
     int quit;                        /* leave the main loop */
+    /* sweep view (explorer_sweep.c) */
+    char sweep_key[SWEEP_MAX_AXES][160]; /* marked keys, full; [0] varies across */
+    double sweep_big[SWEEP_MAX_AXES];    /* their large nudge (key units): default ranges */
+    int nsweep;                      /* keys marked, 0..2 */
+    sweep_spec sw_spec;              /* axes (and run settings) of the map */
+    sweep_result sw_res;             /* the last map, when sw_have */
+    int sw_have;                     /* sw_res holds a map for sw_spec */
+    int sw_stopped;                  /* the last map was stopped by a key */
+    unsigned long sw_gen;            /* session gen the map was computed at */
+    int sw_x, sw_y;                  /* cursor cell: key1 index, key2 index */
 } xp_state;
 
 /* ---- explorer.c ---- */
@@ -187,6 +199,15 @@ int xpp_apply_text(xp_state *st, int i, const char *text);
 int xpp_nudge(xp_state *st, int i, int dir, int big);
 /* First row of the joint block. */
 int xpp_joint_row(void);
+
+/* ---- explorer_sweep.c ---- */
+/* 1 or 2 when key is the first or second marked sweep key, else 0. */
+int xs_marked(const xp_state *st, const char *key);
+/* Mark / unmark the selected parameter as a sweep key; redraw flags. */
+int xs_toggle(xp_state *st);
+/* The sweep view (modal): run the map when out of date, show it; redraw flags. */
+int xs_view(xp_state *st);
+void xs_free(xp_state *st);
 
 /* ---- explorer_keys.c ---- */
 typedef int (*xp_handler)(xp_state *st, int key);

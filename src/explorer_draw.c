@@ -444,7 +444,14 @@ static void draw_params(xp_state *st)
             xt_put(y, r->x, r->w, role, line);
             continue;
         }
-        snprintf(line, sizeof line, " %-12s %6s %s", p->label, val, strcmp(val, "none") ? p->unit : "");
+        {
+            char key[160];
+            int mark;
+            xpp_key(st, row, key, sizeof key);
+            mark = xs_marked(st, key); /* sweep key 1 or 2: its number in the margin */
+            snprintf(line, sizeof line, "%c%-12s %6s %s", mark ? '0' + mark : ' ', p->label, val,
+                     strcmp(val, "none") ? p->unit : "");
+        }
         role = dim ? XR_DIM : XR_NORMAL;
         if (sel)
             role = focused ? XR_SELECTED : XR_TITLE;

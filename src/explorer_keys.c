@@ -345,6 +345,18 @@ static int h_redraw(xp_state *st, int key)
     return XD_ALL | XD_LAYOUT;
 }
 
+static int h_vary(xp_state *st, int key)
+{
+    (void)key;
+    return xs_toggle(st);
+}
+
+static int h_sweep(xp_state *st, int key)
+{
+    (void)key;
+    return xs_view(st);
+}
+
 const xp_key xp_keys[] = {
     { { '?', XK(KEY_F(1)), 0 }, "? F1", "this help", h_help },
     { { XK(KEY_UP), 'k', 0 }, "Up k", "previous parameter / joint", h_up_down },
@@ -369,6 +381,8 @@ const xp_key xp_keys[] = {
     { { 'u', 0 }, "u", "undo", h_undo },
     { { 'U', XK_CTRL('r'), 0 }, "U C-r", "redo", h_undo },
     { { 's', 0 }, "s", "save the scenario (asks before the first overwrite)", h_save },
+    { { 'v', 0 }, "v", "mark / unmark the parameter as a sweep key (two at most)", h_vary },
+    { { 'S', 0 }, "S", "sweep view: map of where the marked keys stay within limits", h_sweep },
     { { 'g', 0 }, "g", "export gnuplot script to ./NAME.gp", h_export },
     { { 'c', 0 }, "c", "export CSV time series to ./NAME.csv", h_export },
     { { ':', 0 }, ":", "command line: any script command (:set KEY VALUE, :help)", h_command },

@@ -43,8 +43,7 @@ const char *sweep_status_name(sweep_status s)
     return "?";
 }
 
-/* Map character of a status. */
-static char status_char(sweep_status s)
+char sweep_status_char(sweep_status s)
 {
     static const char ch[] = {'.', 'X', 'F', '?'};
     return (unsigned)s < sizeof ch ? ch[s] : '?';
@@ -167,6 +166,7 @@ typedef struct {
     int resolve;                /* 1: a varied key moves joints (resolve per cell) */
     atomic_long next;           /* next cell (offset in the slice) to take */
     atomic_long done;           /* cells finished */
+    atomic_int stop;            /* 1: take no further cell (sp->poll said stop) */
     pthread_mutex_t mu;         /* guards finished and the condition */
     pthread_cond_t cv;          /* signalled when a worker finishes */
     int finished;               /* workers that have returned */
@@ -285,7 +285,10 @@ static void *worker_main(void *arg)
     sweep_shared *sh = w->sh;
     sweep_result *r = sh->out;
     for (;;) {
-        long k = atomic_fetch_add(&sh->next, 1);
+        long k;
+        if (atomic_load(&sh->stop))
+            break;
+        k = atomic_fetch_add(&sh->next, 1);
         if (k >= r->count)
             break;
         eval_cell(w, r->first + k, &r->cell[k], &r->ratio[(size_t)k * 2 * (size_t)r->nj]);
@@ -345,6 +348,7 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
     sweep_worker *wk = NULL;
     pthread_t *tid = NULL;
     int jobs = sp->jobs < 1 ? 1 : sp->jobs, started = 0, i, a, rc = 0;
+    long c;
     double t0 = now_s();
 
     memset(out, 0, sizeof *out);
@@ -380,6 +384,7 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
     }
     atomic_init(&sh.next, 0);
     atomic_init(&sh.done, 0);
+    atomic_init(&sh.stop, 0);
     pthread_mutex_init(&sh.mu, NULL);
     pthread_cond_init(&sh.cv, NULL);
 
@@ -417,7 +422,7 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
     /* Wait for the workers, showing progress at most 10 times a second. */
     pthread_mutex_lock(&sh.mu);
     while (sh.finished < started) {
-        if (sp->progress) {
+        if (sp->progress || sp->poll) {
             struct timespec ts;
             long nsec;
             clock_gettime(CLOCK_REALTIME, &ts);
@@ -426,8 +431,12 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
             ts.tv_nsec = nsec % 1000000000L;
             pthread_cond_timedwait(&sh.cv, &sh.mu, &ts);
             if (sh.finished < started) {
+                long done = atomic_load(&sh.done);
                 pthread_mutex_unlock(&sh.mu);
-                show_progress(atomic_load(&sh.done), out->count, now_s() - t0);
+                if (sp->progress)
+                    show_progress(done, out->count, now_s() - t0);
+                if (sp->poll && sp->poll(sp->poll_user, done, out->count))
+                    atomic_store(&sh.stop, 1);
                 pthread_mutex_lock(&sh.mu);
             }
         } else {
@@ -439,6 +448,17 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
         pthread_join(tid[i], NULL);
     if (sp->progress)
         fprintf(stderr, "\r%72s\r", "");
+    /* Stopped: the cells never taken are results too, marked as such. */
+    for (c = atomic_load(&sh.next); c < out->count; c++) {
+        sweep_cell *cell = &out->cell[c];
+        memset(cell, 0, sizeof *cell);
+        cell->status = SWEEP_INVALID;
+        cell->limiting_joint = -1;
+        cell->worst = NAN;
+        snprintf(cell->reason, sizeof cell->reason, "not run (the sweep was stopped)");
+        for (a = 0; a < 2 * out->nj; a++)
+            out->ratio[(size_t)c * 2 * (size_t)out->nj + (size_t)a] = NAN;
+    }
 
 out:
     if (wk)
@@ -504,8 +524,7 @@ void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *ou
     }
 }
 
-/* The cell of grid position (i1, i2), NULL when outside the slice. */
-static const sweep_cell *grid_cell(const sweep_spec *sp, const sweep_result *r, int i1, int i2)
+const sweep_cell *sweep_grid_cell(const sweep_spec *sp, const sweep_result *r, int i1, int i2)
 {
     long index = (long)i2 * sp->ax[0].n + i1;
     if (index < r->first || index >= r->first + r->count)
@@ -513,9 +532,19 @@ static const sweep_cell *grid_cell(const sweep_spec *sp, const sweep_result *r, 
     return &r->cell[index - r->first];
 }
 
-/* What stops a cell: "wrist torque reaches 1.21x its limit", the failure,
- * or why it could not run. */
-static void limiting_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n)
+int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2)
+{
+    const sweep_axis *x = &sp->ax[0];
+    int i1, ib = -1;
+    for (i1 = 0; i1 < x->n; i1++) {
+        const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
+        if (c && c->status == SWEEP_OK && (ib < 0 || sweep_value(x, i1) > sweep_value(x, ib)))
+            ib = i1;
+    }
+    return ib;
+}
+
+void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n)
 {
     if (c->status == SWEEP_INVALID)
         snprintf(buf, n, "invalid: %s", c->reason);
@@ -584,10 +613,10 @@ void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
             fprintf(out, "%*s  ", lw, a);
         }
         for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = grid_cell(sp, r, i1, i2);
+            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
             if (sep && i1)
                 fputc(' ', out);
-            fputc(c ? status_char(c->status) : ' ', out);
+            fputc(c ? sweep_status_char(c->status) : ' ', out);
         }
         fputc('\n', out);
     }
@@ -601,20 +630,14 @@ void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
         fprintf(out, "largest %s within limits:", x->key);
     for (i2 = 0; i2 < ny; i2++) {
         const sweep_cell *best = NULL, *next = NULL;
-        int ib = -1, in = -1, any = 0;
+        int ib = sweep_row_best(sp, r, i2), in = -1, any = 0;
         char why[400];
+        if (ib >= 0)
+            best = sweep_grid_cell(sp, r, ib, i2);
+        for (i1 = 0; i1 < x->n; i1++)
+            any |= sweep_grid_cell(sp, r, i1, i2) != NULL;
         for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = grid_cell(sp, r, i1, i2);
-            if (!c)
-                continue;
-            any = 1;
-            if (c->status == SWEEP_OK && (!best || sweep_value(x, i1) > sweep_value(x, ib))) {
-                best = c;
-                ib = i1;
-            }
-        }
-        for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = grid_cell(sp, r, i1, i2);
+            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
             if (!c || c->status == SWEEP_OK || (best && sweep_value(x, i1) <= sweep_value(x, ib)))
                 continue;
             if (!next || sweep_value(x, i1) < sweep_value(x, in)) {
@@ -638,7 +661,7 @@ void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
         if (next) {
             int pad = y && strlen(a) < 14 ? 14 - (int)strlen(a) : 1;
             sweep_value_text(x, in, b, sizeof b);
-            limiting_text(r, next, why, sizeof why);
+            sweep_cell_text(r, next, why, sizeof why);
             fprintf(out, "%*s(at %s: %s)", pad, "", b, why);
         }
         fputc('\n', out);

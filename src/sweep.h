@@ -63,6 +63,11 @@ typedef struct {
     int jobs;                 /* worker threads (>= 1); capped at the cells to run */
     long first, count;        /* the slice of the index range to run */
     int progress;             /* 1: show progress on stderr (about 10 updates a second) */
+    /* Called by the waiting thread about ten times a second with the cells
+     * finished so far (NULL: none). Nonzero stops the sweep: the cells
+     * running finish, the ones not started are marked invalid, "not run". */
+    int (*poll)(void *user, long done, long count);
+    void *poll_user;          /* its argument */
 } sweep_spec;
 
 /* What came out: cells first .. first+count-1 of the grid. */
@@ -114,6 +119,21 @@ void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *ou
 /* Terminal report: the status map (rows key2, columns key1), the boundary
  * (largest key1 within limits at each key2) and a count of each outcome. */
 void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out);
+
+/* Map character of a status: '.' ok, 'X' exceeded, 'F' failed, '?' invalid. */
+char sweep_status_char(sweep_status s);
+
+/* The cell at grid position (i1 along key1, i2 along key2), NULL when
+ * outside the result's slice. */
+const sweep_cell *sweep_grid_cell(const sweep_spec *sp, const sweep_result *r, int i1, int i2);
+
+/* The boundary at row i2: the grid column of the largest key1 value within
+ * limits (status ok), -1 when none. */
+int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2);
+
+/* What stops a cell: "wrist torque reaches 1.21x its limit", the failure,
+ * or why it could not run. */
+void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n);
 
 /* Status word: "ok", "exceeded", "failed", "invalid". */
 const char *sweep_status_name(sweep_status s);

@@ -1,7 +1,7 @@
 #!/bin/sh
 # End-to-end: the ncurses explorer driven in a headless tmux (SPEC §6):
 # the table shows, key edits and `:set` change the results, `?` help,
-# a too-small terminal and back, save/export, quit with and without unsaved
+# the sweep view, a too-small terminal and back, save/export, quit with and without unsaved
 # edits, SIGTERM and Ctrl-C, NO_COLOR, and a sane terminal after every exit.
 # Skips (exit 0) only when tmux is not installed.
 set -u
@@ -136,6 +136,24 @@ check "help: shown" "wait_for 'evadyn explorer help'"
 check "help: lists keys" "grep -q 'cycle the joint' '$tmp/screen' && grep -q 'undo' '$tmp/screen'"
 T send-keys -t e2e q
 check "help: closed again" "wait_gone 'evadyn explorer help' && wait_for 'Limits'"
+
+# --- the sweep view: mark radius and period, open the map, new ranges, use
+# a cell, undo it
+T send-keys -t e2e v j v
+check "sweep: keys marked" "wait_for 'radius across, trajectory.period down'"
+check "sweep: marks in the margin" "grep -q '^1radius' '$tmp/screen' && grep -q '^2period' '$tmp/screen'"
+T send-keys -t e2e S
+check "sweep: map shown" "wait_for 'Sweep: trajectory.radius across' && wait_for '[0-9]* cells, [0-9]* jobs'"
+check "sweep: map has cells" "grep -Eq '^ +[0-9.]+  ([.XF?] )+' '$tmp/screen'"
+check "sweep: the cursor's cell described" "grep -q 'trajectory.radius = .*, trajectory.period = .*: ' '$tmp/screen'"
+T send-keys -t e2e r C-u 'trajectory.radius=0.02:0.06:3 trajectory.period=10:20:2' Enter
+check "sweep: new ranges run" "wait_for ' 6 cells, '"
+check "sweep: boundary beside each row" "grep -Eq '^ +(10|20)  ([.XF?] ){3} +([0-9.]+|none)' '$tmp/screen'"
+T send-keys -t e2e Enter
+check "sweep: cell used" "wait_for 'from the sweep' && wait_for 'Limits' && wait_for 'radius  *0.06 m'"
+T send-keys -t e2e u u
+check "sweep: undone" "wait_for 'radius  *0.08 m'"
+T send-keys -t e2e k
 
 # --- a tiny terminal and back
 T resize-window -t e2e -x 40 -y 10

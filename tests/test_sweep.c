@@ -335,6 +335,45 @@ static void test_cells_equal_single_runs_compliant(void **state)
     unload(&l);
 }
 
+/* A poll that stops at once: cells are taken in index order, so those run
+ * form a prefix, each equal to a single run; the rest say they were not
+ * run. (A 50 x 50 compliant grid takes seconds, the first poll comes after
+ * 0.1 s, so some cells are always left.) */
+static int stop_now(void *user, long done, long count)
+{
+    long *calls = user;
+    assert_true(done >= 0 && done <= count);
+    (*calls)++;
+    return 1;
+}
+
+static void test_poll_stops(void **state)
+{
+    loaded l = load_preset(COMPLIANT);
+    sweep_spec sp = spec2(&l, "trajectory.radius=0.025:0.15:50", "trajectory.period=10:40:50", 2);
+    sweep_result r;
+    eva_diag d;
+    long k, calls = 0, run = 0;
+    (void)state;
+    sp.poll = stop_now;
+    sp.poll_user = &calls;
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    assert_int_equal(r.count, 2500);
+    assert_true(calls >= 1);
+    while (run < r.count && !strstr(r.cell[run].reason, "not run"))
+        run++;
+    assert_true(run < r.count);
+    for (k = 0; k < run && k < 4; k++)
+        check_cell_by_hand(&l, &sp, &r, k);
+    for (k = run; k < r.count; k++) {
+        assert_int_equal(r.cell[k].status, SWEEP_INVALID);
+        assert_non_null(strstr(r.cell[k].reason, "not run"));
+        assert_true(isnan(r.ratio[(size_t)k * 2 * (size_t)r.nj]));
+    }
+    sweep_result_free(&r);
+    unload(&l);
+}
+
 /* Values the key does not accept are marked invalid, not fatal. */
 static void test_invalid_cells(void **state)
 {
@@ -476,6 +515,7 @@ int main(void)
         cmocka_unit_test(test_cells_equal_single_runs_fixed),
         cmocka_unit_test(test_cells_equal_single_runs_compliant),
         cmocka_unit_test(test_invalid_cells),
+        cmocka_unit_test(test_poll_stops),
         cmocka_unit_test(test_joint_key_cells),
         cmocka_unit_test(test_jobs_identical_csv),
         cmocka_unit_test(test_shards_concatenate),
