@@ -63,15 +63,38 @@ void xp_redraw(xp_state *st, int flags)
     refresh();
 }
 
+/* Asked every 50 ms of a run: a key press or a signal stops it. The key
+ * is put back, so that it then does what it always does (type-ahead is
+ * not lost); the main loop handles the signal. */
+static int stop_run(void *user)
+{
+    xp_state *st = user;
+    int key;
+    if (xt_signal_pending())
+        return 1;
+    timeout(0);
+    if (xt_getkey(&key) == 0 && key != XK(KEY_RESIZE)) {
+        xt_ungetkey(key);
+        st->run_stopped = 1;
+        return 1;
+    }
+    return 0;
+}
+
 int xp_rerun(xp_state *st)
 {
     eva_diag d;
     if (!st->lay.too_small && st->lay.status.w > 0) {
         xt_fill(st->lay.status.y, 0, st->lay.status.w, XR_WARN);
-        xt_put(st->lay.status.y, 0, st->lay.status.w, XR_WARN, " running...");
+        xt_put(st->lay.status.y, 0, st->lay.status.w, XR_WARN, " running... (any key stops)");
         refresh();
     }
+    st->run_stopped = 0;
     ses_run(st->ses, &d); /* outcome and error live in the session */
+    if (st->run_stopped)
+        xp_msg(st, XR_WARN, "run stopped by a key at t = %.3g s (the samples so far are shown); "
+                            ":run runs it to the end",
+               st->ses->res.n > 0 ? st->ses->res.t[st->ses->res.n - 1] : 0.0);
     clamp_view(st);
     return XD_ALL;
 }
@@ -378,6 +401,8 @@ int explorer_main(const char *scenario_path, const char *argv0)
         free(st);
         return EVA_EXIT_INPUT;
     }
+    /* From now on a key press stops a run that takes long. */
+    ses_set_stop(st->ses, stop_run, st);
     rc = main_loop(st);
     xt_restore();
     xd_canvas_free(&st->trace_cv);

@@ -116,6 +116,7 @@ typedef struct {
     unsigned long fig_serial;        /* result serial the figure bounds belong to */
     double fig_lo[2], fig_hi[2];     /* m, scene bounds over the whole run */
     int quit;                        /* leave the main loop */
+    int run_stopped;                 /* the last run was stopped by a key */
     /* sweep view (explorer_sweep.c) */
     char sweep_key[SWEEP_MAX_AXES][160]; /* marked keys, full; [0] varies across */
     double sweep_big[SWEEP_MAX_AXES];    /* their large nudge (key units): default ranges */
@@ -160,6 +161,8 @@ void xt_vline(int y, int x, int h, xp_role r, int utf8);
 int xt_width(const char *s);
 /* Read one key into *key (XK() for function keys); 0 ok, -1 timeout/none. */
 int xt_getkey(int *key);
+/* Push a key read by xt_getkey back, to be read again next. */
+void xt_ungetkey(int key);
 
 /* ---- explorer_draw.c ---- */
 void xd_layout(xp_state *st);

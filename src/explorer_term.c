@@ -288,3 +288,11 @@ int xt_getkey(int *key)
         *key = (int)wc;
     return 0;
 }
+
+void xt_ungetkey(int key)
+{
+    if (key >= XK(0))
+        ungetch(key - XK(0));
+    else
+        unget_wch((wchar_t)key);
+}

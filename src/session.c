@@ -205,7 +205,7 @@ int ses_run(eva_session *s, eva_diag *d)
     if (need_loaded(s, d))
         return -1;
     t0 = ses_now_ms();
-    rc = sim_run(&s->model, &s->scn, &s->work, d);
+    rc = sim_run_stoppable(&s->model, &s->scn, &s->work, d, s->stop, s->stop_user);
     s->run_ms = ses_now_ms() - t0;
     s->run_gen = s->gen;
     if (rc < 0) {
@@ -234,6 +234,12 @@ int ses_run(eva_session *s, eva_diag *d)
     }
     s->run_state = SES_RUN_OK;
     return 0;
+}
+
+void ses_set_stop(eva_session *s, sim_stop_fn stop, void *user)
+{
+    s->stop = stop;
+    s->stop_user = user;
 }
 
 int ses_ensure_run(eva_session *s, eva_diag *d)

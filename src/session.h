@@ -72,6 +72,8 @@ typedef struct {
     double run_ms;               /* ms, wall-clock time of the last run attempt */
     eva_diag run_err;            /* why the last run could not start (SES_RUN_INPUT) */
     eva_diag err;                /* last error of any operation */
+    sim_stop_fn stop;            /* asked during runs whether to stop (NULL: never) */
+    void *stop_user;             /* its argument */
 } eva_session;
 
 /* Allocate an empty session (nothing loaded). NULL when out of memory. */
@@ -95,6 +97,10 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d);
  * failed numerically (result kept, d holds "simulation failed at t=...: ..."),
  * -1 could not start (d set, last good result kept). */
 int ses_run(eva_session *s, eva_diag *d);
+
+/* Let `stop(user)` end runs early (the explorer: a key press); NULL for
+ * runs to the end. A stopped run is a failed one with its samples kept. */
+void ses_set_stop(eva_session *s, sim_stop_fn stop, void *user);
 
 /* Run when the scenario changed since the last run attempt, or never ran;
  * otherwise report the outcome of that attempt again. Same returns. */

@@ -18,6 +18,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -74,6 +75,10 @@ typedef struct {
     double rhs_fail_t;           /* s */
     char rhs_fail_reason[160];   /* text, "" none */
     char cvode_msg[160];         /* CVODE's last error message, "" none */
+    /* stopping from outside (sim_run_stoppable) */
+    sim_stop_fn stop;            /* NULL: runs to the end */
+    void *stop_user;             /* its argument */
+    double next_poll;            /* s (monotonic clock), when to call stop next */
 } sim_ws;
 
 void sim_result_init(eva_result *r)
@@ -598,6 +603,31 @@ static int fd_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix Jac, vo
     return 0;
 }
 
+#define SIM_POLL_S 0.05 /* s of run time between calls of the stop function */
+
+static double mono_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Asked to stop (polled every SIM_POLL_S)? Records the failure at t. */
+static int stop_requested(sim_ws *w, double t)
+{
+    double now;
+    if (!w->stop)
+        return 0;
+    now = mono_s();
+    if (now < w->next_poll)
+        return 0;
+    w->next_poll = now + SIM_POLL_S;
+    if (!w->stop(w->stop_user))
+        return 0;
+    set_failure(w, t, -1, "stopped before the end (interrupted)");
+    return 1;
+}
+
 /* Stage: the kinematic run, sample by sample. */
 static void run_kinematic(sim_ws *w, eva_result *r, long n)
 {
@@ -605,6 +635,8 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
     for (i = 0; i < n; i++) {
         double t = sample_time(w->s, r->duration, i, n);
         if (kinematic_sample(w, t) != 0 || store(w, r, t) != 0)
+            return;
+        if ((i & 63) == 63 && stop_requested(w, t)) /* the clock, every 64 samples */
             return;
     }
 }
@@ -728,7 +760,7 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         /* The output sample: the exact constraint at t, then torques. */
         if (integrated_eval(w, t, yy) != 0)
             break;
-        if (store(w, r, t) != 0)
+        if (store(w, r, t) != 0 || stop_requested(w, t))
             break;
     }
     {
@@ -765,6 +797,12 @@ int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
 
 int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
 {
+    return sim_run_stoppable(m, s, r, d, NULL, NULL);
+}
+
+int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
+                      sim_stop_fn stop, void *user)
+{
     sim_ws *w;
     double T = 0.0;
     long n;
@@ -784,6 +822,9 @@ int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *
         free(w);
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
     }
+    w->stop = stop;
+    w->stop_user = user;
+    w->next_poll = stop ? mono_s() + SIM_POLL_S : 0.0;
     r->duration = T;
     r->torque_scale = w->scale;
     r->compliant = w->nc > 0;

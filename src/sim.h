@@ -58,6 +58,15 @@ int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d);
  * (re)allocated once per run; r may be reused across runs. */
 int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
 
+/* Asked about every 50 ms of a run: nonzero stops it. */
+typedef int (*sim_stop_fn)(void *user);
+
+/* sim_run that `stop` (may be NULL) can end early: the run then stops as
+ * failed, "stopped before the end (interrupted)", at the last sample, with
+ * the samples so far kept (outcome 1). */
+int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
+                      sim_stop_fn stop, void *user);
+
 /* Number of samples and end time the scenario asks for; -1 with diag when
  * over EVA_MAX_SAMPLES or otherwise impossible. */
 long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d);
