@@ -514,6 +514,46 @@ static void test_rest_start_tight_atol(void **state)
     sim_result_free(&r);
 }
 
+/* A stop function ends a long run (a very stiff ankle: seconds of
+ * integrator steps) after its first poll; the samples kept are those of
+ * the full run, bit for bit. */
+static int stop_at_once(void *user)
+{
+    int *calls = user;
+    (*calls)++;
+    return 1;
+}
+
+static void test_stoppable(void **state)
+{
+    eva_scenario s;
+    eva_result full, part;
+    eva_diag d;
+    int calls = 0, rc;
+    long i;
+    (void)state;
+    sim_result_init(&full);
+    sim_result_init(&part);
+    compliant_scenario(&s, 150, 30);
+    s.joint[ANKLE].stiffness = 1e12;
+    s.joint[ANKLE].damping = 0;
+    s.traj.period = 2; /* keep the unstopped reference short */
+    assert_int_equal(sim_run_stoppable(&astro, &s, &part, &d, stop_at_once, &calls), 1);
+    assert_true(calls == 1);
+    assert_true(part.failed);
+    assert_non_null(strstr(part.fail_reason, "stopped before the end"));
+    assert_true(part.n > 0);
+    rc = sim_run(&astro, &s, &full, &d);
+    assert_int_equal(rc, full.failed ? 1 : 0);
+    assert_true(part.n < full.n);
+    for (i = 0; i < part.n * 6; i++) {
+        assert_true(part.q[i] == full.q[i]);
+        assert_true(part.tau[i] == full.tau[i]);
+    }
+    sim_result_free(&full);
+    sim_result_free(&part);
+}
+
 static void test_compliant_needs_three(void **state)
 {
     eva_scenario s;
@@ -550,6 +590,7 @@ int main(void)
         cmocka_unit_test(test_zero_path_rest),
         cmocka_unit_test(test_rtol_convergence),
         cmocka_unit_test(test_rest_start_tight_atol),
+        cmocka_unit_test(test_stoppable),
         cmocka_unit_test(test_compliant_needs_three),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
