@@ -746,6 +746,13 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
             if (w->rhs_fail_reason[0]) {
                 /* CVODE gave up because the constraint could not be met. */
                 set_failure(w, w->rhs_fail_t, w->rhs_fail_joint, w->rhs_fail_reason);
+            } else if (w->nc > 0 && w->cond < MIXED_PREDICT_COND) {
+                /* The integrator gave up where the arm is close to singular:
+                 * the accelerations it needs to hold the path grow without
+                 * bound there (the legs take them up), which is the cause. */
+                set_failure(w, tret, ik_singular_joint(w->m, &w->ik, w->q),
+                            "the arm nears a singular posture: the accelerations that hold "
+                            "the path grow without bound");
             } else {
                 char *flagname = CVodeGetReturnFlagName(flag); /* malloc'd by CVODE */
                 snprintf(why, sizeof why, "integrator failure (%s%s%.100s)",

@@ -554,6 +554,36 @@ static void test_stoppable(void **state)
     sim_result_free(&part);
 }
 
+/* A free ankle (no spring, no damper) under the driven arm: the body
+ * swings, the arm straightens to keep the hand on its circle, and the
+ * accelerations that takes grow without bound before the arm is exactly
+ * singular. The run says so and names the elbow; the samples kept show the
+ * elbow nearly straight (0 deg) and the ankle's acceleration blowing up. */
+static void test_near_singular_compliant(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    double a0, alast;
+    (void)state;
+    sim_result_init(&r);
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    s.joint[ANKLE].mode = EVA_MODE_COMPLIANT;
+    s.joint[ANKLE].stiffness = 0;
+    s.joint[ANKLE].damping = 0;
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_non_null(strstr(r.fail_reason, "nears a singular posture"));
+    assert_int_equal(r.fail_joint, ELBOW);
+    s.step = 0.0001; /* fine samples up to the blow-up, which is abrupt */
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_true(r.n > 10);
+    assert_true(r.q[(r.n - 1) * 6 + ELBOW] < 5.0 * M_PI / 180.0);
+    a0 = fabs(r.qdd[ANKLE]);
+    alast = fabs(r.qdd[(r.n - 1) * 6 + ANKLE]);
+    assert_true(alast > 100.0 * a0);
+    sim_result_free(&r);
+}
+
 static void test_compliant_needs_three(void **state)
 {
     eva_scenario s;
@@ -591,6 +621,7 @@ int main(void)
         cmocka_unit_test(test_rtol_convergence),
         cmocka_unit_test(test_rest_start_tight_atol),
         cmocka_unit_test(test_stoppable),
+        cmocka_unit_test(test_near_singular_compliant),
         cmocka_unit_test(test_compliant_needs_three),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
