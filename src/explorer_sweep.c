@@ -255,8 +255,8 @@ static void draw_view(xp_state *st, int running)
         }
     }
     xt_putc(LINES - 4, 1, COLS - 2, XR_DIM,
-            ". ok   X limit exceeded   F failed   ? invalid or not run;   right: the largest "
-            "value across within limits");
+            ". ok  X limit exceeded  F failed  ? invalid or not run   right: largest value "
+            "within limits");
     if (st->sw_have && !running) {
         const sweep_cell *c = sweep_grid_cell(sp, r, st->sw_x, st->sw_y);
         char why[400];
