@@ -200,7 +200,7 @@ static void draw_view(xp_state *st, int running)
     const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
     const sweep_result *r = &st->sw_res;
     int ny = y ? y->n : 1, lw = 6, i1, i2, top = 4, cw = 2;
-    char a[64], b[64], line[600];
+    char a[64], b[64], line[1100];
     erase();
     xt_fill(0, 0, COLS, XR_HEADER);
     if (y)
