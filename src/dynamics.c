@@ -45,8 +45,7 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
     kin_vel kv;
     kin_acc ka;
     /* Accelerations of every c.m. and body from (q, qd, qdd), then Kane. */
-    kin_velocities(m, kp, qd, &kv);
-    kin_accelerations(m, kp, &kv, qdd, &ka);
+    kin_motion(m, kp, qd, qdd, &kv, &ka);
     dyn_inverse_from(m, kp, &ka, tau);
 }
 

@@ -23,7 +23,7 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
                     const double *qdd, double *tau);
 
 /* Joint torques (N*m) for given body accelerations ka (from
- * kin_accelerations at positions kp): Kane's equations alone, for callers
+ * kin_motion at positions kp): Kane's equations alone, for callers
  * that already have the accelerations. */
 void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau);
 

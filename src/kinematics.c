@@ -78,57 +78,50 @@ void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
     }
 }
 
-void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv)
+void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+                kin_vel *kv, kin_acc *ka)
 {
     int k;
     for (k = 0; k < m->nbody; k++) {
         const eva_body *b = &m->body[k];
-        double vj[2] = {0.0, 0.0}, w = 0.0, dx, dy;
+        double vj[2] = {0.0, 0.0}, aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
         if (b->parent >= 0) {
-            /* joint point velocity: v_cp + w_p x (P - c_p) */
+            /* the joint point P, fixed in the parent (d = P - c_p):
+             * v_P = v_cp + w_p x d,  a_P = a_cp + alpha_p x d - w_p^2 d */
             int p = b->parent;
             w = kv->omega[p];
             dx = kp->jp[k][0] - kp->com[p][0];
             dy = kp->jp[k][1] - kp->com[p][1];
             vj[0] = kv->vel[p][0] - w * dy;
             vj[1] = kv->vel[p][1] + w * dx;
+            if (ka) {
+                al = ka->alpha[p];
+                aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
+                aj[1] = ka->acc[p][1] + al * dx - w * w * dy;
+            }
         }
-        if (b->q >= 0)
+        if (b->q >= 0) {
             w += qd[b->q];
+            if (qdd)
+                al += qdd[b->q];
+        }
+        /* then the c.m. from P, d = c - P, with the body's own w and alpha */
         kv->omega[k] = w;
         dx = kp->com[k][0] - kp->jp[k][0];
         dy = kp->com[k][1] - kp->jp[k][1];
         kv->vel[k][0] = vj[0] - w * dy;
         kv->vel[k][1] = vj[1] + w * dx;
+        if (ka) {
+            ka->alpha[k] = al;
+            ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
+            ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
+        }
     }
 }
 
-void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
-                       const double *qdd, kin_acc *ka)
+void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv)
 {
-    int k;
-    for (k = 0; k < m->nbody; k++) {
-        const eva_body *b = &m->body[k];
-        double aj[2] = {0.0, 0.0}, al = 0.0, w, dx, dy;
-        if (b->parent >= 0) {
-            /* a_P = a_cp + alpha_p x d - w_p^2 d, d = P - c_p */
-            int p = b->parent;
-            al = ka->alpha[p];
-            w = kv->omega[p];
-            dx = kp->jp[k][0] - kp->com[p][0];
-            dy = kp->jp[k][1] - kp->com[p][1];
-            aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
-            aj[1] = ka->acc[p][1] + al * dx - w * w * dy;
-        }
-        if (b->q >= 0 && qdd)
-            al += qdd[b->q];
-        ka->alpha[k] = al;
-        w = kv->omega[k];
-        dx = kp->com[k][0] - kp->jp[k][0];
-        dy = kp->com[k][1] - kp->jp[k][1];
-        ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
-        ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
-    }
+    kin_motion(m, kp, qd, NULL, kv, NULL);
 }
 
 void kin_body_pose(const kin_pos *kp, int b, double pose[3])
@@ -160,8 +153,7 @@ void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int 
 {
     kin_vel kv;
     kin_acc ka;
-    kin_velocities(m, kp, qd, &kv);
-    kin_accelerations(m, kp, &kv, NULL, &ka);
+    kin_motion(m, kp, qd, NULL, &kv, &ka);
     out[0] = ka.acc[b][0];
     out[1] = ka.acc[b][1];
     out[2] = 0.0;

@@ -33,10 +33,11 @@ void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
 /* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */
 void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv);
 
-/* Angular and c.m. accelerations for qdd[nq] (rad/s^2; NULL = all zero,
- * which gives the velocity-product terms alone). */
-void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
-                       const double *qdd, kin_acc *ka);
+/* Velocities and, when ka is not NULL, accelerations for qd[nq] (rad/s)
+ * and qdd[nq] (rad/s^2; NULL = all zero, which gives the velocity-product
+ * terms alone), in one outward pass. */
+void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+                kin_vel *kv, kin_acc *ka);
 
 /* Pose of body b's c.m.: x (m), y (m), angle (rad). */
 void kin_body_pose(const kin_pos *kp, int b, double pose[3]);

@@ -306,9 +306,8 @@ static int kinematic_sample(sim_ws *w, double t)
     if (solve_driven(w, t, v, J) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
-     * qdd = 0; the velocities serve that and inverse dynamics alike. */
-    kin_velocities(w->m, &w->kp, w->qd, &kv);
-    kin_accelerations(w->m, &w->kp, &kv, NULL, &ka);
+     * qdd = 0; then the accelerations again with qdd, for the torques. */
+    kin_motion(w->m, &w->kp, w->qd, NULL, &kv, &ka);
     for (i = 0; i < 2; i++)
         b[i] = a[i] - ka.acc[w->endpoint][i];
     b[2] = a[2];
@@ -318,7 +317,7 @@ static int kinematic_sample(sim_ws *w, double t)
     }
     for (i = 0; i < w->nd; i++)
         w->qdd[w->drv[i]] = x[i];
-    kin_accelerations(w->m, &w->kp, &kv, w->qdd, &ka);
+    kin_motion(w->m, &w->kp, w->qd, w->qdd, &kv, &ka);
     dyn_inverse_from(w->m, &w->kp, &ka, w->tau);
     w->t_prev = t;
     return 0;
@@ -368,8 +367,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
 
     /* Bias forces h = ID(q, qd, 0) and the mass matrix. The accelerations
      * at qdd = 0 give both h and the endpoint's Jdot qd. */
-    kin_velocities(w->m, &w->kp, w->qd, &kv);
-    kin_accelerations(w->m, &w->kp, &kv, NULL, &ka);
+    kin_motion(w->m, &w->kp, w->qd, NULL, &kv, &ka);
     dyn_inverse_from(w->m, &w->kp, &ka, h);
     dyn_mass_matrix_at(w->m, &w->kp, w->M);
 
