@@ -182,6 +182,8 @@ void kin_jacobian_dot(const eva_model *m, const kin_pos *kp, const kin_vel *kv, 
 
 double kin_wrap(double a)
 {
+    if (a > -M_PI && a <= M_PI)
+        return a; /* the usual case (residuals), without the division */
     a = fmod(a, 2.0 * M_PI);
     if (a > M_PI)
         a -= 2.0 * M_PI;
