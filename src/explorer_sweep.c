@@ -74,6 +74,16 @@ int xs_toggle(xp_state *st)
     return XD_PARAMS | XD_STATUS;
 }
 
+/* 1 when text is one finite number and nothing else (a numeric key). */
+static int is_number(const char *text)
+{
+    char *end;
+    double v = strtod(text, &end);
+    while (*end == ' ')
+        end++;
+    return end != text && *end == '\0' && isfinite(v);
+}
+
 /* Current numeric value of a scenario key; 0 on failure. */
 static double key_value(const xp_state *st, const char *key)
 {
@@ -315,8 +325,7 @@ static int edit_ranges(xp_state *st)
             xp_msg(st, XR_ERROR, "sweep %.60s: %s", tok, b);
             return 0;
         }
-        if (scn_get(&st->ses->scn, ax[n].key, val, sizeof val) != 0 ||
-            !isfinite(strtod(val, NULL))) {
+        if (scn_get(&st->ses->scn, ax[n].key, val, sizeof val) != 0 || !is_number(val)) {
             xp_msg(st, XR_ERROR, "sweep: '%s' is not a numeric key of this scenario",
                    ax[n].key);
             return 0;
