@@ -219,6 +219,18 @@ int main(int argc, char **argv)
         fputs(usage_text, stdout);
         return EVA_EXIT_OK;
     }
+    /* `evadyn run --help` and friends: the usage, which covers every
+     * command's options (a file named --help can still be given as
+     * ./--help). */
+    if (cmd && (strcmp(cmd, "run") == 0 || strcmp(cmd, "sweep") == 0 ||
+                strcmp(cmd, "script") == 0 || strcmp(cmd, "model") == 0)) {
+        int i;
+        for (i = 2; i < argc; i++)
+            if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+                fputs(usage_text, stdout);
+                return EVA_EXIT_OK;
+            }
+    }
     if (cmd && (strcmp(cmd, "--version") == 0 || strcmp(cmd, "-V") == 0)) {
         printf("evadyn %s\n", EVA_VERSION);
         return EVA_EXIT_OK;

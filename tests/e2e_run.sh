@@ -107,6 +107,11 @@ check "out of reach: partial CSV kept" "[ \$(wc -l < '$tmp/p.csv') -gt 2 ] && [ 
 check "--help: exit 0 to stdout" "[ $? -eq 0 ] && grep -q 'usage: evadyn' '$tmp/h'"
 "$EVADYN" --version >"$tmp/v"
 check "--version: exit 0" "[ $? -eq 0 ] && grep -q '^evadyn [0-9]' '$tmp/v'"
+for c in "run" "run ../presets/sts63-fixed.eva" "sweep" "script" "model"; do
+    # shellcheck disable=SC2086 # word splitting wanted
+    "$EVADYN" $c --help >"$tmp/h" 2>"$tmp/he"
+    check "$c --help: the usage, exit 0" "[ $? -eq 0 ] && grep -q 'usage: evadyn' '$tmp/h' && [ ! -s '$tmp/he' ]"
+done
 
 # --- model
 "$EVADYN" model ../presets/astronaut.sd >"$tmp/m"
