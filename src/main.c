@@ -48,6 +48,7 @@ static const char usage_text[] =
     "  --set KEY=VALUE       override a key for every cell (repeatable)\n"
     "  --jobs N              parallel workers (default: all cores)\n"
     "  --csv FILE|-          one row per combination\n"
+    "  --gnuplot FILE|-      gnuplot script of the map (gnuplot FILE renders a PNG)\n"
     "  --shard I/N           run slice I of N (1-based) of the combinations\n"
     "\n"
     "exit status: 0 ok, 1 limit exceeded (--check), 2 usage or input error,\n"

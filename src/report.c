@@ -15,6 +15,7 @@
 
 #include "evadyn.h"
 #include "fileio.h"
+#include "gnuplot.h"
 #include "kinematics.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
@@ -554,44 +555,6 @@ static void fk(const eva_model *m, const eva_result *r, int k, kin_pos *p)
     kin_positions(m, r->q + (size_t)k * (size_t)r->nq, p);
 }
 
-/* A gnuplot double-quoted string. A backquote is escaped too: gnuplot runs
- * `...` as a shell command even inside double quotes, so a scenario name
- * must not be able to put one there. */
-static void gp_str(FILE *out, const char *s)
-{
-    const unsigned char *p = (const unsigned char *)s;
-    fputc('"', out);
-    for (; *p; p++) {
-        if (*p == '"' || *p == '\\' || *p == '`')
-            fputc('\\', out);
-        fputc(*p < 0x20 ? ' ' : *p, out);
-    }
-    fputc('"', out);
-}
-
-/* Output path without extension: the script's path minus ".gp" (or
- * ".gnuplot", ".plt"); "evadyn-plot" when the script goes to stdout. */
-static void gp_base(const char *target, char *buf, size_t n)
-{
-    static const char *const ext[] = {".gp", ".gnuplot", ".plt", ".plot"};
-    size_t len, i;
-    if (!target || !*target || strcmp(target, "-") == 0) {
-        snprintf(buf, n, "evadyn-plot");
-        return;
-    }
-    len = strlen(target);
-    for (i = 0; i < sizeof ext / sizeof ext[0]; i++) {
-        size_t el = strlen(ext[i]);
-        const char *slash = strrchr(target, '/');
-        size_t baselen = slash ? len - (size_t)(slash + 1 - target) : len;
-        if (baselen > el && strcmp(target + len - el, ext[i]) == 0) {
-            snprintf(buf, n, "%.*s", (int)(len - el), target);
-            return;
-        }
-    }
-    snprintf(buf, n, "%s", target);
-}
-
 /* An axis range covering the data and the limits, padded. */
 static void gp_range(double lo, double hi, int has_lim, const double lim[2], double *a,
                      double *b)
@@ -644,75 +607,14 @@ static void gp_panel_title(const eva_report_in *in, int i, char *buf, size_t n)
 static void gp_header(const eva_report_in *in, const char *target, FILE *out, int width,
                       int height)
 {
-    char base[EVA_PATH_MAX + 8], sbase[EVA_PATH_MAX + 8], shown[EVA_PATH_MAX], *c;
-    gp_base(target, base, sizeof base);
-    snprintf(sbase, sizeof sbase, "%s", base);
-    snprintf(shown, sizeof shown, "%s",
-             (target && *target && strcmp(target, "-") != 0) ? target : "FILE.gp");
-    for (c = shown; *c; c++)
-        if ((unsigned char)*c < 0x20)
-            *c = ' ';
-    for (c = sbase; *c; c++)
-        if ((unsigned char)*c < 0x20)
-            *c = ' ';
-    fprintf(out, "# evadyn %s: gnuplot script of the run of scenario \"", EVA_VERSION);
-    put_oneline(out, scn_title(in));
-    fprintf(out, "\"\n"
-                 "# Self-contained: every sample is in the datablocks below.\n"
-                 "#\n"
-                 "#   gnuplot %s\n"
-                 "#       writes %s.png (one panel per joint: angle and torque against time)\n"
-                 "#       and %s-posture.png (stick figures, payload and hand path)\n"
-                 "#   gnuplot -p %s\n"
-                 "#       the same, and keeps the figures open in windows when gnuplot's\n"
-                 "#       default terminal is interactive (qt, wxt, x11, aqua, windows)\n"
-                 "#   gnuplot -e 'fmt=\"svg\"' %s       svg (or \"pdf\") instead of png\n"
-                 "#   gnuplot -e 'out=\"file\"' %s      files only, never a window\n"
-                 "#   gnuplot -p -e 'out=\"window\"' %s windows only\n"
-                 "#\n"
-                 "# Settings: edit them here, or set them with -e before the script name.\n"
-                 "#   fmt            \"png\" (pngcairo), \"svg\" or \"pdf\" (pdfcairo)\n"
-                 "#   out            \"auto\" (files, plus windows when the default terminal is\n"
-                 "#                  interactive), \"file\" or \"window\"\n"
-                 "#   base           output path without extension (\"%s\"); relative to\n"
-                 "#                  the directory gnuplot runs in, like the script's own path\n"
-                 "#   width, height  figure size in pixels (pdf: 100 pixels to the inch)\n",
-            shown, sbase, sbase, shown, shown, shown, shown, sbase);
-    fprintf(out, "if (!exists(\"fmt\")) fmt = \"png\"\n");
-    fprintf(out, "if (!exists(\"out\")) out = \"auto\"\n");
-    fprintf(out, "if (!exists(\"base\")) base = ");
-    gp_str(out, base);
-    fprintf(out, "\nif (!exists(\"width\")) width = %d\n", width);
-    fprintf(out, "if (!exists(\"height\")) height = %d\n\n", height);
-}
-
-/* Terminal selection at the start of each figure; `id` is the window. */
-static void gp_terminal(FILE *out, const char *suffix, int id)
-{
-    fprintf(out,
-            "    if (dest eq \"file\") {\n"
-            "        if (ext eq \"svg\") {\n"
-            "            set terminal svg size width,height dynamic font \"sans,12\" noenhanced "
-            "background \"white\"\n"
-            "        } else {\n"
-            "            if (ext eq \"pdf\") {\n"
-            "                set terminal pdfcairo size width/100.0,height/100.0 font \"sans,10\" lw 1.5 "
-            "noenhanced\n"
-            "            } else {\n"
-            "                set terminal pngcairo size width,height font \"sans,12\" "
-            "noenhanced background \"white\"\n"
-            "            }\n"
-            "        }\n"
-            "        set output base.\"%s.\".ext\n"
-            "    } else {\n"
-            "        if (sizedwin) {\n"
-            "            eval sprintf(\"set terminal %%s %d size %%d,%%d noenhanced\", startterm, "
-            "winw, winh)\n"
-            "        } else {\n"
-            "            eval sprintf(\"set terminal %%s %d noenhanced\", startterm)\n"
-            "        }\n"
-            "    }\n",
-            suffix, id, id);
+    static const char *const suffix[2] = {"", "-posture"};
+    static const char *const what[2] = {
+        "one panel per joint: angle and torque against time",
+        "stick figures, payload and hand path"};
+    char title[400];
+    snprintf(title, sizeof title, "the run of scenario \"%s\"", scn_title(in));
+    gp_preamble(out, target, title, "every sample", suffix, what, in->model ? 2 : 1, width,
+                height);
 }
 
 #define GP_ANGLE_RGB "#1f5fa8"
@@ -1027,18 +929,7 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
     if (in->model)
         gp_posture_data(in, out, &ninst);
 
-    fprintf(out,
-            "# where the figures go\n"
-            "startterm = GPVAL_TERM\n"
-            "interactive = (startterm eq \"qt\" || startterm eq \"wxt\" || startterm eq \"x11\" "
-            "|| startterm eq \"aqua\" || startterm eq \"windows\")\n"
-            "sizedwin = (startterm eq \"qt\" || startterm eq \"wxt\" || startterm eq \"x11\")\n"
-            "winw = 1100\nwinh = 800\n"
-            "ext = (fmt eq \"svg\") ? \"svg\" : (fmt eq \"pdf\") ? \"pdf\" : \"png\"\n"
-            "dests = (out eq \"file\") ? \"file\" : (out eq \"window\") ? (interactive ? "
-            "\"window\" : \"file\") : (interactive ? \"file window\" : \"file\")\n"
-            "if (out eq \"window\" && !interactive) print \"evadyn plot: no interactive "
-            "terminal, writing files\"\n\n");
+    gp_destinations(out);
 
     fprintf(out, "# figure 1: one panel per joint, angle (left axis) and torque (right axis)\n"
                  "do for [dest in dests] {\n");

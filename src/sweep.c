@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "cliopt.h"
+#include "gnuplot.h"
 #include "evadyn.h"
 #include "fileio.h"
 #include "load.h"
@@ -557,6 +558,135 @@ void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size
                  qty_name[c->limiting_qty], c->worst);
 }
 
+/* A number for a datablock: NaN where there is none. */
+static void gp_num(FILE *out, double v)
+{
+    if (isnan(v))
+        fputs("NaN", out);
+    else
+        fprintf(out, "%.9g", v);
+}
+
+void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name,
+                   const char *target, FILE *out)
+{
+    static const char *const suffix[1] = {""};
+    const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
+    const char *what[1];
+    char fig[600], title[610];
+    int ny = y ? y->n : 1, i1, i2;
+    long k, nfail = 0, ninvalid = 0;
+    double top = 0.0;
+    double dx = x->n > 1 ? fabs(sweep_value(x, 1) - sweep_value(x, 0)) : 1.0;
+    double dy = y && y->n > 1 ? fabs(sweep_value(y, 1) - sweep_value(y, 0)) : 1.0;
+
+    /* Header and data: every cell of the slice, and the boundary. */
+    what[0] = y ? "the worst peak-to-limit ratio over both keys, and the boundary"
+                : "the worst peak-to-limit ratio against the key";
+    if (y)
+        snprintf(fig, sizeof fig, "sweep of scenario \"%s\" over %s and %s", name, x->key,
+                 y->key);
+    else
+        snprintf(fig, sizeof fig, "sweep of scenario \"%s\" over %s", name, x->key);
+    snprintf(title, sizeof title, "a %s", fig);
+    gp_preamble(out, target, title, "every cell", suffix, what, 1, 1200, y ? 900 : 700);
+    fprintf(out, "# every cell: %s%s, the worst ratio of a peak to its limit (1 at a limit),\n"
+                 "# the status (0 ok, 1 exceeded, 2 failed, 3 invalid)\n$cells << EOD\n",
+            x->key, y ? " and the second key" : "");
+    for (i2 = 0; i2 < ny; i2++) {
+        for (i1 = 0; i1 < x->n; i1++) {
+            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
+            if (!c)
+                continue;
+            char v1[64], v2[64];
+            sweep_value_text(x, i1, v1, sizeof v1); /* as in the CSV and the map */
+            if (y)
+                sweep_value_text(y, i2, v2, sizeof v2);
+            fprintf(out, "%s %s ", v1, y ? v2 : "0");
+            gp_num(out, c->status == SWEEP_INVALID ? NAN : c->worst);
+            fprintf(out, " %d\n", (int)c->status);
+        }
+        if (y)
+            fputc('\n', out); /* a blank line between rows: a grid for gnuplot */
+    }
+    fprintf(out, "EOD\n\n# the largest %s within limits at each value of the other key\n"
+                 "$boundary << EOD\n", x->key);
+    for (i2 = 0; y && i2 < ny; i2++) {
+        int b = sweep_row_best(sp, r, i2);
+        if (b < 0)
+            continue;
+        char v1[64], v2[64];
+        sweep_value_text(x, b, v1, sizeof v1);
+        sweep_value_text(y, i2, v2, sizeof v2);
+        fprintf(out, "%s %s\n", v1, v2);
+    }
+    fprintf(out, "EOD\n\n");
+
+    /* What there is to mark, and (one key) the height that shows the
+     * completed cells: failed ones can reach any ratio before they stop. */
+    for (k = 0; k < r->count; k++) {
+        const sweep_cell *c = &r->cell[k];
+        nfail += c->status == SWEEP_FAILED;
+        ninvalid += c->status == SWEEP_INVALID;
+        if ((c->status == SWEEP_OK || c->status == SWEEP_EXCEEDED) && c->worst > top)
+            top = c->worst;
+    }
+    top = top * 1.15 > 1.5 ? top * 1.15 : 1.5;
+
+    /* The figure. */
+    gp_destinations(out);
+    fprintf(out, "do for [dest in dests] {\n");
+    gp_terminal(out, "", 0);
+    fprintf(out, "    set title ");
+    gp_str(out, fig);
+    fprintf(out, " noenhanced\n    set xlabel ");
+    gp_str(out, x->key);
+    fprintf(out, " noenhanced\n    set grid front\n    set key below horizontal\n"
+                 "    set xrange [%.9g:%.9g]\n",
+            fmin(sweep_value(x, 0), sweep_value(x, x->n - 1)) - (y ? dx / 2 : 0.0),
+            fmax(sweep_value(x, 0), sweep_value(x, x->n - 1)) + (y ? dx / 2 : 0.0));
+    if (y) {
+        fprintf(out, "    set ylabel ");
+        gp_str(out, y->key);
+        fprintf(out,
+                " noenhanced\n"
+                "    set cblabel \"worst peak / limit (past 1: a limit exceeded)\"\n"
+                "    set cbrange [0:2]\n"
+                "    set palette defined (0 \"#1a9850\", 0.6 \"#a6d96a\", 0.999 \"#fee08b\", "
+                "1 \"#f46d43\", 2 \"#a50026\")\n"
+                "    set yrange [%.9g:%.9g]\n",
+                fmin(sweep_value(y, 0), sweep_value(y, y->n - 1)) - dy / 2,
+                fmax(sweep_value(y, 0), sweep_value(y, y->n - 1)) + dy / 2);
+        fprintf(out, "    plot $cells using 1:2:($3 > 2 ? 2 : $3) with image notitle");
+        if (nfail)
+            fprintf(out, ", \\\n         $cells using 1:($4 == 2 ? $2 : NaN) with points pt 2 "
+                         "ps 1.2 lc rgb \"black\" title \"failed (run stopped early)\"");
+        if (ninvalid)
+            fprintf(out, ", \\\n         $cells using 1:($4 == 3 ? $2 : NaN) with points pt 6 "
+                         "ps 1.2 lc rgb \"#606060\" title \"invalid or not run\"");
+        fprintf(out, ", \\\n         $boundary using 1:2 with linespoints lw 2 pt 7 ps 0.8 "
+                     "lc rgb \"#08306b\" title ");
+        snprintf(title, sizeof title, "largest %s within limits", x->key);
+        gp_str(out, title);
+        fputc('\n', out);
+    } else {
+        fprintf(out,
+                "    set ylabel \"worst peak / limit\"\n"
+                "    set yrange [0:%.3g]\n"
+                "    plot $cells using 1:($4 < 2 ? $3 : NaN) with linespoints lw 2 pt 7 "
+                "lc rgb \"#1f5fa8\" title \"worst ratio (runs to the end)\", \\\n"
+                "         1 with lines dt 2 lw 1.5 lc rgb \"#c8461e\" title \"at a limit\"",
+                top);
+        if (nfail)
+            fprintf(out, ", \\\n         $cells using 1:($4 == 2 ? ($3 > %.3g ? %.3g : $3) : NaN) "
+                         "with points pt 2 ps 1.5 lc rgb \"black\" "
+                         "title \"failed (run stopped early; clipped at the top)\"",
+                    top, top);
+        fputc('\n', out);
+    }
+    fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
+}
+
 void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
 {
     const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
@@ -749,7 +879,7 @@ static int check_key(const eva_scenario *base, const sweep_axis *ax, const char 
 
 int sweep_main(int argc, char **argv)
 {
-    const char *scn_path = NULL, *csv_path = NULL, *vary_spec[SWEEP_MAX_AXES];
+    const char *scn_path = NULL, *csv_path = NULL, *gp_path = NULL, *vary_spec[SWEEP_MAX_AXES];
     const char *sets[256];
     int nset = 0, i, rc = EVA_EXIT_OK, shard_i = 1, shard_n = 1;
     long jobs = 0, total;
@@ -757,11 +887,12 @@ int sweep_main(int argc, char **argv)
     sweep_result res;
     eva_scenario *base = NULL;
     eva_model *model = NULL;
-    eva_atomic csv;
+    eva_atomic csv, gp;
     eva_diag d;
 
     memset(&sp, 0, sizeof sp);
     memset(&csv, 0, sizeof csv);
+    memset(&gp, 0, sizeof gp);
     eva_diag_clear(&d);
 
     /* Stage 1: the command line. */
@@ -797,6 +928,11 @@ int sweep_main(int argc, char **argv)
             if (!(v = cli_opt_value(argc, argv, &i, "--csv")) || !*v)
                 return cli_usage_error("%s needs a file name (or - for standard output)", "--csv");
             csv_path = v;
+        } else if (cli_is_opt(a, "--gnuplot")) {
+            if (!(v = cli_opt_value(argc, argv, &i, "--gnuplot")) || !*v)
+                return cli_usage_error("%s needs a file name (or - for standard output)",
+                                       "--gnuplot");
+            gp_path = v;
         } else if (cli_is_opt(a, "--shard")) {
             const char *slash;
             long si, sn;
@@ -822,6 +958,8 @@ int sweep_main(int argc, char **argv)
     }
     if (!scn_path)
         return cli_usage_error("'sweep' needs a scenario file%s", "");
+    if (csv_path && gp_path && strcmp(csv_path, "-") == 0 && strcmp(gp_path, "-") == 0)
+        return cli_usage_error("--csv and --gnuplot cannot both go to standard output%s", "");
     if (sp.nax == 0)
         return cli_usage_error("'sweep' needs --vary KEY=FROM:TO:N (one or two)%s", "");
     total = sweep_total(sp.ax, sp.nax);
@@ -857,8 +995,11 @@ int sweep_main(int argc, char **argv)
 
     /* Open the CSV before the (possibly long) sweep, so a bad path fails
      * at once. */
-    if (csv_path && eva_atomic_open(&csv, csv_path, &d) != 0) {
+    if ((csv_path && eva_atomic_open(&csv, csv_path, &d) != 0) ||
+        (gp_path && eva_atomic_open(&gp, gp_path, &d) != 0)) {
         eva_diag_print(&d, stderr);
+        if (csv_path && csv.fp)
+            eva_atomic_abort(&csv);
         rc = EVA_EXIT_INPUT;
         goto out;
     }
@@ -873,6 +1014,8 @@ int sweep_main(int argc, char **argv)
         eva_diag_print(&d, stderr);
         if (csv_path)
             eva_atomic_abort(&csv);
+        if (gp_path)
+            eva_atomic_abort(&gp);
         rc = EVA_EXIT_INPUT;
         goto out;
     }
@@ -886,7 +1029,14 @@ int sweep_main(int argc, char **argv)
             rc = EVA_EXIT_INPUT;
         }
     }
-    if (!csv_path || strcmp(csv_path, "-") != 0) {
+    if (gp_path) {
+        sweep_gnuplot(&sp, &res, base->name[0] ? base->name : scn_path, gp_path, gp.fp);
+        if (eva_atomic_commit(&gp, &d) != 0) {
+            eva_diag_print(&d, stderr);
+            rc = EVA_EXIT_INPUT;
+        }
+    }
+    if ((!csv_path || strcmp(csv_path, "-") != 0) && (!gp_path || strcmp(gp_path, "-") != 0)) {
         sweep_report(&sp, &res, stdout);
         fflush(stdout);
     }

@@ -135,6 +135,14 @@ int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2);
  * or why it could not run. */
 void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n);
 
+/* Self-contained gnuplot script of the sweep (gnuplot.h conventions):
+ * two keys give a heat map of each cell's worst ratio with failed and
+ * invalid cells marked and the boundary drawn; one key a line of the worst
+ * ratio against the key with the limit at 1. name titles it; target is the
+ * script's path (figure BASE.png beside it). */
+void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name,
+                   const char *target, FILE *out);
+
 /* Status word: "ok", "exceeded", "failed", "invalid". */
 const char *sweep_status_name(sweep_status s);
 

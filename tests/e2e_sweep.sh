@@ -1,7 +1,8 @@
 #!/bin/sh
 # End-to-end: `evadyn sweep` as a planner or a CI job would call it — the
 # CSV's rows and columns, shards that concatenate to the whole, --jobs that
-# never change the bytes, the terminal map, and exit status 2 for bad input.
+# never change the bytes, the terminal map, the gnuplot map, and exit
+# status 2 for bad input.
 set -u
 EVADYN=${EVADYN:-../evadyn}
 tmp=$(mktemp -d)
@@ -89,6 +90,31 @@ check "csv -: header and 3 rows on stdout, no map" \
 check "one key: single map row and a boundary" \
     "\"\$EVADYN\" sweep '$fixed' --vary trajectory.radius=0.05:0.1:3 | grep -q '^largest trajectory.radius within limits: '"
 
+# --- --gnuplot: a self-contained script whose data are the sweep's cells;
+# gnuplot renders it to a PNG beside the script
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --gnuplot "$tmp/map.gp" --csv "$tmp/gcsv" >/dev/null 2>"$tmp/gerr"
+check "gnuplot: exit 0, nothing on stderr" "[ $? -eq 0 ] && [ ! -s '$tmp/gerr' ]"
+# the cells in the datablock are the CSV's rows: key values, worst ratio
+awk '/^\$cells << EOD/ { on = 1; next } /^EOD/ { on = 0 } on && NF == 4 { print $1 "," $2 "," $3 }' \
+    "$tmp/map.gp" >"$tmp/gcells"
+awk -F, 'NR > 1 { w = ($7 == "" ? "NaN" : $7); print $2 "," $3 "," w }' "$tmp/gcsv" >"$tmp/ccells"
+check "gnuplot: 12 cells in the datablock" "[ \$(wc -l < '$tmp/gcells') -eq 12 ]"
+check "gnuplot: cells agree with the CSV" \
+    "awk -F, 'NR == FNR { a[FNR] = \$0; next } { split(a[FNR], x, \",\"); if (x[1] != \$1 || x[2] != \$2 || (x[3] != \$3 && (x[3] - \$3 > 1e-5 * (1 + \$3) || \$3 - x[3] > 1e-5 * (1 + \$3)))) bad = 1 } END { exit bad }' '$tmp/gcells' '$tmp/ccells'"
+if command -v gnuplot >/dev/null 2>&1; then
+    (cd "$tmp" && gnuplot map.gp >/dev/null 2>"$tmp/gperr")
+    check "gnuplot: renders map.png" "[ -s '$tmp/map.png' ] && [ \"\$(od -An -c -N4 '$tmp/map.png' | tr -d ' ')\" = '211PNG' ] && [ ! -s '$tmp/gperr' ]"
+    "$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.2:4 --gnuplot "$tmp/line.gp" >/dev/null
+    (cd "$tmp" && gnuplot line.gp >/dev/null 2>"$tmp/gperr")
+    check "gnuplot: one key renders too" "[ -s '$tmp/line.png' ] && [ ! -s '$tmp/gperr' ]"
+else
+    echo "skip gnuplot rendering: gnuplot is not installed"
+fi
+"$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.1:3 --gnuplot - >"$tmp/gstdout" 2>/dev/null
+check "gnuplot -: the script alone on stdout" \
+    "head -n 1 '$tmp/gstdout' | grep -q '^# evadyn .*gnuplot script of a sweep' && ! grep -q '^largest' '$tmp/gstdout'"
+
 # --- invalid values are marked, not fatal
 "$EVADYN" sweep "$fixed" --vary trajectory.radius=-0.1:0.1:3 --csv "$tmp/inv" >"$tmp/invmap" 2>&1
 rc=$?
@@ -125,6 +151,8 @@ expect2 "unknown option" "unknown option" "$fixed" --vary trajectory.radius=0:1:
 expect2 "missing scenario file" "nonexistent.eva" nonexistent.eva --vary trajectory.radius=0:1:2
 expect2 "bad --set" "--set" "$fixed" --vary trajectory.radius=0:1:2 --set trajectory.bogus=1
 expect2 "unwritable csv" "cannot write" "$fixed" --vary trajectory.radius=0:1:2 --csv "$tmp/no/such/dir/x.csv"
+expect2 "unwritable gnuplot" "cannot write" "$fixed" --vary trajectory.radius=0:1:2 --gnuplot "$tmp/no/such/dir/x.gp"
+expect2 "both to stdout" "cannot both" "$fixed" --vary trajectory.radius=0:1:2 --csv - --gnuplot -
 
 echo "e2e_sweep: $fails failed"
 [ "$fails" -eq 0 ]

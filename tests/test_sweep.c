@@ -374,6 +374,69 @@ static void test_poll_stops(void **state)
     unload(&l);
 }
 
+/* The gnuplot map's boundary is, at each period, the largest radius whose
+ * cell is ok (worked out here from the cells), and its cells block holds
+ * every cell once. */
+static void test_gnuplot_boundary(void **state)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, "trajectory.radius=0.02:0.2:10", "trajectory.period=5:20:4", 2);
+    sweep_result r;
+    eva_diag d;
+    FILE *f = tmpfile();
+    char *text, *b, *line, *save = NULL;
+    int i1, i2, nb = 0, ncell = 0, in_cells = 0, in_bound = 0, nexpect = 0;
+    double bx[8], by[8];
+    (void)state;
+    assert_non_null(f);
+    assert_int_equal(sweep_run(&sp, &r, &d), 0);
+    sweep_gnuplot(&sp, &r, "test", "map.gp", f);
+    text = slurp(f);
+    for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        if (strncmp(line, "$cells << EOD", 13) == 0) {
+            in_cells = 1;
+            continue;
+        }
+        if (strncmp(line, "$boundary << EOD", 16) == 0) {
+            in_bound = 1;
+            continue;
+        }
+        if (strcmp(line, "EOD") == 0) {
+            in_cells = in_bound = 0;
+            continue;
+        }
+        if (in_cells && line[0] != '#')
+            ncell++;
+        if (in_bound) {
+            assert_true(nb < 8);
+            assert_int_equal(sscanf(line, "%lf %lf", &bx[nb], &by[nb]), 2);
+            nb++;
+        }
+    }
+    assert_int_equal(ncell, 40);
+    b = NULL;
+    for (i2 = 0, i1 = 0; i2 < 4; i2++) {
+        double best = NAN, period = sweep_value(&sp.ax[1], i2);
+        int k;
+        for (i1 = 0; i1 < 10; i1++)
+            if (r.cell[i2 * 10 + i1].status == SWEEP_OK)
+                best = sweep_value(&sp.ax[0], i1); /* radii ascend */
+        if (isnan(best))
+            continue;
+        nexpect++;
+        for (k = 0; k < nb && fabs(by[k] - period) > 1e-9; k++)
+            ;
+        assert_true(k < nb);
+        assert_close(bx[k], best, 1e-9);
+        b = text; /* at least one period has an ok cell */
+    }
+    assert_non_null(b);
+    assert_int_equal(nb, nexpect); /* no line where nothing is within limits */
+    free(text);
+    sweep_result_free(&r);
+    unload(&l);
+}
+
 /* Values the key does not accept are marked invalid, not fatal. */
 static void test_invalid_cells(void **state)
 {
@@ -516,6 +579,7 @@ int main(void)
         cmocka_unit_test(test_cells_equal_single_runs_compliant),
         cmocka_unit_test(test_invalid_cells),
         cmocka_unit_test(test_poll_stops),
+        cmocka_unit_test(test_gnuplot_boundary),
         cmocka_unit_test(test_joint_key_cells),
         cmocka_unit_test(test_jobs_identical_csv),
         cmocka_unit_test(test_shards_concatenate),
