@@ -232,6 +232,9 @@ int xk_edit_line(xp_state *st, const char *prompt, char *buf, size_t n,
 /* y/n question on the status line: returns the key pressed among `keys`,
  * 0 when cancelled (Esc) or on a signal. */
 int xk_ask(xp_state *st, const char *question, const char *keys);
+/* Export file name in the current directory: the scenario file's name
+ * with its extension replaced by ext (".gp", "-sweep.csv"). */
+void xk_export_name(const xp_state *st, const char *ext, char *buf, size_t n);
 /* Scrollable full-screen text; returns when dismissed. prose: word-wrap
  * and show lines starting with '#' as headings; else scroll sideways. */
 void xk_pager(xp_state *st, const char *title, const char *text, int prose);

@@ -234,7 +234,7 @@ static int h_save(xp_state *st, int key)
 }
 
 /* <scenario basename without .eva>.EXT in the current directory */
-static void export_name(const xp_state *st, const char *ext, char *buf, size_t n)
+void xk_export_name(const xp_state *st, const char *ext, char *buf, size_t n)
 {
     char tmp[EVA_PATH_MAX];
     const char *base;
@@ -255,7 +255,7 @@ static int h_export(xp_state *st, int key)
     char path[EVA_PATH_MAX];
     eva_diag d;
     int rc, gp = key == 'g';
-    export_name(st, gp ? ".gp" : ".csv", path, sizeof path);
+    xk_export_name(st, gp ? ".gp" : ".csv", path, sizeof path);
     rc = ses_export(st->ses, gp ? EVA_REPORT_GNUPLOT : EVA_REPORT_CSV, path, &d);
     if (rc < 0) {
         char b[700];

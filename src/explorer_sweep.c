@@ -16,6 +16,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fileio.h"
+
 #define XS_MAX_COLS 41 /* key1 values in a default range */
 #define XS_MAX_ROWS 21 /* key2 values in a default range */
 
@@ -204,12 +206,21 @@ static int nearest(const sweep_axis *ax, double v)
     return best;
 }
 
+/* The cell index of v on an axis, -1 when v lies off the grid (more than
+ * half a step from every value). */
+static int on_axis(const sweep_axis *ax, double v)
+{
+    int i = nearest(ax, v);
+    double step = ax->n > 1 ? fabs(ax->to - ax->from) / (ax->n - 1) : 0.0;
+    return fabs(sweep_value(ax, i) - v) <= 0.5 * step + 1e-12 * fabs(v) ? i : -1;
+}
+
 static void draw_view(xp_state *st, int running)
 {
     const sweep_spec *sp = &st->sw_spec;
     const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
     const sweep_result *r = &st->sw_res;
-    int ny = y ? y->n : 1, lw = 6, i1, i2, top = 4, cw = 2;
+    int ny = y ? y->n : 1, lw = 6, i1, i2, top = 4, cw = 2, cur_x, cur_y;
     char a[64], b[64], line[1100];
     erase();
     xt_fill(0, 0, COLS, XR_HEADER);
@@ -241,6 +252,8 @@ static void draw_view(xp_state *st, int running)
         if (lw + 4 + x->n * cw + 12 < COLS)
             xt_putc(top - 1, lw + 4 + x->n * cw, COLS, XR_DIM, " largest ok");
     }
+    cur_x = on_axis(x, key_value(st, x->key));
+    cur_y = y ? on_axis(y, key_value(st, y->key)) : 0;
     for (i2 = 0; i2 < ny && top + i2 < LINES - 4; i2++) {
         int yy = top + i2, best;
         if (y) {
@@ -253,6 +266,8 @@ static void draw_view(xp_state *st, int running)
             xp_role role = c ? status_role(c->status) : XR_DIM;
             if (!running && i1 == st->sw_x && i2 == st->sw_y)
                 role = XR_SELECTED;
+            else if (i1 == cur_x && i2 == cur_y)
+                role = XR_CURSOR; /* the scenario as it is */
             xt_put(yy, lw + 3 + i1 * cw, 1, role, ch);
         }
         /* The boundary, as `evadyn sweep` reports it. */
@@ -286,7 +301,7 @@ static void draw_view(xp_state *st, int running)
         xt_put(LINES - 2, 0, COLS, st->msg_role, st->msg);
     xt_fill(LINES - 1, 0, COLS, XR_DIM);
     xt_put(LINES - 1, 0, COLS, XR_DIM,
-           " arrows/hjkl move   Enter use this cell   r ranges   R re-run   q/Esc close");
+           " arrows/hjkl move  Enter use this cell  r ranges  R re-run  g c export  q close");
 }
 
 /* ---- the view ----------------------------------------------------------- */
@@ -343,6 +358,35 @@ static int edit_ranges(xp_state *st)
     }
     st->msg[0] = '\0';
     return 1;
+}
+
+/* Write the map to ./NAME-sweep.gp (gnuplot) or ./NAME-sweep.csv. */
+static void export_map(xp_state *st, int gnuplot)
+{
+    char path[EVA_PATH_MAX];
+    eva_atomic f;
+    eva_diag d;
+    const eva_scenario *s = &st->ses->scn;
+    xk_export_name(st, gnuplot ? "-sweep.gp" : "-sweep.csv", path, sizeof path);
+    if (eva_atomic_open(&f, path, &d) == 0) {
+        if (gnuplot)
+            sweep_gnuplot(&st->sw_spec, &st->sw_res, s->name[0] ? s->name : path, path, f.fp);
+        else
+            sweep_csv(&st->sw_spec, &st->sw_res, 1, f.fp);
+        if (eva_atomic_commit(&f, &d) == 0) {
+            if (gnuplot)
+                xp_msg(st, XR_OK, "wrote the map's gnuplot script ./%s (gnuplot %s draws a PNG)",
+                       path, path);
+            else
+                xp_msg(st, XR_OK, "wrote the map's cells ./%s", path);
+            return;
+        }
+    }
+    {
+        char b[700];
+        eva_diag_format(&d, b, sizeof b);
+        xp_msg(st, XR_ERROR, "export failed: %s", b);
+    }
 }
 
 /* Put the cursor on the cell of the scenario's current values. */
@@ -429,6 +473,10 @@ int xs_view(xp_state *st)
         case 'R':
             draw_view(st, 1);
             run_sweep(st);
+            break;
+        case 'g': case 'c':
+            if (st->sw_have)
+                export_map(st, key == 'g');
             break;
         case 'q': case 27: case 'S':
             return XD_ALL | XD_LAYOUT;
