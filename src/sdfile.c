@@ -421,24 +421,6 @@ static int expect_eq(parser *ps, const tok *kw)
                         show_tok(&t, b2));
 }
 
-/* The token after '=' that must be a single word (name or type). */
-static int expect_word(parser *ps, const tok *kw, const tok *eq_end, const char *what,
-                       tok *t)
-{
-    char b1[64], b2[64];
-    if (lex_next(&ps->c, t) < 0)
-        return -1;
-    if (t->kind == T_WORD)
-        return 0;
-    if (t->kind == T_END)
-        return eva_diag_set(ps->c.d, ps->c.fname, eq_end->line, eq_end->col,
-                            "expected %s after '%s =', found end of file", what,
-                            show_tok(kw, b1));
-    return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
-                        "expected %s after '%s =', found '%s'", what, show_tok(kw, b1),
-                        show_tok(t, b2));
-}
-
 /* Position just after the '=' that was consumed last: for "missing value"
  * diagnostics at end of file. */
 static tok after_last(parser *ps)
@@ -450,6 +432,27 @@ static tok after_last(parser *ps)
     t.line = ps->c.lx.line;
     t.col = (int)(ps->c.lx.p - ps->c.lx.line_start) + 1;
     return t;
+}
+
+/* '=' and then a single word (name or type) after keyword kw. */
+static int expect_eq_word(parser *ps, const tok *kw, const char *what, tok *t)
+{
+    char b1[64], b2[64];
+    tok eq_end;
+    if (expect_eq(ps, kw) < 0)
+        return -1;
+    eq_end = after_last(ps);
+    if (lex_next(&ps->c, t) < 0)
+        return -1;
+    if (t->kind == T_WORD)
+        return 0;
+    if (t->kind == T_END)
+        return eva_diag_set(ps->c.d, ps->c.fname, eq_end.line, eq_end.col,
+                            "expected %s after '%s =', found end of file", what,
+                            show_tok(kw, b1));
+    return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
+                        "expected %s after '%s =', found '%s'", what, show_tok(kw, b1),
+                        show_tok(t, b2));
 }
 
 static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
@@ -553,13 +556,10 @@ static int commit_body(parser *ps)
 
 static int stmt_body(parser *ps, const tok *kw)
 {
-    tok name, eq;
+    tok name;
     char bn[64];
     int k;
-    if (expect_eq(ps, kw) < 0)
-        return -1;
-    eq = after_last(ps);
-    if (expect_word(ps, kw, &eq, "a body name", &name) < 0)
+    if (expect_eq_word(ps, kw, "a body name", &name) < 0)
         return -1;
     if (commit_body(ps) < 0)
         return -1;
@@ -590,13 +590,10 @@ static int stmt_body(parser *ps, const tok *kw)
 
 static int stmt_inb(parser *ps, const tok *kw)
 {
-    tok name, eq;
+    tok name;
     char b1[64];
     int k;
-    if (expect_eq(ps, kw) < 0)
-        return -1;
-    eq = after_last(ps);
-    if (expect_word(ps, kw, &eq, "an inboard body name", &name) < 0)
+    if (expect_eq_word(ps, kw, "an inboard body name", &name) < 0)
         return -1;
     if (word_eq(name.s, name.len, "$ground")) {
         ps->b.parent = -1;
@@ -631,13 +628,10 @@ static int stmt_joint(parser *ps, const tok *kw)
         "rpin", "rplanar", "rbearing", "rbushing", "rsixdof", "rfree", "rball",
         "universal", "revolute", "prismatic", "translational",
     };
-    tok t, eq;
+    tok t;
     char b1[64];
     size_t i;
-    if (expect_eq(ps, kw) < 0)
-        return -1;
-    eq = after_last(ps);
-    if (expect_word(ps, kw, &eq, "a joint type (pin or weld)", &t) < 0)
+    if (expect_eq_word(ps, kw, "a joint type (pin or weld)", &t) < 0)
         return -1;
     if (word_eq(t.s, t.len, "pin")) {
         ps->b.joint = EVA_JOINT_PIN;
