@@ -549,12 +549,6 @@ void report_sto(const eva_report_in *in, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* gnuplot                                                                 */
 
-/* Body positions at sample k of a run. */
-static void fk(const eva_model *m, const eva_result *r, int k, kin_pos *p)
-{
-    kin_positions(m, r->q + (size_t)k * (size_t)r->nq, p);
-}
-
 /* An axis range covering the data and the limits, padded. */
 static void gp_range(double lo, double hi, int has_lim, const double lim[2], double *a,
                      double *b)
@@ -757,105 +751,94 @@ static int instant(const eva_result *r, int s, int nsel)
     return (int)lround((double)s * (r->n - 1) / den);
 }
 
+/* Which bodies have bodies outboard (haschild), and which are drawn as
+ * the payload: welded bodies with nothing outboard. Returns how many
+ * payload bodies there are. */
+static int body_roles(const eva_model *m, int haschild[EVA_MAX_BODIES],
+                      int payload[EVA_MAX_BODIES])
+{
+    int b, n = 0;
+    memset(haschild, 0, sizeof(int) * EVA_MAX_BODIES);
+    for (b = 0; b < m->nbody; b++)
+        if (m->body[b].parent >= 0)
+            haschild[m->body[b].parent] = 1;
+    for (b = 0; b < m->nbody; b++) {
+        payload[b] = m->body[b].joint == EVA_JOINT_WELD && !haschild[b];
+        n += payload[b];
+    }
+    return n;
+}
+
+/* One segment a-b at time t, as a datablock pair of lines. */
+static void put_segment(FILE *out, const double a[2], const double b[2], double t)
+{
+    fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", a[0], a[1], t, b[0], b[1], t);
+}
+
 /* Posture datablocks: stick figures at a few instants, joint points, the
  * payload (welded leaf bodies) as a thick segment and a box. */
 static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
 {
+    static const double corner[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
     const eva_model *m = in->model;
     const eva_result *r = in->res;
     int nsel = r->n < POSTURE_INSTANTS ? r->n : POSTURE_INSTANTS;
-    int haschild[EVA_MAX_BODIES];
+    int payload[EVA_MAX_BODIES], haschild[EVA_MAX_BODIES];
     int s, b, j;
-    kin_pos p;
+    double t[POSTURE_INSTANTS];    /* s, time of each instant */
+    kin_pos p[POSTURE_INSTANTS];   /* positions at each instant */
 
     *ninst = nsel;
-    memset(haschild, 0, sizeof haschild);
-    for (b = 0; b < m->nbody; b++)
-        if (m->body[b].parent >= 0)
-            haschild[m->body[b].parent] = 1;
+    body_roles(m, haschild, payload);
+    for (s = 0; s < nsel; s++) {
+        int k = instant(r, s, nsel);
+        t[s] = r->t[k];
+        kin_positions(m, r->q + (size_t)k * (size_t)r->nq, &p[s]);
+    }
 
     fprintf(out, "# stick figures: x_m y_m t_s, one segment per pair of lines\n"
                  "$posture << EOD\n");
-    for (s = 0; s < nsel; s++) {
-        int k = instant(r, s, nsel);
-        double t = r->t[k];
-        fk(m, r, k, &p);
+    for (s = 0; s < nsel; s++)
         for (b = 0; b < m->nbody; b++) {
-            int isleafweld = m->body[b].joint == EVA_JOINT_WELD && !haschild[b];
-            if (isleafweld)
-                continue;   /* the payload, drawn below */
+            if (payload[b])
+                continue; /* drawn below */
             for (j = b + 1; j < m->nbody; j++)
                 if (m->body[j].parent == b)
-                    fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
-                            p.jp[j][0], p.jp[j][1], t);
+                    put_segment(out, p[s].jp[b], p[s].jp[j], t[s]);
             if (!haschild[b])
-                fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
-                        p.com[b][0], p.com[b][1], t);
+                put_segment(out, p[s].jp[b], p[s].com[b], t[s]);
         }
-    }
     fprintf(out, "EOD\n# joint points (pins): x_m y_m t_s\n$joints << EOD\n");
-    for (s = 0; s < nsel; s++) {
-        int k = instant(r, s, nsel);
-        fk(m, r, k, &p);
+    for (s = 0; s < nsel; s++)
         for (b = 0; b < m->nbody; b++)
             if (m->body[b].joint == EVA_JOINT_PIN)
-                fprintf(out, "%.6f %.6f %.9g\n", p.jp[b][0], p.jp[b][1], r->t[k]);
-    }
+                fprintf(out, "%.6f %.6f %.9g\n", p[s].jp[b][0], p[s].jp[b][1], t[s]);
     fprintf(out, "EOD\n# payload: thick segment from its attachment to its c.m.; "
                  "x_m y_m t_s\n$payload << EOD\n");
-    for (s = 0; s < nsel; s++) {
-        int k = instant(r, s, nsel);
-        double t = r->t[k];
-        fk(m, r, k, &p);
-        for (b = 0; b < m->nbody; b++) {
-            if (m->body[b].joint != EVA_JOINT_WELD || haschild[b])
-                continue;
-            fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", p.jp[b][0], p.jp[b][1], t,
-                    p.com[b][0], p.com[b][1], t);
-        }
-    }
+    for (s = 0; s < nsel; s++)
+        for (b = 0; b < m->nbody; b++)
+            if (payload[b])
+                put_segment(out, p[s].jp[b], p[s].com[b], t[s]);
     fprintf(out, "EOD\n# payload outline: a 0.3 m square about its c.m.; x_m y_m t_s\n"
                  "$box << EOD\n");
-    for (s = 0; s < nsel; s++) {
-        int k = instant(r, s, nsel);
-        double t = r->t[k];
-        fk(m, r, k, &p);
+    for (s = 0; s < nsel; s++)
         for (b = 0; b < m->nbody; b++) {
-            double c, sn, hx = 0.15;
-            static const double corner[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+            double c = cos(p[s].theta[b]), sn = sin(p[s].theta[b]), hx = 0.15;
             int v;
-            if (m->body[b].joint != EVA_JOINT_WELD || haschild[b])
+            if (!payload[b])
                 continue;
-            c = cos(p.theta[b]);
-            sn = sin(p.theta[b]);
             for (v = 0; v < 5; v++) {
                 double x = hx * corner[v][0], y = hx * corner[v][1];
-                fprintf(out, "%.6f %.6f %.9g\n", p.com[b][0] + c * x - sn * y,
-                        p.com[b][1] + sn * x + c * y, t);
+                fprintf(out, "%.6f %.6f %.9g\n", p[s].com[b][0] + c * x - sn * y,
+                        p[s].com[b][1] + sn * x + c * y, t[s]);
             }
             fputc('\n', out);
         }
-    }
     fprintf(out, "EOD\n# foot restraint: joint points on $ground, x_m y_m\n$ground << EOD\n");
     for (b = 0; b < m->nbody; b++)
         if (m->body[b].parent < 0)
             fprintf(out, "%.6f %.6f\n", m->body[b].itj[0], m->body[b].itj[1]);
     fprintf(out, "EOD\n\n");
-}
-
-/* Bodies drawn as the payload: welded bodies with nothing outboard. */
-static int payload_count(const eva_model *m)
-{
-    int b, j, n = 0;
-    for (b = 0; b < m->nbody; b++) {
-        int leaf = 1;
-        for (j = b + 1; j < m->nbody; j++)
-            if (m->body[j].parent == b)
-                leaf = 0;
-        if (leaf && m->body[b].joint == EVA_JOINT_WELD)
-            n++;
-    }
-    return n;
 }
 
 static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
@@ -864,6 +847,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
     int ex = 2 + 4 * njoints(in), ey = ex + 1;
     int tx = ex + 3, ty = ex + 4;
     char title[512];
+    int haschild[EVA_MAX_BODIES], payload[EVA_MAX_BODIES];
     double t0 = r->n > 0 ? r->t[0] : 0.0, t1 = r->n > 0 ? r->t[r->n - 1] : 1.0;
     if (!(t1 > t0))
         t1 = t0 + 1.0;
@@ -893,7 +877,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
     }
     fprintf(out, "    plot $posture using 1:2:3 with lines lw 4 lc palette title \"body segments\", "
                  "\\\n");
-    if (payload_count(in->model))
+    if (body_roles(in->model, haschild, payload))
         fprintf(out, "         $payload using 1:2:3 with lines lw 8 lc palette title \"payload\", "
                      "\\\n"
                      "         $box using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
