@@ -342,10 +342,43 @@ static int main_loop(xp_state *st)
     }
 }
 
+/* The explorer's state on a loaded scenario with its first run done (both
+ * entry points start so); NULL with a message on stderr. */
+static xp_state *state_new(const char *scenario_path, int utf8)
+{
+    xp_state *st = calloc(1, sizeof *st);
+    eva_diag d;
+    if (!st || !(st->ses = ses_new())) {
+        free(st);
+        fprintf(stderr, "evadyn: out of memory\n");
+        return NULL;
+    }
+    if (ses_load(st->ses, scenario_path, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        ses_free(st->ses);
+        free(st);
+        return NULL;
+    }
+    st->utf8 = utf8;
+    st->speed = 1.0;
+    st->param_row = 1;
+    st->seen_load = st->ses->load_gen;
+    ses_run(st->ses, &d); /* outcome and error live in the session */
+    return st;
+}
+
+static void state_free(xp_state *st)
+{
+    xd_canvas_free(&st->trace_cv);
+    xd_canvas_free(&st->fig_cv);
+    xs_free(st);
+    ses_free(st->ses);
+    free(st);
+}
+
 int explorer_main(const char *scenario_path, const char *argv0)
 {
     xp_state *st;
-    eva_diag d;
     char path[EVA_PATH_MAX];
     const char *cs;
     int rc;
@@ -365,25 +398,11 @@ int explorer_main(const char *scenario_path, const char *argv0)
         }
         scenario_path = path;
     }
-    st = calloc(1, sizeof *st);
-    if (!st || !(st->ses = ses_new())) {
-        free(st);
-        fprintf(stderr, "evadyn: out of memory\n");
-        return EVA_EXIT_INPUT;
-    }
-    snprintf(st->argv0, sizeof st->argv0, "%s", argv0 ? argv0 : "evadyn");
-    if (ses_load(st->ses, scenario_path, &d) != 0) {
-        eva_diag_print(&d, stderr);
-        ses_free(st->ses);
-        free(st);
-        return EVA_EXIT_INPUT;
-    }
     cs = nl_langinfo(CODESET);
-    st->utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
-    st->speed = 1.0;
-    st->param_row = 1;
-    st->seen_load = st->ses->load_gen;
-    ses_run(st->ses, &d);
+    st = state_new(scenario_path, cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0));
+    if (!st)
+        return EVA_EXIT_INPUT;
+    snprintf(st->argv0, sizeof st->argv0, "%s", argv0 ? argv0 : "evadyn");
     /* start on the first joint past a limit, the interesting one */
     if (st->ses->have_result) {
         int j;
@@ -397,19 +416,14 @@ int explorer_main(const char *scenario_path, const char *argv0)
     note_recovery(st);
     xt_install_signals();
     if (xt_init(st) != 0) {
-        ses_free(st->ses);
-        free(st);
+        state_free(st);
         return EVA_EXIT_INPUT;
     }
     /* From now on a key press stops a run that takes long. */
     ses_set_stop(st->ses, stop_run, st);
     rc = main_loop(st);
     xt_restore();
-    xd_canvas_free(&st->trace_cv);
-    xd_canvas_free(&st->fig_cv);
-    xs_free(st);
-    ses_free(st->ses);
-    free(st);
+    state_free(st);
     return rc;
 }
 
@@ -417,28 +431,13 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
                           int reps, double *ms)
 {
     xp_state *st;
-    eva_diag d;
     FILE *out, *in;
     int i, rc = 0;
 
     /* Stage 1: a session and a result, as explorer_main has them. */
-    st = calloc(1, sizeof *st);
-    if (!st || !(st->ses = ses_new())) {
-        free(st);
-        fprintf(stderr, "evadyn: out of memory\n");
+    st = state_new(scenario_path, 1);
+    if (!st)
         return -1;
-    }
-    if (ses_load(st->ses, scenario_path, &d) != 0) {
-        eva_diag_print(&d, stderr);
-        ses_free(st->ses);
-        free(st);
-        return -1;
-    }
-    st->utf8 = 1;
-    st->speed = 1.0;
-    st->param_row = 1;
-    st->seen_load = st->ses->load_gen;
-    ses_run(st->ses, &d);
 
     /* Stage 2: a curses screen whose output goes nowhere, at a fixed size. */
     out = fopen("/dev/null", "w");
@@ -448,8 +447,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
             fclose(out);
         if (in)
             fclose(in);
-        ses_free(st->ses);
-        free(st);
+        state_free(st);
         return -1;
     }
     resizeterm(lines, cols);
@@ -470,10 +468,6 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
     xt_restore();
     fclose(out);
     fclose(in);
-    xd_canvas_free(&st->trace_cv);
-    xd_canvas_free(&st->fig_cv);
-    xs_free(st);
-    ses_free(st->ses);
-    free(st);
+    state_free(st);
     return rc;
 }
