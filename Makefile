@@ -140,8 +140,8 @@ fuzz:
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz_%)
 
-$(BUILD)/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_targets.h $(BUILD)/libevadyn.a
-	$(CC) $(CFLAGS) -fsanitize=fuzzer -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
+$(BUILD)/fuzz_%: fuzz/fuzz_main.c fuzz/fuzz_targets.h $(BUILD)/libevadyn.a
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -DFUZZ_TARGET=ft_$* -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
 
 # The replay test shares the harnesses' entry points.
 $(BUILD)/tests/test_fuzz_regress: fuzz/fuzz_targets.h

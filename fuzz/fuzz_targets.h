@@ -1,5 +1,5 @@
 /* fuzz_targets.h — the entry points shared by the libFuzzer harnesses
- * (fuzz/fuzz_NAME.c) and the regression replay test
+ * (fuzz/fuzz_main.c, built once per target) and the regression replay test
  * (tests/test_fuzz_regress.c), so that a crashing input found by the fuzzer
  * replays through exactly the same code in `make test`.
  *

@@ -1,10 +1,16 @@
-/* fuzz_script.c — libFuzzer harness: ft_script() of fuzz_targets.h (see there for
- * what the input is and which invariants abort). Built and run by
- * `make fuzz`; crashes it finds go to tests/fuzz-regress/script/. */
+/* fuzz_main.c — the libFuzzer harness of one target of fuzz_targets.h
+ * (see there for what each input is and which invariants abort). `make
+ * fuzz` builds it once per target, with FUZZ_TARGET set to ft_sdfile,
+ * ft_scenario or ft_script; crashes it finds go to
+ * tests/fuzz-regress/NAME/. */
 #include <stdint.h>
 #include <stdlib.h>
 
 #include "fuzz_targets.h"
+
+#ifndef FUZZ_TARGET
+#error "build with -DFUZZ_TARGET=ft_NAME (make fuzz does)"
+#endif
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -21,5 +27,5 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    return ft_script(data, size);
+    return FUZZ_TARGET(data, size);
 }
