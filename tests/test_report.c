@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "model.h"
+#include "testutil.h"
 #include "report.h"
 #include "summary.h"
 
@@ -124,17 +125,6 @@ static void alloc_result(eva_result *r, int nq, int n)
     r->torque_scale = 0.5;
 }
 
-static void free_result(eva_result *r)
-{
-    free(r->t);
-    free(r->q);
-    free(r->qd);
-    free(r->qdd);
-    free(r->tau);
-    free(r->pose);
-    free(r->target);
-}
-
 static void fill_motion(const eva_model *m, eva_result *r)
 {
     static const double start[NQ] = {21, 48, -53.5, 20, 125, 0};
@@ -211,7 +201,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     fixture *f = *state;
-    free_result(&f->r);
+    tu_free_result(&f->r);
     if (!getenv("KEEP_TEST_OUTPUT"))
         rm_rf(f->dir);
     else
@@ -241,24 +231,6 @@ static char *render(const eva_report_in *in, writer_fn fn)
     assert_non_null(fp);
     fn(in, fp);
     assert_int_equal(fclose(fp), 0);
-    return buf;
-}
-
-static char *slurp(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    char *buf;
-    long n;
-    if (!fp)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    buf = malloc((size_t)n + 1);
-    assert_non_null(buf);
-    assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
-    buf[n] = '\0';
-    fclose(fp);
     return buf;
 }
 
@@ -296,7 +268,8 @@ static char *next_line(char **cursor)
     return p;
 }
 
-static void assert_close(double got, double want, double rel)
+/* |got - want| <= rel * max(|want|, 1). */
+static void assert_close_rel(double got, double want, double rel)
 {
     double tol = rel * (fabs(want) > 1.0 ? fabs(want) : 1.0);
     if (!(fabs(got - want) <= tol))
@@ -337,22 +310,22 @@ static void test_csv_rows_round_trip(void **state)
         int k = rows, nf = split(line, ',', fld, 64);
         assert_int_equal(nf, 1 + 4 * NQ + 3);
         assert_true(k < f->r.n);
-        assert_close(strtod(fld[0], NULL), f->r.t[k], 1e-8);
+        assert_close_rel(strtod(fld[0], NULL), f->r.t[k], 1e-8);
         for (i = 0; i < NQ; i++) {
             size_t ix = (size_t)k * NQ + i;
-            assert_close(strtod(fld[1 + 4 * i], NULL), f->r.q[ix] * R2D, 1e-8);
-            assert_close(strtod(fld[2 + 4 * i], NULL), f->r.qd[ix] * R2D, 1e-8);
-            assert_close(strtod(fld[3 + 4 * i], NULL), f->r.qdd[ix] * R2D, 1e-8);
-            assert_close(strtod(fld[4 + 4 * i], NULL), f->r.tau[ix], 1e-8);
+            assert_close_rel(strtod(fld[1 + 4 * i], NULL), f->r.q[ix] * R2D, 1e-8);
+            assert_close_rel(strtod(fld[2 + 4 * i], NULL), f->r.qd[ix] * R2D, 1e-8);
+            assert_close_rel(strtod(fld[3 + 4 * i], NULL), f->r.qdd[ix] * R2D, 1e-8);
+            assert_close_rel(strtod(fld[4 + 4 * i], NULL), f->r.tau[ix], 1e-8);
         }
-        assert_close(strtod(fld[1 + 4 * NQ], NULL), f->r.pose[3 * k], 1e-8);
-        assert_close(strtod(fld[2 + 4 * NQ], NULL), f->r.pose[3 * k + 1], 1e-8);
-        assert_close(strtod(fld[3 + 4 * NQ], NULL), f->r.pose[3 * k + 2] * R2D, 1e-8);
+        assert_close_rel(strtod(fld[1 + 4 * NQ], NULL), f->r.pose[3 * k], 1e-8);
+        assert_close_rel(strtod(fld[2 + 4 * NQ], NULL), f->r.pose[3 * k + 1], 1e-8);
+        assert_close_rel(strtod(fld[3 + 4 * NQ], NULL), f->r.pose[3 * k + 2] * R2D, 1e-8);
         rows++;
     }
     assert_int_equal(rows, f->r.n);
     /* The last row is the end time. */
-    assert_close(f->r.t[rows - 1], DUR, 1e-12);
+    assert_close_rel(f->r.t[rows - 1], DUR, 1e-12);
     free(out);
 }
 
@@ -685,7 +658,7 @@ static void test_json_structure(void **state)
 
     assert_string_equal(jget(root, "scenario")->str, f->s.name);
     assert_string_equal(jget(root, "status")->str, "exceeded");
-    assert_close(jget(root, "duration_s")->num, DUR, 1e-12);
+    assert_close_rel(jget(root, "duration_s")->num, DUR, 1e-12);
     assert_int_equal((int)jget(root, "samples")->num, NS);
     assert_int_equal(jget(root, "failure")->type, J_NULL);
     v = jget(root, "solver");
@@ -703,11 +676,11 @@ static void test_json_structure(void **state)
             jget(j, jkeys[k]);
         assert_string_equal(jget(j, "name")->str, names[i]);
         assert_string_equal(jget(j, "mode")->str, i < 3 ? "fixed" : "driven");
-        assert_close(jget(jget(j, "angle"), "min")->num, js->angle.min, 1e-8);
-        assert_close(jget(jget(j, "angle"), "max")->num, js->angle.max, 1e-8);
-        assert_close(jget(jget(j, "velocity"), "max")->num, js->velocity.max, 1e-8);
-        assert_close(jget(jget(j, "acceleration"), "min")->num, js->acceleration.min, 1e-8);
-        assert_close(jget(jget(j, "torque"), "max")->num, js->torque.max, 1e-8);
+        assert_close_rel(jget(jget(j, "angle"), "min")->num, js->angle.min, 1e-8);
+        assert_close_rel(jget(jget(j, "angle"), "max")->num, js->angle.max, 1e-8);
+        assert_close_rel(jget(jget(j, "velocity"), "max")->num, js->velocity.max, 1e-8);
+        assert_close_rel(jget(jget(j, "acceleration"), "min")->num, js->acceleration.min, 1e-8);
+        assert_close_rel(jget(jget(j, "torque"), "max")->num, js->torque.max, 1e-8);
         /* Legs have no strength data: null, not an empty array or zeros. */
         if (i < 3) {
             assert_int_equal(jget(j, "torque_limits")->type, J_NULL);
@@ -715,12 +688,12 @@ static void test_json_structure(void **state)
             v = jget(j, "torque_limits");
             assert_int_equal(v->type, J_ARR);
             assert_int_equal(v->n, 2);
-            assert_close(v->items[0]->num, f->s.joint[i].torque_limits[0], 1e-12);
-            assert_close(v->items[1]->num, f->s.joint[i].torque_limits[1], 1e-12);
+            assert_close_rel(v->items[0]->num, f->s.joint[i].torque_limits[0], 1e-12);
+            assert_close_rel(v->items[1]->num, f->s.joint[i].torque_limits[1], 1e-12);
         }
         v = jget(j, "angle_limits");
         assert_int_equal(v->type, J_ARR);
-        assert_close(v->items[1]->num, f->s.joint[i].angle_limits[1], 1e-12);
+        assert_close_rel(v->items[1]->num, f->s.joint[i].angle_limits[1], 1e-12);
         viol = jget(j, "violations");
         assert_int_equal(viol->type, J_ARR);
         assert_int_equal(viol->n, js->angle_exceeded + js->torque_exceeded);
@@ -729,9 +702,9 @@ static void test_json_structure(void **state)
             const char *qty = jget(e, "quantity")->str;
             int is_angle = !strcmp(qty, "angle");
             assert_true(is_angle || !strcmp(qty, "torque"));
-            assert_close(jget(e, "first_s")->num,
+            assert_close_rel(jget(e, "first_s")->num,
                          is_angle ? js->angle_first_s : js->torque_first_s, 1e-9);
-            assert_close(jget(e, "worst")->num, is_angle ? js->angle_worst : js->torque_worst,
+            assert_close_rel(jget(e, "worst")->num, is_angle ? js->angle_worst : js->torque_worst,
                          1e-8);
             any = 1;
         }
@@ -758,7 +731,7 @@ static void test_json_failure_and_escaping(void **state)
     assert_int_equal((int)jget(root, "samples")->num, 250);
     fl = jget(root, "failure");
     assert_int_equal(fl->type, J_OBJ);
-    assert_close(jget(fl, "t_s")->num, 2.5, 1e-12);
+    assert_close_rel(jget(fl, "t_s")->num, 2.5, 1e-12);
     assert_string_equal(jget(fl, "joint")->str, "elbow");
     assert_string_equal(jget(fl, "reason")->str, "arm is singular (elbow \"straight\")");
     jfree(root);
@@ -865,10 +838,10 @@ static void check_storage(fixture *f, writer_fn fn, int torques)
     while ((line = next_line(&cur)) != NULL) {
         nf = split(line, '\t', fld, 64);
         assert_int_equal(nf, ncols);
-        assert_close(strtod(fld[0], NULL), f->r.t[rows], 1e-8);
+        assert_close_rel(strtod(fld[0], NULL), f->r.t[rows], 1e-8);
         for (i = 0; i < NQ; i++) {
             size_t ix = (size_t)rows * NQ + i;
-            assert_close(strtod(fld[1 + i], NULL), torques ? f->r.tau[ix] : f->r.q[ix] * R2D,
+            assert_close_rel(strtod(fld[1 + i], NULL), torques ? f->r.tau[ix] : f->r.q[ix] * R2D,
                          1e-8);
         }
         rows++;
@@ -966,7 +939,7 @@ static void test_gnuplot_datablock(void **state)
     rows = datablock_rows(buf, "data", t, NS);
     assert_int_equal(rows, f->r.n);
     for (k = 0; k < rows; k++)
-        assert_close(t[k], f->r.t[k], 1e-9);
+        assert_close_rel(t[k], f->r.t[k], 1e-9);
     /* Output named after the script's path as given. */
     assert_non_null(strstr(buf, "if (!exists(\"base\")) base = \"out/fig\"\n"));
     assert_non_null(strstr(buf, "if (!exists(\"fmt\")) fmt = \"png\""));
@@ -998,7 +971,7 @@ static int run_gnuplot(const char *dir, const char *args)
 
 static void assert_empty_file(const char *path)
 {
-    char *s = slurp(path);
+    char *s = tu_slurp(path);
     assert_non_null(s);
     if (s[0])
         fail_msg("gnuplot said:\n%s", s);
@@ -1028,7 +1001,7 @@ static void test_gnuplot_renders(void **state)
     assert_int_equal(run_gnuplot(f->dir, "fig.gp"), 0);
     snprintf(err, sizeof err, "%s/gnuplot.err", f->dir);
     assert_empty_file(err);
-    script = slurp(path);
+    script = tu_slurp(path);
     snprintf(png, sizeof png, "%s/fig.png", f->dir);
     assert_true(png_size(png, &w, &h));
     assert_int_equal(w, (unsigned)script_var(script, "width"));
@@ -1084,7 +1057,7 @@ static void test_gnuplot_no_samples(void **state)
     snprintf(path, sizeof path, "%s/empty.gp", f->dir);
     assert_int_equal(report_write_file(&f->in, EVA_REPORT_GNUPLOT, path, &d), 0);
     {
-        char *script = slurp(path);
+        char *script = tu_slurp(path);
         assert_non_null(script);
         assert_int_equal(datablock_rows(script, "data", NULL, 0), 0);
         free(script);
@@ -1130,7 +1103,7 @@ static void test_write_file_kinds(void **state)
         char *got, *want;
         snprintf(path, sizeof path, "%s/out%d", f->dir, i);
         assert_int_equal(report_write_file(&f->in, kinds[i], path, &d), 0);
-        got = slurp(path);
+        got = tu_slurp(path);
         assert_non_null(got);
         assert_true(strlen(got) > 100);
         if (fns[i]) {
@@ -1191,7 +1164,7 @@ static void test_write_file_fails_midway(void **state)
     assert_int_equal(waitpid(pid, &status, 0), pid);
     assert_true(WIFEXITED(status));
     assert_int_equal(WEXITSTATUS(status), 0);
-    old = slurp(path);
+    old = tu_slurp(path);
     assert_non_null(old);
     assert_string_equal(old, "previous contents\n");
     free(old);

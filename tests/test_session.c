@@ -18,6 +18,7 @@
 
 #include "evadyn.h"
 #include "session.h"
+#include "testutil.h"
 
 #define FIXED "../presets/sts63-fixed.eva"
 #define COMPLIANT "../presets/sts63-compliant.eva"
@@ -98,24 +99,6 @@ static void fails(eva_session *s, const char *line, const char *msg_part)
         fail_msg("'%s' returned %d, expected -1", line, rc);
     if (msg_part && !strstr(d.msg, msg_part))
         fail_msg("'%s': message '%s' lacks '%s'", line, d.msg, msg_part);
-}
-
-static char *slurp(const char *path)
-{
-    FILE *fp = fopen(path, "r");
-    char *buf;
-    long n;
-    if (!fp)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    buf = malloc((size_t)n + 1);
-    assert_non_null(buf);
-    assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
-    buf[n] = '\0';
-    fclose(fp);
-    return buf;
 }
 
 static void write_file(const char *path, const char *text)
@@ -366,7 +349,7 @@ static void test_save_load_roundtrip(void **state)
     assert_int_equal(ses_save(s, NULL, &d), 0);
     assert_false(ses_dirty(s));
     /* comments of the original file survive */
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     assert_non_null(strstr(text, "# deg, plantarflexion (study)"));
     free(text);
@@ -499,34 +482,34 @@ static void test_commands(void **state)
     tmp_path(path, sizeof path, "out.csv");
     snprintf(line, sizeof line, "csv %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     assert_true(strncmp(text, "t_s,", 4) == 0);
     free(text);
     tmp_path(path, sizeof path, "out.json");
     snprintf(line, sizeof line, "json %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     assert_non_null(strstr(text, "\"joints\""));
     free(text);
     tmp_path(path, sizeof path, "out.gp");
     snprintf(line, sizeof line, "gnuplot %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     assert_non_null(strstr(text, "plot"));
     free(text);
     tmp_path(path, sizeof path, "out.mot");
     snprintf(line, sizeof line, "mot %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     free(text);
     tmp_path(path, sizeof path, "out.sto");
     snprintf(line, sizeof line, "sto %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     free(text);
     fails(s, "csv /no/such/dir/x.csv", NULL);
@@ -534,7 +517,7 @@ static void test_commands(void **state)
     tmp_path(path, sizeof path, "saved.eva");
     snprintf(line, sizeof line, "save %s", path);
     free(ok(s, line));
-    text = slurp(path);
+    text = tu_slurp(path);
     assert_non_null(text);
     assert_non_null(strstr(text, "radius = 0.1"));
     free(text);

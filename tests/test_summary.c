@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include "summary.h"
+#include "testutil.h"
 
 #define PI 3.14159265358979323846
 #define D2R (PI / 180.0)
@@ -73,17 +74,6 @@ static void fill(eva_result *r, int nq, int n)
     }
 }
 
-static void free_result(eva_result *r)
-{
-    free(r->t);
-    free(r->q);
-    free(r->qd);
-    free(r->qdd);
-    free(r->tau);
-    free(r->pose);
-    free(r->target);
-}
-
 static void joint(eva_scenario *s, int i, const char *name)
 {
     eva_joint_cfg *j = &s->joint[i];
@@ -123,7 +113,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     fixture *f = *state;
-    free_result(&f->r);
+    tu_free_result(&f->r);
     free(f);
     return 0;
 }

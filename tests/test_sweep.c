@@ -58,30 +58,13 @@ static sweep_spec spec2(const loaded *l, const char *a0, const char *a1, int job
     return sp;
 }
 
-/* The whole of a stream written so far, as a malloc'd string. */
-static char *slurp(FILE *f)
-{
-    long len;
-    char *buf;
-    assert_int_equal(fflush(f), 0);
-    len = ftell(f);
-    assert_true(len >= 0);
-    buf = malloc((size_t)len + 1);
-    assert_non_null(buf);
-    rewind(f);
-    assert_int_equal(fread(buf, 1, (size_t)len, f), (size_t)len);
-    buf[len] = '\0';
-    fclose(f);
-    return buf;
-}
-
 /* The CSV of a result as a malloc'd string. */
 static char *csv_text(const sweep_spec *sp, const sweep_result *r, int header)
 {
     FILE *f = tmpfile();
     assert_non_null(f);
     sweep_csv(sp, r, header, f);
-    return slurp(f);
+    return tu_slurp_stream(f);
 }
 
 /* ---- the ratio: 1 exactly at a limit, above 1 only outside ---------- */
@@ -391,7 +374,7 @@ static void test_gnuplot_boundary(void **state)
     assert_non_null(f);
     assert_int_equal(sweep_run(&sp, &r, &d), 0);
     sweep_gnuplot(&sp, &r, "test", "map.gp", f);
-    text = slurp(f);
+    text = tu_slurp_stream(f);
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
         if (strncmp(line, "$cells << EOD", 13) == 0) {
             in_cells = 1;
@@ -526,7 +509,7 @@ static void test_shards_concatenate(void **state)
         sweep_csv(&sp, &r, i == 1, f);
         sweep_result_free(&r);
     }
-    joined = slurp(f);
+    joined = tu_slurp_stream(f);
     assert_string_equal(all, joined);
     /* one header line, then index order 0..11 */
     {

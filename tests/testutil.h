@@ -9,12 +9,14 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
 
 #include "model.h"
 #include "scenario.h"
+#include "sim.h"
 
 /* Deterministic uniform numbers in [lo, hi). */
 static inline double tu_rand(uint64_t *state, double lo, double hi)
@@ -83,6 +85,46 @@ static inline void tu_null_vector(const double A[3][4], double n[4])
                 M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
                 M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]));
     }
+}
+
+/* Everything written to a stream so far, as a malloc'd string; closes it. */
+static inline char *tu_slurp_stream(FILE *f)
+{
+    long len;
+    char *buf;
+    assert_int_equal(fflush(f), 0);
+    len = ftell(f);
+    assert_true(len >= 0);
+    buf = malloc((size_t)len + 1);
+    assert_non_null(buf);
+    rewind(f);
+    assert_int_equal(fread(buf, 1, (size_t)len, f), (size_t)len);
+    buf[len] = '\0';
+    fclose(f);
+    return buf;
+}
+
+/* A file's contents as a malloc'd string; NULL when it cannot be opened. */
+static inline char *tu_slurp(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    assert_int_equal(fseek(fp, 0, SEEK_END), 0);
+    return tu_slurp_stream(fp);
+}
+
+/* Free a result whose arrays were each malloc'd by the test (a fixture
+ * built by hand, not by sim_run). */
+static inline void tu_free_result(eva_result *r)
+{
+    free(r->t);
+    free(r->q);
+    free(r->qd);
+    free(r->qdd);
+    free(r->tau);
+    free(r->pose);
+    free(r->target);
 }
 
 #endif
