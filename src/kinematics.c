@@ -148,17 +148,6 @@ void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
     }
 }
 
-void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int b,
-                   double out[3])
-{
-    kin_vel kv;
-    kin_acc ka;
-    kin_motion(m, kp, qd, NULL, &kv, &ka);
-    out[0] = ka.acc[b][0];
-    out[1] = ka.acc[b][1];
-    out[2] = 0.0;
-}
-
 void kin_jacobian_dot(const eva_model *m, const kin_pos *kp, const kin_vel *kv, int b,
                       double *Jd)
 {

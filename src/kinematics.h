@@ -47,11 +47,6 @@ void kin_body_pose(const kin_pos *kp, int b, double pose[3]);
  * when coordinate r moves b, zero otherwise. */
 void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J);
 
-/* Jdot*qdot for body b: the pose acceleration when qddot = 0 (m/s^2,
- * m/s^2, rad/s^2). */
-void kin_jdot_qdot(const eva_model *m, const kin_pos *kp, const double *qd, int b,
-                   double out[3]);
-
 /* Time derivative of the Jacobian of body b (3 x nq, row-major) at
  * positions kp and velocities kv: column r is ez x (v_b - v_P_r), 0. */
 void kin_jacobian_dot(const eva_model *m, const kin_pos *kp, const kin_vel *kv, int b,

@@ -80,11 +80,14 @@ static void test_jacobian_fd(void **state)
     }
 }
 
-/* Along q(t) = q + qd t the acceleration of the pose is Jdot*qdot. */
+/* Along q(t) = q + qd t (qdd = 0) the acceleration of each pose is
+ * Jdot*qdot: kin_motion's accelerations with qdd NULL. */
 static void test_jdot_qdot_fd(void **state)
 {
     eva_model m;
     kin_pos kp;
+    kin_vel kv;
+    kin_acc ka;
     uint64_t rng = 21;
     double q[3], qd[3], out[3];
     int trial, i, b;
@@ -99,7 +102,10 @@ static void test_jdot_qdot_fd(void **state)
         for (b = 0; b < m.nbody; b++) {
             double qp[3], qm[3], pp[3], p0[3], pm[3];
             const double h = 1e-4;
-            kin_jdot_qdot(&m, &kp, qd, b, out);
+            kin_motion(&m, &kp, qd, NULL, &kv, &ka);
+            out[0] = ka.acc[b][0];
+            out[1] = ka.acc[b][1];
+            out[2] = ka.alpha[b];
             for (i = 0; i < 3; i++) {
                 qp[i] = q[i] + qd[i] * h;
                 qm[i] = q[i] - qd[i] * h;
