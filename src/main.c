@@ -41,6 +41,7 @@ static const char usage_text[] =
     "  --gnuplot FILE    self-contained gnuplot script (gnuplot FILE renders a PNG)\n"
     "  --mot FILE        joint angles as an OpenSim motion file\n"
     "  --sto FILE        joint torques as an OpenSim storage file\n"
+    "  --report FILE     self-contained HTML page for a review (figures need gnuplot)\n"
     "  --check           exit 1 when any limit is exceeded\n"
     "\n"
     "sweep options:\n"
@@ -77,7 +78,7 @@ static int cmd_run(int argc, char **argv)
         eva_report_kind kind;
     } kinds[] = {
         {"--csv", EVA_REPORT_CSV},   {"--json", EVA_REPORT_JSON}, {"--gnuplot", EVA_REPORT_GNUPLOT},
-        {"--mot", EVA_REPORT_MOT},   {"--sto", EVA_REPORT_STO},
+        {"--mot", EVA_REPORT_MOT},   {"--sto", EVA_REPORT_STO},   {"--report", EVA_REPORT_HTML},
     };
 
     /* Stage 1: the command line. */

@@ -946,6 +946,12 @@ int report_write_file(const eva_report_in *in, eva_report_kind kind, const char 
     case EVA_REPORT_GNUPLOT: report_gnuplot(in, path, a.fp); break;
     case EVA_REPORT_MOT: report_mot(in, a.fp); break;
     case EVA_REPORT_STO: report_sto(in, a.fp); break;
+    case EVA_REPORT_HTML:
+        if (report_html(in, a.fp, d) != 0) {
+            eva_atomic_abort(&a);
+            return -1;
+        }
+        break;
     default:
         eva_atomic_abort(&a);
         assert(!"unknown report kind");

@@ -19,7 +19,8 @@ typedef enum {
     EVA_REPORT_JSON,
     EVA_REPORT_GNUPLOT,
     EVA_REPORT_MOT,    /* OpenSim motion file: joint angles, degrees */
-    EVA_REPORT_STO     /* OpenSim storage file: joint torques */
+    EVA_REPORT_STO,    /* OpenSim storage file: joint torques */
+    EVA_REPORT_HTML    /* self-contained review page, figures as inline SVG (report_html.c) */
 } eva_report_kind;
 
 /* Everything a report reads; all const. */
@@ -37,6 +38,11 @@ void report_json(const eva_report_in *in, FILE *out);
 void report_gnuplot(const eva_report_in *in, const char *target, FILE *out);
 void report_mot(const eva_report_in *in, FILE *out);
 void report_sto(const eva_report_in *in, FILE *out);
+
+/* Self-contained HTML page: inputs, the summary table, the figures rendered
+ * by gnuplot as inline SVG. Returns 0, or -1 with diag (gnuplot missing or
+ * failing). */
+int report_html(const eva_report_in *in, FILE *out, eva_diag *d);
 
 /* Write one kind of report to path atomically. Returns 0 or -1 with diag. */
 int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,

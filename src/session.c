@@ -25,6 +25,7 @@ const char ses_help_text[] =
     "gnuplot FILE        write a self-contained gnuplot script\n"
     "mot FILE|-          write an OpenSim motion file (joint angles)\n"
     "sto FILE|-          write an OpenSim storage file (joint torques)\n"
+    "report FILE|-       write a self-contained HTML page for a review\n"
     "save [FILE]         save the scenario (own file, or a copy to FILE)\n"
     "undo                undo the last change\n"
     "redo                redo what undo undid\n"
@@ -438,6 +439,10 @@ int ses_export_stream(eva_session *s, eva_report_kind kind, const char *target, 
     case EVA_REPORT_GNUPLOT: report_gnuplot(&in, target, out); break;
     case EVA_REPORT_MOT: report_mot(&in, out); break;
     case EVA_REPORT_STO: report_sto(&in, out); break;
+    case EVA_REPORT_HTML:
+        if (report_html(&in, out, d) != 0)
+            return -1;
+        break;
     }
     fflush(out);
     return rc;
@@ -502,6 +507,7 @@ static const struct {
     { "gnuplot", EVA_REPORT_GNUPLOT, 0 },
     { "mot", EVA_REPORT_MOT, 1 },
     { "sto", EVA_REPORT_STO, 1 },
+    { "report", EVA_REPORT_HTML, 1 },
 };
 
 static int command(eva_session *s, const char *line, FILE *out, eva_diag *d);

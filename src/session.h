@@ -139,7 +139,7 @@ int ses_export_stream(eva_session *s, eva_report_kind kind, const char *target, 
 
 /* One scripted-session command (SPEC §7):
  *   load FILE | set KEY VALUE | set KEY=VALUE | get KEY | run | table |
- *   csv FILE|- | json FILE|- | gnuplot FILE | mot FILE|- | sto FILE|- |
+ *   csv FILE|- | json FILE|- | gnuplot FILE | mot FILE|- | sto FILE|- | report FILE|- |
  *   save [FILE] | undo | redo | help
  * Blank lines and lines starting with '#' do nothing; " #" starts a trailing
  * comment. Output (table, get, run status, "-" exports, help) goes to out.

@@ -24,7 +24,7 @@ else
     echo "FAIL README does not open with make run and make test"; fails=$((fails + 1))
 fi
 # the scripted-session commands the code accepts are documented
-for c in load set get run table csv json mot sto gnuplot save undo redo help; do
+for c in load set get run table csv json mot sto report gnuplot save undo redo help; do
     if grep -q "^\.B[IR]* *\"*$c\b" "$man" || grep -q "^\.BR $c " "$man" || grep -q " $c \"" "$man" || grep -q "\.BR .*\b$c\b" "$man"; then
         echo "ok   man: script command $c"
     else
