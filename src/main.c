@@ -14,6 +14,7 @@
 #include "diag.h"
 #include "evadyn.h"
 #include "explorer.h"
+#include "fileio.h"
 #include "load.h"
 #include "model.h"
 #include "report.h"
@@ -143,6 +144,30 @@ static int cmd_run(int argc, char **argv)
         free(s);
         free(m);
         return EVA_EXIT_INPUT;
+    }
+
+    /* Every output can be written and overwrites no input: checked before
+     * the (possibly long) run. */
+    {
+        static const char *const roles[] = {"--table", "--csv", "--json", "--gnuplot", "--mot",
+                                            "--sto"};
+        eva_named_path ins[2], op[16];
+        char mp[EVA_PATH_MAX];
+        scn_model_path(s, mp, sizeof mp);
+        ins[0].path = scn_path;
+        ins[0].role = "the scenario";
+        ins[1].path = mp;
+        ins[1].role = "its model";
+        for (i = 0; i < nout; i++) {
+            op[i].path = outs[i].path;
+            op[i].role = roles[outs[i].kind];
+        }
+        if (eva_outputs_check(op, nout, ins, 2, &d) != 0) {
+            eva_diag_print(&d, stderr);
+            free(s);
+            free(m);
+            return EVA_EXIT_INPUT;
+        }
     }
 
     /* Stage 3: run; a numerical failure still reports what was computed. */
