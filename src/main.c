@@ -60,6 +60,7 @@ static const char usage_text[] =
 typedef struct {
     eva_report_kind kind;  /* what to write */
     const char *path;      /* where, "-" stdout */
+    const char *opt;       /* the option that asked for it, for messages */
 } output_req;
 
 static int cmd_run(int argc, char **argv)
@@ -111,6 +112,7 @@ static int cmd_run(int argc, char **argv)
                     return cli_usage_error("too many outputs%s", "");
                 outs[nout].kind = kinds[k].kind;
                 outs[nout].path = v;
+                outs[nout].opt = kinds[k].opt;
                 nout++;
                 matched = 1;
                 break;
@@ -149,8 +151,6 @@ static int cmd_run(int argc, char **argv)
     /* Every output can be written and overwrites no input: checked before
      * the (possibly long) run. */
     {
-        static const char *const roles[] = {"--table", "--csv", "--json", "--gnuplot", "--mot",
-                                            "--sto"};
         eva_named_path ins[2], op[16];
         char mp[EVA_PATH_MAX];
         scn_model_path(s, mp, sizeof mp);
@@ -160,7 +160,7 @@ static int cmd_run(int argc, char **argv)
         ins[1].role = "its model";
         for (i = 0; i < nout; i++) {
             op[i].path = outs[i].path;
-            op[i].role = roles[outs[i].kind];
+            op[i].role = outs[i].opt;
         }
         if (eva_outputs_check(op, nout, ins, 2, &d) != 0) {
             eva_diag_print(&d, stderr);
