@@ -28,8 +28,10 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
     memset(pr, 0, sizeof *pr);
     pr->endpoint = endpoint;
     pr->nd = nd;
-    for (i = 0; i < nd; i++)
+    for (i = 0; i < nd; i++) {
         pr->d[i] = d[i];
+        pr->wscale[i] = 1.0;
+    }
     /* Length scale: the farthest driven joint from the endpoint, so that
      * position and angle residuals weigh alike. */
     kin_positions(m, q, &kp);
@@ -48,17 +50,36 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
     pr->sing_tol = 1e-7;
 }
 
-/* Scaled driven Jacobian A (3 x nd) into column-major columns cols[j]. */
+void ik_set_weights(ik_problem *pr, const double *w)
+{
+    int j;
+    for (j = 0; j < pr->nd; j++) {
+        assert(w[j] > 0.0);
+        pr->wscale[j] = w[j] == 1.0 ? 1.0 : 1.0 / sqrt(w[j]);
+    }
+}
+
+/* Scaled driven Jacobian A = S J_D W^-1/2 (3 x nd) into column-major
+ * columns cols[j]; the solutions z of A z = S b are unscaled by
+ * x = W^-1/2 z (unweight()). With unit weights both are exact no-ops. */
 static void scaled_columns(const ik_problem *pr, const double *J, int nq,
                            double cols[][3])
 {
     int j;
     for (j = 0; j < pr->nd; j++) {
         int r = pr->d[j];
-        cols[j][0] = J[r] / pr->len;
-        cols[j][1] = J[nq + r] / pr->len;
-        cols[j][2] = J[2 * nq + r];
+        double c = pr->wscale[j];
+        cols[j][0] = J[r] / pr->len * c;
+        cols[j][1] = J[nq + r] / pr->len * c;
+        cols[j][2] = J[2 * nq + r] * c;
     }
+}
+
+static void unweight(const ik_problem *pr, double *x)
+{
+    int j;
+    for (j = 0; j < pr->nd; j++)
+        x[j] *= pr->wscale[j];
 }
 
 /* Gram matrix G = A A^T + lambda I (3x3, column pointers for SUNDIALS). */
@@ -155,9 +176,12 @@ static double solve_scaled(const ik_problem *pr, double cols[][3], const double 
         SUNDlsMat_denseGETRS(ap, 3, lu_memo.piv, b);
         for (j = 0; j < 3; j++)
             x[j] = b[j];
+        unweight(pr, x);
         return cond;
     }
-    return solve_gram(pr, cols, bs, lambda, x, NULL);
+    cond = solve_gram(pr, cols, bs, lambda, x, NULL);
+    unweight(pr, x);
+    return cond;
 }
 
 int ik_lsolve_n(const ik_problem *pr, const double *J, int nq, int nrhs, const double (*b)[3],
@@ -199,6 +223,7 @@ int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b
     bs[2] = b[2];
     if (solve_gram(pr, cols, bs, 0.0, x, ys) < pr->sing_tol)
         return -1;
+    unweight(pr, x);
     /* A_s = S J with S = diag(1/len, 1/len, 1): x = A_s^T ys, y = S ys. */
     y[0] = ys[0] / pr->len;
     y[1] = ys[1] / pr->len;

@@ -6,7 +6,9 @@
  * Levenberg-Marquardt damping near a singularity), warm-started by the
  * caller. Linear algebra is SUNDIALS' small dense LU / Cholesky. Exactly
  * three driven joints give the unique solution; more give the minimum-norm
- * step (the least-squares solution of the rates and accelerations).
+ * step (the least-squares solution of the rates and accelerations),
+ * weighted: with joint weights w the rates minimise sum w_j x_j^2, so a
+ * heavily weighted joint moves less (all weights 1: the plain minimum norm).
  */
 #ifndef EVA_IK_H
 #define EVA_IK_H
@@ -30,12 +32,18 @@ typedef struct {
     int max_iter;          /* Newton iterations per solve */
     double max_step;       /* rad, largest change of one joint per iteration */
     double sing_tol;       /* conditioning below which the arm counts as singular */
+    double wscale[EVA_MAX_BODIES]; /* 1/sqrt(weight) of each driven joint (dimensionless),
+                                    * 1 unless ik_set_weights() */
 } ik_problem;
 
 /* Fill the problem for `endpoint` and driven coordinates d[nd]; the length
  * scale is taken from the geometry at q (rad). */
 void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, int nd,
               const double *q);
+
+/* Weights w[nd] (> 0, dimensionless) of the driven joints for the
+ * minimum-norm solutions with more than three driven joints. */
+void ik_set_weights(ik_problem *pr, const double *w);
 
 /* Solve the driven entries of q[nq] (rad, in place, warm start on entry) for
  * target (x m, y m, angle rad). IK_OK says converged; whether the arm is
@@ -56,8 +64,8 @@ int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], 
 int ik_lsolve_n(const ik_problem *pr, const double *J, int nq, int nrhs, const double (*b)[3],
                 double (*x)[EVA_MAX_BODIES], double *cond);
 
-/* Minimum-norm solution as above, computed as x = J_D^T y with
- * y = (J_D J_D^T)^-1 b, and y returned too (units of b per (m/rad)^2): the
+/* Minimum-norm solution as above, computed as x = W^-1 J_D^T y with
+ * y = (J_D W^-1 J_D^T)^-1 b (W the weights), and y returned too (units of b per (m/rad)^2): the
  * resolved-rate acceleration needs it. Returns 0, or -1 when singular. */
 int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b[3],
                    double *x, double y[3]);

@@ -491,8 +491,8 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
  *   qd_D = J^+ w,   w = v + K e,   e = target - pose,
  * integrated by CVODE (K pulls any drift back onto the path). The
  * accelerations are the exact time derivative of that law:
- *   qdd_D = J^+ (wdot - Jdot qd - J_D z) + z,   z = Jdot_D^T y,
- * y = (J_D J_D^T)^-1 w, wdot = a + K (v - J qd); this keeps angles, rates and
+ *   qdd_D = J^+ (wdot - Jdot qd - J_D z) + z,   z = W^-1 Jdot_D^T y,
+ * y = (J_D W^-1 J_D^T)^-1 w (W the joint weights, J^+ weighted alike), wdot = a + K (v - J qd); this keeps angles, rates and
  * accelerations consistent, so the power balance holds. */
 #define RR_GAIN 10.0 /* 1/s, drift feedback */
 
@@ -539,7 +539,8 @@ static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_
     }
     for (i = 0; i < nd; i++) {
         int c = w->drv[i];
-        z[i] = Jd[c] * y[0] + Jd[nq + c] * y[1] + Jd[2 * nq + c] * y[2];
+        double wi = w->ik.wscale[i] * w->ik.wscale[i]; /* 1/weight: z = W^-1 Jdot_D^T y */
+        z[i] = (Jd[c] * y[0] + Jd[nq + c] * y[1] + Jd[2 * nq + c] * y[2]) * wi;
     }
     for (r = 0; r < 3; r++)
         for (i = 0; i < nd; i++)

@@ -128,6 +128,52 @@ static void test_minimum_norm(void **state)
     assert_close(dot / sqrt(nn * xn), 0, 1e-10);
 }
 
+/* Weighted minimum norm: with weights w the rates still solve J x = b and
+ * minimise sum w_j x_j^2, i.e. x is W-orthogonal to the null space
+ * (sum w_j x_j n_j = 0); a heavier weight moves its joint less than the
+ * plain minimum norm does. */
+static void test_weighted_minimum_norm(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    int d[4] = {1, 2, 3, 4}, i, r;
+    double q[5] = {0, 0.5, 1.2, -0.3, 0.4}, J[15], b[3] = {0.05, -0.02, 0.3}, x[4], x1[4];
+    double wt[4] = {25, 1, 0.5, 2}, A[3][4], n[4], dot = 0, nn = 0, xn = 0;
+    (void)state;
+    build_arm(&m, 1);
+    ik_setup(&pr, &m, 4, d, 4, q);
+    kin_positions(&m, q, &kp);
+    kin_jacobian(&m, &kp, 4, J);
+    assert_int_equal(ik_lsolve(&pr, J, 5, b, x1, NULL), 0);
+    ik_set_weights(&pr, wt);
+    assert_int_equal(ik_lsolve(&pr, J, 5, b, x, NULL), 0);
+    for (r = 0; r < 3; r++) {
+        double s = 0;
+        for (i = 0; i < 4; i++) {
+            s += J[r * 5 + d[i]] * x[i];
+            A[r][i] = J[r * 5 + d[i]];
+        }
+        assert_close(s, b[r], 1e-12);
+    }
+    tu_null_vector(A, n);
+    for (i = 0; i < 4; i++) {
+        dot += wt[i] * x[i] * n[i];
+        nn += wt[i] * n[i] * n[i];
+        xn += wt[i] * x[i] * x[i];
+    }
+    assert_true(nn > 1e-12);
+    assert_close(dot / sqrt(nn * xn), 0, 1e-10);
+    assert_true(fabs(x[0]) < fabs(x1[0]));
+    /* the dual form agrees */
+    {
+        double xd[4], y[3];
+        assert_int_equal(ik_lsolve_dual(&pr, J, 5, b, xd, y), 0);
+        for (i = 0; i < 4; i++)
+            assert_close(xd[i], x[i], 1e-12);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -135,6 +181,7 @@ int main(void)
         cmocka_unit_test(test_out_of_reach),
         cmocka_unit_test(test_singular_elbow),
         cmocka_unit_test(test_minimum_norm),
+        cmocka_unit_test(test_weighted_minimum_norm),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
