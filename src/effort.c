@@ -1,0 +1,99 @@
+/* effort.c — cumulative load on a joint (see effort.h). */
+#include "effort.h"
+
+#include <math.h>
+#include <string.h>
+
+/* A sample whose strength is zero (outside Anderson's active range, or past
+ * the fitted maximum rate) while the muscle pulls counts as this fraction
+ * of strength, so the measures stay finite and still say "far too much". */
+#define EFFORT_F_CAP 100.0
+
+/* Frey-Law & Avin 2010, Ergonomics 53:109, Table 2: ET = b0 * f^b1 (s). */
+static const effort_et et_rows[] = {
+    {"ankle", 34.71, -2.06},
+    {"knee", 19.38, -1.88},
+    {"trunk", 22.69, -2.27},    /* also the hip (SPEC §11: trunk/hip) */
+    {"shoulder", 14.86, -1.83},
+    {"elbow", 17.98, -2.21},
+    {"general", 21.92, -1.98},  /* every other joint, the wrist included */
+};
+
+const effort_et *effort_et_for(const char *joint)
+{
+    size_t i;
+    if (strcmp(joint, "hip") == 0)
+        return &et_rows[2];
+    for (i = 0; i < sizeof et_rows / sizeof et_rows[0] - 1; i++)
+        if (strcmp(et_rows[i].region, joint) == 0)
+            return &et_rows[i];
+    return &et_rows[sizeof et_rows / sizeof et_rows[0] - 1];
+}
+
+double effort_endurance_time(const effort_et *e, double f)
+{
+    if (!(f > 0.0))
+        return HUGE_VAL;
+    return e->b0 * pow(f, e->b1);
+}
+
+/* Fraction of strength at one sample; NaN without strength data. */
+static double fraction(double muscle, double strength)
+{
+    double a = fabs(muscle);
+    if (isnan(strength))
+        return NAN;
+    if (a == 0.0)
+        return 0.0;
+    if (!(strength > 0.0) || a / strength > EFFORT_F_CAP)
+        return EFFORT_F_CAP;
+    return a / strength;
+}
+
+void effort_compute(const double *t, int n, const double *qd, const double *muscle,
+                    const double *strength, int stride, const effort_et *et,
+                    effort_joint *out)
+{
+    double sq = 0.0, duration, peak = 0.0;
+    double p0 = 0, a0 = 0, s0 = 0, h0 = 0, r0 = 0;
+    int i, have = strength != NULL && n > 0;
+
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < n; i++) {
+        double m = muscle[(long)i * stride];
+        double p = m * qd[(long)i * stride];
+        double f = strength ? fraction(m, strength[(long)i * stride]) : NAN;
+        double h = f > 0.5 ? 1.0 : 0.0;     /* above half of strength */
+        double r = f > 0.0 ? 1.0 / effort_endurance_time(et, f) : 0.0;
+        if (isnan(f))
+            have = 0;
+        else if (f > peak)
+            peak = f;
+        if (i > 0) {
+            /* trapezoids over [t[i-1], t[i]] */
+            double dt = t[i] - t[i - 1];
+            out->work_pos += 0.5 * dt * (fmax(p0, 0.0) + fmax(p, 0.0));
+            out->work_neg += 0.5 * dt * (fmin(p0, 0.0) + fmin(p, 0.0));
+            out->impulse += 0.5 * dt * (a0 + fabs(m));
+            sq += 0.5 * dt * (s0 + m * m);
+            out->above_half_s += 0.5 * dt * (h0 + h);
+            out->endurance += 0.5 * dt * (r0 + r);
+        }
+        p0 = p;
+        a0 = fabs(m);
+        s0 = m * m;
+        h0 = h;
+        r0 = r;
+    }
+    duration = n > 1 ? t[n - 1] - t[0] : 0.0;
+    out->rms = duration > 0.0 ? sqrt(sq / duration) : (n > 0 ? fabs(muscle[0]) : 0.0);
+    out->has_strength = have;
+    if (have) {
+        out->peak_pct = 100.0 * peak;
+        out->endurance_flag = out->endurance >= 1.0;
+    } else {
+        out->peak_pct = NAN;
+        out->above_half_s = NAN;
+        out->endurance = NAN;
+    }
+}

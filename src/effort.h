@@ -1,0 +1,54 @@
+/* effort.h — cumulative load on a joint from its muscle-torque time series
+ * (SPEC §11): work, impulse, RMS, time near strength, endurance index.
+ * Pure maths over sample arrays; nothing of scenarios. (`load.h` is the
+ * scenario loading sequence, hence the name.)
+ *
+ * Integrals are trapezoidal over the samples, so they are exact for
+ * piecewise-linear signals and the sum of positive and negative work equals
+ * the trapezoid of muscle*qdot that anyone can recompute from the CSV.
+ *
+ * Endurance index (an estimate): D = integral dt / ET(f(t)) with
+ * f = |muscle| / strength and Frey-Law & Avin 2010 (Ergonomics 53:109,
+ * Table 2) ET = b0 * f^b1 seconds. D >= 1 says the load, held that way,
+ * would reach the typical endurance time. Their fitted data lie mostly
+ * above f = 0.25 and the prediction intervals are wide (29-47 %).
+ */
+#ifndef EVA_EFFORT_H
+#define EVA_EFFORT_H
+
+/* One row of Frey-Law & Avin 2010, Table 2. */
+typedef struct {
+    const char *region;  /* "ankle", "knee", "trunk", "shoulder", "elbow", "general" */
+    double b0;           /* s, ET at f = 1 */
+    double b1;           /* power of f (negative) */
+} effort_et;
+
+/* Row for an evadyn joint name: ankle, knee, hip (trunk row), shoulder,
+ * elbow; every other joint (wrist included) takes the general row. */
+const effort_et *effort_et_for(const char *joint);
+
+/* Endurance time, s, at fraction f of strength (HUGE_VAL at f <= 0). */
+double effort_endurance_time(const effort_et *e, double f);
+
+/* Load measures of one joint, per side like its torques. */
+typedef struct {
+    double work_pos;       /* J, integral of max(muscle*qdot, 0) */
+    double work_neg;       /* J (<= 0), integral of min(muscle*qdot, 0) */
+    double impulse;        /* N*m*s, integral of |muscle| */
+    double rms;            /* N*m, sqrt(integral muscle^2 / duration) */
+    int has_strength;      /* 1 when every sample had strength data */
+    double peak_pct;       /* % of strength, largest |muscle|/strength */
+    double above_half_s;   /* s, time with |muscle| > 50 % of strength */
+    double endurance;      /* D, dimensionless estimate (NaN without strength) */
+    int endurance_flag;    /* 1 when D >= 1 */
+} effort_joint;
+
+/* Measures over n samples at times t[0..n-1] (s). For sample i the joint's
+ * rate is qd[i*stride] (rad/s), its muscle torque muscle[i*stride] (N*m) and
+ * strength[i*stride] the strength in the muscle torque's direction (N*m,
+ * > 0; NaN where there is none; strength may be NULL: no data). */
+void effort_compute(const double *t, int n, const double *qd, const double *muscle,
+                    const double *strength, int stride, const effort_et *et,
+                    effort_joint *out);
+
+#endif

@@ -1,0 +1,99 @@
+/* test_effort.c — load measures against closed forms of simple signals. */
+#include "testutil.h"
+
+#include "effort.h"
+
+#define N 20001
+
+static double t[N], qd[N], mu[N], st[N];
+
+/* A constant load f over T seconds: D = T / ET(f) exactly. */
+static void test_constant_load(void **state)
+{
+    const effort_et *e = effort_et_for("knee");
+    const double T = 30, f = 0.4, S = 150;
+    effort_joint out;
+    int i;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        t[i] = T * i / (N - 1);
+        qd[i] = 0;
+        mu[i] = -f * S;
+        st[i] = S;
+    }
+    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    assert_true(out.has_strength);
+    assert_close(out.endurance, T / (19.38 * pow(f, -1.88)), 1e-12);
+    assert_close(out.peak_pct, 40, 1e-12);
+    assert_close(out.above_half_s, 0, 0);
+    assert_close(out.impulse, f * S * T, 1e-9);
+    assert_close(out.rms, f * S, 1e-9);
+    assert_close(out.work_pos, 0, 0);
+    assert_close(out.work_neg, 0, 0);
+    /* at 0.9 of strength for 30 s the knee is past its endurance time */
+    for (i = 0; i < N; i++)
+        mu[i] = 0.9 * S;
+    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    assert_close(out.endurance, T / effort_endurance_time(e, 0.9), 1e-12);
+    assert_true(out.endurance >= 1 && out.endurance_flag);
+    assert_close(out.above_half_s, T, 1e-9);
+}
+
+/* muscle = M sin(wt), qd = W cos(wt), strength S, over one period:
+ * work +MW/w and -MW/w, impulse 4M/w, RMS M/sqrt 2, time above S/2:
+ * T (1 - (2/pi) asin(S/(2M))). */
+static void test_sinusoid(void **state)
+{
+    const double M = 40, W = 0.7, w = 2 * M_PI / 5, T = 5, S = 60;
+    const effort_et *e = effort_et_for("shoulder");
+    effort_joint out;
+    int i;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        t[i] = T * i / (N - 1);
+        mu[i] = M * sin(w * t[i]);
+        qd[i] = W * cos(w * t[i]);
+        st[i] = S;
+    }
+    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    assert_close(out.work_pos, M * W / w, 1e-5);
+    assert_close(out.work_neg, -M * W / w, 1e-5);
+    assert_close(out.impulse, 4 * M / w, 1e-5);
+    assert_close(out.rms, M / sqrt(2), 1e-5);
+    assert_close(out.above_half_s, T * (1 - 2 / M_PI * asin(S / (2 * M))), 2 * T / (N - 1));
+    assert_close(out.peak_pct, 100 * M / S, 1e-6);
+    assert_false(out.endurance_flag);
+}
+
+/* Strided input (one joint of a row-major [n*nq] array) and no strength. */
+static void test_stride_and_no_strength(void **state)
+{
+    static double tt[5], a[5 * 3], b[5 * 3];
+    const effort_et *e = effort_et_for("wrist");
+    effort_joint out;
+    int i;
+    (void)state;
+    assert_string_equal(e->region, "general");
+    assert_string_equal(effort_et_for("hip")->region, "trunk");
+    for (i = 0; i < 5; i++) {
+        tt[i] = i * 0.5;
+        a[i * 3 + 1] = 2.0;     /* qd of joint 1 */
+        b[i * 3 + 1] = 3.0;     /* muscle of joint 1 */
+        a[i * 3] = b[i * 3] = 99; /* other joints: must not be read */
+    }
+    effort_compute(tt, 5, a + 1, b + 1, NULL, 3, e, &out);
+    assert_close(out.work_pos, 3.0 * 2.0 * 2.0, 1e-12);
+    assert_false(out.has_strength);
+    assert_true(isnan(out.endurance));
+    assert_true(isnan(out.peak_pct));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_constant_load),
+        cmocka_unit_test(test_sinusoid),
+        cmocka_unit_test(test_stride_and_no_strength),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
