@@ -95,40 +95,76 @@ static void gram(const ik_problem *pr, double cols[][3], double lambda, double g
         }
 }
 
-/* The last square factorisation, per thread (sweeps run in parallel): the
- * caller solves several right-hand sides with one Jacobian (a sample's rates
- * and then its accelerations; a compliant run's constraint), and the LU is
- * the dearest part of each solve. Reused only for bit-identical columns. */
-static _Thread_local struct {
-    int valid;              /* 1 once the fields below hold a factorisation */
-    double cols[3][3];      /* the scaled columns factorised */
-    double lu[3][3];        /* their LU (SUNDIALS layout, column-major) */
-    sunindextype piv[3];    /* pivots */
-    double cond;            /* conditioning, 0 when exactly singular */
-} lu_memo;
-
-/* Factorise the square scaled columns into lu_memo (unless already there);
- * returns the conditioning measure from the pivots (0 when singular). */
-static double factor_square(double cols[][3])
+double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
 {
-    double *ap[3], umin, umax;
-    int j;
-    if (lu_memo.valid && memcmp(lu_memo.cols, cols, sizeof lu_memo.cols) == 0)
-        return lu_memo.cond;
-    memcpy(lu_memo.cols, cols, sizeof lu_memo.cols);
-    memcpy(lu_memo.lu, cols, sizeof lu_memo.lu);
-    lu_memo.valid = 1;
-    for (j = 0; j < 3; j++)
-        ap[j] = lu_memo.lu[j];
-    if (SUNDlsMat_denseGETRF(ap, 3, 3, lu_memo.piv) != 0)
-        return lu_memo.cond = 0.0;
-    umin = umax = fabs(lu_memo.lu[0][0]);
+    /* SUNDIALS' denseGETRF for n = 3, written out: for each column k the
+     * pivot is the first entry of largest magnitude on or below the
+     * diagonal, rows are swapped across all columns, the column below the
+     * diagonal is scaled by 1/pivot and the columns to the right are
+     * updated. The same operations in the same order, so the factors (and
+     * the pivots' conditioning measure) are those of the library call. */
+    double (*lu)[3] = f->lu, umin, umax;
+    int k, i, j;
+    memcpy(f->lu, a, sizeof f->lu);
+    for (k = 0; k < 3; k++) {
+        int l = k;
+        double mult;
+        for (i = k + 1; i < 3; i++)
+            if (fabs(lu[k][i]) > fabs(lu[k][l]))
+                l = i;
+        f->piv[k] = l;
+        if (lu[k][l] == 0.0)
+            return f->cond = 0.0;
+        if (l != k)
+            for (j = 0; j < 3; j++) {
+                double t = lu[j][l];
+                lu[j][l] = lu[j][k];
+                lu[j][k] = t;
+            }
+        mult = 1.0 / lu[k][k];
+        for (i = k + 1; i < 3; i++)
+            lu[k][i] *= mult;
+        for (j = k + 1; j < 3; j++) {
+            double akj = lu[j][k];
+            if (akj != 0.0)
+                for (i = k + 1; i < 3; i++)
+                    lu[j][i] -= akj * lu[k][i];
+        }
+    }
+    umin = umax = fabs(lu[0][0]);
     for (j = 1; j < 3; j++) {
-        double u = fabs(lu_memo.lu[j][j]);
+        double u = fabs(lu[j][j]);
         umin = u < umin ? u : umin;
         umax = u > umax ? u : umax;
     }
-    return lu_memo.cond = umax > 0.0 ? umin / umax : 0.0;
+    return f->cond = umax > 0.0 ? umin / umax : 0.0;
+}
+
+void ik_lu3_solve(const ik_lu3 *f, double b[3])
+{
+    /* denseGETRS for n = 3: permute, forward with the unit lower factor,
+     * back with the upper one, in the library's order. */
+    const double (*lu)[3] = f->lu;
+    int k, i;
+    for (k = 0; k < 3; k++) {
+        int l = f->piv[k];
+        if (l != k) {
+            double t = b[l];
+            b[l] = b[k];
+            b[k] = t;
+        }
+    }
+    for (k = 0; k < 2; k++)
+        for (i = k + 1; i < 3; i++)
+            b[i] -= b[k] * lu[k][i];
+    for (k = 2; k > 0; k--) {
+        double bk;
+        b[k] /= lu[k][k];
+        bk = -b[k];
+        for (i = 0; i < k; i++)
+            b[i] += bk * lu[k][i];
+    }
+    b[0] /= lu[0][0];
 }
 
 /* Wide (or damped) system by Cholesky: x = A^T ys, ys = (A A^T + lambda I)^-1 bs.
@@ -163,53 +199,74 @@ static double solve_gram(const ik_problem *pr, double cols[][3], const double bs
 static double solve_scaled(const ik_problem *pr, double cols[][3], const double bs[3],
                            double lambda, double *x)
 {
-    double *ap[3], cond;
-    int j;
     if (pr->nd == 3 && lambda == 0.0) {
         /* Square: LU with partial pivoting; conditioning from the pivots. */
-        double b[3] = {bs[0], bs[1], bs[2]};
-        cond = factor_square(cols);
-        if (cond == 0.0)
+        ik_lu3 f;
+        int j;
+        if (ik_lu3_factor((const double(*)[3])cols, &f) == 0.0)
             return 0.0;
         for (j = 0; j < 3; j++)
-            ap[j] = lu_memo.lu[j];
-        SUNDlsMat_denseGETRS(ap, 3, lu_memo.piv, b);
-        for (j = 0; j < 3; j++)
-            x[j] = b[j];
+            x[j] = bs[j];
+        ik_lu3_solve(&f, x);
+        unweight(pr, x);
+        return f.cond;
+    }
+    {
+        double cond = solve_gram(pr, cols, bs, lambda, x, NULL);
         unweight(pr, x);
         return cond;
     }
-    cond = solve_gram(pr, cols, bs, lambda, x, NULL);
+}
+
+int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f)
+{
+    scaled_columns(pr, J, nq, f->cols);
+    if (pr->nd == 3)
+        f->cond = ik_lu3_factor((const double(*)[3])f->cols, &f->lu);
+    else
+        f->cond = 1.0; /* wide: conditioning comes with each solve (Cholesky) */
+    return f->cond < pr->sing_tol ? -1 : 0;
+}
+
+int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)
+{
+    double bs[3] = {b[0] / pr->len, b[1] / pr->len, b[2]};
+    int j;
+    if (pr->nd == 3) {
+        if (f->cond == 0.0)
+            return -1;
+        for (j = 0; j < 3; j++)
+            x[j] = bs[j];
+        ik_lu3_solve(&f->lu, x);
+    } else {
+        f->cond = solve_gram(pr, f->cols, bs, 0.0, x, NULL);
+    }
     unweight(pr, x);
-    return cond;
+    return f->cond < pr->sing_tol ? -1 : 0;
 }
 
 int ik_lsolve_n(const ik_problem *pr, const double *J, int nq, int nrhs, const double (*b)[3],
                 double (*x)[EVA_MAX_BODIES], double *cond)
 {
-    double cols[EVA_MAX_BODIES][3], c = 1.0;
-    int k;
-    /* One set of scaled columns for every right-hand side; the square
-     * factorisation is remembered across them (factor_square). */
-    scaled_columns(pr, J, nq, cols);
-    for (k = 0; k < nrhs; k++) {
-        double bs[3] = {b[k][0] / pr->len, b[k][1] / pr->len, b[k][2]};
-        c = solve_scaled(pr, cols, bs, 0.0, x[k]);
-        if (c < pr->sing_tol)
-            break;
-    }
+    ik_factor f;
+    int k, rc = ik_factorise(pr, J, nq, &f);
+    /* One factorisation for every right-hand side. */
+    for (k = 0; k < nrhs && rc == 0; k++)
+        rc = ik_fsolve(pr, &f, b[k], x[k]);
     if (cond)
-        *cond = c;
-    return c < pr->sing_tol ? -1 : 0;
+        *cond = f.cond;
+    return rc;
 }
 
 int ik_lsolve(const ik_problem *pr, const double *J, int nq, const double b[3], double *x,
               double *cond)
 {
-    double xs[1][EVA_MAX_BODIES];
-    const double(*bb)[3] = (const double(*)[3])b;
-    int rc = ik_lsolve_n(pr, J, nq, 1, bb, xs, cond);
-    memcpy(x, xs[0], sizeof(double) * (size_t)pr->nd);
+    ik_factor f;
+    int rc = ik_factorise(pr, J, nq, &f);
+    if (rc == 0)
+        rc = ik_fsolve(pr, &f, b, x);
+    if (cond)
+        *cond = f.cond;
     return rc;
 }
 

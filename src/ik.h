@@ -36,6 +36,43 @@ typedef struct {
                                     * 1 unless ik_set_weights() */
 } ik_problem;
 
+/* LU factors of a 3x3 matrix with partial pivoting, column-major as
+ * SUNDIALS' dense routines keep them (lu[j] is column j). */
+typedef struct {
+    double lu[3][3];  /* unit-lower and upper factors, column-major */
+    int piv[3];       /* row swapped with row k at step k */
+    double cond;      /* smallest over largest |pivot|, 0 when singular (1) */
+} ik_lu3;
+
+/* Factorise the 3x3 matrix with columns a[j]: SUNDIALS' denseGETRF for
+ * n = 3 written out (the same operations in the same order, so the same
+ * factors; the bench's "3x3 LU + solve" rows compare the two). Returns the
+ * conditioning measure f->cond (0 when a pivot is zero). */
+double ik_lu3_factor(const double a[3][3], ik_lu3 *f);
+
+/* Solve with the factors in place: b (3) becomes the solution
+ * (denseGETRS for n = 3). */
+void ik_lu3_solve(const ik_lu3 *f, double b[3]);
+
+/* The factorisation of the arm's scaled driven Jacobian J_D at one posture,
+ * returned by ik_factorise and passed to ik_fsolve for every right-hand
+ * side with that Jacobian (a sample's rates and accelerations; a compliant
+ * run's constraint). Square arms keep an LU; wide ones their columns (each
+ * solve is a Cholesky of J_D J_D^T). */
+typedef struct {
+    double cols[EVA_MAX_BODIES][3]; /* scaled columns of J_D (m/m, rad/rad) */
+    ik_lu3 lu;                      /* their LU (three driven joints) */
+    double cond;                    /* conditioning measure, 0..1 (1 best) */
+} ik_factor;
+
+/* Factorise J_D (J is 3 x nq, row-major, the endpoint Jacobian) into f.
+ * Returns 0, or -1 when singular (f->cond below pr->sing_tol). */
+int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f);
+
+/* Minimum-norm x[nd] of J_D x = b with the factorisation f. Returns 0, or
+ * -1 when singular (a wide arm's f->cond is updated by each solve). */
+int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x);
+
 /* Fill the problem for `endpoint` and driven coordinates d[nd]; the length
  * scale is taken from the geometry at q (rad). */
 void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, int nd,

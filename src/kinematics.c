@@ -17,65 +17,57 @@ static void rot(double c, double s, const double v[2], double out[2])
     out[1] = s * v[0] + c * v[1];
 }
 
-/* cos and sin of body k's absolute angle th. Trigonometry is the dominant
- * cost of kin_positions, and between calls most bodies keep their angle
- * (fixed joints; the legs while Newton moves the arm), so the last angle of
- * each body slot and its cos and sin are remembered, per thread (sweeps run
- * in parallel). They are reused only for a bit-identical angle: a pure
- * function remembered, results unchanged. */
-static _Thread_local struct {
-    int valid;      /* 1 once th, c, s hold a value */
-    double th;      /* rad, the angle */
-    double c, s;    /* its cos and sin */
-} trig_memo[EVA_MAX_BODIES];
-
-static void body_trig(int k, double th, double *c, double *s)
+/* Body k's angle, c.m. and joint point from its parent's (already in kp)
+ * and q. The cos and sin of each body's angle are kept in kp, so that a
+ * body's children (and a welded body, whose angle is its parent's) need no
+ * trigonometry of their own: at most one sincos per pin. */
+static void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
 {
-    if (!trig_memo[k].valid || trig_memo[k].th != th) {
-        trig_memo[k].valid = 1;
-        trig_memo[k].th = th;
-        trig_memo[k].c = cos(th);
-        trig_memo[k].s = sin(th);
+    const eva_body *b = &m->body[k];
+    double r[2];
+    if (b->parent >= 0) {
+        int p = b->parent;
+        rot(kp->cs[p][0], kp->cs[p][1], b->itj, r);
+        kp->jp[k][0] = kp->com[p][0] + r[0];
+        kp->jp[k][1] = kp->com[p][1] + r[1];
+        kp->theta[k] = kp->theta[p];
+    } else {
+        kp->jp[k][0] = b->itj[0];
+        kp->jp[k][1] = b->itj[1];
+        kp->theta[k] = 0.0;
     }
-    *c = trig_memo[k].c;
-    *s = trig_memo[k].s;
+    if (b->q >= 0) {
+        kp->theta[k] += q[b->q];
+        kp->cs[k][0] = cos(kp->theta[k]);
+        kp->cs[k][1] = sin(kp->theta[k]);
+    } else if (b->parent >= 0) {
+        kp->cs[k][0] = kp->cs[b->parent][0];
+        kp->cs[k][1] = kp->cs[b->parent][1];
+    } else {
+        kp->cs[k][0] = 1.0;
+        kp->cs[k][1] = 0.0;
+    }
+    rot(kp->cs[k][0], kp->cs[k][1], b->btj, r);
+    kp->com[k][0] = kp->jp[k][0] - r[0];
+    kp->com[k][1] = kp->jp[k][1] - r[1];
 }
 
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
 {
-    /* cos and sin of each body's angle, kept so that a body's children (and
-     * a welded body, whose angle is its parent's) need no trigonometry of
-     * their own: at most one sincos per pin. */
-    double cs[EVA_MAX_BODIES][2];
     int k;
-    for (k = 0; k < m->nbody; k++) {
-        const eva_body *b = &m->body[k];
-        double r[2];
-        if (b->parent >= 0) {
-            int p = b->parent;
-            rot(cs[p][0], cs[p][1], b->itj, r);
-            kp->jp[k][0] = kp->com[p][0] + r[0];
-            kp->jp[k][1] = kp->com[p][1] + r[1];
-            kp->theta[k] = kp->theta[p];
-        } else {
-            kp->jp[k][0] = b->itj[0];
-            kp->jp[k][1] = b->itj[1];
-            kp->theta[k] = 0.0;
-        }
-        if (b->q >= 0) {
-            kp->theta[k] += q[b->q];
-            body_trig(k, kp->theta[k], &cs[k][0], &cs[k][1]);
-        } else if (b->parent >= 0) {
-            cs[k][0] = cs[b->parent][0];
-            cs[k][1] = cs[b->parent][1];
-        } else {
-            cs[k][0] = 1.0;
-            cs[k][1] = 0.0;
-        }
-        rot(cs[k][0], cs[k][1], b->btj, r);
-        kp->com[k][0] = kp->jp[k][0] - r[0];
-        kp->com[k][1] = kp->jp[k][1] - r[1];
-    }
+    for (k = 0; k < m->nbody; k++)
+        body_position(m, q, k, kp);
+}
+
+void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp)
+{
+    int k;
+    /* Only the bodies that a changed pin moves: the others' positions, and
+     * their cos and sin, are those at q already (Newton moving the arm
+     * leaves the legs where they are). */
+    for (k = 0; k < m->nbody; k++)
+        if (m->body[k].qmask & changed)
+            body_position(m, q, k, kp);
 }
 
 void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,

@@ -13,6 +13,7 @@ typedef struct {
     double theta[EVA_MAX_BODIES];   /* rad, absolute body angle */
     double com[EVA_MAX_BODIES][2];  /* m, body c.m. */
     double jp[EVA_MAX_BODIES][2];   /* m, point of the body's inboard joint */
+    double cs[EVA_MAX_BODIES][2];   /* 1, cos and sin of theta */
 } kin_pos;
 
 /* Velocities of every body for (q, qdot). */
@@ -29,6 +30,11 @@ typedef struct {
 
 /* Body angles, c.m. and joint points for q[nq] (rad). */
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
+
+/* The same after the coordinates in the bit mask `changed` (bit r for
+ * coordinate r) moved: only the bodies they move are recomputed, so kp must
+ * hold the positions at q for every other coordinate on entry. */
+void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp);
 
 /* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */
 void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv);

@@ -45,9 +45,11 @@ eva_session *ses_new(void)
         return NULL;
     s->hist = calloc(SES_HISTORY, sizeof *s->hist);
     s->hgen = calloc(SES_HISTORY, sizeof *s->hgen);
-    if (!s->hist || !s->hgen) {
+    s->sd = sim_data_new();
+    if (!s->hist || !s->hgen || !s->sd) {
         free(s->hist);
         free(s->hgen);
+        sim_data_free(s->sd);
         free(s);
         return NULL;
     }
@@ -64,6 +66,7 @@ void ses_free(eva_session *s)
         return;
     sim_result_free(&s->res);
     sim_result_free(&s->work);
+    sim_data_free(s->sd);
     free(s->text);
     free(s->hist);
     free(s->hgen);
@@ -206,7 +209,7 @@ int ses_run(eva_session *s, eva_diag *d)
     if (need_loaded(s, d))
         return -1;
     t0 = ses_now_ms();
-    rc = sim_run_stoppable(&s->model, &s->scn, &s->work, d, s->stop, s->stop_user);
+    rc = sim_run_data(s->sd, &s->model, &s->scn, &s->work, d, s->stop, s->stop_user);
     s->run_ms = ses_now_ms() - t0;
     s->run_gen = s->gen;
     if (rc < 0) {

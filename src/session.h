@@ -66,6 +66,7 @@ typedef struct {
     unsigned long res_gen;       /* gen of res_scn, 0 when none */
     unsigned long res_serial;    /* bumped every time a result is kept */
     eva_result work;             /* scratch result the next run writes */
+    sim_data *sd;                /* run data reused by every run (sim_run_data) */
 
     ses_run_state run_state;     /* outcome of the last run attempt */
     unsigned long run_gen;       /* gen the last run attempt was for */

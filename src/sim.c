@@ -61,7 +61,8 @@ typedef struct {
     double target[3];            /* endpoint pose prescribed */
     kin_pos kp;                  /* positions at q */
     double t_prev;               /* s, time of the last accepted state */
-    double cond;                 /* conditioning of the arm there, 0..1 (ik_lsolve) */
+    double cond;                 /* conditioning of the arm there, 0..1 (ik_factorise) */
+    ik_factor fac;               /* the arm's factorisation at q (rates, accelerations) */
     /* compliant runs: the reduced system of the compliant rows */
     double sys[EVA_MAX_BODIES][EVA_MAX_BODIES];
     double M[EVA_MAX_BODIES * EVA_MAX_BODIES];
@@ -80,6 +81,17 @@ typedef struct {
     void *stop_user;             /* its argument */
     double next_poll;            /* s (monotonic clock), when to call stop next */
 } sim_ws;
+
+/* Run data: the workspace and the CVODE memory, kept from run to run. */
+struct sim_data {
+    sim_ws w;              /* the run workspace (CVODE's user data) */
+    SUNContext ctx;        /* SUNDIALS context, NULL until the first integrated run */
+    N_Vector y;            /* integrator state, ny entries */
+    SUNMatrix A;           /* dense ny x ny iteration matrix */
+    SUNLinearSolver ls;    /* dense LU on A */
+    void *cv;              /* CVODE memory */
+    int ny;                /* length the vectors above were made for, 0 when none */
+};
 
 void sim_result_init(eva_result *r)
 {
@@ -269,10 +281,12 @@ static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
         for (i = 0; i < w->nc; i++)
             b[r] -= J[r * nq + w->cmp[i]] * w->qd[w->cmp[i]];
     }
-    if (ik_lsolve(&w->ik, J, nq, b, x, &w->cond) != 0) {
+    if (ik_factorise(&w->ik, J, nq, &w->fac) != 0 || ik_fsolve(&w->ik, &w->fac, b, x) != 0) {
+        w->cond = w->fac.cond;
         fail_singular(w, t);
         return -1;
     }
+    w->cond = w->fac.cond;
     for (i = 0; i < w->nd; i++)
         w->qd[w->drv[i]] = x[i];
     return 0;
@@ -311,7 +325,7 @@ static int kinematic_sample(sim_ws *w, double t)
     for (i = 0; i < 2; i++)
         b[i] = a[i] - ka.acc[w->endpoint][i];
     b[2] = a[2];
-    if (ik_lsolve(&w->ik, J, w->nq, b, x, NULL) != 0) {
+    if (ik_fsolve(&w->ik, &w->fac, b, x) != 0) { /* the rates' factorisation */
         fail_singular(w, t);
         return -1;
     }
@@ -334,7 +348,7 @@ static int kinematic_sample(sim_ws *w, double t)
  * inverse dynamics afterwards. With J_D square (three driven joints) the
  * constraint gives
  *   qdd_D = g + G qdd_C,   J_D g = a - Jdot qd,   J_D G = -J_C,
- * (solved with the arm's factorisation, ik_lsolve, as for the rates) and
+ * (solved with the rates' factorisation of the arm, w->fac) and
  * the compliant rows become the nc x nc system
  *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
  * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
@@ -378,8 +392,9 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     for (i = 0; i < nc; i++)
         for (k = 0; k < 3; k++)
             rhs3[1 + i][k] = -J[k * nq + w->cmp[i]];
-    if (ik_lsolve_n(&w->ik, J, nq, 1 + nc, (const double(*)[3])rhs3, gG, NULL) != 0)
-        goto singular;
+    for (i = 0; i < 1 + nc; i++)
+        if (ik_fsolve(&w->ik, &w->fac, rhs3[i], gG[i]) != 0)
+            goto singular;
 
     /* The compliant rows, reduced (column-major: sys[j][i] is row i). */
     for (i = 0; i < nc; i++) {
@@ -665,29 +680,111 @@ static void cvode_error(int code, const char *module, const char *function, char
     snprintf(w->cvode_msg, sizeof w->cvode_msg, "%s", msg);
 }
 
+/* Either right-hand side, by the kind of run: one function, so that the
+ * CVODE memory made for one kind serves the next run of the other. */
+static int any_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    const sim_ws *w = user;
+    return w->nc > 0 ? rhs(t, y, ydot, user) : rr_rhs(t, y, ydot, user);
+}
+
+/* Release the CVODE memory, vectors, matrix and solver (not the context). */
+static void cvode_release(sim_data *sd)
+{
+    if (sd->cv)
+        CVodeFree(&sd->cv);
+    if (sd->ls)
+        SUNLinSolFree(sd->ls);
+    if (sd->A)
+        SUNMatDestroy(sd->A);
+    if (sd->y)
+        N_VDestroy(sd->y);
+    sd->cv = NULL;
+    sd->ls = NULL;
+    sd->A = NULL;
+    sd->y = NULL;
+    sd->ny = 0;
+}
+
+/* The state vector for ny unknowns: kept from the last run when it has the
+ * same length, else made anew (with the CVODE memory, which is tied to the
+ * length). Returns it, or NULL after set_failure. */
+static N_Vector cvode_vector(sim_data *sd, int ny)
+{
+    if (!sd->ctx && SUNContext_Create(NULL, &sd->ctx) != 0) {
+        sd->ctx = NULL;
+        set_failure(&sd->w, 0.0, -1, "cannot create the SUNDIALS context");
+        return NULL;
+    }
+    if (sd->y && sd->ny == ny)
+        return sd->y;
+    cvode_release(sd);
+    sd->y = N_VNew_Serial(ny, sd->ctx);
+    if (!sd->y)
+        set_failure(&sd->w, 0.0, -1, "out of memory");
+    return sd->y;
+}
+
+/* CVODE at t0 from the state in sd->y: CVodeReInit of the memory kept from
+ * the last run of the same size (counters, history and step size start
+ * afresh, the allocations stay), or a new memory with its dense linear
+ * solver. Then this run's tolerances and end. Returns 0 or -1 after
+ * set_failure. */
+static int cvode_start(sim_data *sd, double t0, double tend)
+{
+    sim_ws *w = &sd->w;
+    int ny = (int)N_VGetLength(sd->y);
+    if (sd->cv && sd->ny == ny) {
+        if (CVodeReInit(sd->cv, t0, sd->y) != CV_SUCCESS) {
+            set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+            return -1;
+        }
+    } else {
+        /* BDF with Newton iteration on a dense Jacobian (ny is at most
+         * twice the joints). The legs are mildly stiff: damping over the
+         * small effective inertia the arm constraint leaves gives modes
+         * near -35 1/s, where Adams at high order is held to
+         * sub-millisecond steps by stability (40,000 steps of 0.8 ms were
+         * seen on a 38 s run); BDF takes the steps accuracy asks for. */
+        sd->cv = CVodeCreate(CV_BDF, sd->ctx);
+        if (!sd->cv || CVodeInit(sd->cv, any_rhs, t0, sd->y) != CV_SUCCESS ||
+            CVodeSetUserData(sd->cv, w) != CV_SUCCESS ||
+            CVodeSetErrHandlerFn(sd->cv, cvode_error, w) != CV_SUCCESS) {
+            set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+            return -1;
+        }
+        sd->A = SUNDenseMatrix(ny, ny, sd->ctx);
+        sd->ls = sd->A ? SUNLinSol_Dense(sd->y, sd->A, sd->ctx) : NULL;
+        if (!sd->ls || CVodeSetLinearSolver(sd->cv, sd->ls, sd->A) != CV_SUCCESS ||
+            CVodeSetJacFn(sd->cv, fd_jacobian) != CV_SUCCESS) {
+            set_failure(w, 0.0, -1, "cannot set up the CVODE linear solver");
+            return -1;
+        }
+        sd->ny = ny;
+    }
+    if (CVodeSStolerances(sd->cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
+        CVodeSetStopTime(sd->cv, tend) != CV_SUCCESS) {
+        set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+        return -1;
+    }
+    return 0;
+}
+
 /* Stage: an integrated run (compliant joints, or a redundant arm), CVODE
  * between output samples. */
-static void run_integrated(sim_ws *w, eva_result *r, long n)
+static void run_integrated(sim_data *sd, eva_result *r, long n)
 {
-    SUNContext ctx = NULL;
-    N_Vector y = NULL;
-    SUNMatrix A = NULL;
-    SUNLinearSolver ls = NULL;
-    void *cv = NULL;
+    sim_ws *w = &sd->w;
+    N_Vector y;
+    void *cv;
     double *yy, t0 = 0.0;
     int i, nc = w->nc, ny = nc > 0 ? 2 * nc : w->nd;
     long k;
 
     /* Initial state: compliant joints at start, at rest; the t = 0 sample. */
-    if (SUNContext_Create(NULL, &ctx) != 0) {
-        set_failure(w, 0.0, -1, "cannot create the SUNDIALS context");
+    y = cvode_vector(sd, ny);
+    if (!y)
         return;
-    }
-    y = N_VNew_Serial(ny, ctx);
-    if (!y) {
-        set_failure(w, 0.0, -1, "out of memory");
-        goto done;
-    }
     yy = N_VGetArrayPointer(y);
     for (i = 0; i < nc; i++) {
         yy[i] = w->q0[w->cmp[i]];
@@ -695,33 +792,13 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
     }
     for (i = 0; nc == 0 && i < w->nd; i++)
         yy[i] = w->q0[w->drv[i]];
-    if (integrated_eval(w, t0, yy) != 0)
-        goto done;
-    if (store(w, r, t0) != 0)
-        goto done;
-
-    /* BDF with Newton iteration on a dense Jacobian (ny is at most twice
-     * the joints). The legs are mildly stiff: damping over the small
-     * effective inertia the arm constraint leaves gives modes near
-     * -35 1/s, where Adams at high order is held to sub-millisecond steps
-     * by stability (40,000 steps of 0.8 ms were seen on a 38 s run); BDF
-     * takes the steps accuracy asks for. */
-    cv = CVodeCreate(CV_BDF, ctx);
-    if (!cv || CVodeInit(cv, nc > 0 ? rhs : rr_rhs, t0, y) != CV_SUCCESS ||
-        CVodeSStolerances(cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
-        CVodeSetUserData(cv, w) != CV_SUCCESS ||
-        CVodeSetErrHandlerFn(cv, cvode_error, w) != CV_SUCCESS) {
-        set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
-        goto done;
+    if (integrated_eval(w, t0, yy) != 0 || store(w, r, t0) != 0)
+        return;
+    if (cvode_start(sd, t0, r->duration) != 0) {
+        cvode_release(sd); /* half made: the next run starts afresh */
+        return;
     }
-    A = SUNDenseMatrix(ny, ny, ctx);
-    ls = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
-    if (!ls || CVodeSetLinearSolver(cv, ls, A) != CV_SUCCESS ||
-        CVodeSetJacFn(cv, fd_jacobian) != CV_SUCCESS) {
-        set_failure(w, 0.0, -1, "cannot set up the CVODE linear solver");
-        goto done;
-    }
-    CVodeSetStopTime(cv, r->duration);
+    cv = sd->cv;
 
     for (k = 1; k < n; k++) {
         double t = sample_time(w->s, r->duration, k, n), tret = 0.0;
@@ -776,16 +853,13 @@ static void run_integrated(sim_ws *w, eva_result *r, long n)
         r->steps = steps;
         r->rhs_evals = nfe;
     }
-done:
-    if (cv)
-        CVodeFree(&cv);
-    if (ls)
-        SUNLinSolFree(ls);
-    if (A)
-        SUNMatDestroy(A);
-    if (y)
-        N_VDestroy(y);
-    SUNContext_Free(&ctx);
+    {
+        long steps = 0, nfe = 0;
+        CVodeGetNumSteps(cv, &steps);
+        CVodeGetNumRhsEvals(cv, &nfe);
+        r->steps = steps;
+        r->rhs_evals = nfe;
+    }
 }
 
 int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
@@ -801,6 +875,21 @@ int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
     return rc;
 }
 
+sim_data *sim_data_new(void)
+{
+    return calloc(1, sizeof(sim_data));
+}
+
+void sim_data_free(sim_data *sd)
+{
+    if (!sd)
+        return;
+    cvode_release(sd);
+    if (sd->ctx)
+        SUNContext_Free(&sd->ctx);
+    free(sd);
+}
+
 int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
 {
     return sim_run_stoppable(m, s, r, d, NULL, NULL);
@@ -809,25 +898,31 @@ int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *
 int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
                       sim_stop_fn stop, void *user)
 {
-    sim_ws *w;
+    sim_data *sd = sim_data_new();
+    int rc;
+    if (!sd)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    rc = sim_run_data(sd, m, s, r, d, stop, user);
+    sim_data_free(sd);
+    return rc;
+}
+
+int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
+                 eva_diag *d, sim_stop_fn stop, void *user)
+{
+    sim_ws *w = &sd->w;
     double T = 0.0;
     long n;
 
-    /* Stage 1: what kind of run, how many samples; allocate once. */
+    /* Stage 1: what kind of run, how many samples; the result's arrays
+     * (re)allocated only when they are too small. */
     n = sim_sample_count(s, &T, d);
     if (n < 0)
         return -1;
-    w = malloc(sizeof *w);
-    if (!w)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    if (classify(w, m, s, d) != 0 || prepare(w, d) != 0) {
-        free(w);
+    if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)
         return -1;
-    }
-    if (result_alloc(r, m->nq, n) != 0) {
-        free(w);
+    if (result_alloc(r, m->nq, n) != 0)
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
-    }
     w->stop = stop;
     w->stop_user = user;
     w->next_poll = stop ? mono_s() + SIM_POLL_S : 0.0;
@@ -843,7 +938,7 @@ int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, 
 
     /* Stage 2: the run itself. */
     if (w->nc > 0 || w->nd > 3)
-        run_integrated(w, r, n);
+        run_integrated(sd, r, n);
     else
         run_kinematic(w, r, n);
 
@@ -856,6 +951,5 @@ int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, 
         snprintf(r->fail_reason, sizeof r->fail_reason, "%s",
                  w->fail_reason[0] ? w->fail_reason : "run stopped early");
     }
-    free(w);
     return r->failed ? 1 : 0;
 }

@@ -58,6 +58,21 @@ int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d);
  * (re)allocated once per run; r may be reused across runs. */
 int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
 
+/* Run data ("mjData"): the workspace of a run and the CVODE memory (its
+ * context, state vector, dense matrix and linear solver), allocated on
+ * first use and kept from run to run: the next integrated run of the same
+ * size starts with CVodeReInit instead of new allocations. Everything a run
+ * computes is rewritten at its start, so a run gives the same samples on
+ * fresh or reused data. One per thread of runs (the session holds one,
+ * each sweep worker one); not shared between threads. */
+typedef struct sim_data sim_data;
+
+/* New, empty run data (NULL when out of memory). */
+sim_data *sim_data_new(void);
+
+/* Release run data and its CVODE memory (NULL is allowed). */
+void sim_data_free(sim_data *sd);
+
 /* Asked about every 50 ms of a run: nonzero stops it. */
 typedef int (*sim_stop_fn)(void *user);
 
@@ -66,6 +81,10 @@ typedef int (*sim_stop_fn)(void *user);
  * the samples so far kept (outcome 1). */
 int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
                       sim_stop_fn stop, void *user);
+
+/* sim_run_stoppable on run data kept by the caller (see sim_data). */
+int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
+                 eva_diag *d, sim_stop_fn stop, void *user);
 
 /* Number of samples and end time the scenario asks for; -1 with diag when
  * over EVA_MAX_SAMPLES or otherwise impossible. */

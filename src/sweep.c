@@ -179,6 +179,7 @@ typedef struct {
     eva_model *model;           /* own model (reload only), else NULL */
     eva_summary *sum;           /* summary scratch */
     eva_result res;             /* reused across the worker's cells */
+    sim_data *sd;               /* run data (workspace, CVODE memory), reused likewise */
 } sweep_worker;
 
 static void cell_invalid(sweep_cell *c, const eva_diag *d)
@@ -237,7 +238,7 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
     }
 
     /* Stage 2: the run. */
-    rc = sim_run(m, s, &w->res, &d);
+    rc = sim_run_data(w->sd, m, s, &w->res, &d, NULL, NULL);
     if (rc < 0) {
         cell_invalid(c, &d);
         return;
@@ -331,6 +332,7 @@ static void free_workers(sweep_worker *wk, int n)
         free(wk[i].model);
         free(wk[i].sum);
         sim_result_free(&wk[i].res);
+        sim_data_free(wk[i].sd);
     }
     free(wk);
 }
@@ -401,9 +403,10 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
         sim_result_init(&wk[i].res);
         wk[i].scn = malloc(sizeof *wk[i].scn);
         wk[i].sum = malloc(sizeof *wk[i].sum);
+        wk[i].sd = sim_data_new();
         if (sh.reload)
             wk[i].model = malloc(sizeof *wk[i].model);
-        if (!wk[i].scn || !wk[i].sum || (sh.reload && !wk[i].model)) {
+        if (!wk[i].scn || !wk[i].sum || !wk[i].sd || (sh.reload && !wk[i].model)) {
             rc = eva_diag_set(d, NULL, 0, 0, "out of memory for %d sweep workers", jobs);
             goto out;
         }

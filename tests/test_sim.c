@@ -602,6 +602,80 @@ static void test_compliant_needs_three(void **state)
     sim_result_free(&r);
 }
 
+/* Run data reused across runs gives the samples a fresh one gives: run A
+ * on fresh data, then B (another compliant run of the same size, so CVODE
+ * is reinitialised, not remade), a kinematic run and a redundant one (a
+ * different size), then A again: bit for bit the first A, counters
+ * included. */
+static void assert_same_run(const eva_result *a, const eva_result *b)
+{
+    long i;
+    assert_int_equal(a->n, b->n);
+    assert_int_equal(a->failed, b->failed);
+    assert_int_equal(a->steps, b->steps);
+    assert_int_equal(a->rhs_evals, b->rhs_evals);
+    assert_int_equal(a->ik_iterations, b->ik_iterations);
+    for (i = 0; i < a->n; i++)
+        assert_true(a->t[i] == b->t[i]);
+    for (i = 0; i < a->n * a->nq; i++) {
+        assert_true(a->q[i] == b->q[i]);
+        assert_true(a->qd[i] == b->qd[i]);
+        assert_true(a->qdd[i] == b->qdd[i]);
+        assert_true(a->tau[i] == b->tau[i]);
+    }
+    for (i = 0; i < a->n * 3; i++)
+        assert_true(a->pose[i] == b->pose[i]);
+}
+
+static void test_reused_data(void **state)
+{
+    eva_scenario a, b, kin, red;
+    eva_result ra, rb, rx;
+    eva_diag d;
+    sim_data *fresh = sim_data_new(), *sd = sim_data_new();
+    (void)state;
+    assert_non_null(fresh);
+    assert_non_null(sd);
+    sim_result_init(&ra);
+    sim_result_init(&rb);
+    sim_result_init(&rx);
+    compliant_scenario(&a, 150, 30);
+    compliant_scenario(&b, 120, 25);
+    b.traj.radius = 0.05;
+    b.traj.period = 16;
+    fixed_scenario(&kin, 0.1, 5, 0.01);
+    fixed_scenario(&red, 0.1, 5, 0.01);
+    red.joint[HIP].mode = EVA_MODE_DRIVEN;
+    assert_int_equal(sim_run_data(fresh, &astro, &a, &ra, &d, NULL, NULL), 0);
+    assert_true(ra.steps > 10);
+
+    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_same_run(&ra, &rb);
+    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
+    assert_true(rx.steps != ra.steps || rx.q[rx.n * 6 - 6] != ra.q[ra.n * 6 - 6]);
+    assert_int_equal(sim_run_data(sd, &astro, &kin, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(sim_run_data(sd, &astro, &red, &rx, &d, NULL, NULL), 0);
+    assert_true(rx.integrated);
+    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_same_run(&ra, &rb);
+    /* and after B directly (same size: CVodeReInit) */
+    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_same_run(&ra, &rb);
+    /* a run that fails midway leaves nothing behind either */
+    b.joint[ANKLE].stiffness = 0;
+    b.joint[ANKLE].damping = 0;
+    b.traj.radius = 0.15;
+    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 1);
+    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_same_run(&ra, &rb);
+    sim_result_free(&ra);
+    sim_result_free(&rb);
+    sim_result_free(&rx);
+    sim_data_free(fresh);
+    sim_data_free(sd);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -623,6 +697,7 @@ int main(void)
         cmocka_unit_test(test_stoppable),
         cmocka_unit_test(test_near_singular_compliant),
         cmocka_unit_test(test_compliant_needs_three),
+        cmocka_unit_test(test_reused_data),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
 }
