@@ -1,6 +1,10 @@
 /* test_ik.c — inverse kinematics: round trips, minimum norm, reach. */
 #include "testutil.h"
 
+#include <string.h>
+
+#include <sundials/sundials_dense.h>
+
 #include "ik.h"
 #include "kinematics.h"
 
@@ -174,6 +178,56 @@ static void test_weighted_minimum_norm(void **state)
     }
 }
 
+/* The written-out 3x3 LU agrees with SUNDIALS' denseGETRF/GETRS on random
+ * well-conditioned systems (diagonally dominated, and with a pivot forced
+ * away from the diagonal), and the solution solves the system. */
+static void test_lu3_matches_sundials(void **state)
+{
+    uint64_t rng = 99;
+    int trial, i, j;
+    (void)state;
+    for (trial = 0; trial < 2000; trial++) {
+        double a[3][3], lu[3][3], *cols[3] = {lu[0], lu[1], lu[2]}, b[3], x[3], y[3];
+        sunindextype piv[3];
+        ik_lu3 f;
+        for (j = 0; j < 3; j++) {
+            for (i = 0; i < 3; i++)
+                a[j][i] = tu_rand(&rng, -1.0, 1.0);
+            b[j] = tu_rand(&rng, -5.0, 5.0);
+        }
+        if (trial % 2)
+            for (j = 0; j < 3; j++)
+                a[j][j] += j == 0 ? 0.0 : 2.5; /* dominant, pivot rows as given */
+        else
+            a[0][0] = 1e-3 * a[0][0]; /* the first pivot must come from below */
+        memcpy(lu, a, sizeof lu);
+        assert_int_equal(SUNDlsMat_denseGETRF(cols, 3, 3, piv), 0);
+        assert_true(ik_lu3_factor((const double(*)[3])a, &f) > 0.0);
+        for (j = 0; j < 3; j++) {
+            assert_int_equal(f.piv[j], (int)piv[j]);
+            for (i = 0; i < 3; i++)
+                assert_close(f.lu[j][i], lu[j][i], 1e-14 * (1.0 + fabs(lu[j][i])));
+        }
+        memcpy(x, b, sizeof x);
+        memcpy(y, b, sizeof y);
+        SUNDlsMat_denseGETRS(cols, 3, piv, x);
+        ik_lu3_solve(&f, y);
+        for (i = 0; i < 3; i++) {
+            double r = -b[i];
+            assert_close(y[i], x[i], 1e-12 * (1.0 + fabs(x[i])));
+            for (j = 0; j < 3; j++)
+                r += a[j][i] * y[j];
+            assert_close(r, 0.0, 1e-12);
+        }
+    }
+    {
+        /* an exactly singular matrix is reported as such */
+        double a[3][3] = {{1, 2, 3}, {2, 4, 6}, {0, 1, 1}};
+        ik_lu3 f;
+        assert_true(ik_lu3_factor((const double(*)[3])a, &f) == 0.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -182,6 +236,7 @@ int main(void)
         cmocka_unit_test(test_singular_elbow),
         cmocka_unit_test(test_minimum_norm),
         cmocka_unit_test(test_weighted_minimum_norm),
+        cmocka_unit_test(test_lu3_matches_sundials),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
