@@ -13,6 +13,7 @@
 #include "cliopt.h"
 #include "diag.h"
 #include "evadyn.h"
+#include "compare.h"
 #include "explorer.h"
 #include "fileio.h"
 #include "load.h"
@@ -31,6 +32,7 @@ static const char usage_text[] =
     "       evadyn script FILE|-              scripted session, one command a line\n"
     "       evadyn model FILE.sd              describe a system description file\n"
     "       evadyn sweep SCENARIO --vary KEY=FROM:TO:N [--vary ...] [options]\n"
+    "       evadyn compare A.eva [B.eva] [--vs KEY=VALUE ...] [options]\n"
     "       evadyn --help | --version\n"
     "\n"
     "run options:\n"
@@ -52,6 +54,14 @@ static const char usage_text[] =
     "  --csv FILE|-          one row per combination\n"
     "  --gnuplot FILE|-      gnuplot script of the map (gnuplot FILE renders a PNG)\n"
     "  --shard I/N           run slice I of N (1-based) of the combinations\n"
+    "\n"
+    "compare options (two scenarios, or one and its --vs changes):\n"
+    "  --vs KEY=VALUE        change a key of side B only (repeatable)\n"
+    "  --set KEY=VALUE       override a key on both sides (repeatable)\n"
+    "  --table               side-by-side table (default when no other output)\n"
+    "  --json FILE|-         both summaries and their differences (B - A)\n"
+    "  --gnuplot FILE        both runs overlaid, one panel per joint\n"
+    "  --report FILE         self-contained HTML page of the comparison\n"
     "\n"
     "exit status: 0 ok, 1 limit exceeded (--check), 2 usage or input error,\n"
     "3 the simulation could not be carried out.\n"
@@ -250,7 +260,8 @@ int main(int argc, char **argv)
      * command's options (a file named --help can still be given as
      * ./--help). */
     if (cmd && (strcmp(cmd, "run") == 0 || strcmp(cmd, "sweep") == 0 ||
-                strcmp(cmd, "script") == 0 || strcmp(cmd, "model") == 0)) {
+                strcmp(cmd, "script") == 0 || strcmp(cmd, "model") == 0 ||
+                strcmp(cmd, "compare") == 0)) {
         int i;
         for (i = 2; i < argc; i++)
             if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
@@ -273,6 +284,8 @@ int main(int argc, char **argv)
     }
     if (cmd && strcmp(cmd, "sweep") == 0)
         return sweep_main(argc - 1, argv + 1);
+    if (cmd && strcmp(cmd, "compare") == 0)
+        return cmp_main(argc - 1, argv + 1);
     if (cmd && cmd[0] == '-')
         return cli_usage_error("unknown option '%s'", cmd);
     if (argc > 2)

@@ -100,18 +100,6 @@ static double sample(const double *a, const eva_result *r, int k, int i)
     return v == 0.0 ? 0.0 : v;
 }
 
-/* Status word of one joint. */
-static const char *joint_status(const eva_joint_summary *js)
-{
-    if (js->angle_exceeded && js->torque_exceeded)
-        return "ANGLE+TORQUE";
-    if (js->angle_exceeded)
-        return "ANGLE";
-    if (js->torque_exceeded)
-        return "TORQUE";
-    return "ok";
-}
-
 static int count_exceeded(const eva_report_in *in)
 {
     int i, c = 0;
@@ -185,7 +173,7 @@ void report_table(const eva_report_in *in, FILE *out)
         limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
         if ((int)strlen(buf) > tlw)
             tlw = (int)strlen(buf);
-        l = (int)strlen(joint_status(&sm->joint[i]));
+        l = (int)strlen(sum_joint_status(&sm->joint[i]));
         if (l > sw)
             sw = l;
     }
@@ -252,7 +240,7 @@ void report_table(const eva_report_in *in, FILE *out)
         limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
         fprintf(out, "%*s%-*s", gap, "", alw, buf);
         limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
-        fprintf(out, "%*s%-*s%*s%s\n", gap, "", tlw, buf, gap, "", joint_status(js));
+        fprintf(out, "%*s%-*s%*s%s\n", gap, "", tlw, buf, gap, "", sum_joint_status(js));
     }
     put_rule(out, width);
 
@@ -352,7 +340,7 @@ void report_csv(const eva_report_in *in, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* JSON                                                                    */
 
-static void json_str(FILE *out, const char *s)
+void report_json_string(FILE *out, const char *s)
 {
     const unsigned char *p = (const unsigned char *)s;
     fputc('"', out);
@@ -414,9 +402,9 @@ void report_json(const eva_report_in *in, FILE *out)
     int nq = njoints(in), i;
 
     fputs("{\n  \"scenario\": ", out);
-    json_str(out, scn_title(in));
+    report_json_string(out, scn_title(in));
     fputs(",\n  \"status\": ", out);
-    json_str(out, sum_status(sm));
+    report_json_string(out, sum_status(sm));
     fputs(",\n  \"duration_s\": ", out);
     json_num(out, r->duration);
     fprintf(out, ",\n  \"samples\": %d", sm->samples);
@@ -436,11 +424,11 @@ void report_json(const eva_report_in *in, FILE *out)
         int first = 1;
         fputs(i ? ",\n    {" : "\n    {", out);
         fputs("\"name\": ", out);
-        json_str(out, jname(in, i));
+        report_json_string(out, jname(in, i));
         fputs(", \"mode\": ", out);
-        json_str(out, jmode(in, i));
+        report_json_string(out, jmode(in, i));
         fputs(", \"status\": ", out);
-        json_str(out, joint_status(js));
+        report_json_string(out, sum_joint_status(js));
         fputs(",\n     ", out);
         json_range(out, "angle", &js->angle);
         fputs(", ", out);
@@ -480,11 +468,11 @@ void report_json(const eva_report_in *in, FILE *out)
         json_num(out, r->fail_t);
         fputs(", \"joint\": ", out);
         if (r->fail_joint >= 0 && r->fail_joint < nq)
-            json_str(out, jname(in, r->fail_joint));
+            report_json_string(out, jname(in, r->fail_joint));
         else
             fputs("null", out);
         fputs(", \"reason\": ", out);
-        json_str(out, r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        report_json_string(out, r->fail_reason[0] ? r->fail_reason : "simulation failed");
         fputc('}', out);
     } else {
         fputs("null", out);

@@ -44,6 +44,9 @@ void report_sto(const eva_report_in *in, FILE *out);
  * failing). */
 int report_html(const eva_report_in *in, FILE *out, eva_diag *d);
 
+/* s as a JSON string, quotes included. */
+void report_json_string(FILE *out, const char *s);
+
 /* Write one kind of report to path atomically. Returns 0 or -1 with diag. */
 int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,
                       eva_diag *d);

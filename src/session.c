@@ -401,7 +401,7 @@ int ses_save(eva_session *s, const char *path, eva_diag *d)
     return 0;
 }
 
-static eva_report_in report_in(const eva_session *s)
+eva_report_in ses_report_in(const eva_session *s)
 {
     eva_report_in in;
     in.model = &s->res_model;
@@ -419,7 +419,7 @@ int ses_export(eva_session *s, eva_report_kind kind, const char *path, eva_diag 
     if (rc < 0)
         return -1;
     fd = *d;
-    in = report_in(s);
+    in = ses_report_in(s);
     if (report_write_file(&in, kind, path, d) != 0)
         return -1;
     if (rc > 0)
@@ -434,7 +434,7 @@ int ses_export_stream(eva_session *s, eva_report_kind kind, const char *target, 
     int rc = ses_ensure_run(s, d);
     if (rc < 0)
         return -1;
-    in = report_in(s);
+    in = ses_report_in(s);
     switch (kind) {
     case EVA_REPORT_TABLE: report_table(&in, out); break;
     case EVA_REPORT_CSV: report_csv(&in, out); break;

@@ -129,6 +129,9 @@ void ses_recovery_path(const char *path, char *buf, size_t n);
  * the session keeps its own path. Returns 0 or -1 with diag. */
 int ses_save(eva_session *s, const char *path, eva_diag *d);
 
+/* What the reports read of the result shown (res, sum, res_scn, res_model). */
+eva_report_in ses_report_in(const eva_session *s);
+
 /* Export the current scenario's result (running first if needed) with
  * report_write_file; "-" writes to stdout. Returns 0 (or 1 when the run
  * failed numerically and the partial result was written) or -1 with diag. */

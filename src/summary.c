@@ -105,6 +105,17 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
     }
 }
 
+const char *sum_joint_status(const eva_joint_summary *js)
+{
+    if (js->angle_exceeded && js->torque_exceeded)
+        return "ANGLE+TORQUE";
+    if (js->angle_exceeded)
+        return "ANGLE";
+    if (js->torque_exceeded)
+        return "TORQUE";
+    return "ok";
+}
+
 const char *sum_status(const eva_summary *sm)
 {
     if (sm->failed)

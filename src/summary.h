@@ -34,6 +34,9 @@ typedef struct {
 /* Summarise a result against the scenario's limits. */
 void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out);
 
+/* Status word of one joint: "ok", "ANGLE", "TORQUE" or "ANGLE+TORQUE". */
+const char *sum_joint_status(const eva_joint_summary *js);
+
 /* Status word for a whole run: "ok", "exceeded" or "failed". */
 const char *sum_status(const eva_summary *sm);
 

@@ -11,7 +11,7 @@ for o in $opts; do
     esc=$(printf '%s' "$o" | sed 's/-/\\\\-/g')
     if grep -q -- "$esc" "$man"; then echo "ok   man: $o"; else echo "FAIL man lacks $o"; fails=$((fails + 1)); fi
 done
-for c in run script model sweep; do
+for c in run script model sweep compare; do
     if grep -q "^\.B evadyn $c" "$man" || grep -q "^\.BI \"$c " "$man"; then echo "ok   man: command $c"
     else echo "FAIL man lacks command $c"; fails=$((fails + 1)); fi
     if "$EVADYN" --help | grep -q "evadyn $c"; then echo "ok   --help: command $c"
