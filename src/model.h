@@ -34,8 +34,24 @@ typedef struct {
     uint64_t submask;        /* bit k set when body k is this body or outboard of it */
 } eva_body;
 
+typedef enum {
+    EVA_SEX_MALE = 0,    /* de Leva (1996) male table */
+    EVA_SEX_FEMALE = 1   /* de Leva (1996) female table */
+} eva_sex;
+
+/* The crew member a model was built for (SPEC §10; crew.h builds it). */
+typedef struct {
+    int known;               /* 1: built from [crew] (the values below); 0: read
+                              * from a .sd file, which does not say (crew_default()
+                              * gives the crew the shipped astronaut.sd was built for) */
+    double stature;          /* m */
+    double mass;             /* kg, the body without payload or suit */
+    eva_sex sex;             /* segment table used */
+} eva_crew;
+
 typedef struct {
     char path[EVA_PATH_MAX]; /* file it was read from, "" if built in code */
+    eva_crew crew;           /* who the bodies are (known = 0 for a .sd file) */
     double gravity[2];       /* m/s^2, x and y; zero by default */
     int nbody;               /* bodies, <= EVA_MAX_BODIES */
     eva_body body[EVA_MAX_BODIES];
