@@ -1,6 +1,6 @@
-/* explorer.c — the explorer's entry point and main loop: load, run, draw,
- * read a key (or a timer tick while playing), dispatch it through the key
- * table, re-run after every edit, and restore the terminal on the way out. */
+/* explorer.c — the explorer's entry point and state: load, run, hand the
+ * main view to the event loop (explorer_view.c), re-run after every edit,
+ * messages, and restore the terminal on every way out. */
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
@@ -23,13 +23,12 @@ void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(st->msg, sizeof st->msg, fmt, ap);
+    vsnprintf(st->msg.text, sizeof st->msg.text, fmt, ap);
     va_end(ap);
-    st->msg_role = role;
+    st->msg.role = role;
 }
 
-/* Keep the cursor time inside the result and the joint inside the scenario. */
-static void clamp_view(xp_state *st)
+void xp_clamp_view(xp_state *st)
 {
     const eva_result *r = xp_result(st);
     int nj = st->ses->scn.njoint;
@@ -47,20 +46,34 @@ static void clamp_view(xp_state *st)
 
 void xp_redraw(xp_state *st, int flags)
 {
-    if (st->lay.nq != st->ses->scn.njoint || st->lay.lines != LINES || st->lay.cols != COLS)
-        flags |= XD_LAYOUT;
-    if (flags & XD_LAYOUT) {
-        xd_layout(st);
-        erase();
-        flags |= XD_ALL;
-    }
-    if (st->lay.too_small) {
-        xd_draw_too_small(st);
-        refresh();
-        return;
-    }
-    xd_draw(st, flags);
+    xm_view.draw(st, flags);
     refresh();
+}
+
+const eva_result *xp_result(const xp_state *st)
+{
+    return st->ses->have_result ? &st->ses->res : NULL;
+}
+
+int xp_cursor_sample(const xp_state *st)
+{
+    const eva_result *r = xp_result(st);
+    int lo = 0, hi;
+    if (!r || r->n <= 0)
+        return -1;
+    hi = r->n - 1;
+    if (st->cursor_t <= r->t[0])
+        return 0;
+    if (st->cursor_t >= r->t[hi])
+        return hi;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (r->t[mid] <= st->cursor_t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return st->cursor_t - r->t[lo] <= r->t[hi] - st->cursor_t ? lo : hi;
 }
 
 /* Asked every 50 ms of a run: a key press or a signal stops it. The key
@@ -95,7 +108,7 @@ int xp_rerun(xp_state *st)
         xp_msg(st, XR_WARN, "run stopped by a key at t = %.3g s (the samples so far are shown); "
                             ":run runs it to the end",
                st->ses->res.n > 0 ? st->ses->res.t[st->ses->res.n - 1] : 0.0);
-    clamp_view(st);
+    xp_clamp_view(st);
     return XD_ALL;
 }
 
@@ -110,12 +123,12 @@ int xp_after_session_change(xp_state *st)
         st->save_confirmed = 0;
         st->joint = 0;
         st->cursor_t = 0;
-        st->playing = 0;
+        st->play.playing = 0;
         flags |= XD_LAYOUT; /* the joint count may differ */
     }
     if (s->loaded && (s->run_state == SES_RUN_NONE || s->run_gen != s->gen))
         flags |= xp_rerun(st);
-    clamp_view(st);
+    xp_clamp_view(st);
     return flags;
 }
 
@@ -158,7 +171,7 @@ int xp_run_command(xp_state *st, const char *line)
     if (!word[0])
         return 0;
     if (strcmp(word, "q") == 0 || strcmp(word, "quit") == 0) {
-        return xk_dispatch(st, 'q');
+        return xv_dispatch(st, &xm_view, 'q');
     }
     if (strcmp(word, "q!") == 0)
         return XD_QUIT;
@@ -179,7 +192,7 @@ int xp_run_command(xp_state *st, const char *line)
         if (out && outlen > 0 && multi) {
             char title[300];
             snprintf(title, sizeof title, ":%s", line);
-            xk_pager(st, title, out, 0);
+            xpg_pager(st, title, out, 0);
             flags |= XD_LAYOUT;
             xp_msg(st, XR_NORMAL, "done: %s", line);
         } else if (out && outlen > 0) {
@@ -197,68 +210,9 @@ int xp_run_command(xp_state *st, const char *line)
     return flags;
 }
 
-static int handle_mouse(xp_state *st)
-{
-    MEVENT ev;
-    int row;
-    double t;
-    if (getmouse(&ev) != OK || st->lay.too_small)
-        return 0;
-    if (ev.bstate & BUTTON4_PRESSED)
-        return xk_dispatch(st, XK(KEY_UP));
-#ifdef BUTTON5_PRESSED
-    if (ev.bstate & BUTTON5_PRESSED)
-        return xk_dispatch(st, XK(KEY_DOWN));
-#endif
-    if (!(ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)))
-        return 0;
-    if (ev.x < st->lay.params.x + st->lay.params.w && ev.y >= st->lay.params.y &&
-        ev.y < st->lay.params.y + st->lay.params.h) {
-        st->focus = XP_PANE_PARAMS;
-        row = xd_param_row_at(st, ev.y);
-        if (row >= 0 && xpp_selectable(row))
-            st->param_row = row;
-        return XD_ALL;
-    }
-    if (ev.y >= st->lay.table.y && ev.y < st->lay.table.y + st->lay.table.h &&
-        ev.x >= st->lay.table.x) {
-        st->focus = XP_PANE_TABLE;
-        row = xd_table_joint_at(st, ev.y);
-        if (row >= 0)
-            st->joint = row;
-        return XD_ALL;
-    }
-    if (ev.y >= st->lay.trace.y && ev.y < st->lay.trace.y + st->lay.trace.h &&
-        ev.x >= st->lay.trace.x && ev.x < st->lay.trace.x + st->lay.trace.w) {
-        st->focus = XP_PANE_TRACE;
-        if (xd_trace_time_at(st, ev.x, &t) == 0)
-            st->cursor_t = t;
-        clamp_view(st);
-        return XD_ALL;
-    }
-    return 0;
-}
-
-/* One animation step: advance the cursor by the real time elapsed. */
-static int tick(xp_state *st)
-{
-    const eva_result *r = xp_result(st);
-    double now = ses_now_ms(), t1;
-    if (!st->playing || !r || r->n <= 1) {
-        st->playing = 0;
-        return 0;
-    }
-    t1 = r->t[r->n - 1];
-    st->cursor_t += (now - st->last_tick) / 1000.0 * st->speed;
-    st->last_tick = now;
-    if (st->cursor_t > t1)
-        st->cursor_t = 0; /* loop */
-    return XD_TRACE | XD_FIGURE;
-}
-
 /* Ended by a signal: keep unsaved edits in the recovery file (no lost work),
  * restore the terminal, say where they went, and die by the same signal. */
-static void die_by_signal(xp_state *st, int sig)
+_Noreturn void xp_die_by_signal(xp_state *st, int sig)
 {
     char rec[EVA_PATH_MAX + 16];
     int kept = 0;
@@ -273,6 +227,23 @@ static void die_by_signal(xp_state *st, int sig)
     signal(sig, SIG_DFL);
     raise(sig);
     _exit(128 + sig);
+}
+
+/* <scenario basename without .eva>.EXT in the current directory */
+void xp_export_name(const xp_state *st, const char *ext, char *buf, size_t n)
+{
+    char tmp[EVA_PATH_MAX];
+    const char *base;
+    char *dot;
+    snprintf(tmp, sizeof tmp, "%s", st->ses->path);
+    base = strrchr(tmp, '/');
+    base = base ? base + 1 : tmp;
+    snprintf(buf, n, "%s", base[0] ? base : "evadyn");
+    dot = strrchr(buf, '.');
+    if (dot && dot != buf)
+        *dot = '\0';
+    if (strlen(buf) + strlen(ext) + 1 < n)
+        strcat(buf, ext);
 }
 
 /* A recovery file left by a session that was killed: say how to restore it. */
@@ -291,60 +262,7 @@ static void note_recovery(xp_state *st)
            rec, rec, st->ses->path);
 }
 
-static int main_loop(xp_state *st)
-{
-    int flags = XD_ALL | XD_LAYOUT;
-    for (;;) {
-        int key, sig;
-        if (flags & XD_QUIT)
-            return 0;
-        if (flags)
-            xp_redraw(st, flags);
-        flags = 0;
-        timeout(st->playing ? 40 : 500);
-        if (xt_getkey(&key) != 0)
-            key = 0;
-        sig = xt_signal_pending();
-        if (sig)
-            die_by_signal(st, sig);
-        if (key == 0) {
-            flags = tick(st);
-            continue;
-        }
-        if (key == XK(KEY_RESIZE)) {
-            flags = XD_ALL | XD_LAYOUT;
-            continue;
-        }
-        if (st->lay.too_small) {
-            if (key == 'q')
-                flags = xk_dispatch(st, 'q');
-            else if (key == XK_CTRL('l'))
-                flags = XD_LAYOUT;
-            continue;
-        }
-        st->msg[0] = '\0';
-        if (key == XK(KEY_MOUSE)) {
-            flags = handle_mouse(st) | XD_STATUS;
-        } else {
-            flags = xk_dispatch(st, key);
-            if (flags < 0) {
-                if (key < 0x110000 && key >= 32)
-                    xp_msg(st, XR_DIM, "no action on that key (? shows the keys)");
-                flags = XD_STATUS;
-            }
-        }
-        sig = xt_signal_pending();
-        if (sig)
-            die_by_signal(st, sig);
-        if (st->playing)
-            flags |= tick(st);
-        flags |= XD_STATUS | XD_HEADER;
-    }
-}
-
-/* The explorer's state on a loaded scenario with its first run done (both
- * entry points start so); NULL with a message on stderr. */
-static xp_state *state_new(const char *scenario_path, int utf8)
+xp_state *xp_state_new(const char *scenario_path, int utf8)
 {
     xp_state *st = calloc(1, sizeof *st);
     eva_diag d;
@@ -360,17 +278,17 @@ static xp_state *state_new(const char *scenario_path, int utf8)
         return NULL;
     }
     st->utf8 = utf8;
-    st->speed = 1.0;
-    st->param_row = 1;
+    st->play.speed = 1.0;
+    st->par.row = 1;
     st->seen_load = st->ses->load_gen;
     ses_run(st->ses, &d); /* outcome and error live in the session */
     return st;
 }
 
-static void state_free(xp_state *st)
+void xp_state_free(xp_state *st)
 {
-    xd_canvas_free(&st->trace_cv);
-    xd_canvas_free(&st->fig_cv);
+    xc_free(&st->trace.cv);
+    xc_free(&st->fig.cv);
     xs_free(st);
     ses_free(st->ses);
     free(st);
@@ -381,7 +299,6 @@ int explorer_main(const char *scenario_path, const char *argv0)
     xp_state *st;
     char path[EVA_PATH_MAX];
     const char *cs;
-    int rc;
 
     if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
         fprintf(stderr, "evadyn: the explorer needs a terminal; use 'evadyn run' for headless "
@@ -399,7 +316,7 @@ int explorer_main(const char *scenario_path, const char *argv0)
         scenario_path = path;
     }
     cs = nl_langinfo(CODESET);
-    st = state_new(scenario_path, cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0));
+    st = xp_state_new(scenario_path, cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0));
     if (!st)
         return EVA_EXIT_INPUT;
     snprintf(st->argv0, sizeof st->argv0, "%s", argv0 ? argv0 : "evadyn");
@@ -416,15 +333,15 @@ int explorer_main(const char *scenario_path, const char *argv0)
     note_recovery(st);
     xt_install_signals();
     if (xt_init(st) != 0) {
-        state_free(st);
+        xp_state_free(st);
         return EVA_EXIT_INPUT;
     }
     /* From now on a key press stops a run that takes long. */
     ses_set_stop(st->ses, stop_run, st);
-    rc = main_loop(st);
+    xv_run(st, &xm_view); /* until q (signals end the process on their own path) */
     xt_restore();
-    state_free(st);
-    return rc;
+    xp_state_free(st);
+    return 0;
 }
 
 int explorer_bench_redraw(const char *scenario_path, const char *type, int lines, int cols,
@@ -435,7 +352,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
     int i, rc = 0;
 
     /* Stage 1: a session and a result, as explorer_main has them. */
-    st = state_new(scenario_path, 1);
+    st = xp_state_new(scenario_path, 1);
     if (!st)
         return -1;
 
@@ -447,7 +364,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
             fclose(out);
         if (in)
             fclose(in);
-        state_free(st);
+        xp_state_free(st);
         return -1;
     }
     resizeterm(lines, cols);
@@ -468,6 +385,6 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
     xt_restore();
     fclose(out);
     fclose(in);
-    state_free(st);
+    xp_state_free(st);
     return rc;
 }

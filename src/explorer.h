@@ -1,13 +1,23 @@
 /* explorer.h — the interactive ncurses explorer (SPEC §6).
  *
  * Public: explorer_main(). The section under EVA_EXPLORER_INTERNAL is shared
- * by the explorer's own modules only (explorer*.c, htop style):
- *   explorer.c         entry point, main loop, edits and re-runs, messages
- *   explorer_term.c    terminal set-up/restore, signals, colour roles, text output
- *   explorer_draw.c    layout, panes (parameters, limit table, trace, figure)
- *   explorer_keys.c    the key table, its handlers, line editor, prompts, pager
- *   explorer_params.c  the editable parameter rows
- *   explorer_sweep.c   the sweep view: map of the feasible region over marked keys
+ * by the explorer's own modules only (explorer*.c; htop's ScreenManager /
+ * Panel / LineEditor / InfoScreen are the model):
+ *   explorer.c          entry point, state, edits and re-runs, messages, signals
+ *   explorer_view.c     the one event loop, the view stack, key-table dispatch,
+ *                       footers and the help text generated from the tables
+ *   explorer_mainview.c the main view: its key table and handlers, mouse, playback
+ *   explorer_layout.c   pane rectangles for a terminal size (no curses)
+ *   explorer_draw.c     header, status line, parameter pane, limit table
+ *   explorer_canvas.c   dot canvas (braille or ASCII) and its blit
+ *   explorer_trace.c    the trace pane (one joint, one quantity over time)
+ *   explorer_figure.c   the stick figure pane
+ *   explorer_edit.c     the line editor and y/n questions (overlay views)
+ *   explorer_pager.c    the pager and the help screen (full-screen views)
+ *   explorer_params.c   the editable parameter rows, nudges and step series
+ *   explorer_sweep.c    the sweep view: map of the feasible region over marked keys
+ *   explorer_term.c     terminal set-up/restore, colour roles, text output
+ * HACKING.md ("Adding an explorer view / key") says how to extend it.
  */
 #ifndef EVA_EXPLORER_H
 #define EVA_EXPLORER_H
@@ -31,11 +41,16 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
 
 #include <stddef.h>
 #include <stdio.h>
+#include <wchar.h>
 #include "session.h"
 #include "sweep.h"
 
 #define XP_MIN_COLS 80
 #define XP_MIN_LINES 24
+#define XP_PARAM_W 28     /* columns, parameter pane width */
+#define XP_LABEL_W 7      /* columns, trace y-axis labels */
+#define XP_MAX_VIEWS 8    /* depth of the view stack */
+#define XP_HIST 16        /* ':' command lines remembered */
 
 /* A key code from get_wch: characters as themselves, function keys
  * (KEY_UP, ...) offset beyond Unicode so the two never collide. */
@@ -51,7 +66,7 @@ typedef enum {
     XR_NROLES
 } xp_role;
 
-/* Redraw flags a handler returns. */
+/* Redraw flags a handler returns (and a view's draw function receives). */
 enum {
     XD_HEADER = 1 << 0,
     XD_PARAMS = 1 << 1,
@@ -61,10 +76,11 @@ enum {
     XD_STATUS = 1 << 5,
     XD_ALL = (1 << 6) - 1,
     XD_LAYOUT = 1 << 6,   /* recompute the layout and clear the screen */
-    XD_QUIT = 1 << 7      /* leave the main loop */
+    XD_QUIT = 1 << 7,     /* leave the explorer (unwinds every view) */
+    XD_CLOSE = 1 << 8     /* leave the current view; its caller gets the other flags */
 };
 
-/* Focusable panes, in Tab order. */
+/* Focusable panes of the main view, in Tab order. */
 enum { XP_PANE_PARAMS, XP_PANE_TABLE, XP_PANE_TRACE, XP_NPANES };
 
 /* Trace quantities, in `t` order. */
@@ -75,10 +91,10 @@ typedef struct {
 } xp_rect;
 
 typedef struct {
-    int lines, cols;                 /* terminal size it was computed for */
+    int lines, cols;                 /* cells, terminal size it was computed for */
     int nq;                          /* joints it was computed for */
     int too_small;                   /* below XP_MIN_COLS x XP_MIN_LINES */
-    xp_rect header, params, table, trace, figure, status;
+    xp_rect header, params, table, trace, figure, status; /* cells */
 } xp_layout;
 
 /* A dot canvas: braille cells (2x4 dots) when UTF-8, else one dot a cell. */
@@ -91,43 +107,172 @@ typedef struct {
     unsigned char *role;             /* [cw*ch] xp_role of the cell (highest wins) */
 } xp_canvas;
 
+typedef struct xp_state xp_state;
+
+/* ---- views and key tables (explorer_view.c) ---- */
+
+/* A key handler: returns XD_* flags (XD_CLOSE leaves the view). */
+typedef int (*xp_handler)(xp_state *st, int key);
+
+enum {
+    XKF_ANYSIZE = 1 << 0,            /* works while the terminal is too small */
+    XKF_KEEPMSG = 1 << 1             /* does not clear the transient message */
+};
+
+/* One row of a view's key table: the keys, what help and the footer say,
+ * and the handler. A row with keys but no name continues the row above in
+ * the help (1-9); a row with a name but no keys is a help-only note. */
 typedef struct {
+    int keys[4];                     /* key codes, 0-terminated */
+    const char *name;                /* as shown in help, e.g. "Left h" */
+    const char *help;                /* one line */
+    const char *foot;                /* footer label ("r ranges"), NULL: not in the footer */
+    xp_handler fn;                   /* returns XD_* flags */
+    int flags;                       /* XKF_* */
+} xp_key;
+
+/* A view (htop's Panel / InfoScreen): a draw function and a key table,
+ * run by the one event loop xv_run(). Per-view state lives in xp_state. */
+typedef struct {
+    const char *title;               /* heading of its section in `?` */
+    const xp_key *keys;              /* key table */
+    int nkeys;                       /* its rows */
+    void (*draw)(xp_state *st, int flags); /* draw (no refresh); flags XD_* */
+    int (*tick)(xp_state *st);       /* after a timeout and every key: flags; NULL none */
+    int timeout_ms;                  /* ms a key is waited for (0: 250), -1: tick's choice */
+    int (*timeout_fn)(const xp_state *st); /* ms, when timeout_ms is -1 */
+    xp_handler unbound;              /* a key not in the table; NULL: ignored */
+    int after_key;                   /* XD_* flags added after every key */
+    int overlay;                     /* drawn over the view beneath (editor, question) */
+    int sized;                       /* too small a terminal: only XKF_ANYSIZE keys */
+    int clears_msg;                  /* a key press clears the transient message */
+} xp_view;
+
+/* Views listed in the help, in order (the main view first). */
+extern const xp_view *const xv_help_views[];
+extern const int xv_nhelp_views;
+
+/* Push v, run the event loop until a handler returns XD_CLOSE or XD_QUIT,
+ * pop it. Returns the flags of that handler without XD_CLOSE. */
+int xv_run(xp_state *st, const xp_view *v);
+/* The table row that binds key in v, NULL if none. */
+const xp_key *xv_lookup(const xp_view *v, int key);
+/* Run key through v's table (or its unbound handler); flags, -1 when unbound. */
+int xv_dispatch(xp_state *st, const xp_view *v, int key);
+/* The footer generated from the table's foot labels, " a b  c d". */
+void xv_footer(const xp_view *v, char *buf, size_t n);
+/* The `?` text: every help view's keys, then the ':' commands. */
+void xv_help_text(char *buf, size_t n);
+/* Redraw the view stack from the top view's point of view (overlays draw
+ * the view beneath first); no refresh. */
+void xv_draw(xp_state *st, int flags);
+
+/* ---- per-pane and per-view state ---- */
+
+typedef struct {
+    char text[600];                  /* transient status message */
+    xp_role role;                    /* its role */
+} xp_message;
+
+typedef struct {
+    int row;                         /* selected parameter row */
+    int top;                         /* first parameter row shown (scrolling) */
+} xp_params_pane;
+
+typedef struct {
+    int qty;                         /* XQ_* shown */
+    xp_canvas cv;                    /* canvas, sized by the layout */
+} xp_trace_pane;
+
+typedef struct {
+    xp_canvas cv;                    /* canvas, sized by the layout */
+    unsigned long serial;            /* result serial the bounds belong to */
+    double lo[2], hi[2];             /* m, scene bounds over the whole run */
+} xp_figure_pane;
+
+typedef struct {
+    int playing;                     /* animation running */
+    double speed;                    /* playback speed, x real time */
+    double last_tick;                /* ms, last animation step */
+} xp_playback;
+
+typedef struct {
+    char line[XP_HIST][256];         /* ':' command history, newest last */
+    int n;                           /* entries used */
+} xp_history;
+
+typedef struct {
+    char key[SWEEP_MAX_AXES][160];   /* marked keys, full; [0] varies across */
+    double big[SWEEP_MAX_AXES];      /* their large nudge (key units): default ranges */
+    int n;                           /* keys marked, 0..2 */
+    sweep_spec spec;                 /* axes (and run settings) of the map */
+    sweep_result res;                /* the last map, when have */
+    int have;                        /* res holds a map for spec */
+    int stopped;                     /* the last map was stopped by a key */
+    unsigned long gen;               /* session gen the map was computed at */
+    int x, y;                        /* cursor cell: key1 index, key2 index */
+} xp_sweep_view;
+
+typedef struct {
+    const char *title;               /* header line */
+    const char *orig;                /* the text shown (caller's) */
+    char *owned;                     /* orig word-wrapped (prose), malloc'd */
+    const char *text;                /* owned or orig */
+    int prose;                       /* word-wrap, '#' lines as headings */
+    int wrapped_for;                 /* columns text was wrapped for, -1 none */
+    int nlines, widest;              /* lines; columns of the widest */
+    int top, left;                   /* first line and column shown */
+} xp_pager_view;
+
+/* Where the editor sits (recomputed after a resize). */
+typedef void (*xp_where_fn)(const xp_state *st, int *y, int *x, int *w, void *arg);
+
+typedef struct {
+    const char *prompt;              /* shown before the text */
+    char *buf;                       /* caller's buffer: initial text and result */
+    size_t n;                        /* its size, bytes */
+    xp_where_fn where;               /* position; NULL: the status line */
+    void *where_arg;                 /* its argument */
+    int use_history;                 /* Up/Down recall ':' lines */
+    wchar_t line[256];               /* the text being edited */
+    int len, cur, scroll;            /* characters: length, cursor, first shown */
+    int hist;                        /* history entry shown (== n: the typed line) */
+    char saved[256];                 /* the typed line while browsing history */
+    int accepted;                    /* 1 after Enter */
+} xp_edit_view;
+
+typedef struct {
+    const char *question;            /* shown on the status line */
+    const char *keys;                /* answers accepted */
+    int answer;                      /* key pressed, 0 cancelled */
+} xp_ask_view;
+
+struct xp_state {
     eva_session *ses;                /* the session (owns scenario, model, result) */
     char argv0[EVA_PATH_MAX];        /* for messages */
     xp_layout lay;                   /* current pane rectangles */
     int utf8;                        /* locale is UTF-8: braille and box drawing */
     int colour;                      /* colour roles in use (else monochrome) */
+    const xp_view *view[XP_MAX_VIEWS]; /* view stack, [depth-1] on top */
+    int depth;                       /* views on the stack */
+    /* the selection every pane of the main view follows */
     int focus;                       /* XP_PANE_* */
-    int param_row;                   /* selected parameter row */
-    int param_top;                   /* first parameter row shown (scrolling) */
     int joint;                       /* selected joint (model coordinate) */
-    int qty;                         /* XQ_* shown in the trace */
     double cursor_t;                 /* s, time under the cursor */
-    int playing;                     /* animation running */
-    double speed;                    /* playback speed, x real time */
-    double last_tick;                /* ms, last animation step */
     int save_confirmed;              /* the user agreed to overwrite the opened file */
     unsigned long seen_load;         /* session load_gen the view was set up for */
-    char msg[600];                   /* transient status message */
-    xp_role msg_role;                /* its role */
-    char cmd_hist[16][256];          /* ':' command history, newest last */
-    int ncmd_hist;                   /* entries used */
-    xp_canvas trace_cv, fig_cv;      /* canvases, sized by the layout */
-    unsigned long fig_serial;        /* result serial the figure bounds belong to */
-    double fig_lo[2], fig_hi[2];     /* m, scene bounds over the whole run */
-    int quit;                        /* leave the main loop */
     int run_stopped;                 /* the last run was stopped by a key */
-    /* sweep view (explorer_sweep.c) */
-    char sweep_key[SWEEP_MAX_AXES][160]; /* marked keys, full; [0] varies across */
-    double sweep_big[SWEEP_MAX_AXES];    /* their large nudge (key units): default ranges */
-    int nsweep;                      /* keys marked, 0..2 */
-    sweep_spec sw_spec;              /* axes (and run settings) of the map */
-    sweep_result sw_res;             /* the last map, when sw_have */
-    int sw_have;                     /* sw_res holds a map for sw_spec */
-    int sw_stopped;                  /* the last map was stopped by a key */
-    unsigned long sw_gen;            /* session gen the map was computed at */
-    int sw_x, sw_y;                  /* cursor cell: key1 index, key2 index */
-} xp_state;
+    xp_message msg;                  /* transient status message */
+    xp_params_pane par;              /* parameter pane */
+    xp_trace_pane trace;             /* trace pane */
+    xp_figure_pane fig;              /* figure pane */
+    xp_playback play;                /* animation of the figure and cursor */
+    xp_history cmd;                  /* ':' history */
+    xp_sweep_view sw;                /* sweep view */
+    xp_pager_view pager;             /* pager / help view */
+    xp_edit_view edit;               /* line editor */
+    xp_ask_view ask;                 /* y/n question */
+};
 
 /* ---- explorer.c ---- */
 void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
@@ -136,9 +281,24 @@ int xp_apply_set(xp_state *st, const char *key, const char *value);
 int xp_rerun(xp_state *st);
 int xp_after_session_change(xp_state *st);
 int xp_run_command(xp_state *st, const char *line);
+/* Draw the main view and refresh (benchmarks, callers outside the loop). */
 void xp_redraw(xp_state *st, int flags);
 const eva_result *xp_result(const xp_state *st);
 int xp_cursor_sample(const xp_state *st);
+/* Keep the cursor time inside the result and the joint inside the scenario. */
+void xp_clamp_view(xp_state *st);
+/* Ended by a signal: keep unsaved edits, restore the terminal, die by it. */
+_Noreturn void xp_die_by_signal(xp_state *st, int sig);
+/* A state on a loaded scenario with its first run done, without a terminal
+ * (the explorer's entry points and the unit tests); NULL with a message. */
+xp_state *xp_state_new(const char *scenario_path, int utf8);
+void xp_state_free(xp_state *st);
+/* Export file name in the current directory: the scenario file's name
+ * with its extension replaced by ext (".gp", "-sweep.csv"). */
+void xp_export_name(const xp_state *st, const char *ext, char *buf, size_t n);
+
+/* ---- explorer_mainview.c ---- */
+extern const xp_view xm_view;        /* the main view: panes, keys, playback */
 
 /* ---- explorer_term.c ---- */
 int xt_init(xp_state *st);           /* 0, or -1 (message printed) */
@@ -164,18 +324,43 @@ int xt_getkey(int *key);
 /* Push a key read by xt_getkey back, to be read again next. */
 void xt_ungetkey(int key);
 
+/* ---- explorer_layout.c ---- */
+/* Pane rectangles for a lines x cols terminal and nq joints (pure). */
+void xl_compute(int lines, int cols, int nq, xp_layout *L);
+/* The layout for the current terminal, canvases sized to it. */
+void xl_layout(xp_state *st);
+
 /* ---- explorer_draw.c ---- */
-void xd_layout(xp_state *st);
+/* The main view's panes named in flags (XD_*), no refresh. */
 void xd_draw(xp_state *st, int flags);
 void xd_draw_too_small(const xp_state *st);
-void xd_canvas_free(xp_canvas *c);
-/* Sample index and time for a click at screen column x of the trace. */
-int xd_trace_time_at(const xp_state *st, int x, double *t);
+void xd_clear_rect(const xp_rect *r);
+/* A pane's title bar: left text, right text (dropped when it does not fit). */
+void xd_title_bar(const xp_rect *r, int focused, const char *left, const char *right);
 /* Rows of the parameter pane's list at screen row y, -1 if none. */
 int xd_param_row_at(const xp_state *st, int y);
 int xd_table_joint_at(const xp_state *st, int y);
 /* Screen position of the value cell of a parameter row (for inline edits). */
 int xd_param_value_pos(const xp_state *st, int row, int *y, int *x, int *w);
+
+/* ---- explorer_canvas.c ---- */
+/* Size a canvas to cw x ch cells (braille dots when utf8); keeps its memory. */
+void xc_size(xp_canvas *c, int cw, int ch, int utf8);
+void xc_free(xp_canvas *c);
+void xc_clear(xp_canvas *c);
+/* A dot at (x, y) in dots; the cell keeps the highest-priority role. */
+void xc_dot(xp_canvas *c, int x, int y, int role);
+void xc_line(xp_canvas *c, int x0, int y0, int x1, int y1, int role);
+/* Put the canvas on the screen at (y, x), runs of one role at a time. */
+void xc_blit(const xp_canvas *c, int y, int x);
+
+/* ---- explorer_trace.c ---- */
+void xtr_draw(xp_state *st);
+/* Time for a click at screen column x of the trace; 0, or -1 off the plot. */
+int xtr_time_at(const xp_state *st, int x, double *t);
+
+/* ---- explorer_figure.c ---- */
+void xf_draw(xp_state *st);
 
 /* ---- explorer_params.c ---- */
 enum { XPK_NUM, XPK_DIR, XPK_MODE, XPK_JOINT, XPK_LIMIT, XPK_STEP, XPK_HEADING };
@@ -185,7 +370,7 @@ typedef struct {
     int kind;                        /* XPK_* */
     int per_joint;                   /* key belongs to the selected joint */
     int side;                        /* limits: 0 min, 1 max */
-    double small, large;             /* nudge steps (+/- and >/<) */
+    double small, large;             /* key units, nudge steps (+/- and >/<) */
     const char *unit;                /* shown after the value */
 } xp_param;
 int xpp_count(void);
@@ -200,44 +385,38 @@ void xpp_edit_text(const xp_state *st, int i, char *buf, size_t n);
 /* Apply an edited value / a nudge (dir +-1, big 0/1). Return redraw flags. */
 int xpp_apply_text(xp_state *st, int i, const char *text);
 int xpp_nudge(xp_state *st, int i, int dir, int big);
+/* The output step `places` steps along the 1-2-5 series from cur (dir +-1):
+ * an exact member moves that many places, a value between two moves to the
+ * neighbour in that direction first. 0, or -1 off the series' ends. */
+int xpp_step_series(double cur, int dir, int places, double *next);
 /* First row of the joint block. */
 int xpp_joint_row(void);
 
 /* ---- explorer_sweep.c ---- */
+extern const xp_view xs_view;        /* the sweep map */
 /* 1 or 2 when key is the first or second marked sweep key, else 0. */
 int xs_marked(const xp_state *st, const char *key);
 /* Mark / unmark the selected parameter as a sweep key; redraw flags. */
 int xs_toggle(xp_state *st);
-/* The sweep view (modal): run the map when out of date, show it; redraw flags. */
-int xs_view(xp_state *st);
+/* Open the sweep view: run the map when out of date, show it; redraw flags. */
+int xs_open(xp_state *st);
 void xs_free(xp_state *st);
 
-/* ---- explorer_keys.c ---- */
-typedef int (*xp_handler)(xp_state *st, int key);
-typedef struct {
-    int keys[4];                     /* key codes, 0-terminated */
-    const char *name;                /* as shown in help, e.g. "← h" */
-    const char *help;                /* one line */
-    xp_handler fn;                   /* returns XD_* flags */
-} xp_key;
-extern const xp_key xp_keys[];
-extern const int xp_nkeys;
-int xk_dispatch(xp_state *st, int key);
-/* Line editor at (y,x,w) with a prompt; buf holds the initial text and
- * receives the result. Returns 1 accepted, 0 cancelled. `where` (may be
- * NULL) recomputes the position after a resize. */
-int xk_edit_line(xp_state *st, const char *prompt, char *buf, size_t n,
-                 void (*where)(const xp_state *, int *y, int *x, int *w, void *), void *arg,
-                 int use_history);
+/* ---- explorer_edit.c ---- */
+/* Line editor at where(...) (NULL: the status line) with a prompt; buf holds
+ * the initial text and receives the result. Returns 1 accepted, 0 cancelled. */
+int xe_edit_line(xp_state *st, const char *prompt, char *buf, size_t n, xp_where_fn where,
+                 void *arg, int use_history);
 /* y/n question on the status line: returns the key pressed among `keys`,
- * 0 when cancelled (Esc) or on a signal. */
-int xk_ask(xp_state *st, const char *question, const char *keys);
-/* Export file name in the current directory: the scenario file's name
- * with its extension replaced by ext (".gp", "-sweep.csv"). */
-void xk_export_name(const xp_state *st, const char *ext, char *buf, size_t n);
+ * 0 when cancelled (Esc). */
+int xe_ask(xp_state *st, const char *question, const char *keys);
+
+/* ---- explorer_pager.c ---- */
 /* Scrollable full-screen text; returns when dismissed. prose: word-wrap
  * and show lines starting with '#' as headings; else scroll sideways. */
-void xk_pager(xp_state *st, const char *title, const char *text, int prose);
+void xpg_pager(xp_state *st, const char *title, const char *text, int prose);
+/* The help screen (`?`): xv_help_text in the pager; flags. */
+int xpg_help(xp_state *st, int key);
 
 #endif /* EVA_EXPLORER_INTERNAL */
 

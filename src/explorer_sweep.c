@@ -24,21 +24,21 @@
 int xs_marked(const xp_state *st, const char *key)
 {
     int i;
-    for (i = 0; i < st->nsweep; i++)
-        if (strcmp(st->sweep_key[i], key) == 0)
+    for (i = 0; i < st->sw.n; i++)
+        if (strcmp(st->sw.key[i], key) == 0)
             return i + 1;
     return 0;
 }
 
 void xs_free(xp_state *st)
 {
-    sweep_result_free(&st->sw_res);
-    st->sw_have = 0;
+    sweep_result_free(&st->sw.res);
+    st->sw.have = 0;
 }
 
 int xs_toggle(xp_state *st)
 {
-    const xp_param *p = xpp_row(st->param_row);
+    const xp_param *p = xpp_row(st->par.row);
     char key[160];
     int k;
     if (!p || p->kind != XPK_NUM) {
@@ -46,33 +46,33 @@ int xs_toggle(xp_state *st)
                             "stiffness, ...)");
         return XD_STATUS;
     }
-    xpp_key(st, st->param_row, key, sizeof key);
+    xpp_key(st, st->par.row, key, sizeof key);
     k = xs_marked(st, key);
     if (k) {
         /* Unmark; a second key moves up to be the first. */
-        if (k == 1 && st->nsweep == 2) {
-            memcpy(st->sweep_key[0], st->sweep_key[1], sizeof st->sweep_key[0]);
-            st->sweep_big[0] = st->sweep_big[1];
+        if (k == 1 && st->sw.n == 2) {
+            memcpy(st->sw.key[0], st->sw.key[1], sizeof st->sw.key[0]);
+            st->sw.big[0] = st->sw.big[1];
         }
-        st->nsweep--;
+        st->sw.n--;
     } else {
-        if (st->nsweep == 2) { /* keep the newer of the two */
-            memcpy(st->sweep_key[0], st->sweep_key[1], sizeof st->sweep_key[0]);
-            st->sweep_big[0] = st->sweep_big[1];
-            st->nsweep = 1;
+        if (st->sw.n == 2) { /* keep the newer of the two */
+            memcpy(st->sw.key[0], st->sw.key[1], sizeof st->sw.key[0]);
+            st->sw.big[0] = st->sw.big[1];
+            st->sw.n = 1;
         }
-        memcpy(st->sweep_key[st->nsweep], key, sizeof st->sweep_key[0]);
-        st->sweep_big[st->nsweep] = p->large;
-        st->nsweep++;
+        memcpy(st->sw.key[st->sw.n], key, sizeof st->sw.key[0]);
+        st->sw.big[st->sw.n] = p->large;
+        st->sw.n++;
     }
-    if (st->nsweep == 0)
+    if (st->sw.n == 0)
         xp_msg(st, XR_NORMAL, "no sweep keys marked");
-    else if (st->nsweep == 1)
+    else if (st->sw.n == 1)
         xp_msg(st, XR_NORMAL, "sweep: %s (mark a second key with v; S opens the map)",
-               st->sweep_key[0]);
+               st->sw.key[0]);
     else
-        xp_msg(st, XR_NORMAL, "sweep: %s across, %s down (S opens the map)", st->sweep_key[0],
-               st->sweep_key[1]);
+        xp_msg(st, XR_NORMAL, "sweep: %s across, %s down (S opens the map)", st->sw.key[0],
+               st->sw.key[1]);
     return XD_PARAMS | XD_STATUS;
 }
 
@@ -101,14 +101,14 @@ static double key_value(const xp_state *st, const char *key)
  * or four large nudges up from zero. */
 static void default_axis(const xp_state *st, int a, int n, sweep_axis *ax)
 {
-    double v = key_value(st, st->sweep_key[a]);
-    snprintf(ax->key, sizeof ax->key, "%s", st->sweep_key[a]);
+    double v = key_value(st, st->sw.key[a]);
+    snprintf(ax->key, sizeof ax->key, "%s", st->sw.key[a]);
     if (v != 0.0) {
         ax->from = v - 0.5 * fabs(v);
         ax->to = v + 0.5 * fabs(v);
     } else {
         ax->from = 0.0;
-        ax->to = 4.0 * st->sweep_big[a];
+        ax->to = 4.0 * st->sw.big[a];
     }
     ax->n = n;
 }
@@ -117,20 +117,20 @@ static void default_axis(const xp_state *st, int a, int n, sweep_axis *ax)
  * marked keys differ from the ones the axes were made for. */
 static void ensure_axes(xp_state *st)
 {
-    sweep_spec *sp = &st->sw_spec;
-    int a, same = sp->nax == st->nsweep;
-    for (a = 0; same && a < st->nsweep; a++)
-        same = strcmp(sp->ax[a].key, st->sweep_key[a]) == 0;
+    sweep_spec *sp = &st->sw.spec;
+    int a, same = sp->nax == st->sw.n;
+    for (a = 0; same && a < st->sw.n; a++)
+        same = strcmp(sp->ax[a].key, st->sw.key[a]) == 0;
     if (same)
         return;
-    sp->nax = st->nsweep;
-    for (a = 0; a < st->nsweep; a++) {
+    sp->nax = st->sw.n;
+    for (a = 0; a < st->sw.n; a++) {
         int cols = (COLS - 16) / 2, rows = LINES - 9;
         int n = a == 0 ? (cols < XS_MAX_COLS ? cols : XS_MAX_COLS)
                        : (rows < XS_MAX_ROWS ? rows : XS_MAX_ROWS);
         default_axis(st, a, n < 3 ? 3 : n, &sp->ax[a]);
     }
-    st->sw_have = 0;
+    st->sw.have = 0;
 }
 
 /* ---- running ------------------------------------------------------------ */
@@ -152,7 +152,7 @@ static int poll_sweep(void *user, long done, long count)
         return 1;
     timeout(0);
     if (xt_getkey(&key) == 0 && key != XK(KEY_RESIZE)) {
-        st->sw_stopped = 1;
+        st->sw.stopped = 1;
         return 1;
     }
     return 0;
@@ -160,7 +160,7 @@ static int poll_sweep(void *user, long done, long count)
 
 static void run_sweep(xp_state *st)
 {
-    sweep_spec *sp = &st->sw_spec;
+    sweep_spec *sp = &st->sw.spec;
     eva_diag d;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     xs_free(st);
@@ -172,15 +172,15 @@ static void run_sweep(xp_state *st)
     sp->progress = 0;
     sp->poll = poll_sweep;
     sp->poll_user = st;
-    st->sw_stopped = 0;
-    if (sweep_run(sp, &st->sw_res, &d) != 0) {
+    st->sw.stopped = 0;
+    if (sweep_run(sp, &st->sw.res, &d) != 0) {
         char b[600];
         eva_diag_format(&d, b, sizeof b);
         xp_msg(st, XR_ERROR, "sweep: %s", b);
         return;
     }
-    st->sw_have = 1;
-    st->sw_gen = st->ses->gen;
+    st->sw.have = 1;
+    st->sw.gen = st->ses->gen;
 }
 
 /* ---- drawing ------------------------------------------------------------ */
@@ -217,9 +217,9 @@ static int on_axis(const sweep_axis *ax, double v)
 
 static void draw_view(xp_state *st, int running)
 {
-    const sweep_spec *sp = &st->sw_spec;
+    const sweep_spec *sp = &st->sw.spec;
     const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
-    const sweep_result *r = &st->sw_res;
+    const sweep_result *r = &st->sw.res;
     int ny = y ? y->n : 1, lw = 6, i1, i2, top = 4, cw = 2, cur_x, cur_y;
     char a[64], b[64], line[1100];
     erase();
@@ -229,9 +229,9 @@ static void draw_view(xp_state *st, int running)
     else
         snprintf(line, sizeof line, " Sweep: %s", x->key);
     xt_put(0, 0, COLS, XR_HEADER, line);
-    if (st->sw_have)
+    if (st->sw.have)
         xt_putf(1, 1, COLS - 2, XR_DIM, "%ld cells, %d jobs, %.2f s%s", r->count, sp->jobs,
-                r->seconds, st->sw_stopped ? ", stopped (? cells not run)" : "");
+                r->seconds, st->sw.stopped ? ", stopped (? cells not run)" : "");
     /* Column labels: the first and last key1 value. */
     for (i2 = 0; y && i2 < ny; i2++) {
         int l;
@@ -261,17 +261,17 @@ static void draw_view(xp_state *st, int running)
             xt_putf(yy, 1, lw, XR_KEY, "%*s", lw, a);
         }
         for (i1 = 0; i1 < x->n && lw + 3 + i1 * cw < COLS - 1; i1++) {
-            const sweep_cell *c = st->sw_have ? sweep_grid_cell(sp, r, i1, i2) : NULL;
+            const sweep_cell *c = st->sw.have ? sweep_grid_cell(sp, r, i1, i2) : NULL;
             char ch[2] = {c ? sweep_status_char(c->status) : ' ', '\0'};
             xp_role role = c ? status_role(c->status) : XR_DIM;
-            if (!running && i1 == st->sw_x && i2 == st->sw_y)
+            if (!running && i1 == st->sw.x && i2 == st->sw.y)
                 role = XR_SELECTED;
             else if (i1 == cur_x && i2 == cur_y)
                 role = XR_CURSOR; /* the scenario as it is */
             xt_put(yy, lw + 3 + i1 * cw, 1, role, ch);
         }
         /* The boundary, as `evadyn sweep` reports it. */
-        if (st->sw_have && lw + 4 + x->n * cw + 12 < COLS) {
+        if (st->sw.have && lw + 4 + x->n * cw + 12 < COLS) {
             best = sweep_row_best(sp, r, i2);
             if (best >= 0)
                 sweep_value_text(x, best, a, sizeof a);
@@ -282,12 +282,12 @@ static void draw_view(xp_state *st, int running)
     xt_putc(LINES - 4, 1, COLS - 2, XR_DIM,
             ". ok  X limit exceeded  F failed  ? invalid or not run   right: largest value "
             "within limits");
-    if (st->sw_have && !running) {
-        const sweep_cell *c = sweep_grid_cell(sp, r, st->sw_x, st->sw_y);
+    if (st->sw.have && !running) {
+        const sweep_cell *c = sweep_grid_cell(sp, r, st->sw.x, st->sw.y);
         char why[400];
-        sweep_value_text(x, st->sw_x, a, sizeof a);
+        sweep_value_text(x, st->sw.x, a, sizeof a);
         if (y)
-            sweep_value_text(y, st->sw_y, b, sizeof b);
+            sweep_value_text(y, st->sw.y, b, sizeof b);
         if (c)
             sweep_cell_text(r, c, why, sizeof why);
         if (y)
@@ -297,11 +297,11 @@ static void draw_view(xp_state *st, int running)
             snprintf(line, sizeof line, " %s = %s: %s", x->key, a, c ? why : "");
         xt_put(LINES - 3, 0, COLS, c ? status_role(c->status) : XR_NORMAL, line);
     }
-    if (st->msg[0])
-        xt_put(LINES - 2, 0, COLS, st->msg_role, st->msg);
+    if (st->msg.text[0])
+        xt_put(LINES - 2, 0, COLS, st->msg.role, st->msg.text);
+    xv_footer(&xs_view, line, sizeof line);
     xt_fill(LINES - 1, 0, COLS, XR_DIM);
-    xt_put(LINES - 1, 0, COLS, XR_DIM,
-           " arrows/hjkl move  Enter use this cell  r ranges  R re-run  g c export  q close");
+    xt_put(LINES - 1, 0, COLS, XR_DIM, line);
 }
 
 /* ---- the view ----------------------------------------------------------- */
@@ -324,8 +324,8 @@ static int edit_ranges(xp_state *st)
     sweep_axis ax[SWEEP_MAX_AXES];
     eva_diag d;
     int n = 0, a;
-    axes_text(&st->sw_spec, buf, sizeof buf);
-    if (!xk_edit_line(st, "sweep ranges (KEY=FROM:TO:N, one or two): ", buf, sizeof buf, NULL,
+    axes_text(&st->sw.spec, buf, sizeof buf);
+    if (!xe_edit_line(st, "sweep ranges (KEY=FROM:TO:N, one or two): ", buf, sizeof buf, NULL,
                       NULL, 0))
         return 0;
     for (tok = strtok_r(buf, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
@@ -349,14 +349,14 @@ static int edit_ranges(xp_state *st)
     }
     if (n == 0)
         return 0;
-    st->sw_spec.nax = n;
-    st->nsweep = n;
+    st->sw.spec.nax = n;
+    st->sw.n = n;
     for (a = 0; a < n; a++) {
-        st->sw_spec.ax[a] = ax[a];
-        memcpy(st->sweep_key[a], ax[a].key, sizeof st->sweep_key[a]);
-        st->sweep_big[a] = fabs(ax[a].to - ax[a].from) / 4.0;
+        st->sw.spec.ax[a] = ax[a];
+        memcpy(st->sw.key[a], ax[a].key, sizeof st->sw.key[a]);
+        st->sw.big[a] = fabs(ax[a].to - ax[a].from) / 4.0;
     }
-    st->msg[0] = '\0';
+    st->msg.text[0] = '\0';
     return 1;
 }
 
@@ -367,12 +367,12 @@ static void export_map(xp_state *st, int gnuplot)
     eva_atomic f;
     eva_diag d;
     const eva_scenario *s = &st->ses->scn;
-    xk_export_name(st, gnuplot ? "-sweep.gp" : "-sweep.csv", path, sizeof path);
+    xp_export_name(st, gnuplot ? "-sweep.gp" : "-sweep.csv", path, sizeof path);
     if (eva_atomic_open(&f, path, &d) == 0) {
         if (gnuplot)
-            sweep_gnuplot(&st->sw_spec, &st->sw_res, s->name[0] ? s->name : path, path, f.fp);
+            sweep_gnuplot(&st->sw.spec, &st->sw.res, s->name[0] ? s->name : path, path, f.fp);
         else
-            sweep_csv(&st->sw_spec, &st->sw_res, 1, f.fp);
+            sweep_csv(&st->sw.spec, &st->sw.res, 1, f.fp);
         if (eva_atomic_commit(&f, &d) == 0) {
             if (gnuplot)
                 xp_msg(st, XR_OK, "wrote the map's gnuplot script ./%s (gnuplot %s draws a PNG)",
@@ -392,17 +392,17 @@ static void export_map(xp_state *st, int gnuplot)
 /* Put the cursor on the cell of the scenario's current values. */
 static void cursor_to_current(xp_state *st)
 {
-    const sweep_spec *sp = &st->sw_spec;
-    st->sw_x = nearest(&sp->ax[0], key_value(st, sp->ax[0].key));
-    st->sw_y = sp->nax > 1 ? nearest(&sp->ax[1], key_value(st, sp->ax[1].key)) : 0;
+    const sweep_spec *sp = &st->sw.spec;
+    st->sw.x = nearest(&sp->ax[0], key_value(st, sp->ax[0].key));
+    st->sw.y = sp->nax > 1 ? nearest(&sp->ax[1], key_value(st, sp->ax[1].key)) : 0;
 }
 
 /* Use the cell under the cursor: set its values (one undo step each) and
  * leave the view; the main view re-runs. */
 static int use_cell(xp_state *st)
 {
-    const sweep_spec *sp = &st->sw_spec;
-    int a, idx[2] = {st->sw_x, st->sw_y};
+    const sweep_spec *sp = &st->sw.spec;
+    int a, idx[2] = {st->sw.x, st->sw.y};
     eva_diag d;
     for (a = 0; a < sp->nax; a++) {
         char val[64];
@@ -424,69 +424,116 @@ static int use_cell(xp_state *st)
     return xp_after_session_change(st) | XD_ALL | XD_LAYOUT;
 }
 
-int xs_view(xp_state *st)
+/* ---- keys -------------------------------------------------------------- */
+
+/* Run the map again (new ranges or scenario) with the progress shown. */
+static void rerun_map(xp_state *st, int recentre)
 {
-    if (st->nsweep == 0) {
+    draw_view(st, 1);
+    run_sweep(st);
+    if (recentre)
+        cursor_to_current(st);
+}
+
+static int h_move(xp_state *st, int key)
+{
+    xp_sweep_view *sw = &st->sw;
+    if (key == 'h' || key == XK(KEY_LEFT))
+        sw->x -= sw->x > 0;
+    else if (key == 'l' || key == XK(KEY_RIGHT))
+        sw->x += sw->x < sw->spec.ax[0].n - 1;
+    else if (key == 'k' || key == XK(KEY_UP))
+        sw->y -= sw->y > 0;
+    else
+        sw->y += sw->spec.nax > 1 && sw->y < sw->spec.ax[1].n - 1;
+    return XD_ALL;
+}
+
+static int h_use(xp_state *st, int key)
+{
+    (void)key;
+    return st->sw.have ? use_cell(st) | XD_CLOSE : XD_ALL;
+}
+
+static int h_ranges(xp_state *st, int key)
+{
+    (void)key;
+    if (edit_ranges(st))
+        rerun_map(st, 1);
+    return XD_ALL;
+}
+
+static int h_rerun(xp_state *st, int key)
+{
+    (void)key;
+    rerun_map(st, 0);
+    return XD_ALL;
+}
+
+static int h_export(xp_state *st, int key)
+{
+    if (st->sw.have)
+        export_map(st, key == 'g');
+    return XD_ALL;
+}
+
+static int h_close(xp_state *st, int key)
+{
+    (void)st;
+    (void)key;
+    return XD_ALL | XD_LAYOUT | XD_CLOSE;
+}
+
+static const xp_key keys[] = {
+    { { 'h', XK(KEY_LEFT), 0 }, "Left h", "previous value of the first key", "arrows/hjkl move",
+      h_move, 0 },
+    { { 'l', XK(KEY_RIGHT), 0 }, "Right l", "next value of the first key", NULL, h_move, 0 },
+    { { 'k', XK(KEY_UP), 0 }, "Up k", "previous value of the second key", NULL, h_move, 0 },
+    { { 'j', XK(KEY_DOWN), 0 }, "Down j", "next value of the second key", NULL, h_move, 0 },
+    { { '\r', '\n', XK(KEY_ENTER), 0 }, "Enter", "use this cell's values (u undoes) and close",
+      "Enter use this cell", h_use, 0 },
+    { { 'r', 0 }, "r", "edit the ranges (KEY=FROM:TO:N, one or two) and run them", "r ranges",
+      h_ranges, 0 },
+    { { 'R', 0 }, "R", "run the map again", "R re-run", h_rerun, 0 },
+    { { 'g', 'c', 0 }, "g c", "export the map: ./NAME-sweep.gp (gnuplot), ./NAME-sweep.csv",
+      "g c export", h_export, 0 },
+    { { '?', XK(KEY_F(1)), 0 }, "? F1", "the help", NULL, xpg_help, 0 },
+    { { 'q', 27, 'S', 0 }, "q Esc S", "close the map", "q close", h_close, 0 },
+};
+
+/* Draw the map, the cursor kept inside it. */
+static void sweep_draw(xp_state *st, int flags)
+{
+    xp_sweep_view *sw = &st->sw;
+    (void)flags;
+    if (sw->have) {
+        if (sw->x >= sw->spec.ax[0].n)
+            sw->x = sw->spec.ax[0].n - 1;
+        if (sw->y >= (sw->spec.nax > 1 ? sw->spec.ax[1].n : 1))
+            sw->y = 0;
+    }
+    draw_view(st, 0);
+}
+
+const xp_view xs_view = {
+    .title = "Sweep view (S)",
+    .keys = keys,
+    .nkeys = (int)(sizeof keys / sizeof keys[0]),
+    .draw = sweep_draw,
+    .clears_msg = 1,
+};
+
+int xs_open(xp_state *st)
+{
+    if (st->sw.n == 0) {
         /* Nothing marked: sweep the selected parameter alone. */
         int flags = xs_toggle(st);
-        if (st->nsweep == 0)
+        if (st->sw.n == 0)
             return flags;
     }
-    st->msg[0] = '\0';
+    st->msg.text[0] = '\0';
     ensure_axes(st);
-    if (!st->sw_have || st->sw_gen != st->ses->gen) {
-        draw_view(st, 1);
-        run_sweep(st);
-        cursor_to_current(st);
-    }
-    for (;;) {
-        int key;
-        draw_view(st, 0);
-        refresh();
-        timeout(250);
-        for (;;) {
-            if (xt_signal_pending())
-                return XD_ALL | XD_LAYOUT;
-            if (xt_getkey(&key) == 0)
-                break;
-        }
-        st->msg[0] = '\0';
-        switch (key) {
-        case XK(KEY_RESIZE): xd_layout(st); break;
-        case 'h': case XK(KEY_LEFT): st->sw_x -= st->sw_x > 0; break;
-        case 'l': case XK(KEY_RIGHT): st->sw_x += st->sw_x < st->sw_spec.ax[0].n - 1; break;
-        case 'k': case XK(KEY_UP): st->sw_y -= st->sw_y > 0; break;
-        case 'j': case XK(KEY_DOWN):
-            st->sw_y += st->sw_spec.nax > 1 && st->sw_y < st->sw_spec.ax[1].n - 1;
-            break;
-        case '\r': case '\n': case XK(KEY_ENTER):
-            if (st->sw_have)
-                return use_cell(st);
-            break;
-        case 'r':
-            if (edit_ranges(st)) {
-                draw_view(st, 1);
-                run_sweep(st);
-                cursor_to_current(st);
-            }
-            break;
-        case 'R':
-            draw_view(st, 1);
-            run_sweep(st);
-            break;
-        case 'g': case 'c':
-            if (st->sw_have)
-                export_map(st, key == 'g');
-            break;
-        case 'q': case 27: case 'S':
-            return XD_ALL | XD_LAYOUT;
-        default: break;
-        }
-        if (st->sw_have) {
-            if (st->sw_x >= st->sw_spec.ax[0].n)
-                st->sw_x = st->sw_spec.ax[0].n - 1;
-            if (st->sw_y >= (st->sw_spec.nax > 1 ? st->sw_spec.ax[1].n : 1))
-                st->sw_y = 0;
-        }
-    }
+    if (!st->sw.have || st->sw.gen != st->ses->gen)
+        rerun_map(st, 1);
+    return xv_run(st, &xs_view);
 }

@@ -1,0 +1,304 @@
+/* explorer_trace.c — the trace pane: one quantity (torque, angle, velocity,
+ * acceleration) of the selected joint over the run, its limits as lines
+ * (or arrows when far off scale), the time cursor, and the failure time. */
+#define _XOPEN_SOURCE_EXTENDED 1
+#define EVA_EXPLORER_INTERNAL
+#include "explorer.h"
+
+#include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define RAD2DEG (180.0 / 3.14159265358979323846)
+
+/* The plot's scales: data range with its limits, and the dot mapping. */
+typedef struct {
+    double lo, hi;                   /* quantity units, bottom and top of the plot */
+    double t1;                       /* s, right edge */
+    double lim[2];                   /* quantity units, the limits when has_lim */
+    int has_lim;                     /* the quantity has limits for this joint */
+    int lim_in[2];                   /* each limit lies on the scale (else an arrow) */
+} trace_scale;
+
+static const char *qty_name(int q)
+{
+    static const char *const names[XQ_N] = { "torque", "angle", "velocity", "acceleration" };
+    return names[q];
+}
+
+static const char *qty_unit(int q)
+{
+    static const char *const units[XQ_N] = { "Nm", "deg", "deg/s", "deg/s2" };
+    return units[q];
+}
+
+static double qty_value(const eva_result *r, int q, int k, int j)
+{
+    size_t i = (size_t)k * (size_t)r->nq + (size_t)j;
+    switch (q) {
+    case XQ_TORQUE: return r->tau[i];
+    case XQ_ANGLE: return r->q[i] * RAD2DEG;
+    case XQ_VELOCITY: return r->qd[i] * RAD2DEG;
+    default: return r->qdd[i] * RAD2DEG;
+    }
+}
+
+/* Limits of a quantity for joint j of the result's scenario; 0 if none. */
+static int qty_limits(const xp_state *st, int q, int j, double lim[2])
+{
+    const eva_joint_cfg *jc = &st->ses->res_scn.joint[j];
+    if (q == XQ_TORQUE && jc->has_torque_limits) {
+        lim[0] = jc->torque_limits[0];
+        lim[1] = jc->torque_limits[1];
+        return 1;
+    }
+    if (q == XQ_ANGLE && jc->has_angle_limits) {
+        lim[0] = jc->angle_limits[0];
+        lim[1] = jc->angle_limits[1];
+        return 1;
+    }
+    return 0;
+}
+
+static double trace_t1(const eva_result *r)
+{
+    double t1 = r->duration;
+    if (r->n > 0 && r->t[r->n - 1] > t1)
+        t1 = r->t[r->n - 1];
+    return t1 > 0 ? t1 : 1;
+}
+
+int xtr_time_at(const xp_state *st, int x, double *t)
+{
+    const xp_rect *r = &st->lay.trace;
+    const eva_result *res = xp_result(st);
+    const xp_canvas *c = &st->trace.cv;
+    int x0 = r->x + XP_LABEL_W;
+    if (!res || res->n <= 0 || c->cw < 2 || x < x0 || x >= x0 + c->cw)
+        return -1;
+    *t = (double)(x - x0) / (double)(c->cw - 1) * trace_t1(res);
+    return 0;
+}
+
+/* Largest magnitude of a quantity over the run (for "is this zero"). */
+static double hi_all(const eva_result *r, int q, int j)
+{
+    double m = 0;
+    int k;
+    for (k = 0; k < r->n; k++) {
+        double v = fabs(qty_value(r, q, k, j));
+        if (v > m)
+            m = v;
+    }
+    return m;
+}
+
+/* Title: joint, quantity, and the value under the cursor as room allows. */
+static void trace_title(const xp_state *st, const eva_result *res, int ks)
+{
+    const xp_rect *r = &st->lay.trace;
+    int j = st->joint, q = st->trace.qty;
+    char title[200], right[120];
+    double v = qty_value(res, q, ks, j);
+    snprintf(title, sizeof title, " %s %s %s", st->ses->res_scn.joint[j].name, qty_name(q),
+             qty_unit(q));
+    if (fabs(v) < 1e-9 * (fabs(hi_all(res, q, j)) + 1e-300))
+        v = 0;
+    snprintf(right, sizeof right, "t=%.2f s  %s=%.4g", res->t[ks], qty_name(q), v);
+    if (xt_width(right) + xt_width(title) + 2 > r->w)
+        snprintf(right, sizeof right, "t=%.2f %.4g", res->t[ks], v);
+    if (xt_width(right) + xt_width(title) + 2 > r->w)
+        snprintf(right, sizeof right, "%.4g", v); /* the time is in the figure's title */
+    xd_title_bar(r, st->focus == XP_PANE_TRACE, title, right);
+}
+
+/* The data range, widened to the limits that lie near it, padded. */
+static void trace_scale_of(const xp_state *st, const eva_result *res, trace_scale *sc)
+{
+    int j = st->joint, q = st->trace.qty, k;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    sc->has_lim = qty_limits(st, q, j, sc->lim);
+    sc->lim_in[0] = sc->lim_in[1] = 1;
+    for (k = 0; k < res->n; k++) {
+        double v = qty_value(res, q, k, j);
+        if (v < lo)
+            lo = v;
+        if (v > hi)
+            hi = v;
+    }
+    /* a limit far outside the data (more than twice the data's span away)
+     * would squash the trace flat: it is then marked off scale instead */
+    if (sc->has_lim) {
+        double span = hi - lo > 0 ? hi - lo : (fabs(hi) > 0 ? fabs(hi) * 0.2 : 1);
+        int i;
+        for (i = 0; i < 2; i++)
+            sc->lim_in[i] = sc->lim[i] >= lo - 2 * span && sc->lim[i] <= hi + 2 * span;
+        if (sc->lim_in[0] && sc->lim[0] < lo)
+            lo = sc->lim[0];
+        if (sc->lim_in[1] && sc->lim[1] > hi)
+            hi = sc->lim[1];
+    }
+    if (!(hi - lo > 1e-9 * (fabs(hi) + fabs(lo)) && hi - lo > 1e-12)) {
+        double m = fabs(hi) > 0 ? fabs(hi) * 0.1 : 1;
+        lo -= m;
+        hi += m;
+    } else {
+        double pad = (hi - lo) * 0.06;
+        lo -= pad;
+        hi += pad;
+    }
+    sc->lo = lo;
+    sc->hi = hi;
+    sc->t1 = trace_t1(res);
+}
+
+static int tx(const xp_canvas *c, const trace_scale *sc, double t)
+{
+    return (int)lround(t / sc->t1 * (c->dw - 1));
+}
+
+static int vy(const xp_canvas *c, const trace_scale *sc, double v)
+{
+    return (int)lround((sc->hi - v) / (sc->hi - sc->lo) * (c->dh - 1));
+}
+
+/* Zero line, limit lines and the data, red where beyond a limit. */
+static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *sc)
+{
+    xp_canvas *c = &st->trace.cv;
+    int j = st->joint, q = st->trace.qty, k, i, px = 0, py = 0, pout = 0;
+    xc_clear(c);
+    if (sc->lo < 0 && sc->hi > 0)
+        for (k = 0; k < c->dw; k += 4)
+            xc_dot(c, k, vy(c, sc, 0.0), XR_DIM);
+    for (i = 0; sc->has_lim && i < 2; i++)
+        if (sc->lim_in[i]) {
+            int y = vy(c, sc, sc->lim[i]);
+            xc_line(c, 0, y, c->dw - 1, y, XR_LIMIT);
+        }
+    for (k = 0; k < res->n; k++) {
+        double v = qty_value(res, q, k, j);
+        int x = tx(c, sc, res->t[k]), y = vy(c, sc, v);
+        int out = sc->has_lim && (v < sc->lim[0] || v > sc->lim[1]);
+        if (k == 0)
+            xc_dot(c, x, y, out ? XR_EXCEEDED : XR_DATA);
+        else
+            xc_line(c, px, py, x, y, (out || pout) ? XR_EXCEEDED : XR_DATA);
+        px = x;
+        py = y;
+        pout = out;
+    }
+}
+
+/* The cursor column: reversed over the data, a bar elsewhere. */
+static void trace_cursor(const xp_state *st, const eva_result *res, const trace_scale *sc,
+                         int ks)
+{
+    const xp_rect *r = &st->lay.trace;
+    const xp_canvas *c = &st->trace.cv;
+    int cx = r->x + XP_LABEL_W + tx(c, sc, res->t[ks]) / c->sx, row;
+    for (row = 0; row < c->ch; row++) {
+        size_t i = (size_t)row * (size_t)c->cw + (size_t)(cx - r->x - XP_LABEL_W);
+        if (c->bits[i])
+            mvchgat(r->y + 1 + row, cx, 1, A_REVERSE, 0, NULL);
+        else
+            xt_put(r->y + 1 + row, cx, 1, XR_CURSOR, st->utf8 ? "│" : "|");
+    }
+}
+
+/* 1 when row is within a row of one already labelled. */
+static int clashes(const int *used, int n, int row)
+{
+    int u;
+    for (u = 0; u < n; u++)
+        if (abs(used[u] - row) < 1)
+            return 1;
+    return 0;
+}
+
+/* y labels: top, bottom, the limits (arrows when off scale), zero. */
+static void trace_labels(const xp_state *st, const trace_scale *sc)
+{
+    const xp_rect *r = &st->lay.trace;
+    const xp_canvas *c = &st->trace.cv;
+    char lab[32];
+    int rows_used[3] = { -1, -1, -1 }, n = 0, i;
+    snprintf(lab, sizeof lab, "%6.4g", sc->hi);
+    xt_put(r->y + 1, r->x, XP_LABEL_W - 1, XR_DIM, lab);
+    snprintf(lab, sizeof lab, "%6.4g", sc->lo);
+    xt_put(r->y + c->ch, r->x, XP_LABEL_W - 1, XR_DIM, lab);
+    rows_used[n++] = 0;
+    rows_used[n++] = c->ch - 1;
+    for (i = 0; sc->has_lim && i < 2; i++) {
+        int row;
+        if (!sc->lim_in[i]) {
+            /* off scale: an arrow and the value next to the edge */
+            row = i == 1 ? 1 : c->ch - 2;
+            if (c->ch < 5)
+                continue;
+            snprintf(lab, sizeof lab, "%s%.4g",
+                     i == 1 ? (st->utf8 ? "↑" : "^") : (st->utf8 ? "↓" : "v"), sc->lim[i]);
+            xt_put(r->y + 1 + row, r->x, XP_LABEL_W - 1, XR_LIMIT, lab);
+            rows_used[n < 3 ? n++ : 2] = row;
+            continue;
+        }
+        row = vy(c, sc, sc->lim[i]) / c->sy;
+        if (clashes(rows_used, n, row))
+            continue;
+        snprintf(lab, sizeof lab, "%6.4g", sc->lim[i]);
+        xt_put(r->y + 1 + row, r->x, XP_LABEL_W - 1, XR_LIMIT, lab);
+        if (n < 3)
+            rows_used[n++] = row;
+    }
+    if (sc->lo < 0 && sc->hi > 0) {
+        int row = vy(c, sc, 0.0) / c->sy;
+        if (!clashes(rows_used, n, row))
+            xt_put(r->y + 1 + row, r->x, XP_LABEL_W - 1, XR_DIM, "     0");
+    }
+}
+
+/* Time axis: 0, the middle, the end, and an x where the run failed. */
+static void trace_time_axis(const xp_state *st, const eva_result *res, const trace_scale *sc)
+{
+    const xp_rect *r = &st->lay.trace;
+    const xp_canvas *c = &st->trace.cv;
+    int y = r->y + 1 + c->ch, x0 = r->x + XP_LABEL_W;
+    char lab[32];
+    xt_put(y, x0, 2, XR_DIM, "0");
+    snprintf(lab, sizeof lab, "%.3g s", sc->t1);
+    xt_put(y, x0 + c->cw - xt_width(lab), -1, XR_DIM, lab);
+    snprintf(lab, sizeof lab, "%.3g", sc->t1 / 2);
+    if (c->cw > 20)
+        xt_put(y, x0 + c->cw / 2 - xt_width(lab) / 2, -1, XR_DIM, lab);
+    if (res->failed) {
+        int fx = x0 + tx(c, sc, res->fail_t) / c->sx;
+        if (fx < x0 + c->cw)
+            xt_put(y, fx, 1, XR_EXCEEDED, "x");
+    }
+}
+
+void xtr_draw(xp_state *st)
+{
+    const xp_rect *r = &st->lay.trace;
+    const eva_result *res = xp_result(st);
+    const xp_canvas *c = &st->trace.cv;
+    trace_scale sc;
+    int ks;
+    xd_clear_rect(r);
+    if (!res || res->n <= 0 || st->joint < 0 || st->joint >= res->nq || c->cw < 2 || c->ch < 2) {
+        xd_title_bar(r, st->focus == XP_PANE_TRACE, " Trace", NULL);
+        xt_put(r->y + 2, r->x + 2, r->w - 4, XR_DIM,
+               res ? "no samples for this joint" : "no result yet");
+        return;
+    }
+    ks = xp_cursor_sample(st);
+    trace_title(st, res, ks);
+    trace_scale_of(st, res, &sc);
+    trace_plot(st, res, &sc);
+    xc_blit(c, r->y + 1, r->x + XP_LABEL_W);
+    trace_cursor(st, res, &sc, ks);
+    trace_labels(st, &sc);
+    trace_time_axis(st, res, &sc);
+}
