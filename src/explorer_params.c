@@ -245,6 +245,26 @@ int xpp_apply_text(xp_state *st, int i, const char *text)
     return xp_apply_set(st, key, text);
 }
 
+int xpp_step_series(double cur, int dir, int places, double *next)
+{
+    int k;
+    /* exact member of the series: move `places` places; between two: the
+     * first place is the neighbour in that direction */
+    if (dir > 0) {
+        for (k = 0; k < NSTEPS && steps[k] <= cur * (1 + 1e-9); k++)
+            ;
+        k += places - 1;
+    } else {
+        for (k = NSTEPS - 1; k >= 0 && steps[k] >= cur * (1 - 1e-9); k--)
+            ;
+        k -= places - 1;
+    }
+    if (k < 0 || k >= NSTEPS)
+        return -1;
+    *next = steps[k];
+    return 0;
+}
+
 int xpp_nudge(xp_state *st, int i, int dir, int big)
 {
     const xp_param *p = xpp_row(i);
@@ -269,24 +289,13 @@ int xpp_nudge(xp_state *st, int i, int dir, int big)
             return 0;
         return xp_apply_set(st, key, scn_mode_name((eva_mode)(((int)j->mode + dir + 3) % 3)));
     case XPK_STEP: {
-        int k, n = big ? 3 : 1;
-        /* exact member of the series: move n places; between two: the
-         * first place is the neighbour in that direction */
-        if (dir > 0) {
-            for (k = 0; k < NSTEPS && steps[k] <= s->step * (1 + 1e-9); k++)
-                ;
-            k += n - 1;
-        } else {
-            for (k = NSTEPS - 1; k >= 0 && steps[k] >= s->step * (1 - 1e-9); k--)
-                ;
-            k -= n - 1;
-        }
-        if (k < 0 || k >= NSTEPS) {
+        double next;
+        if (xpp_step_series(s->step, dir, big ? 3 : 1, &next) != 0) {
             xp_msg(st, XR_WARN, "output step stays %g s (the nudge range is %g to %g s; "
                                 "Enter to type any value)", s->step, steps[0], steps[NSTEPS - 1]);
             return XD_STATUS;
         }
-        snprintf(val, sizeof val, "%g", steps[k]);
+        snprintf(val, sizeof val, "%g", next);
         return xp_apply_set(st, key, val);
     }
     case XPK_LIMIT:

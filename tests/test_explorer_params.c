@@ -1,0 +1,264 @@
+/* test_explorer_params.c — the explorer's parameter rows (explorer_params.c)
+ * on a real session without a terminal: +/- and >/< move a value by the
+ * row's small and large step and nothing else, each nudge is one undo step,
+ * per-joint rows edit the selected joint only, limit rows move one side,
+ * choices cycle back to where they started, and the output step walks the
+ * 1-2-5 series. Runs with cwd = tests/ (presets at ../presets/). */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#define EVA_EXPLORER_INTERNAL
+#include "explorer.h"
+
+#define FIXED "../presets/sts63-fixed.eva"
+
+#define assert_near(a, b, tol)                                                           \
+    do {                                                                                 \
+        double a_ = (a), b_ = (b);                                                       \
+        if (!(fabs(a_ - b_) <= (tol)))                                                   \
+            fail_msg("%s = %.17g, expected %.17g", #a, a_, b_);                          \
+    } while (0)
+
+static int setup(void **state)
+{
+    xp_state *st = xp_state_new(FIXED, 0);
+    *state = st;
+    return st ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    xp_state_free(*state);
+    return 0;
+}
+
+/* The row that edits `key` (without "joint.NAME."), -1 if none. */
+static int row_of(const char *key, int side)
+{
+    int i;
+    for (i = 0; i < xpp_count(); i++) {
+        const xp_param *p = xpp_row(i);
+        if (p->key && strcmp(p->key, key) == 0 && p->side == side)
+            return i;
+    }
+    fail_msg("no parameter row for %s", key);
+    return -1;
+}
+
+static double get_num(const xp_state *st, const char *key)
+{
+    char buf[128];
+    if (scn_get(&st->ses->scn, key, buf, sizeof buf) != 0)
+        fail_msg("no key %s", key);
+    return strtod(buf, NULL);
+}
+
+static void get_text(const xp_state *st, const char *key, char *buf, size_t n)
+{
+    if (scn_get(&st->ses->scn, key, buf, n) != 0)
+        fail_msg("no key %s", key);
+}
+
+static void test_nudge_steps(void **state)
+{
+    xp_state *st = *state;
+    int row = row_of("trajectory.radius", 0);
+    const xp_param *p = xpp_row(row);
+    double v0 = get_num(st, "trajectory.radius"), period = get_num(st, "trajectory.period");
+    int h0 = st->ses->hpos;
+    assert_true(p->small > 0 && p->large > p->small);
+    xpp_nudge(st, row, -1, 0);
+    assert_near(get_num(st, "trajectory.radius"), v0 - p->small, 1e-12);
+    xpp_nudge(st, row, +1, 1);
+    assert_near(get_num(st, "trajectory.radius"), v0 - p->small + p->large, 1e-12);
+    xpp_nudge(st, row, -1, 1);
+    xpp_nudge(st, row, +1, 0);
+    assert_near(get_num(st, "trajectory.radius"), v0, 1e-12);
+    /* only that key moved, and each nudge is one undo step */
+    assert_near(get_num(st, "trajectory.period"), period, 0);
+    assert_int_equal(st->ses->hpos, h0 + 4);
+    /* and each re-ran: the result belongs to the current scenario */
+    assert_true(ses_result_current(st->ses));
+}
+
+static void test_nudge_through_zero_is_zero(void **state)
+{
+    xp_state *st = *state;
+    int row = row_of("trajectory.center_angle", 0);
+    char buf[64];
+    xpp_nudge(st, row, +1, 0);
+    xpp_nudge(st, row, -1, 0);
+    xpp_nudge(st, row, -1, 0);
+    xpp_nudge(st, row, +1, 0);
+    get_text(st, "trajectory.center_angle", buf, sizeof buf);
+    assert_string_equal(buf, "0");
+}
+
+static void test_joint_rows_edit_the_selected_joint(void **state)
+{
+    xp_state *st = *state;
+    int row = row_of("start", 0), w = scn_find_joint(&st->ses->scn, "wrist");
+    int e = scn_find_joint(&st->ses->scn, "elbow");
+    double wrist0 = get_num(st, "joint.wrist.start"), elbow0 = get_num(st, "joint.elbow.start");
+    char key[160];
+    assert_true(w >= 0 && e >= 0);
+    st->joint = w;
+    xpp_key(st, row, key, sizeof key);
+    assert_string_equal(key, "joint.wrist.start");
+    xpp_nudge(st, row, +1, 1);
+    assert_near(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
+    assert_near(get_num(st, "joint.elbow.start"), elbow0, 0);
+    st->joint = e;
+    xpp_nudge(st, row, -1, 0);
+    assert_near(get_num(st, "joint.elbow.start"), elbow0 - xpp_row(row)->small, 1e-12);
+    assert_near(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
+}
+
+static void test_limit_rows_move_one_side(void **state)
+{
+    xp_state *st = *state;
+    int lo = row_of("angle_limits", 0), hi = row_of("angle_limits", 1);
+    const eva_joint_cfg *j;
+    double a0, a1;
+    st->joint = scn_find_joint(&st->ses->scn, "wrist");
+    j = &st->ses->scn.joint[st->joint];
+    assert_true(j->has_angle_limits);
+    a0 = j->angle_limits[0];
+    a1 = j->angle_limits[1];
+    xpp_nudge(st, lo, +1, 0);
+    j = &st->ses->scn.joint[st->joint];
+    assert_near(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
+    assert_near(j->angle_limits[1], a1, 1e-9);
+    xpp_nudge(st, hi, -1, 1);
+    j = &st->ses->scn.joint[st->joint];
+    assert_near(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
+    assert_near(j->angle_limits[1], a1 - xpp_row(hi)->large, 1e-9);
+}
+
+static void test_choices_cycle(void **state)
+{
+    xp_state *st = *state;
+    int dir = row_of("trajectory.direction", 0), mode = row_of("mode", 0), k;
+    char d0[32], d1[32], m0[32], m[32];
+    get_text(st, "trajectory.direction", d0, sizeof d0);
+    xpp_nudge(st, dir, +1, 0);
+    get_text(st, "trajectory.direction", d1, sizeof d1);
+    assert_string_not_equal(d0, d1);
+    xpp_nudge(st, dir, -1, 0);
+    get_text(st, "trajectory.direction", d1, sizeof d1);
+    assert_string_equal(d0, d1);
+    /* three modes: three nudges come back (through states that may not run) */
+    st->joint = scn_find_joint(&st->ses->scn, "ankle");
+    get_text(st, "joint.ankle.mode", m0, sizeof m0);
+    for (k = 0; k < 3; k++)
+        xpp_nudge(st, mode, +1, 0);
+    get_text(st, "joint.ankle.mode", m, sizeof m);
+    assert_string_equal(m, m0);
+}
+
+static void test_joint_row_wraps(void **state)
+{
+    xp_state *st = *state;
+    int row = xpp_joint_row(), nj = st->ses->scn.njoint;
+    assert_int_equal(xpp_row(row)->kind, XPK_JOINT);
+    st->joint = nj - 1;
+    xpp_nudge(st, row, +1, 0);
+    assert_int_equal(st->joint, 0);
+    xpp_nudge(st, row, -1, 0);
+    assert_int_equal(st->joint, nj - 1);
+    /* the scenario did not change */
+    assert_false(ses_dirty(st->ses));
+}
+
+static void test_step_series(void **state)
+{
+    static const double series[] = { 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02,
+                                     0.05,   0.1,    0.2,    0.5,   1,     2,     5 };
+    const int n = (int)(sizeof series / sizeof series[0]);
+    double next;
+    int k;
+    (void)state;
+    /* members move by places, both ways, and come back */
+    for (k = 0; k < n; k++) {
+        if (k + 1 < n) {
+            assert_int_equal(xpp_step_series(series[k], +1, 1, &next), 0);
+            assert_near(next, series[k + 1], 0);
+            assert_int_equal(xpp_step_series(next, -1, 1, &next), 0);
+            assert_near(next, series[k], 0);
+        }
+        if (k + 3 < n) {
+            assert_int_equal(xpp_step_series(series[k], +1, 3, &next), 0);
+            assert_near(next, series[k + 3], 0);
+        }
+        if (k >= 3) {
+            assert_int_equal(xpp_step_series(series[k], -1, 3, &next), 0);
+            assert_near(next, series[k - 3], 0);
+        }
+    }
+    /* a value between two members: the neighbour in that direction */
+    assert_int_equal(xpp_step_series(0.03, +1, 1, &next), 0);
+    assert_near(next, 0.05, 0);
+    assert_int_equal(xpp_step_series(0.03, -1, 1, &next), 0);
+    assert_near(next, 0.02, 0);
+    /* a member written with rounding error still counts as the member */
+    assert_int_equal(xpp_step_series(0.1 * (1 + 1e-12), +1, 1, &next), 0);
+    assert_near(next, 0.2, 0);
+    /* off the ends */
+    assert_int_equal(xpp_step_series(5, +1, 1, &next), -1);
+    assert_int_equal(xpp_step_series(0.0001, -1, 1, &next), -1);
+    assert_int_equal(xpp_step_series(2, +1, 3, &next), -1);
+}
+
+static void test_step_row_follows_series(void **state)
+{
+    xp_state *st = *state;
+    int row = row_of("output.step", 0);
+    double s0 = get_num(st, "output.step"), want;
+    assert_int_equal(xpp_row(row)->kind, XPK_STEP);
+    assert_int_equal(xpp_step_series(s0, +1, 1, &want), 0);
+    xpp_nudge(st, row, +1, 0);
+    assert_near(get_num(st, "output.step"), want, 1e-15);
+    xpp_nudge(st, row, -1, 0);
+    assert_near(get_num(st, "output.step"), s0, 1e-15);
+}
+
+static void test_rows_name_keys_of_the_scenario(void **state)
+{
+    xp_state *st = *state;
+    int i;
+    st->joint = 0;
+    for (i = 0; i < xpp_count(); i++) {
+        const xp_param *p = xpp_row(i);
+        char key[160], val[128];
+        if (!p->key)
+            continue;
+        xpp_key(st, i, key, sizeof key);
+        if (scn_get(&st->ses->scn, key, val, sizeof val) != 0)
+            fail_msg("row %s: no key %s in the scenario", p->label, key);
+        assert_int_equal(xpp_selectable(i), 1);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_nudge_steps, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_nudge_through_zero_is_zero, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_joint_rows_edit_the_selected_joint, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_limit_rows_move_one_side, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_choices_cycle, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_joint_row_wraps, setup, teardown),
+        cmocka_unit_test(test_step_series),
+        cmocka_unit_test_setup_teardown(test_step_row_follows_series, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario, setup, teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
