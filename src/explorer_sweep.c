@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "fileio.h"
+#include "sweep_out.h"
 
 #define XS_MAX_COLS 41 /* key1 values in a default range */
 #define XS_MAX_ROWS 21 /* key2 values in a default range */
@@ -169,7 +170,6 @@ static void run_sweep(xp_state *st)
     sp->jobs = cores < 1 ? 1 : (cores > SWEEP_MAX_JOBS ? SWEEP_MAX_JOBS : (int)cores);
     sp->first = 0;
     sp->count = sweep_total(sp->ax, sp->nax);
-    sp->progress = 0;
     sp->poll = poll_sweep;
     sp->poll_user = st;
     st->sw.stopped = 0;

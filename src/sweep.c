@@ -1,10 +1,8 @@
-/* sweep.c — parameter sweeps: `evadyn sweep SCENARIO --vary KEY=FROM:TO:N`.
- *
- * Stages: parse the command line; load the scenario (with --set) and its
- * model once; run the slice of the grid on a pool of worker threads, each
- * with its own scenario copy and eva_result (allocated once per worker and
- * reused for all its cells); then write the CSV (in index order, so the
- * number of jobs never changes the bytes) and the terminal map.
+/* sweep.c — the sweep engine: axes, ratios, and the cells of a grid run
+ * on a pool of worker threads, each with its own scenario copy and
+ * eva_result (allocated once per worker and reused for all its cells).
+ * It knows nothing of the command line or the terminal: outputs are in
+ * sweep_out.c, `evadyn sweep` in cli_sweep.c.
  *
  * Workers take the next cell index from an atomic counter and write only
  * their own cell's slot of the result arrays, so the only shared writes are
@@ -20,12 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
-#include "cliopt.h"
-#include "gnuplot.h"
 #include "evadyn.h"
-#include "fileio.h"
 #include "load.h"
 #include "sim.h"
 #include "summary.h"
@@ -160,12 +154,23 @@ void sweep_shard(long total, int i, int n, long *first, long *count)
 /* ------------------------------------------------------------------ */
 /* Running the cells                                                   */
 
+/* A batch of cells for the pool: n cells at grid indices idx[k] (or
+ * first + k when idx is NULL), written to cell[k] and ratio[k * 2 nj]. */
+typedef struct {
+    const long *idx;            /* [n] grid indices, or NULL */
+    long first, n;              /* first index (idx NULL), cells */
+    sweep_cell *cell;           /* [n] */
+    double *ratio;              /* [n * 2 * nj] */
+} sweep_batch;
+
 typedef struct {
     const sweep_spec *sp;
-    sweep_result *out;
+    const sweep_result *out;    /* joint names and count */
+    const sweep_batch *b;       /* the cells to run */
+    long done_before, count_all; /* for poll: cells finished earlier, and expected in all */
     int reload;                 /* 1: a varied key is model.file (re-read per cell) */
     int resolve;                /* 1: a varied key moves joints (resolve per cell) */
-    atomic_long next;           /* next cell (offset in the slice) to take */
+    atomic_long next;           /* next cell (offset in the batch) to take */
     atomic_long done;           /* cells finished */
     atomic_int stop;            /* 1: take no further cell (sp->poll said stop) */
     pthread_mutex_t mu;         /* guards finished and the condition */
@@ -285,15 +290,16 @@ static void *worker_main(void *arg)
 {
     sweep_worker *w = arg;
     sweep_shared *sh = w->sh;
-    sweep_result *r = sh->out;
+    const sweep_batch *b = sh->b;
+    size_t stride = 2 * (size_t)sh->out->nj;
     for (;;) {
         long k;
         if (atomic_load(&sh->stop))
             break;
         k = atomic_fetch_add(&sh->next, 1);
-        if (k >= r->count)
+        if (k >= b->n)
             break;
-        eval_cell(w, r->first + k, &r->cell[k], &r->ratio[(size_t)k * 2 * (size_t)r->nj]);
+        eval_cell(w, b->idx ? b->idx[k] : b->first + k, &b->cell[k], &b->ratio[(size_t)k * stride]);
         atomic_fetch_add(&sh->done, 1);
     }
     pthread_mutex_lock(&sh->mu);
@@ -308,20 +314,6 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void show_progress(long done, long count, double elapsed)
-{
-    char line[120];
-    int w;
-    if (done > 0 && done < count)
-        w = snprintf(line, sizeof line, "sweep: %ld/%ld cells (%.0f%%), %.1f s, about %.1f s left",
-                     done, count, 100.0 * (double)done / (double)count, elapsed,
-                     elapsed * (double)(count - done) / (double)done);
-    else
-        w = snprintf(line, sizeof line, "sweep: %ld/%ld cells, %.1f s", done, count, elapsed);
-    fprintf(stderr, "\r%-*s", w < 72 ? 72 : w, line);
-    fflush(stderr);
 }
 
 static void free_workers(sweep_worker *wk, int n)
@@ -342,49 +334,97 @@ void sweep_result_free(sweep_result *r)
     free(r->cell);
     free(r->ratio);
     free(r->jname);
+    free(r->index);
     memset(r, 0, sizeof *r);
 }
 
-int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
+sweep_spec sweep_default_spec(void)
 {
-    sweep_shared sh;
-    sweep_worker *wk = NULL;
-    pthread_t *tid = NULL;
-    int jobs = sp->jobs < 1 ? 1 : sp->jobs, started = 0, i, a, rc = 0;
-    long c;
-    double t0 = now_s();
+    sweep_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.jobs = 1;
+    sp.count = -1;
+    return sp;
+}
 
-    memset(out, 0, sizeof *out);
-    out->first = sp->first;
-    out->count = sp->count < 0 ? 0 : sp->count;
-    out->nj = sp->base->njoint;
-    out->cell = calloc((size_t)(out->count > 0 ? out->count : 1), sizeof *out->cell);
-    out->ratio = calloc((size_t)(out->count > 0 ? out->count : 1) * 2 * (size_t)(out->nj + 1),
-                        sizeof *out->ratio);
-    out->jname = calloc((size_t)out->nj + 1, sizeof *out->jname);
-    if (!out->cell || !out->ratio || !out->jname) {
-        sweep_result_free(out);
-        return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld sweep cells", sp->count);
-    }
-    for (i = 0; i < out->nj; i++)
-        snprintf(out->jname[i], sizeof out->jname[i], "%s", sp->base->joint[i].name);
-    if (out->count == 0)
-        return 0;
-    if (jobs > out->count)
-        jobs = (int)out->count;
-
-    memset(&sh, 0, sizeof sh);
-    sh.sp = sp;
-    sh.out = out;
+/* Which varied keys need more than scn_set per cell. */
+static void key_needs(const sweep_spec *sp, int *reload, int *resolve)
+{
+    int a;
+    *reload = *resolve = 0;
     for (a = 0; a < sp->nax; a++) {
         const char *k = sp->ax[a].key;
         size_t kl = strlen(k);
         if (strcmp(k, "model.file") == 0)
-            sh.reload = 1;
+            *reload = 1;
         else if (strcmp(k, "model.endpoint") == 0 ||
                  (strncmp(k, "joint.", 6) == 0 && kl > 5 && strcmp(k + kl - 5, ".body") == 0))
-            sh.resolve = 1;
+            *resolve = 1;
     }
+}
+
+static void cell_not_run(sweep_cell *cell, double *ratio, int nj)
+{
+    int a;
+    memset(cell, 0, sizeof *cell);
+    cell->status = SWEEP_INVALID;
+    cell->limiting_joint = -1;
+    cell->worst = NAN;
+    snprintf(cell->reason, sizeof cell->reason, "not run (the sweep was stopped)");
+    for (a = 0; a < 2 * nj; a++)
+        ratio[a] = NAN;
+}
+
+/* Wait for the workers, calling sp->poll at most 10 times a second. */
+static void wait_workers(sweep_shared *sh, int started)
+{
+    const sweep_spec *sp = sh->sp;
+    pthread_mutex_lock(&sh->mu);
+    while (sh->finished < started) {
+        if (sp->poll) {
+            struct timespec ts;
+            long nsec;
+            clock_gettime(CLOCK_REALTIME, &ts);
+            nsec = ts.tv_nsec + 100000000L;
+            ts.tv_sec += nsec / 1000000000L;
+            ts.tv_nsec = nsec % 1000000000L;
+            pthread_cond_timedwait(&sh->cv, &sh->mu, &ts);
+            if (sh->finished < started) {
+                long done = atomic_load(&sh->done);
+                pthread_mutex_unlock(&sh->mu);
+                if (sp->poll(sp->poll_user, sh->done_before + done, sh->count_all))
+                    atomic_store(&sh->stop, 1);
+                pthread_mutex_lock(&sh->mu);
+            }
+        } else {
+            pthread_cond_wait(&sh->cv, &sh->mu);
+        }
+    }
+    pthread_mutex_unlock(&sh->mu);
+}
+
+/* Run one batch on the pool. Returns 0 (*stopped set when the poll
+ * stopped it: the cells not taken are marked "not run"), or -1 with diag. */
+static int run_batch(const sweep_spec *sp, const sweep_result *out, const sweep_batch *b,
+                     long done_before, long count_all, int *stopped, eva_diag *d)
+{
+    sweep_shared sh;
+    sweep_worker *wk = NULL;
+    pthread_t *tid = NULL;
+    int jobs = sp->jobs < 1 ? 1 : sp->jobs, started = 0, i, rc = 0;
+    long c;
+
+    if (b->n <= 0)
+        return 0;
+    if (jobs > b->n)
+        jobs = (int)b->n;
+    memset(&sh, 0, sizeof sh);
+    sh.sp = sp;
+    sh.out = out;
+    sh.b = b;
+    sh.done_before = done_before;
+    sh.count_all = count_all;
+    key_needs(sp, &sh.reload, &sh.resolve);
     atomic_init(&sh.next, 0);
     atomic_init(&sh.done, 0);
     atomic_init(&sh.stop, 0);
@@ -422,47 +462,13 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
         }
         started++;
     }
-
-    /* Wait for the workers, showing progress at most 10 times a second. */
-    pthread_mutex_lock(&sh.mu);
-    while (sh.finished < started) {
-        if (sp->progress || sp->poll) {
-            struct timespec ts;
-            long nsec;
-            clock_gettime(CLOCK_REALTIME, &ts);
-            nsec = ts.tv_nsec + 100000000L;
-            ts.tv_sec += nsec / 1000000000L;
-            ts.tv_nsec = nsec % 1000000000L;
-            pthread_cond_timedwait(&sh.cv, &sh.mu, &ts);
-            if (sh.finished < started) {
-                long done = atomic_load(&sh.done);
-                pthread_mutex_unlock(&sh.mu);
-                if (sp->progress)
-                    show_progress(done, out->count, now_s() - t0);
-                if (sp->poll && sp->poll(sp->poll_user, done, out->count))
-                    atomic_store(&sh.stop, 1);
-                pthread_mutex_lock(&sh.mu);
-            }
-        } else {
-            pthread_cond_wait(&sh.cv, &sh.mu);
-        }
-    }
-    pthread_mutex_unlock(&sh.mu);
+    wait_workers(&sh, started);
     for (i = 0; i < started; i++)
         pthread_join(tid[i], NULL);
-    if (sp->progress)
-        fprintf(stderr, "\r%72s\r", "");
     /* Stopped: the cells never taken are results too, marked as such. */
-    for (c = atomic_load(&sh.next); c < out->count; c++) {
-        sweep_cell *cell = &out->cell[c];
-        memset(cell, 0, sizeof *cell);
-        cell->status = SWEEP_INVALID;
-        cell->limiting_joint = -1;
-        cell->worst = NAN;
-        snprintf(cell->reason, sizeof cell->reason, "not run (the sweep was stopped)");
-        for (a = 0; a < 2 * out->nj; a++)
-            out->ratio[(size_t)c * 2 * (size_t)out->nj + (size_t)a] = NAN;
-    }
+    for (c = atomic_load(&sh.next); c < b->n; c++)
+        cell_not_run(&b->cell[c], &b->ratio[(size_t)c * 2 * (size_t)out->nj], out->nj);
+    *stopped = atomic_load(&sh.stop);
 
 out:
     if (wk)
@@ -470,6 +476,186 @@ out:
     free(tid);
     pthread_mutex_destroy(&sh.mu);
     pthread_cond_destroy(&sh.cv);
+    return rc;
+}
+
+/* The result's arrays for `cap` cells, and the joint names. */
+static int result_alloc(const sweep_spec *sp, sweep_result *out, long cap, int indexed,
+                        eva_diag *d)
+{
+    int i;
+    size_t n = (size_t)(cap > 0 ? cap : 1);
+    out->nj = sp->base->njoint;
+    out->cell = calloc(n, sizeof *out->cell);
+    out->ratio = calloc(n * 2 * (size_t)(out->nj + 1), sizeof *out->ratio);
+    out->jname = calloc((size_t)out->nj + 1, sizeof *out->jname);
+    out->index = indexed ? calloc(n, sizeof *out->index) : NULL;
+    if (!out->cell || !out->ratio || !out->jname || (indexed && !out->index)) {
+        sweep_result_free(out);
+        return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld sweep cells", cap);
+    }
+    for (i = 0; i < out->nj; i++)
+        snprintf(out->jname[i], sizeof out->jname[i], "%s", sp->base->joint[i].name);
+    return 0;
+}
+
+static int run_slice(const sweep_spec *sp, sweep_result *out, eva_diag *d)
+{
+    long total = sweep_total(sp->ax, sp->nax);
+    sweep_batch b;
+    int stopped = 0;
+    out->first = sp->first;
+    out->count = sp->count < 0 ? total - sp->first : sp->count;
+    if (out->count < 0)
+        out->count = 0;
+    if (result_alloc(sp, out, out->count, 0, d) != 0)
+        return -1;
+    b.idx = NULL;
+    b.first = out->first;
+    b.n = out->count;
+    b.cell = out->cell;
+    b.ratio = out->ratio;
+    return run_batch(sp, out, &b, 0, out->count, &stopped, d);
+}
+
+/* ------------------------------------------------------------------ */
+/* Boundary by bisection                                               */
+
+/* One row of the search, in positions p = 0..n-1 along key1 in
+ * increasing value: lo the largest position known ok, hi the smallest
+ * known not ok (-1 and n before the ends are run). */
+typedef struct {
+    int lo, hi;                 /* positions, see above */
+} bisect_row;
+
+/* Grid column of position p (values may decrease along the axis). */
+static int pos_col(const sweep_axis *x, int p)
+{
+    return x->to >= x->from ? p : x->n - 1 - p;
+}
+
+/* What the row runs next after its cells so far; -1 when it is done. */
+static int bisect_next(const bisect_row *w, int n)
+{
+    if (w->lo < 0 && w->hi == n)
+        return n - 1;                       /* nothing run: the top (and the bottom) */
+    if (w->lo >= 0 && w->hi - w->lo > 1)
+        return w->lo + (w->hi - w->lo) / 2; /* ok below, not at hi: halve */
+    return -1;                              /* top ok, bottom not ok, or adjacent */
+}
+
+static int cmp_cell_order(const void *a, const void *b)
+{
+    const long *x = a, *y = b;
+    return (x[0] > y[0]) - (x[0] < y[0]);
+}
+
+/* Sort the result's cells by grid index (they come row by row, round
+ * by round). */
+static int sort_cells(sweep_result *out, eva_diag *d)
+{
+    long (*ord)[2] = malloc((size_t)(out->count > 0 ? out->count : 1) * sizeof *ord);
+    sweep_cell *cell = malloc((size_t)(out->count > 0 ? out->count : 1) * sizeof *cell);
+    size_t stride = 2 * (size_t)out->nj;
+    double *ratio = malloc((size_t)(out->count > 0 ? out->count : 1) * (stride + 1) * sizeof *ratio);
+    long k;
+    if (!ord || !cell || !ratio) {
+        free(ord);
+        free(cell);
+        free(ratio);
+        return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld sweep cells", out->count);
+    }
+    for (k = 0; k < out->count; k++) {
+        ord[k][0] = out->index[k];
+        ord[k][1] = k;
+    }
+    qsort(ord, (size_t)out->count, sizeof *ord, cmp_cell_order);
+    for (k = 0; k < out->count; k++) {
+        cell[k] = out->cell[ord[k][1]];
+        memcpy(&ratio[(size_t)k * stride], &out->ratio[(size_t)ord[k][1] * stride],
+               stride * sizeof *ratio);
+        out->index[k] = ord[k][0];
+    }
+    free(out->cell);
+    free(out->ratio);
+    free(ord);
+    out->cell = cell;
+    out->ratio = ratio;
+    return 0;
+}
+
+static int run_bisect(const sweep_spec *sp, sweep_result *out, eva_diag *d)
+{
+    const sweep_axis *x = &sp->ax[0];
+    int n = x->n, ny = sp->nax > 1 ? sp->ax[1].n : 1, i2, stopped = 0, steps = 1, rc = 0;
+    long cap;
+    bisect_row *row = calloc((size_t)ny, sizeof *row);
+
+    while ((1 << steps) < n - 1 && steps < 30)
+        steps++;
+    cap = (long)ny * (2 + steps);
+    out->first = 0;
+    out->count = 0;
+    if (!row)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory for %d sweep rows", ny);
+    if (result_alloc(sp, out, cap, 1, d) != 0) {
+        free(row);
+        return -1;
+    }
+    for (i2 = 0; i2 < ny; i2++) {
+        row[i2].lo = -1;
+        row[i2].hi = n;
+    }
+    /* Rounds: every unfinished row contributes its next cell (the first
+     * round both ends), run together on the pool. */
+    while (!stopped) {
+        sweep_batch b;
+        long k0 = out->count, k;
+        for (i2 = 0; i2 < ny; i2++) {
+            bisect_row *w = &row[i2];
+            int p = bisect_next(w, n);
+            if (p < 0)
+                continue;
+            if (w->hi == n && n > 1) /* the first round: the bottom with the top */
+                out->index[out->count++] = (long)i2 * n + pos_col(x, 0);
+            out->index[out->count++] = (long)i2 * n + pos_col(x, p);
+        }
+        if (out->count == k0)
+            break;
+        b.idx = &out->index[k0];
+        b.first = 0;
+        b.n = out->count - k0;
+        b.cell = &out->cell[k0];
+        b.ratio = &out->ratio[(size_t)k0 * 2 * (size_t)out->nj];
+        if ((rc = run_batch(sp, out, &b, k0, cap, &stopped, d)) != 0)
+            break;
+        /* What the cells say about their rows. */
+        for (k = k0; k < out->count; k++) {
+            int r2 = (int)(out->index[k] / n), col = (int)(out->index[k] % n);
+            int p = x->to >= x->from ? col : n - 1 - col;
+            bisect_row *w = &row[r2];
+            if (out->cell[k].status == SWEEP_OK) {
+                if (p > w->lo)
+                    w->lo = p;
+            } else if (p < w->hi) {
+                w->hi = p;
+            }
+        }
+    }
+    free(row);
+    if (rc == 0)
+        rc = sort_cells(out, d);
+    if (rc != 0)
+        sweep_result_free(out);
+    return rc;
+}
+
+int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
+{
+    double t0 = now_s();
+    int rc;
+    memset(out, 0, sizeof *out);
+    rc = sp->bisect ? run_bisect(sp, out, d) : run_slice(sp, out, d);
     out->seconds = now_s() - t0;
     if (rc != 0)
         sweep_result_free(out);
@@ -477,63 +663,34 @@ out:
 }
 
 /* ------------------------------------------------------------------ */
-/* Outputs                                                             */
+/* The grid                                                            */
 
-/* A ratio for the CSV: empty when there is none. */
-static void put_ratio(FILE *out, double v)
+long sweep_cell_index(const sweep_result *r, long k)
 {
-    if (isnan(v))
-        return;
-    if (isinf(v))
-        fputs(v > 0 ? "inf" : "-inf", out);
-    else
-        fprintf(out, "%.6g", v);
+    return r->index ? r->index[k] : r->first + k;
 }
 
-static const char *const qty_name[2] = {"angle", "torque"};
-
-void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *out)
+int sweep_complete(const sweep_spec *sp, const sweep_result *r)
 {
-    long k;
-    int a, j;
-    if (header) {
-        fputs("index", out);
-        for (a = 0; a < sp->nax; a++)
-            fprintf(out, ",%s", sp->ax[a].key);
-        fputs(",status,limiting_joint,limiting_quantity,worst_ratio", out);
-        for (j = 0; j < r->nj; j++)
-            fprintf(out, ",%s_angle_ratio,%s_torque_ratio", r->jname[j], r->jname[j]);
-        fputc('\n', out);
-    }
-    for (k = 0; k < r->count; k++) {
-        const sweep_cell *c = &r->cell[k];
-        const double *ratio = &r->ratio[(size_t)k * 2 * (size_t)r->nj];
-        long index = r->first + k, rest = index;
-        fprintf(out, "%ld", index);
-        for (a = 0; a < sp->nax; a++) {
-            char val[64];
-            sweep_value_text(&sp->ax[a], (int)(rest % sp->ax[a].n), val, sizeof val);
-            rest /= sp->ax[a].n;
-            fprintf(out, ",%s", val);
-        }
-        fprintf(out, ",%s,%s,%s,", sweep_status_name(c->status),
-                c->limiting_joint >= 0 ? r->jname[c->limiting_joint] : "",
-                c->limiting_joint >= 0 ? qty_name[c->limiting_qty] : "");
-        put_ratio(out, c->worst);
-        for (j = 0; j < 2 * r->nj; j++) {
-            fputc(',', out);
-            put_ratio(out, ratio[j]);
-        }
-        fputc('\n', out);
-    }
+    return !r->index && r->first == 0 && r->count == sweep_total(sp->ax, sp->nax);
 }
 
 const sweep_cell *sweep_grid_cell(const sweep_spec *sp, const sweep_result *r, int i1, int i2)
 {
-    long index = (long)i2 * sp->ax[0].n + i1;
-    if (index < r->first || index >= r->first + r->count)
-        return NULL;
-    return &r->cell[index - r->first];
+    long index = (long)i2 * sp->ax[0].n + i1, lo = 0, hi = r->count;
+    if (!r->index) {
+        if (index < r->first || index >= r->first + r->count)
+            return NULL;
+        return &r->cell[index - r->first];
+    }
+    while (lo < hi) { /* the indices are ascending */
+        long mid = lo + (hi - lo) / 2;
+        if (r->index[mid] < index)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < r->count && r->index[lo] == index ? &r->cell[lo] : NULL;
 }
 
 int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2)
@@ -546,506 +703,4 @@ int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2)
             ib = i1;
     }
     return ib;
-}
-
-void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n)
-{
-    if (c->status == SWEEP_INVALID)
-        snprintf(buf, n, "invalid: %s", c->reason);
-    else if (c->status == SWEEP_FAILED)
-        snprintf(buf, n, "failed at t = %.4g s: %s", c->fail_t, c->reason);
-    else if (c->limiting_joint < 0)
-        snprintf(buf, n, "%s, no limits to compare", sweep_status_name(c->status));
-    else
-        snprintf(buf, n, "%s %s reaches %.3gx its limit", r->jname[c->limiting_joint],
-                 qty_name[c->limiting_qty], c->worst);
-}
-
-/* A number for a datablock: NaN where there is none. */
-static void gp_num(FILE *out, double v)
-{
-    if (isnan(v))
-        fputs("NaN", out);
-    else
-        fprintf(out, "%.9g", v);
-}
-
-void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name,
-                   const char *target, FILE *out)
-{
-    static const char *const suffix[1] = {""};
-    const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
-    const char *what[1];
-    char fig[600], title[610];
-    int ny = y ? y->n : 1, i1, i2;
-    long k, nfail = 0, ninvalid = 0;
-    double top = 0.0;
-    double dx = x->n > 1 ? fabs(sweep_value(x, 1) - sweep_value(x, 0)) : 1.0;
-    double dy = y && y->n > 1 ? fabs(sweep_value(y, 1) - sweep_value(y, 0)) : 1.0;
-
-    /* Header and data: every cell of the slice, and the boundary. */
-    what[0] = y ? "the worst peak-to-limit ratio over both keys, and the boundary"
-                : "the worst peak-to-limit ratio against the key";
-    if (y)
-        snprintf(fig, sizeof fig, "sweep of scenario \"%s\" over %s and %s", name, x->key,
-                 y->key);
-    else
-        snprintf(fig, sizeof fig, "sweep of scenario \"%s\" over %s", name, x->key);
-    snprintf(title, sizeof title, "a %s", fig);
-    gp_preamble(out, target, title, "every cell", suffix, what, 1, 1200, y ? 900 : 700);
-    fprintf(out, "# every cell: %s%s, the worst ratio of a peak to its limit (1 at a limit),\n"
-                 "# the status (0 ok, 1 exceeded, 2 failed, 3 invalid)\n$cells << EOD\n",
-            x->key, y ? " and the second key" : "");
-    for (i2 = 0; i2 < ny; i2++) {
-        for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
-            if (!c)
-                continue;
-            char v1[64], v2[64];
-            sweep_value_text(x, i1, v1, sizeof v1); /* as in the CSV and the map */
-            if (y)
-                sweep_value_text(y, i2, v2, sizeof v2);
-            fprintf(out, "%s %s ", v1, y ? v2 : "0");
-            gp_num(out, c->status == SWEEP_INVALID ? NAN : c->worst);
-            fprintf(out, " %d\n", (int)c->status);
-        }
-        if (y)
-            fputc('\n', out); /* a blank line between rows: a grid for gnuplot */
-    }
-    fprintf(out, "EOD\n\n# the largest %s within limits at each value of the other key\n"
-                 "$boundary << EOD\n", x->key);
-    for (i2 = 0; y && i2 < ny; i2++) {
-        int b = sweep_row_best(sp, r, i2);
-        if (b < 0)
-            continue;
-        char v1[64], v2[64];
-        sweep_value_text(x, b, v1, sizeof v1);
-        sweep_value_text(y, i2, v2, sizeof v2);
-        fprintf(out, "%s %s\n", v1, v2);
-    }
-    fprintf(out, "EOD\n\n");
-
-    /* What there is to mark, and (one key) the height that shows the
-     * completed cells: failed ones can reach any ratio before they stop. */
-    for (k = 0; k < r->count; k++) {
-        const sweep_cell *c = &r->cell[k];
-        nfail += c->status == SWEEP_FAILED;
-        ninvalid += c->status == SWEEP_INVALID;
-        if ((c->status == SWEEP_OK || c->status == SWEEP_EXCEEDED) && c->worst > top)
-            top = c->worst;
-    }
-    top = top * 1.15 > 1.5 ? top * 1.15 : 1.5;
-
-    /* The figure. */
-    gp_destinations(out);
-    fprintf(out, "do for [dest in dests] {\n");
-    gp_terminal(out, "", 0);
-    fprintf(out, "    set title ");
-    gp_str(out, fig);
-    fprintf(out, " noenhanced\n    set xlabel ");
-    gp_str(out, x->key);
-    fprintf(out, " noenhanced\n    set grid front\n    set key below horizontal\n"
-                 "    set xrange [%.9g:%.9g]\n",
-            fmin(sweep_value(x, 0), sweep_value(x, x->n - 1)) - (y ? dx / 2 : 0.0),
-            fmax(sweep_value(x, 0), sweep_value(x, x->n - 1)) + (y ? dx / 2 : 0.0));
-    if (y) {
-        fprintf(out, "    set ylabel ");
-        gp_str(out, y->key);
-        fprintf(out,
-                " noenhanced\n"
-                "    set cblabel \"worst peak / limit (past 1: a limit exceeded)\"\n"
-                "    set cbrange [0:2]\n"
-                "    set palette defined (0 \"#1a9850\", 0.6 \"#a6d96a\", 0.999 \"#fee08b\", "
-                "1 \"#f46d43\", 2 \"#a50026\")\n"
-                "    set yrange [%.9g:%.9g]\n",
-                fmin(sweep_value(y, 0), sweep_value(y, y->n - 1)) - dy / 2,
-                fmax(sweep_value(y, 0), sweep_value(y, y->n - 1)) + dy / 2);
-        fprintf(out, "    plot $cells using 1:2:($3 > 2 ? 2 : $3) with image notitle");
-        if (nfail)
-            fprintf(out, ", \\\n         $cells using 1:($4 == 2 ? $2 : NaN) with points pt 2 "
-                         "ps 1.2 lc rgb \"black\" title \"failed (run stopped early)\"");
-        if (ninvalid)
-            fprintf(out, ", \\\n         $cells using 1:($4 == 3 ? $2 : NaN) with points pt 6 "
-                         "ps 1.2 lc rgb \"#606060\" title \"invalid or not run\"");
-        fprintf(out, ", \\\n         $boundary using 1:2 with linespoints lw 2 pt 7 ps 0.8 "
-                     "lc rgb \"#08306b\" title ");
-        snprintf(title, sizeof title, "largest %s within limits", x->key);
-        gp_str(out, title);
-        fputc('\n', out);
-    } else {
-        fprintf(out,
-                "    set ylabel \"worst peak / limit\"\n"
-                "    set yrange [0:%.3g]\n"
-                "    plot $cells using 1:($4 < 2 ? $3 : NaN) with linespoints lw 2 pt 7 "
-                "lc rgb \"#1f5fa8\" title \"worst ratio (runs to the end)\", \\\n"
-                "         1 with lines dt 2 lw 1.5 lc rgb \"#c8461e\" title \"at a limit\"",
-                top);
-        if (nfail)
-            fprintf(out, ", \\\n         $cells using 1:($4 == 2 ? ($3 > %.3g ? %.3g : $3) : NaN) "
-                         "with points pt 2 ps 1.5 lc rgb \"black\" "
-                         "title \"failed (run stopped early; clipped at the top)\"",
-                    top, top);
-        fputc('\n', out);
-    }
-    fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
-}
-
-void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out)
-{
-    const sweep_axis *x = &sp->ax[0], *y = sp->nax > 1 ? &sp->ax[1] : NULL;
-    int ny = y ? y->n : 1, i1, i2, lw = 0, sep = x->n <= 60;
-    long count[4] = {0, 0, 0, 0}, k;
-    const sweep_cell *first_bad[4] = {NULL, NULL, NULL, NULL};
-    long first_bad_ix[4] = {0, 0, 0, 0};
-    char a[64], b[64];
-
-    /* Header: what was swept. */
-    sweep_value_text(x, 0, a, sizeof a);
-    sweep_value_text(x, x->n - 1, b, sizeof b);
-    fprintf(out, "%s: %ld run%s", sp->base->name[0] ? sp->base->name : "sweep", r->count,
-            r->count == 1 ? "" : "s");
-    if (r->count != sweep_total(sp->ax, sp->nax))
-        fprintf(out, " (cells %ld..%ld of %ld)", r->first, r->first + r->count - 1,
-                sweep_total(sp->ax, sp->nax));
-    fprintf(out, ", %d job%s, %.2f s\n", sp->jobs, sp->jobs == 1 ? "" : "s", r->seconds);
-    fprintf(out, "columns: %s, %d value%s from %s to %s\n", x->key, x->n, x->n == 1 ? "" : "s",
-            a, b);
-    if (y) {
-        sweep_value_text(y, 0, a, sizeof a);
-        sweep_value_text(y, y->n - 1, b, sizeof b);
-        fprintf(out, "rows:    %s, %d value%s from %s to %s\n", y->key, y->n,
-                y->n == 1 ? "" : "s", a, b);
-        for (i2 = 0; i2 < ny; i2++) {
-            sweep_value_text(y, i2, a, sizeof a);
-            if ((int)strlen(a) > lw)
-                lw = (int)strlen(a);
-        }
-    }
-    fputc('\n', out);
-
-    /* Column axis: first value at the first cell, last value ending at the
-     * last cell when both fit, else "first .. last". */
-    {
-        int width = sep ? 2 * x->n - 1 : x->n;
-        sweep_value_text(x, 0, a, sizeof a);
-        sweep_value_text(x, x->n - 1, b, sizeof b);
-        fprintf(out, "%*s%s", lw + (lw ? 2 : 0), "", a);
-        if (x->n > 1) {
-            int gap = width - (int)strlen(a) - (int)strlen(b);
-            if (gap >= 1)
-                fprintf(out, "%*s%s", gap, "", b);
-            else
-                fprintf(out, " .. %s", b);
-        }
-        fputc('\n', out);
-    }
-    /* The map. */
-    for (i2 = 0; i2 < ny; i2++) {
-        if (y) {
-            sweep_value_text(y, i2, a, sizeof a);
-            fprintf(out, "%*s  ", lw, a);
-        }
-        for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
-            if (sep && i1)
-                fputc(' ', out);
-            fputc(c ? sweep_status_char(c->status) : ' ', out);
-        }
-        fputc('\n', out);
-    }
-    fputs("\n. ok   X limit exceeded   F failed   ? invalid\n\n", out);
-
-    /* Boundary: the largest key1 value within limits at each key2 value,
-     * and what limits the next value beyond it. */
-    if (y)
-        fprintf(out, "largest %s within limits at each %s:\n", x->key, y->key);
-    else
-        fprintf(out, "largest %s within limits:", x->key);
-    for (i2 = 0; i2 < ny; i2++) {
-        const sweep_cell *best = NULL, *next = NULL;
-        int ib = sweep_row_best(sp, r, i2), in = -1, any = 0;
-        char why[400];
-        if (ib >= 0)
-            best = sweep_grid_cell(sp, r, ib, i2);
-        for (i1 = 0; i1 < x->n; i1++)
-            any |= sweep_grid_cell(sp, r, i1, i2) != NULL;
-        for (i1 = 0; i1 < x->n; i1++) {
-            const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
-            if (!c || c->status == SWEEP_OK || (best && sweep_value(x, i1) <= sweep_value(x, ib)))
-                continue;
-            if (!next || sweep_value(x, i1) < sweep_value(x, in)) {
-                next = c;
-                in = i1;
-            }
-        }
-        if (!any)
-            continue;
-        if (y) {
-            sweep_value_text(y, i2, a, sizeof a);
-            fprintf(out, "  %*s  ", lw, a);
-        } else {
-            fputc(' ', out);
-        }
-        if (best)
-            sweep_value_text(x, ib, a, sizeof a);
-        else
-            snprintf(a, sizeof a, "none");
-        fputs(a, out);
-        if (next) {
-            int pad = y && strlen(a) < 14 ? 14 - (int)strlen(a) : 1;
-            sweep_value_text(x, in, b, sizeof b);
-            sweep_cell_text(r, next, why, sizeof why);
-            fprintf(out, "%*s(at %s: %s)", pad, "", b, why);
-        }
-        fputc('\n', out);
-    }
-
-    /* Outcome counts, with the first failed and invalid cell's reason. */
-    for (k = 0; k < r->count; k++) {
-        sweep_status s = r->cell[k].status;
-        count[s]++;
-        if (!first_bad[s]) {
-            first_bad[s] = &r->cell[k];
-            first_bad_ix[s] = r->first + k;
-        }
-    }
-    fprintf(out, "\n%ld ok, %ld exceeded, %ld failed, %ld invalid\n", count[SWEEP_OK],
-            count[SWEEP_EXCEEDED], count[SWEEP_FAILED], count[SWEEP_INVALID]);
-    for (k = SWEEP_FAILED; k <= SWEEP_INVALID; k++) {
-        long rest;
-        int ax;
-        if (!first_bad[k])
-            continue;
-        fprintf(out, "first %s cell (index %ld,", sweep_status_name((sweep_status)k),
-                first_bad_ix[k]);
-        rest = first_bad_ix[k];
-        for (ax = 0; ax < sp->nax; ax++) {
-            sweep_value_text(&sp->ax[ax], (int)(rest % sp->ax[ax].n), a, sizeof a);
-            rest /= sp->ax[ax].n;
-            fprintf(out, " %s=%s", sp->ax[ax].key, a);
-        }
-        if (k == SWEEP_FAILED)
-            fprintf(out, "): stopped at t = %.4g s: %s\n", first_bad[k]->fail_t,
-                    first_bad[k]->reason);
-        else
-            fprintf(out, "): %s\n", first_bad[k]->reason);
-    }
-}
-
-/* ------------------------------------------------------------------ */
-/* The command                                                         */
-
-/* A whole number in [lo, hi] filling s. */
-static int parse_int(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtol(s, &end, 10);
-    return (!*s || *end != '\0' || errno == ERANGE || *out < lo || *out > hi) ? -1 : 0;
-}
-
-/* The varied key must name something in the loaded scenario. */
-static int check_key(const eva_scenario *base, const sweep_axis *ax, const char *spec)
-{
-    char val[EVA_PATH_MAX + 8];
-    eva_scenario *t;
-    eva_diag d;
-    if (scn_get(base, ax->key, val, sizeof val) == 0)
-        return 0;
-    if (strncmp(ax->key, "joint.", 6) == 0 && strchr(ax->key + 6, '.')) {
-        const char *nm = ax->key + 6;
-        char names[600];
-        size_t used = 0;
-        int i;
-        names[0] = '\0';
-        for (i = 0; i < base->njoint && used + 40 < sizeof names; i++)
-            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
-                                     base->joint[i].name);
-        fprintf(stderr, "evadyn: --vary %s: no joint '%.*s' in the scenario; joints: %s\n",
-                spec, (int)(strchr(nm, '.') - nm), nm, names);
-        return -1;
-    }
-    /* scn_set says what is wrong with the key. */
-    t = malloc(sizeof *t);
-    eva_diag_clear(&d);
-    if (t) {
-        *t = *base;
-        if (scn_set(t, ax->key, "0", &d) == 0)
-            eva_diag_set(&d, NULL, 0, 0, "unknown key '%s'", ax->key);
-        free(t);
-    } else {
-        eva_diag_set(&d, NULL, 0, 0, "out of memory");
-    }
-    fprintf(stderr, "evadyn: --vary %s: %s\n", spec, d.msg);
-    return -1;
-}
-
-int sweep_main(int argc, char **argv)
-{
-    const char *scn_path = NULL, *csv_path = NULL, *gp_path = NULL, *vary_spec[SWEEP_MAX_AXES];
-    const char *sets[256];
-    int nset = 0, i, rc = EVA_EXIT_OK, shard_i = 1, shard_n = 1;
-    long jobs = 0, total;
-    sweep_spec sp;
-    sweep_result res;
-    eva_scenario *base = NULL;
-    eva_model *model = NULL;
-    eva_atomic csv, gp;
-    eva_diag d;
-
-    memset(&sp, 0, sizeof sp);
-    memset(&csv, 0, sizeof csv);
-    memset(&gp, 0, sizeof gp);
-    eva_diag_clear(&d);
-
-    /* Stage 1: the command line. */
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        if (cli_is_opt(a, "--vary")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--vary")))
-                return cli_usage_error("%s needs KEY=FROM:TO:N", "--vary");
-            if (sp.nax >= SWEEP_MAX_AXES)
-                return cli_usage_error("--vary %s: a sweep varies one or two keys", v);
-            if (sweep_parse_axis(v, &sp.ax[sp.nax], &d) != 0) {
-                fprintf(stderr, "evadyn: --vary %s: %s\n", v, d.msg);
-                return EVA_EXIT_INPUT;
-            }
-            if (sp.nax == 1 && strcmp(sp.ax[0].key, sp.ax[1].key) == 0) {
-                fprintf(stderr, "evadyn: --vary %s: key '%s' is varied twice\n", v,
-                        sp.ax[1].key);
-                return EVA_EXIT_INPUT;
-            }
-            vary_spec[sp.nax++] = v;
-        } else if (cli_is_opt(a, "--set")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--set")))
-                return cli_usage_error("%s needs KEY=VALUE", "--set");
-            if (nset >= (int)(sizeof sets / sizeof sets[0]))
-                return cli_usage_error("too many --set options (limit %s)", "256");
-            sets[nset++] = v;
-        } else if (cli_is_opt(a, "--jobs")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--jobs")) ||
-                parse_int(v, 1, SWEEP_MAX_JOBS, &jobs) != 0)
-                return cli_usage_error("--jobs needs a whole number of workers from 1 to %s",
-                                   "256");
-        } else if (cli_is_opt(a, "--csv")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--csv")) || !*v)
-                return cli_usage_error("%s needs a file name (or - for standard output)", "--csv");
-            csv_path = v;
-        } else if (cli_is_opt(a, "--gnuplot")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--gnuplot")) || !*v)
-                return cli_usage_error("%s needs a file name (or - for standard output)",
-                                       "--gnuplot");
-            gp_path = v;
-        } else if (cli_is_opt(a, "--shard")) {
-            const char *slash;
-            long si, sn;
-            char part[32];
-            if (!(v = cli_opt_value(argc, argv, &i, "--shard")))
-                return cli_usage_error("%s needs I/N, e.g. 2/4", "--shard");
-            slash = strchr(v, '/');
-            if (!slash || (size_t)(slash - v) >= sizeof part)
-                return cli_usage_error("--shard %s: expected I/N, e.g. 2/4", v);
-            memcpy(part, v, (size_t)(slash - v));
-            part[slash - v] = '\0';
-            if (parse_int(slash + 1, 1, 1000000, &sn) != 0 || parse_int(part, 1, sn, &si) != 0)
-                return cli_usage_error("--shard %s: expected I/N with 1 <= I <= N", v);
-            shard_i = (int)si;
-            shard_n = (int)sn;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return cli_usage_error("unknown option '%s' for 'sweep'", a);
-        } else {
-            if (scn_path)
-                return cli_usage_error("one scenario per sweep; extra argument '%s'", a);
-            scn_path = a;
-        }
-    }
-    if (!scn_path)
-        return cli_usage_error("'sweep' needs a scenario file%s", "");
-    if (csv_path && gp_path && strcmp(csv_path, "-") == 0 && strcmp(gp_path, "-") == 0)
-        return cli_usage_error("--csv and --gnuplot cannot both go to standard output%s", "");
-    if (sp.nax == 0)
-        return cli_usage_error("'sweep' needs --vary KEY=FROM:TO:N (one or two)%s", "");
-    total = sweep_total(sp.ax, sp.nax);
-    if (total > SWEEP_MAX_CELLS) {
-        char lim[32];
-        snprintf(lim, sizeof lim, "%ld", SWEEP_MAX_CELLS);
-        fprintf(stderr, "evadyn: --vary: %ld combinations; the limit is %s\n", total, lim);
-        return EVA_EXIT_INPUT;
-    }
-    if (jobs == 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        jobs = n < 1 ? 1 : n > SWEEP_MAX_JOBS ? SWEEP_MAX_JOBS : n;
-    }
-
-    /* Stage 2: scenario and model, once. */
-    base = malloc(sizeof *base);
-    model = malloc(sizeof *model);
-    if (!base || !model) {
-        fprintf(stderr, "evadyn: out of memory\n");
-        rc = EVA_EXIT_INPUT;
-        goto out;
-    }
-    if (eva_load(scn_path, sets, nset, base, NULL, model, &d) != 0) {
-        eva_diag_print(&d, stderr);
-        rc = EVA_EXIT_INPUT;
-        goto out;
-    }
-    for (i = 0; i < sp.nax; i++)
-        if (check_key(base, &sp.ax[i], vary_spec[i]) != 0) {
-            rc = EVA_EXIT_INPUT;
-            goto out;
-        }
-
-    /* Open the CSV before the (possibly long) sweep, so a bad path fails
-     * at once. */
-    if ((csv_path && eva_atomic_open(&csv, csv_path, &d) != 0) ||
-        (gp_path && eva_atomic_open(&gp, gp_path, &d) != 0)) {
-        eva_diag_print(&d, stderr);
-        if (csv_path && csv.fp)
-            eva_atomic_abort(&csv);
-        rc = EVA_EXIT_INPUT;
-        goto out;
-    }
-
-    /* Stage 3: the slice. */
-    sp.base = base;
-    sp.model = model;
-    sp.jobs = (int)jobs;
-    sweep_shard(total, shard_i, shard_n, &sp.first, &sp.count);
-    sp.progress = isatty(STDERR_FILENO);
-    if (sweep_run(&sp, &res, &d) != 0) {
-        eva_diag_print(&d, stderr);
-        if (csv_path)
-            eva_atomic_abort(&csv);
-        if (gp_path)
-            eva_atomic_abort(&gp);
-        rc = EVA_EXIT_INPUT;
-        goto out;
-    }
-
-    /* Stage 4: outputs. The header only in the first shard, so that the
-     * shards' files concatenated in order equal the whole sweep's. */
-    if (csv_path) {
-        sweep_csv(&sp, &res, shard_i == 1, csv.fp);
-        if (eva_atomic_commit(&csv, &d) != 0) {
-            eva_diag_print(&d, stderr);
-            rc = EVA_EXIT_INPUT;
-        }
-    }
-    if (gp_path) {
-        sweep_gnuplot(&sp, &res, base->name[0] ? base->name : scn_path, gp_path, gp.fp);
-        if (eva_atomic_commit(&gp, &d) != 0) {
-            eva_diag_print(&d, stderr);
-            rc = EVA_EXIT_INPUT;
-        }
-    }
-    if ((!csv_path || strcmp(csv_path, "-") != 0) && (!gp_path || strcmp(gp_path, "-") != 0)) {
-        sweep_report(&sp, &res, stdout);
-        fflush(stdout);
-    }
-    sweep_result_free(&res);
-out:
-    free(base);
-    free(model);
-    return rc;
 }

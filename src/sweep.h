@@ -54,15 +54,18 @@ typedef struct {
     char reason[240];     /* failed: the reason (and joint); invalid: the diagnostic */
 } sweep_cell;
 
-/* What to run. */
+/* What to run. Start from sweep_default_spec() and set what differs. */
 typedef struct {
     const eva_scenario *base; /* loaded and resolved (--set applied); read only */
     const eva_model *model;   /* its model; read only, shared by the workers */
     int nax;                  /* varied keys, 1 or 2 */
     sweep_axis ax[SWEEP_MAX_AXES];
     int jobs;                 /* worker threads (>= 1); capped at the cells to run */
-    long first, count;        /* the slice of the index range to run */
-    int progress;             /* 1: show progress on stderr (about 10 updates a second) */
+    long first, count;        /* the slice of the index range to run; count < 0: to the end */
+    int shard, nshard;        /* the slice is shard I of N (1-based; 0, 0: not a shard) */
+    int bisect;               /* 1: find the boundary by bisecting key1 at each key2
+                               * (sweep_run runs only the cells the search needs) */
+    int merged;               /* shards merged into the result (evadyn sweep merge), else 0 */
     /* Called by the waiting thread about ten times a second with the cells
      * finished so far (NULL: none). Nonzero stops the sweep: the cells
      * running finish, the ones not started are marked invalid, "not run". */
@@ -70,16 +73,21 @@ typedef struct {
     void *poll_user;          /* its argument */
 } sweep_spec;
 
-/* What came out: cells first .. first+count-1 of the grid. */
+/* What came out: cells first .. first+count-1 of the grid, or with index
+ * set (bisection) the count cells at those grid indices. */
 typedef struct {
     int nj;                   /* joints per cell, the base scenario's (model order) */
     char (*jname)[EVA_NAME_MAX]; /* [nj] their names */
     long first, count;        /* the slice */
+    long *index;              /* [count] grid index of each cell, ascending; NULL: the slice */
     sweep_cell *cell;         /* [count] */
     double *ratio;            /* [count * nj * 2]: joint j's angle ratio at [2j], torque at
                                * [2j+1]; NAN where the joint has no such limit (or no samples) */
-    double seconds;           /* s, wall-clock time of the slice */
+    double seconds;           /* s, wall-clock time of the slice (merged: the shards' sum) */
 } sweep_result;
+
+/* The defaults: no axes, one job, the whole grid, not a shard, no poll. */
+sweep_spec sweep_default_spec(void);
 
 /* Parse "KEY=FROM:TO:N" into ax. Returns 0, or -1 with diag ("expected ...",
  * without the "--vary ARG:" prefix, which the caller adds). */
@@ -101,7 +109,17 @@ double sweep_band_ratio(const double lim[2], double vmin, double vmax);
  * [floor((I-1)*total/N), floor(I*total/N)). */
 void sweep_shard(long total, int i, int n, long *first, long *count);
 
-/* Run the slice with sp->jobs threads. Each worker has its own scenario
+/* Grid index of the result's cell k. */
+long sweep_cell_index(const sweep_result *r, long k);
+
+/* 1 when the result holds every cell of the grid. */
+int sweep_complete(const sweep_spec *sp, const sweep_result *r);
+
+/* Run the slice with sp->jobs threads (or, with sp->bisect, the cells the
+ * boundary search needs: each row's two ends, then halving the interval
+ * between the largest ok and the smallest other cell, so a row of n values
+ * costs at most 2 + ceil(log2(n - 1)) cells; it finds the full grid's
+ * boundary wherever a row is ok below some value and not above it). Each worker has its own scenario
  * copy and result (allocated once, reused across its cells); the model is
  * shared unless a varied key is model.file, then each cell re-reads it.
  * Invalid and failing cells are results, not errors. Returns 0, or -1 with
@@ -109,16 +127,6 @@ void sweep_shard(long total, int i, int n, long *first, long *count);
 int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d);
 
 void sweep_result_free(sweep_result *r);
-
-/* CSV, one row per cell in index order; the header line first when
- * `header`. Columns: index,KEY1[,KEY2],status,limiting_joint,
- * limiting_quantity,worst_ratio, then NAME_angle_ratio,NAME_torque_ratio for
- * every joint (empty when the joint has no such limit). */
-void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *out);
-
-/* Terminal report: the status map (rows key2, columns key1), the boundary
- * (largest key1 within limits at each key2) and a count of each outcome. */
-void sweep_report(const sweep_spec *sp, const sweep_result *r, FILE *out);
 
 /* Map character of a status: '.' ok, 'X' exceeded, 'F' failed, '?' invalid. */
 char sweep_status_char(sweep_status s);
@@ -131,22 +139,7 @@ const sweep_cell *sweep_grid_cell(const sweep_spec *sp, const sweep_result *r, i
  * limits (status ok), -1 when none. */
 int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2);
 
-/* What stops a cell: "wrist torque reaches 1.21x its limit", the failure,
- * or why it could not run. */
-void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size_t n);
-
-/* Self-contained gnuplot script of the sweep (gnuplot.h conventions):
- * two keys give a heat map of each cell's worst ratio with failed and
- * invalid cells marked and the boundary drawn; one key a line of the worst
- * ratio against the key with the limit at 1. name titles it; target is the
- * script's path (figure BASE.png beside it). */
-void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name,
-                   const char *target, FILE *out);
-
 /* Status word: "ok", "exceeded", "failed", "invalid". */
 const char *sweep_status_name(sweep_status s);
-
-/* `evadyn sweep ...` with argv[0] = "sweep". Returns the exit status. */
-int sweep_main(int argc, char **argv);
 
 #endif

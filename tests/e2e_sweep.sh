@@ -8,6 +8,7 @@ EVADYN=${EVADYN:-../evadyn}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
+unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_STEP SLURM_CPUS_PER_TASK
 ok() { echo "ok   $1"; }
 bad() { echo "FAIL $1"; fails=$((fails + 1)); }
 check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
@@ -70,18 +71,106 @@ check "jobs: 1 and 2 give identical CSV" "cmp -s '$tmp/j1' '$tmp/j2'"
 check "jobs: 5 (more than cores) identical too" "cmp -s '$tmp/j1' '$tmp/j5'"
 check "jobs: equal to the default" "cmp -s '$tmp/j1' '$tmp/out'"
 
-# --- shards concatenate to the whole; header only in shard 1
+# --- shards: each one's rows are the whole sweep's rows, its report says it
+# is a part (no map, no boundary), and `sweep merge` of the shards in any
+# order gives the one-machine sweep byte for byte
 for i in 1 2 3 4 5; do
     # shellcheck disable=SC2086
-    "$EVADYN" sweep "$fixed" $vary --shard "$i/5" --csv "$tmp/s$i" >/dev/null 2>&1 || bad "shard $i/5 exit status"
+    "$EVADYN" sweep "$fixed" $vary --shard "$i/5" --csv "$tmp/s$i" >"$tmp/s$i.map" 2>&1 || bad "shard $i/5 exit status"
 done
-cat "$tmp/s1" "$tmp/s2" "$tmp/s3" "$tmp/s4" "$tmp/s5" >"$tmp/cat"
-check "shards: 1/5..5/5 concatenated equal the whole" "cmp -s '$tmp/cat' '$tmp/out'"
-check "shards: only shard 1 has the header" \
-    "head -n 1 '$tmp/s1' | grep -q '^index,' && ! grep -q '^index,' '$tmp/s2' '$tmp/s3' '$tmp/s4' '$tmp/s5'"
+for i in 1 2 3 4 5; do grep -v '^#' "$tmp/s$i" | sed 1d; done >"$tmp/rows"
+check "shards: their rows are the whole sweep's rows" "[ \"\$(sed 1d '$tmp/out')\" = \"\$(cat '$tmp/rows')\" ]"
+check "shards: each has the header and says which shard it is" \
+    "for i in 1 2 3 4 5; do head -n 1 \"$tmp/s\$i\" | grep -q \"^# evadyn sweep shard \$i/5: cells \" &&
+     grep -q '^index,' \"$tmp/s\$i\" || exit 1; done"
+check "shards: a shard's report is no map and no boundary" \
+    "grep -q 'shard 2/5: cells 2..3 of 12' '$tmp/s2.map' && grep -q 'a part of the sweep' '$tmp/s2.map' &&
+     ! grep -q '^largest' '$tmp/s2.map' && ! grep -q '^ *5  ' '$tmp/s2.map'"
+mkdir -p "$tmp/one" "$tmp/merged"
+fixed_abs=$(cd .. && pwd)/presets/sts63-fixed.eva
 # shellcheck disable=SC2086
-"$EVADYN" sweep "$fixed" $vary --shard 13/20 --csv "$tmp/empty" >/dev/null 2>&1
-check "shards: more shards than cells gives empty slices" "[ \$? -eq 0 ] && [ ! -s '$tmp/empty' ]"
+(cd "$tmp/one" && "$EVADYN" sweep "$fixed_abs" $vary --csv all.csv --gnuplot map.gp >table 2>&1)
+(cd "$tmp/merged" && "$EVADYN" sweep merge ../s4 ../s2 ../s5 ../s1 ../s3 --csv all.csv --gnuplot map.gp >table 2>err)
+rc=$?
+check "merge: exit 0, nothing on stderr" "[ $rc -eq 0 ] && [ ! -s '$tmp/merged/err' ]"
+check "merge: shuffled shards give the one-machine CSV byte for byte" "cmp -s '$tmp/one/all.csv' '$tmp/merged/all.csv'"
+check "merge: and the gnuplot map byte for byte" "cmp -s '$tmp/one/map.gp' '$tmp/merged/map.gp'"
+check "merge: and the report after its first line (runs, jobs, time)" \
+    "[ \"\$(sed 1d '$tmp/one/table')\" = \"\$(sed 1d '$tmp/merged/table')\" ] &&
+     head -n 1 '$tmp/merged/table' | grep -q '12 runs, merged from 5 shards'"
+"$EVADYN" sweep merge "$tmp/s1" "$tmp/s2" "$tmp/s3" "$tmp/s5" --csv "$tmp/m.csv" >"$tmp/o" 2>"$tmp/e"
+rc=$?
+check "merge: a missing shard: exit 2, nothing written" "[ $rc -eq 2 ] && [ ! -e '$tmp/m.csv' ] && [ ! -s '$tmp/o' ]"
+check "merge: the missing cells named" \
+    "grep -q '^evadyn: sweep merge: cells 7..8 (2 cells, trajectory.radius=0.3, trajectory.period=12.5 to trajectory.radius=0.05, trajectory.period=20) are in none of the shards' '$tmp/e' && grep -q '^evadyn: sweep merge: 2 missing, 0 repeated of 12 cells; nothing written' '$tmp/e'"
+"$EVADYN" sweep merge "$tmp/s1" "$tmp/s2" "$tmp/s3" "$tmp/s2" "$tmp/s4" "$tmp/s5" >"$tmp/o" 2>"$tmp/e"
+rc=$?
+check "merge: a repeated shard: exit 2, the repeated cells named" \
+    "[ $rc -eq 2 ] && grep -q '^evadyn: sweep merge: cells 2..3 (2 cells, .*) are in both $tmp/s2 and $tmp/s2' '$tmp/e' && [ ! -s '$tmp/o' ]"
+"$EVADYN" sweep merge "$tmp/out" >"$tmp/o" 2>"$tmp/e"
+check "merge: a CSV that is no shard: exit 2, file:line:col" \
+    "[ \$? -eq 2 ] && grep -q '^evadyn: $tmp/out:1:1: expected a shard CSV' '$tmp/e'"
+sed '$d' "$tmp/s3" >"$tmp/cut"
+"$EVADYN" sweep merge "$tmp/s1" "$tmp/s2" "$tmp/cut" "$tmp/s4" "$tmp/s5" >"$tmp/o" 2>"$tmp/e"
+check "merge: a shard cut short: exit 2" "[ \$? -eq 2 ] && grep -q 'cut short' '$tmp/e'"
+"$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.3:5 --shard 1/2 --csv "$tmp/other" >/dev/null 2>&1
+"$EVADYN" sweep merge "$tmp/s1" "$tmp/other" >"$tmp/o" 2>"$tmp/e"
+check "merge: shards of another sweep: exit 2" "[ \$? -eq 2 ] && grep -q 'a shard of another sweep' '$tmp/e'"
+# more shards than cells: empty shards, merged all the same
+for i in $(seq 1 20); do
+    # shellcheck disable=SC2086
+    "$EVADYN" sweep "$fixed" $vary --shard "$i/20" --csv "$tmp/t$i" >/dev/null 2>&1
+done
+check "shards: more shards than cells gives empty slices" \
+    "head -n 1 '$tmp/t13' | grep -q 'cells none of 12' && [ \$(grep -vc '^#' '$tmp/t13') -eq 1 ]"
+"$EVADYN" sweep merge "$tmp"/t* --csv "$tmp/t.csv" >/dev/null 2>&1
+check "merge: 20 shards, 8 of them empty" "cmp -s '$tmp/t.csv' '$tmp/out'"
+
+# --- --shard auto: Slurm array variables, 0- or 1-based, stepped
+# shellcheck disable=SC2086
+SLURM_ARRAY_TASK_ID=0 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=5 \
+    "$EVADYN" sweep "$fixed" $vary --shard auto --csv "$tmp/a0" >/dev/null 2>&1
+# shellcheck disable=SC2086
+SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=5 \
+    "$EVADYN" sweep "$fixed" $vary --shard auto --csv "$tmp/a5" >/dev/null 2>&1
+# shellcheck disable=SC2086
+SLURM_ARRAY_TASK_ID=20 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=5 SLURM_ARRAY_TASK_STEP=10 \
+    "$EVADYN" sweep "$fixed" $vary --shard auto --csv "$tmp/a3" >/dev/null 2>&1
+check "shard auto: 0-based task 0 is shard 1/5" "[ \"\$(grep -v '^# \\(jobs\\|seconds\\)' '$tmp/a0')\" = \"\$(grep -v '^# \\(jobs\\|seconds\\)' '$tmp/s1')\" ]"
+check "shard auto: 1-based task 5 is shard 5/5" "[ \"\$(grep -v '^# \\(jobs\\|seconds\\)' '$tmp/a5')\" = \"\$(grep -v '^# \\(jobs\\|seconds\\)' '$tmp/s5')\" ]"
+check "shard auto: task 20 of 0-40:10 is shard 3/5" "head -n 1 '$tmp/a3' | grep -q 'shard 3/5'"
+
+# --- --jobs by default: the CPUs the affinity mask allows, SLURM_CPUS_PER_TASK
+if command -v taskset >/dev/null 2>&1; then
+    taskset -c 0 "$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.1:3 >"$tmp/aff" 2>&1
+    check "jobs: under taskset -c 0 the default is 1 job" "head -n 1 '$tmp/aff' | grep -q ', 1 job, '"
+fi
+SLURM_CPUS_PER_TASK=1 "$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.1:3 >"$tmp/cpt" 2>&1
+check "jobs: SLURM_CPUS_PER_TASK=1 gives 1 job" "head -n 1 '$tmp/cpt' | grep -q ', 1 job, '"
+
+# --- --boundary: bisection finds the full grid's boundary (this grid is
+# monotone along the radius: ok up to a value, not above) in fewer cells
+bvary="--vary trajectory.radius=0.02:0.2:19 --vary trajectory.period=5:20:4"
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $bvary >"$tmp/bfull" 2>&1
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $bvary --boundary trajectory.radius --csv "$tmp/bcsv" >"$tmp/bis" 2>&1
+sed -n '/^largest/,/^$/p' "$tmp/bfull" >"$tmp/bfull.b"
+sed -n '/^largest/,/^$/p' "$tmp/bis" >"$tmp/bis.b"
+check "boundary: bisection's boundary equals the full grid's" "[ -s '$tmp/bis.b' ] && cmp -s '$tmp/bfull.b' '$tmp/bis.b'"
+n=$(sed -n 's/^boundary of trajectory.radius by bisection: \([0-9]*\) of 76 cells run.*/\1/p' "$tmp/bis")
+check "boundary: says how many cells it ran, fewer than the grid's 76" "[ -n '$n' ] && [ '$n' -lt 76 ]"
+check "boundary: its CSV holds those cells, as the full grid's rows" \
+    "[ \$(sed 1d '$tmp/bcsv' | wc -l) -eq '$n' ]"
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $bvary --csv "$tmp/bfcsv" >/dev/null 2>&1
+check "boundary: every row it ran is the full grid's row" \
+    "sed 1d '$tmp/bcsv' | while read -r l; do grep -qxF \"\$l\" '$tmp/bfcsv' || exit 1; done"
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" --vary trajectory.period=5:20:4 --vary trajectory.radius=0.02:0.2:19 \
+    --boundary trajectory.radius >"$tmp/bis2" 2>&1
+sed -n '/^largest/,/^$/p' "$tmp/bis2" >"$tmp/bis2.b"
+check "boundary: of the second key too (it becomes the columns)" "cmp -s '$tmp/bfull.b' '$tmp/bis2.b'"
 
 # --- --csv - writes the CSV alone to stdout
 "$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.1:3 --csv - >"$tmp/stdout" 2>/dev/null
@@ -152,6 +241,11 @@ expect2 "missing scenario file" "nonexistent.eva" nonexistent.eva --vary traject
 expect2 "bad --set" "--set" "$fixed" --vary trajectory.radius=0:1:2 --set trajectory.bogus=1
 expect2 "unwritable csv" "cannot write" "$fixed" --vary trajectory.radius=0:1:2 --csv "$tmp/no/such/dir/x.csv"
 expect2 "unwritable gnuplot" "cannot write" "$fixed" --vary trajectory.radius=0:1:2 --gnuplot "$tmp/no/such/dir/x.gp"
+expect2 "boundary not varied" "--boundary trajectory.period" "$fixed" --vary trajectory.radius=0:1:2 --boundary trajectory.period
+expect2 "boundary with shard" "takes no --shard" "$fixed" --vary trajectory.radius=0:1:2 --boundary trajectory.radius --shard 1/2
+expect2 "shard auto outside Slurm" "SLURM_ARRAY_TASK_ID is not set" "$fixed" --vary trajectory.radius=0:1:2 --shard auto
+expect2 "merge without files" "needs the shards" merge
+expect2 "merge of a missing file" "nonexistent.csv" merge nonexistent.csv
 expect2 "both to stdout" "cannot both" "$fixed" --vary trajectory.radius=0:1:2 --csv - --gnuplot -
 
 echo "e2e_sweep: $fails failed"

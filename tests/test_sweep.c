@@ -9,7 +9,7 @@
 #include "load.h"
 #include "sim.h"
 #include "summary.h"
-#include "sweep.h"
+#include "sweep_out.h"
 
 #define FIXED "../presets/sts63-fixed.eva"
 #define COMPLIANT "../presets/sts63-compliant.eva"
@@ -41,9 +41,8 @@ static void unload(loaded *l)
 /* A spec over the whole grid of one or two axes. */
 static sweep_spec spec2(const loaded *l, const char *a0, const char *a1, int jobs)
 {
-    sweep_spec sp;
+    sweep_spec sp = sweep_default_spec();
     eva_diag d;
-    memset(&sp, 0, sizeof sp);
     sp.base = l->s;
     sp.model = l->m;
     assert_int_equal(sweep_parse_axis(a0, &sp.ax[0], &d), 0);
@@ -551,6 +550,75 @@ static void test_csv_header(void **state)
     unload(&l);
 }
 
+/* ---- the boundary by bisection ---------------------------------------- */
+
+/* Row i2 of a full grid is monotone: ok up to some column, not above it
+ * (columns in increasing value). */
+static int row_monotone(const sweep_spec *sp, const sweep_result *r, int i2)
+{
+    int i1, seen_bad = 0;
+    for (i1 = 0; i1 < sp->ax[0].n; i1++) {
+        int c = sp->ax[0].to >= sp->ax[0].from ? i1 : sp->ax[0].n - 1 - i1;
+        int ok = sweep_grid_cell(sp, r, c, i2)->status == SWEEP_OK;
+        if (ok && seen_bad)
+            return 0;
+        seen_bad |= !ok;
+    }
+    return 1;
+}
+
+/* Bisection against the full grid of the same axes: where every row is
+ * monotone, the same boundary cell in each row, each cell it ran equal to
+ * the grid's, and at most 2 + ceil(log2(n - 1)) cells a row. */
+static void check_bisect(const char *a0, const char *a1, int n, int ny)
+{
+    loaded l = load_preset(FIXED);
+    sweep_spec sp = spec2(&l, a0, a1, 2), bs;
+    sweep_result full, bis;
+    eva_diag d;
+    long k;
+    int i2, steps = 0, nok = 0, nnone = 0;
+    assert_int_equal(sweep_run(&sp, &full, &d), 0);
+    bs = sp;
+    bs.bisect = 1;
+    assert_int_equal(sweep_run(&bs, &bis, &d), 0);
+    assert_non_null(bis.index);
+    while ((1 << steps) < n - 1)
+        steps++;
+    assert_true(bis.count <= (long)ny * (2 + steps));
+    assert_true(bis.count < full.count);
+    for (k = 1; k < bis.count; k++)
+        assert_true(bis.index[k] > bis.index[k - 1]); /* ascending, no repeats */
+    for (k = 0; k < bis.count; k++) {
+        const sweep_cell *c = &full.cell[bis.index[k]];
+        assert_int_equal(bis.cell[k].status, c->status);
+        assert_int_equal(bis.cell[k].limiting_joint, c->limiting_joint);
+        assert_true(bis.cell[k].worst == c->worst || (isnan(c->worst) && isnan(bis.cell[k].worst)));
+    }
+    for (i2 = 0; i2 < ny; i2++) {
+        int fb = sweep_row_best(&sp, &full, i2);
+        assert_true(row_monotone(&sp, &full, i2)); /* the grid is one where bisection holds */
+        assert_int_equal(sweep_row_best(&bs, &bis, i2), fb);
+        nok += fb >= 0;
+        nnone += fb < 0;
+    }
+    assert_true(nok > 0); /* the grid has boundaries to find */
+    (void)nnone;
+    sweep_result_free(&full);
+    sweep_result_free(&bis);
+    unload(&l);
+}
+
+static void test_bisect_matches_full_grid(void **state)
+{
+    (void)state;
+    check_bisect("trajectory.radius=0.02:0.2:19", "trajectory.period=5:20:4", 19, 4);
+    /* decreasing values along the axis: "largest" is by value */
+    check_bisect("trajectory.radius=0.2:0.02:19", "trajectory.period=5:20:4", 19, 4);
+    /* one key */
+    check_bisect("trajectory.radius=0.02:0.2:37", NULL, 37, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -567,6 +635,7 @@ int main(void)
         cmocka_unit_test(test_jobs_identical_csv),
         cmocka_unit_test(test_shards_concatenate),
         cmocka_unit_test(test_csv_header),
+        cmocka_unit_test(test_bisect_matches_full_grid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
