@@ -261,14 +261,29 @@ static int show_progress(void *user, long done, long count)
     return 0;
 }
 
-/* Open the outputs asked for; on failure nothing is left behind. */
-static int open_outputs(const char *csv_path, const char *gp_path, eva_atomic *csv,
-                        eva_atomic *gp)
+/* Check the outputs asked for (writable, none of them an input or each
+ * other) and open them; on failure nothing is left behind. */
+static int open_outputs(const char *csv_path, const char *gp_path, const eva_named_path *ins,
+                        int nin, eva_atomic *csv, eva_atomic *gp)
 {
+    eva_named_path outs[2];
+    int nout = 0;
     eva_diag d;
     memset(csv, 0, sizeof *csv);
     memset(gp, 0, sizeof *gp);
     eva_diag_clear(&d);
+    if (csv_path) {
+        outs[nout].path = csv_path;
+        outs[nout++].role = "--csv";
+    }
+    if (gp_path) {
+        outs[nout].path = gp_path;
+        outs[nout++].role = "--gnuplot";
+    }
+    if (eva_outputs_check(outs, nout, ins, nin, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        return -1;
+    }
     if ((csv_path && eva_atomic_open(csv, csv_path, &d) != 0) ||
         (gp_path && eva_atomic_open(gp, gp_path, &d) != 0)) {
         eva_diag_print(&d, stderr);
@@ -308,13 +323,20 @@ static int run_sweep(const sweep_args *a, sweep_spec *sp)
 {
     sweep_result res;
     eva_atomic csv, gp;
+    eva_named_path ins[2];
+    char mp[EVA_PATH_MAX];
     progress pr;
     eva_diag d;
     int rc = EVA_EXIT_OK, rc2;
 
     /* Open the outputs before the (possibly long) sweep, so a bad path
-     * fails at once. */
-    if (open_outputs(a->csv_path, a->gp_path, &csv, &gp) != 0)
+     * fails at once; none may overwrite the scenario or its model. */
+    scn_model_path(sp->base, mp, sizeof mp);
+    ins[0].path = a->scn_path;
+    ins[0].role = "the scenario";
+    ins[1].path = mp;
+    ins[1].role = "its model";
+    if (open_outputs(a->csv_path, a->gp_path, ins, 2, &csv, &gp) != 0)
         return EVA_EXIT_INPUT;
     memset(&pr, 0, sizeof pr);
     clock_gettime(CLOCK_MONOTONIC, &pr.t0);
@@ -452,14 +474,18 @@ static int merge_command(int argc, char **argv)
 {
     const char *csv_path = NULL, *gp_path = NULL;
     char **parts = calloc((size_t)argc + 1, sizeof *parts);
+    eva_named_path *ins = calloc((size_t)argc + 1, sizeof *ins);
     int nparts = 0, table = 0, i, rc = 0, rc2;
     sweep_merged m;
     eva_atomic csv, gp;
     eva_diag d;
 
     /* Stage 1: the command line. */
-    if (!parts)
+    if (!parts || !ins) {
+        free(parts);
+        free(ins);
         return cli_usage_error("out of memory%s", "");
+    }
     for (i = 2; i < argc && rc == 0; i++) {
         const char *o = argv[i];
         if (cli_is_opt(o, "--csv"))
@@ -470,8 +496,11 @@ static int merge_command(int argc, char **argv)
             table = 1;
         else if (o[0] == '-' && o[1] != '\0')
             rc = cli_usage_error("unknown option '%s' for 'sweep merge'", o);
-        else
+        else {
+            ins[nparts].path = argv[i];
+            ins[nparts].role = "a shard";
             parts[nparts++] = argv[i];
+        }
     }
     if (rc == 0 && nparts == 0)
         rc = cli_usage_error("'sweep merge' needs the shards' CSV files%s", "");
@@ -480,6 +509,7 @@ static int merge_command(int argc, char **argv)
                              "output%s", "");
     if (rc != 0) {
         free(parts);
+        free(ins);
         return rc;
     }
 
@@ -490,7 +520,7 @@ static int merge_command(int argc, char **argv)
         rc = EVA_EXIT_INPUT;
     } else if (merge_problems(&m, parts)) {
         rc = EVA_EXIT_INPUT;
-    } else if (open_outputs(csv_path, gp_path, &csv, &gp) != 0) {
+    } else if (open_outputs(csv_path, gp_path, ins, nparts, &csv, &gp) != 0) {
         rc = EVA_EXIT_INPUT;
     } else {
         /* Stage 3: the whole sweep's outputs. */
@@ -511,6 +541,7 @@ static int merge_command(int argc, char **argv)
     }
     sweep_merge_free(&m);
     free(parts);
+    free(ins);
     return rc;
 }
 
