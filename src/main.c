@@ -60,6 +60,7 @@ static const char usage_text[] =
     "                        a Slurm array job (SLURM_ARRAY_TASK_ID, _MIN, _COUNT)\n"
     "  --boundary KEY        bisect KEY (a --vary key) for the largest value within\n"
     "                        limits at each value of the other key: fewer cells\n"
+    "\n"
     "sweep merge options:\n"
     "  --csv FILE|-          the whole sweep's CSV from the shards' CSVs\n"
     "  --gnuplot FILE|-      its gnuplot map\n"
