@@ -4,6 +4,8 @@
 #   make run        install missing packages, build, open the explorer
 #   make test       install missing packages, build, run every test
 #   make bench      print benchmark figures (never a pass/fail on time)
+#   make test-cluster  the sweep on a one-node Slurm cluster started for the test
+#                   (root; Debian slurm-wlm and munge, installed if missing)
 #   make install    PREFIX=/usr/local DESTDIR= (binary, man page, presets)
 
 PREFIX  ?= /usr/local
@@ -36,7 +38,7 @@ TESTSRCS = $(wildcard tests/test_*.c)
 TESTBINS = $(TESTSRCS:tests/%.c=$(BUILD)/tests/%)
 BENCHBIN = $(BUILD)/bench/bench
 
-.PHONY: all deps run test bench clean install uninstall sanitize fuzz
+.PHONY: all deps run test test-cluster bench clean install uninstall sanitize fuzz
 
 all: $(EVADYN)
 
@@ -69,6 +71,10 @@ run: deps $(EVADYN)
 
 test: deps $(EVADYN) $(TESTBINS)
 	@EVADYN=$(abspath $(EVADYN)) sh tests/run_tests.sh $(abspath $(BUILD)/tests)
+
+test-cluster: $(EVADYN)
+	@EVADYN_EXTRA_PKGS="slurm-wlm munge $(EVADYN_EXTRA_PKGS)" sh .ci/install-deps
+	@EVADYN=$(abspath $(EVADYN)) timeout -k 10 240 sh tests/cluster/e2e_slurm.sh
 
 bench: deps $(EVADYN) $(BENCHBIN)
 	@$(BENCHBIN)
