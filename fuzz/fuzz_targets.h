@@ -654,38 +654,6 @@ static inline uint32_t ft_hash(const char *s)
     return h;
 }
 
-/* Same tokenising as ses_command. */
-static inline char *ft_trim(char *p)
-{
-    char *e;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    e = p + strlen(p);
-    while (e > p && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
-        *--e = '\0';
-    return p;
-}
-
-static inline void ft_strip_comment(char *p)
-{
-    char *q;
-    for (q = p; *q; q++)
-        if (*q == '#' && (q == p || q[-1] == ' ' || q[-1] == '\t')) {
-            *q = '\0';
-            return;
-        }
-}
-
-static inline char *ft_unquote(char *p)
-{
-    size_t n = strlen(p);
-    if (n >= 2 && (p[0] == '"' || p[0] == '\'') && p[n - 1] == p[0]) {
-        p[n - 1] = '\0';
-        return p + 1;
-    }
-    return p;
-}
-
 /* A sandbox file for a name the input gave: words in the name pick the
  * obvious file, anything else hashes onto the list. */
 static inline void ft_map(const char *arg, const char *const *names, int n, char *out,
@@ -739,45 +707,33 @@ static inline int ft_script_line(const eva_session *s, const char *line, char *o
     static const char *const saves[] = {"s0.eva", "s1.eva", "a.eva", "nodir/x.eva"};
     static const char *const models[] = {"astronaut.sd", "bad.sd", "none.sd", "a.eva"};
     static const char *const exports[] = {"csv", "json", "gnuplot", "mot", "sto"};
-    char buf[EVA_LINE_MAX + 1], *p, *cmd, *rest, *arg, path[EVA_PATH_MAX * 2];
+    char buf[EVA_LINE_MAX + 1], path[EVA_PATH_MAX * 2];
+    const char *cmd, *arg;
+    ses_tokens t;
+    eva_diag d;
     size_t i;
     saved[0] = '\0';
     snprintf(out, n, "%s", line);
     if (strlen(line) > EVA_LINE_MAX)
         return 1; /* refused as too long */
+    /* the session's own tokenizer, so the harness reads what it reads */
     snprintf(buf, sizeof buf, "%s", line);
-    ft_strip_comment(buf);
-    p = ft_trim(buf);
-    if (!*p)
-        return 1;
-    cmd = p;
-    while (*p && *p != ' ' && *p != '\t')
-        p++;
-    if (*p)
-        *p++ = '\0';
-    rest = ft_trim(p);
+    if (ses_tokenize(buf, &t, &d) != 0 || !*t.cmd)
+        return 1; /* refused, or nothing to do */
+    cmd = t.cmd;
+    arg = t.arg;
     if (strcmp(cmd, "set") == 0) {
-        char *val = rest;
-        while (*val && *val != ' ' && *val != '\t' && *val != '=')
-            val++;
-        if ((size_t)(val - rest) != strlen("model.file") ||
-            strncmp(rest, "model.file", (size_t)(val - rest)) != 0)
+        if (strcmp(t.key, "model.file") != 0)
             return 1;
-        while (*val == ' ' || *val == '\t')
-            val++;
-        if (*val == '=')
-            val++;
-        else if (!*val)
-            return 1; /* "needs a value" */
-        val = ft_unquote(ft_trim(val));
-        if (!*val)
+        if (!*t.value)
             return 1; /* empty model file: refused */
-        ft_map(val, models, 4, path, sizeof path);
+        ft_map(t.value, models, 4, path, sizeof path);
         /* relative to the scenario, which lives in the sandbox */
         snprintf(out, n, "set model.file=%s", path + strlen(ft.box) + 1);
         return 1;
     }
-    arg = ft_unquote(rest);
+    if (strcmp(cmd, "report") == 0)
+        return 0; /* renders through gnuplot and writes anywhere: not fuzzed here */
     if (strcmp(cmd, "load") == 0) {
         if (!*arg)
             return 1;

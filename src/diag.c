@@ -36,9 +36,22 @@ void eva_diag_format(const eva_diag *d, char *buf, size_t n)
         snprintf(buf, n, "%s", d->msg);
 }
 
+void eva_print_escaped(FILE *to, const char *s)
+{
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c < 0x20 || c == 0x7f)
+            fprintf(to, "\\x%02x", c);
+        else
+            fputc(c, to);
+    }
+}
+
 void eva_diag_print(const eva_diag *d, FILE *to)
 {
     char buf[EVA_PATH_MAX + 600];
     eva_diag_format(d, buf, sizeof buf);
-    fprintf(to, "evadyn: %s\n", buf);
+    fputs("evadyn: ", to);
+    eva_print_escaped(to, buf);
+    fputc('\n', to);
 }

@@ -28,7 +28,11 @@ void eva_diag_clear(eva_diag *d);
 /* Format as "FILE:LINE:COL: msg" (or "msg" without a file) into buf. */
 void eva_diag_format(const eva_diag *d, char *buf, size_t n);
 
-/* Print "evadyn: FILE:LINE:COL: msg\n" to `to`. */
+/* Write s to `to` with control bytes (C0 and DEL) as \xNN, so that text
+ * echoed from an input cannot drive the terminal; other bytes as they are. */
+void eva_print_escaped(FILE *to, const char *s);
+
+/* Print "evadyn: FILE:LINE:COL: msg\n" to `to`, escaped as above. */
 void eva_diag_print(const eva_diag *d, FILE *to);
 
 #endif

@@ -362,6 +362,7 @@ int eva_atomic_commit(eva_atomic *a, eva_diag *d)
         a->fp = NULL;
         if (!bad)
             return 0;
+        clearerr(stdout); /* told here; not again at the end of the command */
         if (strcmp(a->path, "-") == 0)
             return eva_diag_set(d, NULL, 0, 0, "write error on standard output: %s",
                                 strerror(e ? e : EIO));

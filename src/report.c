@@ -921,34 +921,39 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* Files                                                                   */
 
+int report_write(const eva_report_in *in, eva_report_kind kind, const char *target, FILE *out,
+                 eva_diag *d)
+{
+    switch (kind) {
+    case EVA_REPORT_TABLE: report_table(in, out); break;
+    case EVA_REPORT_CSV: report_csv(in, out); break;
+    case EVA_REPORT_JSON: report_json(in, out); break;
+    case EVA_REPORT_GNUPLOT: report_gnuplot(in, target, out); break;
+    case EVA_REPORT_MOT: report_mot(in, out); break;
+    case EVA_REPORT_STO: report_sto(in, out); break;
+    case EVA_REPORT_HTML: return report_html(in, out, d);
+    default:
+        assert(!"unknown report kind");
+        return eva_diag_set(d, target, 0, 0, "unknown report kind");
+    }
+    return 0;
+}
+
+int report_write_atomic(const eva_report_in *in, eva_report_kind kind, eva_atomic *a,
+                        eva_diag *d)
+{
+    if (report_write(in, kind, a->path, a->fp, d) != 0) {
+        eva_atomic_abort(a);
+        return -1;
+    }
+    return eva_atomic_commit(a, d); /* checks the stream's error flag */
+}
+
 int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,
                       eva_diag *d)
 {
     eva_atomic a;
     if (eva_atomic_open(&a, path, d) != 0)
         return -1;
-    switch (kind) {
-    case EVA_REPORT_TABLE: report_table(in, a.fp); break;
-    case EVA_REPORT_CSV: report_csv(in, a.fp); break;
-    case EVA_REPORT_JSON: report_json(in, a.fp); break;
-    case EVA_REPORT_GNUPLOT: report_gnuplot(in, path, a.fp); break;
-    case EVA_REPORT_MOT: report_mot(in, a.fp); break;
-    case EVA_REPORT_STO: report_sto(in, a.fp); break;
-    case EVA_REPORT_HTML:
-        if (report_html(in, a.fp, d) != 0) {
-            eva_atomic_abort(&a);
-            return -1;
-        }
-        break;
-    default:
-        eva_atomic_abort(&a);
-        assert(!"unknown report kind");
-        return eva_diag_set(d, path, 0, 0, "unknown report kind");
-    }
-    if (ferror(a.fp)) {
-        int e = errno;
-        eva_atomic_abort(&a);
-        return eva_diag_set(d, path, 0, 0, "write error: %s", strerror(e ? e : EIO));
-    }
-    return eva_atomic_commit(&a, d);
+    return report_write_atomic(in, kind, &a, d);
 }

@@ -8,6 +8,7 @@
 
 #include <stdio.h>
 #include "diag.h"
+#include "fileio.h"
 #include "model.h"
 #include "scenario.h"
 #include "sim.h"
@@ -46,6 +47,18 @@ int report_html(const eva_report_in *in, FILE *out, eva_diag *d);
 
 /* s as a JSON string, quotes included. */
 void report_json_string(FILE *out, const char *s);
+
+/* Write one kind of report to a stream (`target` names the file for the
+ * gnuplot script's pictures). Returns 0 or -1 with diag (only the HTML page
+ * can fail before writing). */
+int report_write(const eva_report_in *in, eva_report_kind kind, const char *target, FILE *out,
+                 eva_diag *d);
+
+/* Write one kind of report into an eva_atomic the caller opened (outputs
+ * are opened before a long run, so a bad path fails at once) and commit
+ * it; aborted on failure. Returns 0 or -1 with diag. */
+int report_write_atomic(const eva_report_in *in, eva_report_kind kind, eva_atomic *a,
+                        eva_diag *d);
 
 /* Write one kind of report to path atomically. Returns 0 or -1 with diag. */
 int report_write_file(const eva_report_in *in, eva_report_kind kind, const char *path,

@@ -435,18 +435,8 @@ int ses_export_stream(eva_session *s, eva_report_kind kind, const char *target, 
     if (rc < 0)
         return -1;
     in = ses_report_in(s);
-    switch (kind) {
-    case EVA_REPORT_TABLE: report_table(&in, out); break;
-    case EVA_REPORT_CSV: report_csv(&in, out); break;
-    case EVA_REPORT_JSON: report_json(&in, out); break;
-    case EVA_REPORT_GNUPLOT: report_gnuplot(&in, target, out); break;
-    case EVA_REPORT_MOT: report_mot(&in, out); break;
-    case EVA_REPORT_STO: report_sto(&in, out); break;
-    case EVA_REPORT_HTML:
-        if (report_html(&in, out, d) != 0)
-            return -1;
-        break;
-    }
+    if (report_write(&in, kind, target, out, d) != 0)
+        return -1;
     fflush(out);
     return rc;
 }
@@ -523,48 +513,63 @@ int ses_command(eva_session *s, const char *line, FILE *out, eva_diag *d)
     return rc;
 }
 
+int ses_tokenize(char *buf, ses_tokens *t, eva_diag *d)
+{
+    char *p, *val, sep;
+    memset(t, 0, sizeof *t);
+    strip_comment(buf);
+    p = trim(buf);
+    t->cmd = p;
+    while (*p && *p != ' ' && *p != '\t')
+        p++;
+    if (*p)
+        *p++ = '\0';
+    t->arg = trim(p);
+    if (strcmp(t->cmd, "set") != 0) {
+        t->arg = unquote(t->arg);
+        return 0;
+    }
+    /* set KEY VALUE, set KEY=VALUE, set KEY = VALUE */
+    t->key = val = t->arg;
+    while (*val && *val != ' ' && *val != '\t' && *val != '=')
+        val++;
+    if (val == t->key)
+        return eva_diag_set(d, NULL, 0, 0, "set needs KEY VALUE (or KEY=VALUE)");
+    if ((size_t)(val - t->key) >= SES_KEY_MAX)
+        return eva_diag_set(d, NULL, 0, 0, "key is too long");
+    sep = *val;
+    *val = '\0';
+    if (sep)
+        val++;
+    while (sep != '=' && (*val == ' ' || *val == '\t'))
+        val++;
+    if (sep != '=' && *val == '=')
+        val++;
+    else if (sep != '=' && !*val)
+        return eva_diag_set(d, NULL, 0, 0, "set %s needs a value (use %s= for an empty value)",
+                            t->key, t->key);
+    t->value = unquote(trim(val));
+    return 0;
+}
+
 static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
 {
     char buf[EVA_LINE_MAX + 1];
-    char *p, *cmd, *arg, *rest;
+    const char *cmd, *arg;
+    ses_tokens t;
     size_t i;
     eva_diag_clear(d);
     if (strlen(line) > EVA_LINE_MAX)
         return eva_diag_set(d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
     snprintf(buf, sizeof buf, "%s", line);
-    strip_comment(buf);
-    p = trim(buf);
-    if (!*p)
+    if (ses_tokenize(buf, &t, d) != 0)
+        return -1;
+    cmd = t.cmd;
+    arg = t.arg;
+    if (!*cmd)
         return 0;
-    cmd = p;
-    while (*p && *p != ' ' && *p != '\t')
-        p++;
-    if (*p)
-        *p++ = '\0';
-    rest = trim(p);
-
-    if (strcmp(cmd, "set") == 0) {
-        char *key = rest, *val = rest;
-        char kbuf[256];
-        while (*val && *val != ' ' && *val != '\t' && *val != '=')
-            val++;
-        if (val == key)
-            return eva_diag_set(d, NULL, 0, 0, "set needs KEY VALUE (or KEY=VALUE)");
-        if ((size_t)(val - key) >= sizeof kbuf)
-            return eva_diag_set(d, NULL, 0, 0, "key is too long");
-        memcpy(kbuf, key, (size_t)(val - key));
-        kbuf[val - key] = '\0';
-        while (*val == ' ' || *val == '\t')
-            val++;
-        if (*val == '=')
-            val++;
-        else if (!*val)
-            return eva_diag_set(d, NULL, 0, 0,
-                                "set %s needs a value (use %s= for an empty value)", kbuf, kbuf);
-        val = unquote(trim(val));
-        return ses_set(s, kbuf, val, d);
-    }
-    arg = unquote(rest);
+    if (strcmp(cmd, "set") == 0)
+        return ses_set(s, t.key, t.value, d);
     if (strcmp(cmd, "help") == 0) {
         fputs(ses_help_text, out);
         return 0;
@@ -617,81 +622,4 @@ static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
         return cmd[0] == 'u' ? ses_undo(s, d) : ses_redo(s, d);
     }
     return eva_diag_set(d, NULL, 0, 0, "unknown command '%s' (try 'help')", cmd);
-}
-
-/* ---- scripts ----------------------------------------------------------- */
-
-static void script_msg(FILE *err, const char *name, int line, const eva_diag *d)
-{
-    char buf[EVA_PATH_MAX + 700];
-    eva_diag_format(d, buf, sizeof buf);
-    fprintf(err, "evadyn: %s:%d: %s\n", name, line, buf);
-}
-
-int ses_script(const char *path, FILE *out, FILE *err)
-{
-    FILE *fp;
-    const char *name;
-    eva_session *s;
-    char line[EVA_LINE_MAX + 2];
-    int lineno = 0, status = EVA_EXIT_OK;
-    eva_diag d;
-
-    if (strcmp(path, "-") == 0) {
-        fp = stdin;
-        name = "<stdin>";
-    } else {
-        fp = fopen(path, "r");
-        name = path;
-        if (!fp) {
-            fprintf(err, "evadyn: %s: cannot open: %s\n", path, strerror(errno));
-            return EVA_EXIT_INPUT;
-        }
-    }
-    s = ses_new();
-    if (!s) {
-        fprintf(err, "evadyn: out of memory\n");
-        if (fp != stdin)
-            fclose(fp);
-        return EVA_EXIT_INPUT;
-    }
-    while (fgets(line, sizeof line, fp)) {
-        size_t n = strlen(line);
-        int rc;
-        lineno++;
-        if (n == 0 || (line[n - 1] != '\n' && !feof(fp))) {
-            /* fgets stops early only at a newline, the end or a full
-             * buffer: anything else is a NUL byte inside the line. */
-            int c;
-            if (n + 1 < sizeof line) {
-                eva_diag_set(&d, NULL, 0, 0, "line contains a NUL byte; expected text");
-            } else {
-                while ((c = fgetc(fp)) != EOF && c != '\n')
-                    ;
-                eva_diag_set(&d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
-            }
-            script_msg(err, name, lineno, &d);
-            status = EVA_EXIT_INPUT;
-            break;
-        }
-        rc = ses_command(s, line, out, &d);
-        fflush(out);
-        if (rc < 0) {
-            script_msg(err, name, lineno, &d);
-            status = EVA_EXIT_INPUT;
-            break;
-        }
-        if (rc > 0)
-            script_msg(err, name, lineno, &d);
-    }
-    if (status == EVA_EXIT_OK && ferror(fp)) {
-        fprintf(err, "evadyn: %s: read error\n", name);
-        status = EVA_EXIT_INPUT;
-    }
-    if (status == EVA_EXIT_OK && s->run_state == SES_RUN_FAILED)
-        status = EVA_EXIT_SIM;
-    if (fp != stdin)
-        fclose(fp);
-    ses_free(s);
-    return status;
 }

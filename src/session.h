@@ -1,5 +1,6 @@
 /* session.h — one working session over a scenario: load, set, run, undo,
- * redo, save, export. Shared by `evadyn script` (SPEC §7) and the explorer
+ * redo, save, export. Shared by `evadyn script` (SPEC §7, cli_script.c)
+ * and the explorer
  * (SPEC §6), so everything the explorer's keys do can be tested headless.
  *
  * The session owns the scenario value, its source text (for a
@@ -156,13 +157,21 @@ int ses_command(eva_session *s, const char *line, FILE *out, eva_diag *d);
 /* Help text of the scripted-session commands, one command a line. */
 extern const char ses_help_text[];
 
-/* Run a scripted session from path ("-" = stdin, named "<stdin>").
- * Contract: the first error (unknown command, bad value, unreadable file,
- * a run that cannot start) is printed as "evadyn: FILE:LINE: message" and
- * stops the script with status 2. A simulation that fails numerically is
- * reported on err the same way but does not stop the script. At the end the
- * status is 3 when the last run failed numerically, 0 otherwise. */
-int ses_script(const char *path, FILE *out, FILE *err);
+/* One command line as ses_command reads it, split in place. */
+#define SES_KEY_MAX 256            /* bytes of a key in "set KEY VALUE", with NUL */
+typedef struct {
+    char *cmd;      /* the command word; "" for a blank or comment-only line */
+    char *arg;      /* what follows it, trimmed, one pair of quotes removed */
+    char *key;      /* set: the key (NULL for other commands) */
+    char *value;    /* set: the value, trimmed and unquoted ("" for KEY=) */
+} ses_tokens;
+
+/* Split buf (at most EVA_LINE_MAX characters; modified): the comment
+ * dropped ('#' at the start or after a blank), the command word, its
+ * argument, and for set the key and value. Returns 0, or -1 with diag for
+ * a malformed set. The scripted session (`evadyn script` is cli_script.c)
+ * and the fuzz harness both read lines through this. */
+int ses_tokenize(char *buf, ses_tokens *t, eva_diag *d);
 
 /* Wall-clock milliseconds (monotonic), for run timing. */
 double ses_now_ms(void);

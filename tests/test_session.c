@@ -1,5 +1,5 @@
 /* test_session.c — the session layer: load/set/run/undo/redo/save/export,
- * every scripted-session command, and scripts with their exit status.
+ * every scripted-session command (scripts as a whole: test_cli_script.c).
  * Runs with cwd = tests/ (presets at ../presets/). */
 #define _GNU_SOURCE
 #include <limits.h>
@@ -99,14 +99,6 @@ static void fails(eva_session *s, const char *line, const char *msg_part)
         fail_msg("'%s' returned %d, expected -1", line, rc);
     if (msg_part && !strstr(d.msg, msg_part))
         fail_msg("'%s': message '%s' lacks '%s'", line, d.msg, msg_part);
-}
-
-static void write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    assert_non_null(fp);
-    fputs(text, fp);
-    fclose(fp);
 }
 
 /* A copy of a preset in the temp dir, its model named by absolute path. */
@@ -556,148 +548,6 @@ static void test_failure_command_status(void **state)
     ses_free(s);
 }
 
-/* ---- scripts ------------------------------------------------------------------ */
-
-static int script(const char *text, char **out, char **err)
-{
-    char path[PATH_MAX];
-    size_t lo = 0, le = 0;
-    FILE *fo, *fe;
-    int rc;
-    tmp_path(path, sizeof path, "script.txt");
-    write_file(path, text);
-    fo = open_memstream(out, &lo);
-    fe = open_memstream(err, &le);
-    rc = ses_script(path, fo, fe);
-    fclose(fo);
-    fclose(fe);
-    return rc;
-}
-
-static void test_script_ok(void **state)
-{
-    char *out, *err;
-    (void)state;
-    assert_int_equal(script("# a scripted session\n"
-                            "load " FIXED "\n"
-                            "\n"
-                            "set trajectory.radius 0.05\n"
-                            "get trajectory.radius\n"
-                            "run\n"
-                            "table\n",
-                            &out, &err),
-                     0);
-    assert_non_null(strstr(out, "trajectory.radius = 0.05"));
-    assert_non_null(strstr(out, "run: "));
-    assert_string_equal(err, "");
-    free(out);
-    free(err);
-}
-
-static void test_script_error_line(void **state)
-{
-    char *out, *err, expect[PATH_MAX + 64];
-    (void)state;
-    assert_int_equal(script("load " FIXED "\n"
-                            "set trajectory.radius 0.1\n"
-                            "set trajectory.radius banana\n"
-                            "get trajectory.radius\n",
-                            &out, &err),
-                     EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
-    assert_true(strncmp(err, expect, strlen(expect)) == 0);
-    assert_non_null(strstr(err, "trajectory.radius"));
-    /* stopped at the first error: line 4 did not run */
-    assert_null(strstr(out, "trajectory.radius ="));
-    free(out);
-    free(err);
-    /* an unknown command, and a command before any load */
-    assert_int_equal(script("\n# nothing yet\nrun\n", &out, &err), EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: no scenario loaded", tmpdir);
-    assert_true(strncmp(err, expect, strlen(expect)) == 0);
-    free(out);
-    free(err);
-    /* a bad scenario file names both places */
-    {
-        char bad[256], text[300];
-        tmp_path(bad, sizeof bad, "bad.eva");
-        write_file(bad, "[scenario]\nname = x\n[trajectory]\nradius = -2\n");
-        snprintf(text, sizeof text, "load %s\n", bad);
-        assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
-        snprintf(expect, sizeof expect, "evadyn: %s/script.txt:1: %s", tmpdir, bad);
-        assert_true(strncmp(err, expect, strlen(expect)) == 0);
-        free(out);
-        free(err);
-    }
-    /* a run that cannot start stops the script */
-    assert_int_equal(script("load " FIXED "\nset joint.wrist.mode fixed\nrun\nget "
-                            "trajectory.radius\n",
-                            &out, &err),
-                     EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
-    assert_true(strncmp(err, expect, strlen(expect)) == 0);
-    assert_null(strstr(out, "trajectory.radius ="));
-    free(out);
-    free(err);
-}
-
-static void test_script_sim_failure(void **state)
-{
-    char *out, *err, expect[PATH_MAX + 64];
-    (void)state;
-    /* a failed run is reported and the script goes on; status 3 at the end */
-    assert_int_equal(script("load " FIXED "\n"
-                            "set trajectory.radius 1\n"
-                            "run\n"
-                            "get trajectory.radius\n",
-                            &out, &err),
-                     EVA_EXIT_SIM);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: simulation failed at t=", tmpdir);
-    assert_true(strncmp(err, expect, strlen(expect)) == 0);
-    assert_non_null(strstr(out, "trajectory.radius = 1"));
-    free(out);
-    free(err);
-    /* when a later run succeeds, the status is 0 again */
-    assert_int_equal(script("load " FIXED "\n"
-                            "set trajectory.radius 1\n"
-                            "run\n"
-                            "undo\n"
-                            "run\n",
-                            &out, &err),
-                     EVA_EXIT_OK);
-    free(out);
-    free(err);
-}
-
-static void test_script_missing_file(void **state)
-{
-    char *out = NULL, *err = NULL;
-    size_t lo = 0, le = 0;
-    FILE *fo = open_memstream(&out, &lo), *fe = open_memstream(&err, &le);
-    (void)state;
-    assert_int_equal(ses_script("/no/such/script", fo, fe), EVA_EXIT_INPUT);
-    fclose(fo);
-    fclose(fe);
-    assert_true(strncmp(err, "evadyn: /no/such/script: ", 25) == 0);
-    free(out);
-    free(err);
-}
-
-static void test_script_long_line(void **state)
-{
-    char *text = malloc(EVA_LINE_MAX + 200), *out, *err, expect[PATH_MAX + 64];
-    (void)state;
-    strcpy(text, "load " FIXED "\nset scenario.name ");
-    memset(text + strlen(text), 'x', EVA_LINE_MAX + 10);
-    strcpy(text + strlen("load " FIXED "\nset scenario.name ") + EVA_LINE_MAX + 10, "\nrun\n");
-    assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:2: line is longer", tmpdir);
-    assert_true(strncmp(err, expect, strlen(expect)) == 0);
-    free(text);
-    free(out);
-    free(err);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -712,11 +562,6 @@ int main(void)
         cmocka_unit_test(test_save_load_roundtrip),
         cmocka_unit_test(test_commands),
         cmocka_unit_test(test_failure_command_status),
-        cmocka_unit_test(test_script_ok),
-        cmocka_unit_test(test_script_error_line),
-        cmocka_unit_test(test_script_sim_failure),
-        cmocka_unit_test(test_script_missing_file),
-        cmocka_unit_test(test_script_long_line),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }

@@ -1,0 +1,207 @@
+/* cli_run.c — `evadyn run SCENARIO [options]`: a headless run and its
+ * outputs (SPEC §1). Every output is checked and opened before the run, so
+ * a bad path fails at once and a run that ends by a signal leaves no
+ * temporaries (fileio.h). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cliopt.h"
+#include "diag.h"
+#include "evadyn.h"
+#include "fileio.h"
+#include "load.h"
+#include "model.h"
+#include "report.h"
+#include "scenario.h"
+#include "sim.h"
+#include "summary.h"
+
+#define RUN_MAX_OUTPUTS 16
+
+typedef struct {
+    const char *scn_path;                  /* the scenario file */
+    const char *sets[CLI_MAX_SETS];        /* --set KEY=VALUE, in order */
+    int nset;                              /* how many */
+    struct {
+        eva_report_kind kind;              /* what to write */
+        const char *path;                  /* where, "-" stdout */
+        const char *opt;                   /* the option that asked, for messages */
+    } out[RUN_MAX_OUTPUTS];
+    int nout;                              /* outputs asked for */
+    int table;                             /* 1: print the summary table */
+    int check;                             /* 1: --check, exit 1 past a limit */
+} run_opts;
+
+static const struct {
+    const char *opt;
+    eva_report_kind kind;
+} out_kinds[] = {
+    {"--csv", EVA_REPORT_CSV},   {"--json", EVA_REPORT_JSON}, {"--gnuplot", EVA_REPORT_GNUPLOT},
+    {"--mot", EVA_REPORT_MOT},   {"--sto", EVA_REPORT_STO},   {"--report", EVA_REPORT_HTML},
+};
+
+/* The command line into o. Returns 0 or the exit status of a usage error. */
+static int parse(int argc, char **argv, run_opts *o)
+{
+    int i, r;
+    memset(o, 0, sizeof *o);
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = NULL;
+        size_t k;
+        if (strcmp(a, "--table") == 0) {
+            o->table = 1;
+            continue;
+        }
+        if (strcmp(a, "--check") == 0) {
+            o->check = 1;
+            continue;
+        }
+        if ((r = cli_take_set(argc, argv, &i, o->sets, &o->nset)) < 0)
+            return -r;
+        if (r)
+            continue;
+        for (k = 0, r = 0; k < sizeof out_kinds / sizeof out_kinds[0] && !r; k++) {
+            if ((r = cli_take_file(argc, argv, &i, out_kinds[k].opt, 1, &v)) < 0)
+                return -r;
+            if (r && o->nout >= RUN_MAX_OUTPUTS)
+                return cli_usage_error("too many outputs (limit %s)", "16");
+            if (r) {
+                o->out[o->nout].kind = out_kinds[k].kind;
+                o->out[o->nout].path = v;
+                o->out[o->nout].opt = out_kinds[k].opt;
+                o->nout++;
+            }
+        }
+        if (r)
+            continue;
+        if (a[0] == '-' && a[1] != '\0')
+            return cli_usage_error("unknown option '%s' for 'run'", a);
+        if (o->scn_path)
+            return cli_usage_error("one scenario per run; extra argument '%s'", a);
+        o->scn_path = a;
+    }
+    if (!o->scn_path)
+        return cli_usage_error("'run' needs a scenario file%s", "");
+    if (!o->table && o->nout == 0)
+        o->table = 1;
+    return 0;
+}
+
+/* Check every output against the inputs and each other, then open each.
+ * Returns 0, or -1 with diag and nothing left open. */
+static int open_outputs(const run_opts *o, const eva_scenario *s, eva_atomic *a, eva_diag *d)
+{
+    eva_named_path ins[2], outs[RUN_MAX_OUTPUTS];
+    char mp[EVA_PATH_MAX];
+    int i;
+    scn_model_path(s, mp, sizeof mp);
+    ins[0].path = o->scn_path;
+    ins[0].role = "the scenario";
+    ins[1].path = mp;
+    ins[1].role = "its model";
+    for (i = 0; i < o->nout; i++) {
+        outs[i].path = o->out[i].path;
+        outs[i].role = o->out[i].opt;
+    }
+    if (eva_outputs_check(outs, o->nout, ins, 2, d) != 0)
+        return -1;
+    for (i = 0; i < o->nout; i++)
+        if (eva_atomic_open(&a[i], o->out[i].path, d) != 0) {
+            while (i-- > 0)
+                eva_atomic_abort(&a[i]);
+            return -1;
+        }
+    return 0;
+}
+
+static void abort_outputs(eva_atomic *a, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        eva_atomic_abort(&a[i]);
+}
+
+/* "run stopped at t = T s: REASON (joint NAME)" on stderr. */
+static void say_failure(const eva_scenario *s, const eva_result *res)
+{
+    int j = res->fail_joint;
+    fprintf(stderr, "evadyn: run stopped at t = %.4g s: %s%s%s%s\n", res->fail_t,
+            res->fail_reason, j >= 0 ? " (joint " : "", j >= 0 ? s->joint[j].name : "",
+            j >= 0 ? ")" : "");
+}
+
+typedef struct {
+    eva_scenario scn;                      /* the scenario, overrides applied */
+    eva_model model;                       /* its model */
+    eva_result res;                        /* the run */
+    eva_summary sum;                       /* its summary */
+    eva_atomic out[RUN_MAX_OUTPUTS];       /* outputs, open before the run */
+} run_work;
+
+int cli_run(int argc, char **argv)
+{
+    run_opts o;
+    run_work *w;
+    eva_diag d;
+    eva_report_in in;
+    int rc, i, write_failed = 0;
+
+    /* Stage 1: the command line. */
+    if ((rc = parse(argc, argv, &o)) != 0)
+        return rc;
+    w = malloc(sizeof *w);
+    if (!w) {
+        fprintf(stderr, "evadyn: out of memory\n");
+        return EVA_EXIT_INPUT;
+    }
+
+    /* Stage 2: scenario, overrides and model; then the outputs, so that
+     * nothing is computed for a file that cannot be written. */
+    eva_diag_clear(&d);
+    if (eva_load(o.scn_path, o.sets, o.nset, &w->scn, NULL, &w->model, &d) != 0 ||
+        sim_check(&w->model, &w->scn, &d) != 0 || open_outputs(&o, &w->scn, w->out, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        free(w);
+        return EVA_EXIT_INPUT;
+    }
+
+    /* Stage 3: run; a numerical failure still reports what was computed. */
+    sim_result_init(&w->res);
+    if (sim_run(&w->model, &w->scn, &w->res, &d) < 0) {
+        eva_diag_print(&d, stderr);
+        abort_outputs(w->out, o.nout);
+        sim_result_free(&w->res);
+        free(w);
+        return EVA_EXIT_INPUT;
+    }
+    sum_compute(&w->scn, &w->res, &w->sum);
+    in.model = &w->model;
+    in.scn = &w->scn;
+    in.res = &w->res;
+    in.sum = &w->sum;
+
+    /* Stage 4: outputs, each committed whole or not at all. */
+    if (o.table)
+        report_table(&in, stdout);
+    for (i = 0; i < o.nout; i++)
+        if (report_write_atomic(&in, o.out[i].kind, &w->out[i], &d) != 0) {
+            eva_diag_print(&d, stderr);
+            write_failed = 1;
+        }
+    if (w->res.failed)
+        say_failure(&w->scn, &w->res);
+
+    if (write_failed)
+        rc = EVA_EXIT_INPUT;
+    else if (w->res.failed)
+        rc = EVA_EXIT_SIM;
+    else if (o.check && w->sum.exceeded)
+        rc = EVA_EXIT_LIMIT;
+    else
+        rc = EVA_EXIT_OK;
+    sim_result_free(&w->res);
+    free(w);
+    return rc;
+}
