@@ -218,6 +218,22 @@ int crew_payload_body(const eva_model *m, int endpoint)
     return -1;
 }
 
+int crew_payload_of(const eva_model *m, int endpoint, crew_payload *p)
+{
+    int k = endpoint >= 0 ? crew_payload_body(m, endpoint) : -1;
+    memset(p, 0, sizeof *p);
+    p->size[0] = m->payload_size[0];
+    p->size[1] = m->payload_size[1];
+    if (k < 0)
+        return -1;
+    /* payload c.m. - endpoint c.m. = itj - btj = (sideways, -distal) */
+    p->mass = m->body[k].mass;
+    p->izz = m->body[k].izz;
+    p->grip[0] = m->body[k].btj[1] - m->body[k].itj[1];
+    p->grip[1] = m->body[k].itj[0] - m->body[k].btj[0];
+    return k;
+}
+
 int crew_apply_payload(eva_model *m, int endpoint, const crew_payload *p, eva_diag *d)
 {
     /* grip (distal, sideways) in the endpoint frame -> the weld point at
@@ -246,6 +262,10 @@ int crew_apply_payload(eva_model *m, int endpoint, const crew_payload *p, eva_di
         b->btj[1] = btj[1];
         b->itj[0] = itj[0];
         b->itj[1] = itj[1];
+    }
+    if (p->size[0] > 0 && p->size[1] > 0) {
+        m->payload_size[0] = p->size[0];
+        m->payload_size[1] = p->size[1];
     }
     return eva_model_finish(m, d);
 }

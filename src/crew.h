@@ -78,12 +78,18 @@ int crew_build(const eva_crew *c, const crew_payload *p, eva_model *m, eva_diag 
 
 /* Give the body welded to body `endpoint` (the first in file order) p's
  * mass, izz and grip (the weld point at the endpoint's c.m.); add one
- * named "payload" when there is none. Re-finishes the model. Returns 0, or
+ * named "payload" when there is none; p's size (when given) becomes
+ * m->payload_size. Re-finishes the model. Returns 0, or
  * -1 with diag (bad values, no room for a body). */
 int crew_apply_payload(eva_model *m, int endpoint, const crew_payload *p, eva_diag *d);
 
 /* Index of the body welded to `endpoint` (first in file order), -1 if none. */
 int crew_payload_body(const eva_model *m, int endpoint);
+
+/* The payload as the model holds it (mass, izz, grip from the weld, size
+ * from m->payload_size): its body index, or -1 (p zeroed) when no body is
+ * welded to `endpoint`. */
+int crew_payload_of(const eva_model *m, int endpoint, crew_payload *p);
 
 /* "male" / "female"; and back (case-insensitive), 0 or -1. */
 const char *crew_sex_name(eva_sex s);

@@ -8,12 +8,28 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "digest.h"
 #include "fileio.h"
 #include "sdfile.h"
 
 #ifndef EVA_DATADIR
 #define EVA_DATADIR "/usr/local/share/evadyn"
 #endif
+
+/* Read and parse a model file, recording the SHA-256 of its bytes (every
+ * output names the model by path and digest, SPEC §10). */
+static int read_model_file(const char *path, eva_model *m, eva_diag *d)
+{
+    char *text = eva_read_file(path, d);
+    int r;
+    if (!text)
+        return -1;
+    r = sdfile_parse(text, path, m, d);
+    if (r == 0)
+        digest_sha256_hex(text, strlen(text), m->source_sha256);
+    free(text);
+    return r;
+}
 
 int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
 {
@@ -55,7 +71,7 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
             goto out;
         }
     }
-    if (sdfile_read(path, nm, d))
+    if (read_model_file(path, nm, d))
         goto out;
     if (scn_resolve(ns, nm, d))
         goto out;

@@ -52,6 +52,10 @@ typedef struct {
 typedef struct {
     char path[EVA_PATH_MAX]; /* file it was read from, "" if built in code */
     eva_crew crew;           /* who the bodies are (known = 0 for a .sd file) */
+    char source_sha256[65];  /* hex SHA-256 of the source: the .sd file's bytes, or the
+                              * .sd text a [crew] model writes (sdwrite.h); "" unknown */
+    double payload_size[2];  /* m, width and height of the payload for figures
+                              * ([payload] size); 0 0 when not given */
     double gravity[2];       /* m/s^2, x and y; zero by default */
     int nbody;               /* bodies, <= EVA_MAX_BODIES */
     eva_body body[EVA_MAX_BODIES];

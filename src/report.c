@@ -16,6 +16,7 @@
 #include "evadyn.h"
 #include "fileio.h"
 #include "gnuplot.h"
+#include "inputs.h"
 #include "kinematics.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
@@ -186,6 +187,8 @@ void report_table(const eva_report_in *in, FILE *out)
     /* Header. */
     nbad = count_exceeded(in);
     fprintf(out, "scenario  %s\n", scn_title(in));
+    if (in->model)
+        inputs_table(in->model, in->scn, out); /* what the run came from (SPEC §10) */
     fprintf(out, "run       %g s planned, %d samples", r->duration, sm->samples);
     if (r->n > 0)
         fprintf(out, " (t = %g .. %g s)", r->t[0], r->t[r->n - 1]);
@@ -403,6 +406,10 @@ void report_json(const eva_report_in *in, FILE *out)
 
     fputs("{\n  \"scenario\": ", out);
     report_json_string(out, scn_title(in));
+    if (in->model) {
+        fputs(",\n  \"inputs\": ", out);
+        inputs_json(in->model, in->scn, 2, out);
+    }
     fputs(",\n  \"status\": ", out);
     report_json_string(out, sum_status(sm));
     fputs(",\n  \"duration_s\": ", out);
@@ -511,6 +518,13 @@ static void storage(const eva_report_in *in, FILE *out, int torques)
                 per_side(in) ? " per side" : "");
     else
         fprintf(out, "evadyn %s: joint angles in degrees\n", EVA_VERSION);
+    if (in->model) {
+        char line[1024];
+        inputs_oneline(in->model, in->scn, line, sizeof line);
+        fputs("inputs: ", out);
+        put_oneline(out, line);
+        fputc('\n', out);
+    }
     fprintf(out, "endheader\ntime");
     for (i = 0; i < nq; i++)
         fprintf(out, torques ? "\t%s_moment" : "\t%s", jname(in, i));
@@ -584,6 +598,19 @@ static void gp_panel_title(const eva_report_in *in, int i, char *buf, size_t n)
     if (js->torque_exceeded)
         snprintf(buf + len, n - (size_t)len, "%sTORQUE from %.2f s (worst %.3g N·m)",
                  js->angle_exceeded ? ", " : "", js->torque_first_s, js->torque_worst);
+}
+
+/* A figure title and, on a second line, the crew and payload it belongs to
+ * (SPEC §10: two runs with different payloads never look the same). */
+static void gp_title_inputs(const eva_report_in *in, FILE *out, const char *title)
+{
+    char sub[400];
+    gp_str(out, title);
+    if (!in->model)
+        return;
+    inputs_short(in->model, in->scn, sub, sizeof sub);
+    fputs(".\"\\n\".", out);
+    gp_str(out, sub);
 }
 
 static void gp_header(const eva_report_in *in, const char *target, FILE *out, int width,
@@ -674,6 +701,14 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int co
                 "    set arrow 105 from screen 0.87, screen 0.95 to screen 0.89, screen 0.95 "
                 "nohead lw 1.5 dt 3 lc rgb \"#b00000\"\n"
                 "    set label 105 \"run stopped\" at screen 0.895, screen 0.95 left\n");
+    if (in->model) {
+        /* the crew and payload under the figure (SPEC §10) */
+        char sub[400];
+        inputs_short(in->model, in->scn, sub, sizeof sub);
+        fprintf(out, "    set label 106 ");
+        gp_str(out, sub);
+        fprintf(out, " at screen 0.5, screen 0.012 center font \",10\"\n");
+    }
     fprintf(out, "    set multiplot layout %d,%d rowsfirst margins 0.055, 0.945, 0.065, 0.89 "
                  "spacing 0.1, %.3f title ",
             rows, cols, rows > 3 ? 0.07 : 0.1);
@@ -721,7 +756,7 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int co
         fputc('\n', out);
         if (i == 0)
             fprintf(out, "    unset label 101; unset label 102; unset label 103; "
-                         "unset label 104; unset label 105\n"
+                         "unset label 104; unset label 105; unset label 106\n"
                          "    unset arrow 101; unset arrow 102; unset arrow 103; "
                          "unset arrow 104; unset arrow 105\n");
     }
@@ -854,7 +889,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
     snprintf(title, sizeof title, "%s: posture at %d instants (colour = time) and hand path",
              scn_title(in), ninst);
     fprintf(out, "    set title ");
-    gp_str(out, title);
+    gp_title_inputs(in, out, title);
     fprintf(out, " font \",15\"\n");
     if (r->n <= 0) {
         fprintf(out, "    set label 1 \"no samples\" at graph 0.5, graph 0.5 center\n"

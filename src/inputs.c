@@ -1,0 +1,221 @@
+/* inputs.c — the inputs of a run as table lines, a JSON object and one line
+ * for figure titles and file headers. */
+#include "inputs.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "crew.h"
+#include "evadyn.h"
+#include "report.h"
+
+static const char *scenario_path(const eva_scenario *s)
+{
+    return s && s->path[0] ? s->path : "(not from a file)";
+}
+
+/* "presets/astronaut.sd" or "[crew] (de Leva 1996)". */
+static const char *model_source(const eva_model *m)
+{
+    if (m->crew.known)
+        return "[crew] (de Leva 1996 segments)";
+    return m->path[0] ? m->path : "(built in)";
+}
+
+static int endpoint_of(const eva_model *m, const eva_scenario *s)
+{
+    return s ? eva_model_find_body(m, s->endpoint) : -1;
+}
+
+static void crew_text(const eva_model *m, char *buf, size_t n)
+{
+    if (m->crew.known)
+        snprintf(buf, n, "%g m, %g kg, %s", m->crew.stature, m->crew.mass,
+                 crew_sex_name(m->crew.sex));
+    else
+        snprintf(buf, n, "as the model file's bodies (no [crew])");
+}
+
+/* "1201 kg, izz 290 kg*m^2, grip 0.65 0 m[, size 1.2 x 1 m]" or "none". */
+static void payload_text(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+{
+    crew_payload p;
+    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+    if (k < 0) {
+        snprintf(buf, n, "none welded to the endpoint");
+        return;
+    }
+    if (p.size[0] > 0)
+        snprintf(buf, n, "%g kg, izz %g kg*m^2, grip %g %g m, size %g x %g m (body %s)",
+                 p.mass, p.izz, p.grip[0], p.grip[1], p.size[0], p.size[1], m->body[k].name);
+    else
+        snprintf(buf, n, "%g kg, izz %g kg*m^2, grip %g %g m (body %s)", p.mass, p.izz,
+                 p.grip[0], p.grip[1], m->body[k].name);
+}
+
+static void path_text(const eva_scenario *s, char *buf, size_t n)
+{
+    const eva_trajectory_cfg *t = &s->traj;
+    snprintf(buf, n, "circle r %g m, period %g s, %g rev %s, centre at %g deg, ramp %g s",
+             t->radius, t->period, t->revolutions, scn_direction_name(t->direction),
+             t->center_angle, t->ramp);
+}
+
+int inputs_warning(const eva_model *m, char *buf, size_t n)
+{
+    eva_diag d;
+    if (n)
+        buf[0] = '\0';
+    if (!m->crew.known)
+        return 0;
+    return crew_check(&m->crew, buf, n, &d) == 1;
+}
+
+void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
+{
+    char buf[512];
+    fprintf(out, "file      %s\n", scenario_path(s));
+    fprintf(out, "model     %s, sha256 %s\n", model_source(m),
+            m->source_sha256[0] ? m->source_sha256 : "(unknown)");
+    crew_text(m, buf, sizeof buf);
+    fprintf(out, "crew      %s\n", buf);
+    payload_text(m, s, buf, sizeof buf);
+    fprintf(out, "payload   %s\n", buf);
+    if (s) {
+        path_text(s, buf, sizeof buf);
+        fprintf(out, "path      %s\n", buf);
+    }
+    if (inputs_warning(m, buf, sizeof buf))
+        fprintf(out, "warning   %s\n", buf);
+    fprintf(out, "evadyn    %s\n", EVA_VERSION);
+}
+
+static void json_key(FILE *out, int indent, const char *key, int first)
+{
+    fprintf(out, "%s\n%*s\"%s\": ", first ? "" : ",", indent, "", key);
+}
+
+static void json_num(FILE *out, double v)
+{
+    if (!isfinite(v))
+        fputs("null", out);
+    else
+        fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
+}
+
+void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *out)
+{
+    int in = indent + 2;
+    crew_payload p;
+    char buf[512];
+    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+
+    fputc('{', out);
+    json_key(out, in, "scenario_file", 1);
+    report_json_string(out, s && s->path[0] ? s->path : "");
+    json_key(out, in, "model", 0);
+    fputs("{\"source\": ", out);
+    report_json_string(out, m->crew.known ? "crew" : "file");
+    fputs(", \"path\": ", out);
+    report_json_string(out, m->crew.known ? "" : m->path);
+    fputs(", \"sha256\": ", out);
+    report_json_string(out, m->source_sha256);
+    fputc('}', out);
+    json_key(out, in, "crew", 0);
+    if (m->crew.known) {
+        fputs("{\"stature_m\": ", out);
+        json_num(out, m->crew.stature);
+        fputs(", \"mass_kg\": ", out);
+        json_num(out, m->crew.mass);
+        fprintf(out, ", \"sex\": \"%s\", \"segments\": \"de Leva 1996\"}",
+                crew_sex_name(m->crew.sex));
+    } else {
+        fputs("null", out);
+    }
+    json_key(out, in, "payload", 0);
+    if (k >= 0) {
+        fputs("{\"body\": ", out);
+        report_json_string(out, m->body[k].name);
+        fputs(", \"mass_kg\": ", out);
+        json_num(out, p.mass);
+        fputs(", \"izz_kgm2\": ", out);
+        json_num(out, p.izz);
+        fputs(", \"grip_m\": [", out);
+        json_num(out, p.grip[0]);
+        fputs(", ", out);
+        json_num(out, p.grip[1]);
+        fputs("], \"size_m\": ", out);
+        if (p.size[0] > 0) {
+            fputc('[', out);
+            json_num(out, p.size[0]);
+            fputs(", ", out);
+            json_num(out, p.size[1]);
+            fputc(']', out);
+        } else {
+            fputs("null", out);
+        }
+        fputc('}', out);
+    } else {
+        fputs("null", out);
+    }
+    if (s) {
+        json_key(out, in, "path", 0);
+        fputs("{\"shape\": \"circle\", \"radius_m\": ", out);
+        json_num(out, s->traj.radius);
+        fputs(", \"period_s\": ", out);
+        json_num(out, s->traj.period);
+        fputs(", \"revolutions\": ", out);
+        json_num(out, s->traj.revolutions);
+        fprintf(out, ", \"direction\": \"%s\", \"center_angle_deg\": ",
+                scn_direction_name(s->traj.direction));
+        json_num(out, s->traj.center_angle);
+        fputs(", \"ramp_s\": ", out);
+        json_num(out, s->traj.ramp);
+        fputc('}', out);
+    }
+    json_key(out, in, "warnings", 0);
+    if (inputs_warning(m, buf, sizeof buf)) {
+        fputc('[', out);
+        report_json_string(out, buf);
+        fputc(']', out);
+    } else {
+        fputs("[]", out);
+    }
+    json_key(out, in, "evadyn", 0);
+    report_json_string(out, EVA_VERSION);
+    fprintf(out, "\n%*s}", indent, "");
+}
+
+void inputs_short(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+{
+    crew_payload p;
+    char crew[128], pay[128];
+    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+    if (m->crew.known)
+        snprintf(crew, sizeof crew, "crew %g m %g kg %s", m->crew.stature, m->crew.mass,
+                 crew_sex_name(m->crew.sex));
+    else
+    {
+        const char *base = strrchr(m->path, '/');
+        snprintf(crew, sizeof crew, "crew of %.100s", base ? base + 1 : m->path[0] ? m->path : "the model");
+    }
+    if (k >= 0)
+        snprintf(pay, sizeof pay, "payload %g kg, izz %g kg*m^2, grip %g %g m", p.mass, p.izz,
+                 p.grip[0], p.grip[1]);
+    else
+        snprintf(pay, sizeof pay, "no payload");
+    snprintf(buf, n, "%s; %s", crew, pay);
+}
+
+void inputs_oneline(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+{
+    char shrt[300], path[256];
+    inputs_short(m, s, shrt, sizeof shrt);
+    if (s)
+        path_text(s, path, sizeof path);
+    else
+        snprintf(path, sizeof path, "no path");
+    snprintf(buf, n, "%s; %s; scenario %s; model %s sha256 %.12s; evadyn %s", shrt, path,
+             scenario_path(s), model_source(m),
+             m->source_sha256[0] ? m->source_sha256 : "unknown", EVA_VERSION);
+}

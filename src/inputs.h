@@ -1,0 +1,38 @@
+/* inputs.h — what a run came from, written into every output (SPEC §10):
+ * the scenario file, the model source and its SHA-256, the crew member,
+ * the payload, the path, the evadyn version. Two runs with different
+ * payloads or crews never look the same.
+ *
+ * Everything is read from the resolved scenario and its model: the crew
+ * from model->crew, the payload from the body welded to the endpoint (its
+ * figure size from the scenario's [payload] when given).
+ */
+#ifndef EVA_INPUTS_H
+#define EVA_INPUTS_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "model.h"
+#include "scenario.h"
+
+/* The table's header lines after "scenario": "model", "crew", "payload",
+ * "path", and a "warning" line for a stature outside NASA's range. */
+void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out);
+
+/* The JSON "inputs" object (the value only, starting at '{'); `indent` is
+ * the indentation of the key it belongs to. */
+void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *out);
+
+/* One line for figure titles and file headers ("crew ..., payload ...,
+ * path ..., model ... sha256 ..."), no newline. */
+void inputs_oneline(const eva_model *m, const eva_scenario *s, char *buf, size_t n);
+
+/* The crew and payload part alone ("crew 1.78 m 80 kg male; payload 1201 kg"),
+ * for a figure's or a header's short line. */
+void inputs_short(const eva_model *m, const eva_scenario *s, char *buf, size_t n);
+
+/* The NASA-range warning for the model's crew into buf ("" when none).
+ * Returns 1 when there is one. */
+int inputs_warning(const eva_model *m, char *buf, size_t n);
+
+#endif
