@@ -21,8 +21,25 @@ typedef enum {
 } eva_mode;
 
 typedef enum {
-    EVA_SHAPE_CIRCLE = 0    /* the only path shape so far */
+    EVA_SHAPE_CIRCLE = 0,   /* the circle of SPEC §3 */
+    EVA_SHAPE_PATH = 1      /* the [segment.N] sections (SPEC §9) */
 } eva_shape;
+
+#define EVA_MAX_SEGMENTS 32  /* [segment.N] sections (= PATH_MAX_SEGMENTS) */
+
+/* One [segment.N] section, as written (angles in degrees). */
+typedef struct {
+    int kind;                 /* path_kind: line | rotate | hold | arc */
+    int profile;              /* path_profile: minjerk | constant | smooth */
+    double to[2];             /* m, displacement of the endpoint c.m. (x anterior, y superior) */
+    double turn;              /* deg, change of the endpoint's orientation (line, rotate, arc) */
+    double radius;            /* m, arc radius */
+    double center_angle;      /* deg, direction segment start -> arc centre */
+    double sweep;             /* deg along the arc, positive ccw */
+    double duration;          /* s */
+    double ramp;              /* s, each ramp of a smooth profile */
+    int line;                 /* line of the section header, 0 if none */
+} eva_segment_cfg;
 
 typedef enum {
     EVA_DIR_CCW = 0,        /* counter-clockwise seen from +z */
@@ -43,6 +60,8 @@ typedef struct {
     double angle_limits[2];   /* deg, min max (space-suit mobility) */
     int has_torque_limits;    /* 0: no strength data */
     double torque_limits[2];  /* N*m per side, min max (strength) */
+    double weight;            /* dimensionless > 0, driven joints: weight in the
+                               * minimum-norm rates of a redundant arm (default 1) */
     int line;                 /* line of the section header, 0 if none */
     int implicit;             /* 1: added by scn_resolve() for a pin without a
                                * section (fixed at 0 deg); never saved. A
@@ -73,6 +92,8 @@ typedef struct {
     double atol;                   /* [solver] absolute tolerance */
     int njoint;                    /* joint sections */
     eva_joint_cfg joint[EVA_MAX_BODIES];
+    int nseg;                      /* [segment.N] sections, N = 1..nseg */
+    eva_segment_cfg seg[EVA_MAX_SEGMENTS];
 } eva_scenario;
 
 /* Defaults for every key (SPEC §3); no joints. */
@@ -122,6 +143,16 @@ extern const char *const scn_key_list[];
 
 /* Index of the joint named `name` in s->joint[], -1 if none. */
 int scn_find_joint(const eva_scenario *s, const char *name);
+
+/* The [segment.N] sections of a path scenario in SI units (path.h's
+ * path_segment; declared void to keep that header out of this one): out
+ * must hold s->nseg of them. Returns s->nseg. */
+int scn_path_segments(const eva_scenario *s, void *out);
+
+/* Check the segments of a path scenario: at least one, each one runnable
+ * (path_segment_invalid). Returns 0, or -1 with diag at the segment's
+ * header line ("segment.N: ..."). */
+int scn_path_check(const eva_scenario *s, eva_diag *d);
 
 /* Text names of enum values. */
 const char *scn_mode_name(eva_mode m);

@@ -29,6 +29,8 @@
 #include "dynamics.h"
 #include "ik.h"
 #include "kinematics.h"
+#include "path.h"
+#include "reach.h"
 #include "trajectory.h"
 
 #define DEG (M_PI / 180.0)
@@ -51,7 +53,9 @@ typedef struct {
     double cc[EVA_MAX_BODIES];   /* N*m*s/rad, damping on the model (lumped) */
     double scale;                /* reported torque / model torque */
     ik_problem ik;               /* endpoint inverse kinematics */
-    traj_circle tr;              /* the path */
+    traj_motion tr;              /* the path: circle or segments */
+    double reach_t;              /* s, when the path leaves the arm's reach (HUGE_VAL: never) */
+    char reach_reason[128];      /* what the reach check found, "" when all is in reach */
     /* current state, also the warm start of the next solve */
     double q[EVA_MAX_BODIES];    /* rad */
     double qd[EVA_MAX_BODIES];   /* rad/s */
@@ -131,21 +135,41 @@ static int result_alloc(eva_result *r, int nq, long n)
     return 0;
 }
 
+/* The segment path of a path scenario from the start pose. */
+static int path_motion(traj_motion *tm, const eva_scenario *s, const double start[3],
+                       eva_diag *d)
+{
+    path_segment seg[PATH_MAX_SEGMENTS];
+    if (scn_path_check(s, d) != 0)
+        return -1;
+    scn_path_segments(s, seg);
+    tm->is_path = 1;
+    if (path_init(&tm->path, seg, s->nseg, start) != 0)
+        return eva_diag_set(d, s->path, 0, 0, "the path's segments cannot be laid out");
+    return 0;
+}
+
 long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
 {
-    traj_circle tr;
+    static _Thread_local traj_motion tm; /* a path is too large for every caller's stack */
+    traj_circle *tr = &tm.circle;
     const double zero[3] = {0, 0, 0};
     double T, k;
     long n;
-    if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
+    if (s->traj.shape == EVA_SHAPE_PATH) {
+        if (!(s->step > 0))
+            return eva_diag_set(d, s->path, 0, 0, "output step must be positive");
+        if (path_motion(&tm, s, zero, d) != 0)
+            return -1;
+    } else if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
         return eva_diag_set(d, s->path, 0, 0,
                             "period, revolutions and output step must be positive");
-    if (traj_init(&tr, &s->traj, zero) != 0)
+    else if ((tm.is_path = 0, traj_init(tr, &s->traj, zero)) != 0)
         return eva_diag_set(d, s->path, 0, 0,
                             "trajectory.ramp of %g s covers more than the %g revolutions "
                             "(the ramp alone takes ramp/(2*period) revolutions)",
                             s->traj.ramp, s->traj.revolutions);
-    T = tr.duration;
+    T = traj_motion_duration(&tm);
     k = floor(T / s->step + 1e-9);
     if (!isfinite(k) || k + 2 > (double)EVA_MAX_SAMPLES)
         return eva_diag_set(d, s->path, 0, 0,
@@ -239,10 +263,41 @@ static int prepare(sim_ws *w, eva_diag *d)
     w->scale = 1.0 / side;
     kin_positions(w->m, w->q, &w->kp);
     kin_body_pose(&w->kp, w->endpoint, w->pose);
-    if (traj_init(&w->tr, &s->traj, w->pose) != 0)
+    w->tr.is_path = 0;
+    if (s->traj.shape == EVA_SHAPE_PATH) {
+        if (path_motion(&w->tr, s, w->pose, d) != 0)
+            return -1;
+    } else if (traj_init(&w->tr.circle, &s->traj, w->pose) != 0) {
         return eva_diag_set(d, s->path, 0, 0, "trajectory.ramp is longer than the run");
+    }
     ik_setup(&w->ik, w->m, w->endpoint, w->drv, w->nd, w->q);
+    if (w->nd > 3) {
+        double wt[EVA_MAX_BODIES];
+        for (i = 0; i < w->nd; i++)
+            wt[i] = s->joint[w->drv[i]].weight > 0.0 ? s->joint[w->drv[i]].weight : 1.0;
+        ik_set_weights(&w->ik, wt);
+    }
     return 0;
+}
+
+/* Stage: a path checked against the reach of the driven joints before the
+ * run (SPEC §9); where it leaves the reach the run will stop. */
+static void check_reach(sim_ws *w)
+{
+    reach_arm arm;
+    reach_result rr;
+    char names[96];
+    w->reach_t = HUGE_VAL;
+    if (!w->tr.is_path)
+        return;
+    reach_setup(&arm, w->m, w->endpoint, w->drv, w->nd, w->q0);
+    if (reach_check_path(&arm, &w->tr.path, 400, &rr) < 0)
+        return;
+    joint_list(w->s, w->drv, w->nd, names, sizeof names);
+    w->reach_t = rr.t;
+    snprintf(w->reach_reason, sizeof w->reach_reason,
+             "segment %d leaves the reach of %.40s at t = %.4g s, by up to %.3g m",
+             rr.segment + 1, names, rr.t, rr.worst);
 }
 
 static void set_failure(sim_ws *w, double t, int joint, const char *reason)
@@ -316,7 +371,7 @@ static int kinematic_sample(sim_ws *w, double t)
     kin_acc ka;
     int i;
     predict_driven(w, t);
-    traj_eval(&w->tr, t, w->target, v, a);
+    traj_motion_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
@@ -374,7 +429,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
      * the arm across to the other posture that reaches the same target. */
     if (w->cond > MIXED_PREDICT_COND)
         predict_driven(w, t);
-    traj_eval(&w->tr, t, w->target, v, a);
+    traj_motion_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
     w->t_prev = t;
@@ -443,6 +498,10 @@ static int store(sim_ws *w, eva_result *r, double t)
 {
     int i, nq = w->nq;
     long k = r->n;
+    if (t >= w->reach_t) { /* the path leaves the reach here (check_reach) */
+        set_failure(w, w->reach_t, -1, w->reach_reason);
+        return -1;
+    }
     /* Overflow (e.g. an absurdly fast path) is numerical trouble, not a
      * result: stop before a non-finite sample gets into the output. */
     for (i = 0; i < nq; i++)
@@ -522,7 +581,7 @@ static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_
         w->q[w->drv[i]] = qdrv[i];
     kin_positions(w->m, w->q, &w->kp);
     kin_body_pose(&w->kp, w->endpoint, w->pose);
-    traj_eval(&w->tr, t, w->target, v, a);
+    traj_motion_eval(&w->tr, t, w->target, v, a);
     for (r = 0; r < 3; r++)
         e[r] = r == 2 ? kin_wrap(w->target[2] - w->pose[2]) : w->target[r] - w->pose[r];
     if (fabs(e[0]) + fabs(e[1]) > 1e-3 * w->ik.len + 1e-6 || fabs(e[2]) > 1e-3) {
@@ -921,6 +980,7 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
         return -1;
     if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)
         return -1;
+    check_reach(w);
     if (result_alloc(r, m->nq, n) != 0)
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
     w->stop = stop;
@@ -950,6 +1010,14 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
         r->fail_joint = w->fail_joint;
         snprintf(r->fail_reason, sizeof r->fail_reason, "%s",
                  w->fail_reason[0] ? w->fail_reason : "run stopped early");
+        if (w->reach_reason[0] && w->fail_t >= w->reach_t) { /* at the edge: the reach */
+            r->fail_t = w->reach_t;
+            r->fail_joint = -1;
+            snprintf(r->fail_reason, sizeof r->fail_reason, "%s", w->reach_reason);
+        } else if (w->reach_reason[0]) { /* stopped before the edge, the arm near straight */
+            snprintf(r->fail_reason, sizeof r->fail_reason, "%.100s; before that: %.44s",
+                     w->reach_reason, w->fail_reason);
+        }
     }
     return r->failed ? 1 : 0;
 }

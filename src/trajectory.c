@@ -64,3 +64,16 @@ void traj_eval(const traj_circle *tr, double t, double p[3], double v[3], double
         a[2] = 0.0;
     }
 }
+
+void traj_motion_eval(const traj_motion *tm, double t, double p[3], double v[3], double a[3])
+{
+    if (tm->is_path)
+        path_eval(&tm->path, t, p, v, a);
+    else
+        traj_eval(&tm->circle, t, p, v, a);
+}
+
+double traj_motion_duration(const traj_motion *tm)
+{
+    return tm->is_path ? path_duration(&tm->path) : tm->circle.duration;
+}

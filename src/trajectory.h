@@ -11,6 +11,7 @@
 #ifndef EVA_TRAJECTORY_H
 #define EVA_TRAJECTORY_H
 
+#include "path.h"
 #include "scenario.h"
 
 typedef struct {
@@ -31,5 +32,19 @@ int traj_init(traj_circle *tr, const eva_trajectory_cfg *cfg, const double start
 /* Pose, its rate and its acceleration at time t (s): x, y (m, m/s, m/s^2)
  * and angle (rad, rad/s, rad/s^2). Any output pointer may be NULL. */
 void traj_eval(const traj_circle *tr, double t, double p[3], double v[3], double a[3]);
+
+/* The endpoint motion a run follows: the circle (shape = circle, SPEC §3)
+ * or a segment path (shape = path, SPEC §9, path.h). */
+typedef struct {
+    int is_path;         /* 0: circle, 1: path */
+    traj_circle circle;  /* the circle when !is_path */
+    path_plan path;      /* the segments when is_path */
+} traj_motion;
+
+/* Pose, rate and acceleration at t, as traj_eval / path_eval. */
+void traj_motion_eval(const traj_motion *tm, double t, double p[3], double v[3], double a[3]);
+
+/* Planned end time of the motion, s. */
+double traj_motion_duration(const traj_motion *tm);
 
 #endif
