@@ -107,6 +107,9 @@ static int start_sweep(sweep_merged *m, const shard_meta *mt, const char *header
 {
     long total = sweep_total(mt->ax, mt->nax), k;
     int j;
+    if (total > SWEEP_MAX_CELLS)
+        return eva_diag_set(d, NULL, 0, 0, "the shards' --vary keys make %ld combinations; the "
+                                           "limit is %ld", total, SWEEP_MAX_CELLS);
     m->spec = sweep_default_spec();
     m->spec.nax = mt->nax;
     memcpy(m->spec.ax, mt->ax, sizeof mt->ax);
