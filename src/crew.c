@@ -209,6 +209,29 @@ static double round6(double x)
     return strtod(buf, NULL);
 }
 
+int crew_head(const eva_model *m, double centre[2], double *radius)
+{
+    double H = m->crew.known ? m->crew.stature : HEAD_REF_STATURE, u[2], len;
+    int trunk = eva_model_find_body(m, "trunk"), k, sh = -1;
+    if (trunk < 0)
+        return -1;
+    for (k = trunk + 1; k < m->nbody && sh < 0; k++)
+        if (m->body[k].parent == trunk && m->body[k].joint == EVA_JOINT_PIN)
+            sh = k;
+    if (sh < 0)
+        return -1;
+    /* hip at btj, shoulder at the child's itj, both from the trunk c.m. */
+    u[0] = m->body[sh].itj[0] - m->body[trunk].btj[0];
+    u[1] = m->body[sh].itj[1] - m->body[trunk].btj[1];
+    len = sqrt(u[0] * u[0] + u[1] * u[1]);
+    if (!(len > 0))
+        return -1;
+    centre[0] = m->body[sh].itj[0] + u[0] / len * HEAD_ABOVE_SHOULDER * H / HEAD_REF_STATURE;
+    centre[1] = m->body[sh].itj[1] + u[1] / len * HEAD_ABOVE_SHOULDER * H / HEAD_REF_STATURE;
+    *radius = 0.1 * H / HEAD_REF_STATURE;
+    return trunk;
+}
+
 int crew_payload_body(const eva_model *m, int endpoint)
 {
     int k;

@@ -91,6 +91,15 @@ int crew_payload_body(const eva_model *m, int endpoint);
  * welded to `endpoint`. */
 int crew_payload_of(const eva_model *m, int endpoint, crew_payload *p);
 
+/* Where figures draw the head (figures only): a circle fixed to the body
+ * named "trunk", centred 0.17 m x stature/1.78 m beyond the trunk's first
+ * pin child (the shoulder) along the hip-to-shoulder axis (the derivation's
+ * head c.m.), radius 0.1 m x stature/1.78 m (stature 1.78 m when the model
+ * does not know its crew). Returns the trunk's index with the centre in its
+ * frame relative to its c.m. (reference orientation), or -1 when the model
+ * has no such trunk. */
+int crew_head(const eva_model *m, double centre[2], double *radius);
+
 /* "male" / "female"; and back (case-insensitive), 0 or -1. */
 const char *crew_sex_name(eva_sex s);
 int crew_sex_parse(const char *word, eva_sex *out);

@@ -15,6 +15,7 @@
 
 #include "evadyn.h"
 #include "fileio.h"
+#include "crew.h"
 #include "gnuplot.h"
 #include "inputs.h"
 #include "kinematics.h"
@@ -798,6 +799,29 @@ static void put_segment(FILE *out, const double a[2], const double b[2], double 
     fprintf(out, "%.6f %.6f %.9g\n%.6f %.6f %.9g\n\n", a[0], a[1], t, b[0], b[1], t);
 }
 
+/* The head (figures only, crew_head): a circle on the trunk at each
+ * instant; x_m y_m t_s. Opens the datablock the caller closes. */
+static void gp_head_data(const eva_model *m, const kin_pos *p, const double *t, int nsel,
+                         FILE *out)
+{
+    double hc[2], hr;
+    int tr = crew_head(m, hc, &hr), s, v;
+    fprintf(out, "EOD\n# head: a %.3g m circle on the trunk (figures only); x_m y_m t_s\n"
+                 "$head << EOD\n", tr >= 0 ? hr : 0.0);
+    if (tr < 0)
+        return;
+    for (s = 0; s < nsel; s++) {
+        double c = cos(p[s].theta[tr]), sn = sin(p[s].theta[tr]);
+        double cx = p[s].com[tr][0] + c * hc[0] - sn * hc[1];
+        double cy = p[s].com[tr][1] + sn * hc[0] + c * hc[1];
+        for (v = 0; v <= 24; v++) {
+            double a = 2 * 3.14159265358979323846 * v / 24;
+            fprintf(out, "%.6f %.6f %.9g\n", cx + hr * cos(a), cy + hr * sin(a), t[s]);
+        }
+        fputc('\n', out);
+    }
+}
+
 /* Posture datablocks: stick figures at a few instants, joint points, the
  * payload (welded leaf bodies) as a thick segment and a box. */
 static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
@@ -842,21 +866,31 @@ static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
         for (b = 0; b < m->nbody; b++)
             if (payload[b])
                 put_segment(out, p[s].jp[b], p[s].com[b], t[s]);
-    fprintf(out, "EOD\n# payload outline: a 0.3 m square about its c.m.; x_m y_m t_s\n"
-                 "$box << EOD\n");
+    if (m->payload_size[0] > 0)
+        fprintf(out, "EOD\n# payload outline: %g m wide, %g m high about its c.m. ([payload] "
+                     "size); x_m y_m t_s\n$box << EOD\n",
+                m->payload_size[0], m->payload_size[1]);
+    else
+        fprintf(out, "EOD\n# payload outline: a 0.3 m square about its c.m.; x_m y_m t_s\n"
+                     "$box << EOD\n");
     for (s = 0; s < nsel; s++)
         for (b = 0; b < m->nbody; b++) {
-            double c = cos(p[s].theta[b]), sn = sin(p[s].theta[b]), hx = 0.15;
+            double c = cos(p[s].theta[b]), sn = sin(p[s].theta[b]), hx = 0.15, hy = 0.15;
             int v;
             if (!payload[b])
                 continue;
+            if (m->payload_size[0] > 0) {
+                hx = 0.5 * m->payload_size[0];
+                hy = 0.5 * m->payload_size[1];
+            }
             for (v = 0; v < 5; v++) {
-                double x = hx * corner[v][0], y = hx * corner[v][1];
+                double x = hx * corner[v][0], y = hy * corner[v][1];
                 fprintf(out, "%.6f %.6f %.9g\n", p[s].com[b][0] + c * x - sn * y,
                         p[s].com[b][1] + sn * x + c * y, t[s]);
             }
             fputc('\n', out);
         }
+    gp_head_data(m, p, t, nsel, out);
     fprintf(out, "EOD\n# foot restraint: joint points on $ground, x_m y_m\n$ground << EOD\n");
     for (b = 0; b < m->nbody; b++)
         if (m->body[b].parent < 0)
@@ -871,6 +905,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
     int tx = ex + 3, ty = ex + 4;
     char title[512];
     int haschild[EVA_MAX_BODIES], payload[EVA_MAX_BODIES];
+    double hc[2], hr;
     double t0 = r->n > 0 ? r->t[0] : 0.0, t1 = r->n > 0 ? r->t[r->n - 1] : 1.0;
     if (!(t1 > t0))
         t1 = t0 + 1.0;
@@ -904,6 +939,8 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
         fprintf(out, "         $payload using 1:2:3 with lines lw 8 lc palette title \"payload\", "
                      "\\\n"
                      "         $box using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
+    if (crew_head(in->model, hc, &hr) >= 0)
+        fprintf(out, "         $head using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
     fprintf(out, "         $joints using 1:2:3 with points pt 7 ps 1.1 lc palette notitle, \\\n"
                  "         $data using %d:%d with lines dt 2 lw 1.5 lc rgb \"#909090\" "
                  "title \"prescribed hand path\", \\\n"
