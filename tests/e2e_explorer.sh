@@ -281,6 +281,24 @@ T send-keys -t e2e C-c
 check "Ctrl-C: exits" "wait_shell"
 check "Ctrl-C: terminal sane" "tty_sane"
 
+# --- a signal inside a view opened over the main one (the help pager, the
+# line editor) ends the explorer from there, terminal restored
+launch
+wait_for 'Limits' >/dev/null
+T send-keys -t e2e '?'
+wait_for 'evadyn explorer help' >/dev/null
+i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
+check "SIGTERM in the help: exits" "wait_shell"
+check "SIGTERM in the help: terminal sane" "tty_sane"
+launch
+wait_for 'Limits' >/dev/null
+T send-keys -t e2e : 'set trajectory.rad'
+sleep 0.2
+T send-keys -t e2e C-c
+check "Ctrl-C in the line editor: exits" "wait_shell"
+check "Ctrl-C in the line editor: terminal sane" "tty_sane"
+
 # --- NO_COLOR (any value): attributes only, no colours
 launch NO_COLOR=
 wait_for 'Limits' >/dev/null

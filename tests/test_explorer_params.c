@@ -16,15 +16,10 @@
 
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
+#include "testutil.h"
 
 #define FIXED "../presets/sts63-fixed.eva"
 
-#define assert_near(a, b, tol)                                                           \
-    do {                                                                                 \
-        double a_ = (a), b_ = (b);                                                       \
-        if (!(fabs(a_ - b_) <= (tol)))                                                   \
-            fail_msg("%s = %.17g, expected %.17g", #a, a_, b_);                          \
-    } while (0)
 
 static int setup(void **state)
 {
@@ -75,14 +70,14 @@ static void test_nudge_steps(void **state)
     int h0 = st->ses->hpos;
     assert_true(p->small > 0 && p->large > p->small);
     xpp_nudge(st, row, -1, 0);
-    assert_near(get_num(st, "trajectory.radius"), v0 - p->small, 1e-12);
+    assert_close(get_num(st, "trajectory.radius"), v0 - p->small, 1e-12);
     xpp_nudge(st, row, +1, 1);
-    assert_near(get_num(st, "trajectory.radius"), v0 - p->small + p->large, 1e-12);
+    assert_close(get_num(st, "trajectory.radius"), v0 - p->small + p->large, 1e-12);
     xpp_nudge(st, row, -1, 1);
     xpp_nudge(st, row, +1, 0);
-    assert_near(get_num(st, "trajectory.radius"), v0, 1e-12);
+    assert_close(get_num(st, "trajectory.radius"), v0, 1e-12);
     /* only that key moved, and each nudge is one undo step */
-    assert_near(get_num(st, "trajectory.period"), period, 0);
+    assert_close(get_num(st, "trajectory.period"), period, 0);
     assert_int_equal(st->ses->hpos, h0 + 4);
     /* and each re-ran: the result belongs to the current scenario */
     assert_true(ses_result_current(st->ses));
@@ -113,12 +108,12 @@ static void test_joint_rows_edit_the_selected_joint(void **state)
     xpp_key(st, row, key, sizeof key);
     assert_string_equal(key, "joint.wrist.start");
     xpp_nudge(st, row, +1, 1);
-    assert_near(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
-    assert_near(get_num(st, "joint.elbow.start"), elbow0, 0);
+    assert_close(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
+    assert_close(get_num(st, "joint.elbow.start"), elbow0, 0);
     st->joint = e;
     xpp_nudge(st, row, -1, 0);
-    assert_near(get_num(st, "joint.elbow.start"), elbow0 - xpp_row(row)->small, 1e-12);
-    assert_near(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
+    assert_close(get_num(st, "joint.elbow.start"), elbow0 - xpp_row(row)->small, 1e-12);
+    assert_close(get_num(st, "joint.wrist.start"), wrist0 + xpp_row(row)->large, 1e-12);
 }
 
 static void test_limit_rows_move_one_side(void **state)
@@ -134,12 +129,12 @@ static void test_limit_rows_move_one_side(void **state)
     a1 = j->angle_limits[1];
     xpp_nudge(st, lo, +1, 0);
     j = &st->ses->scn.joint[st->joint];
-    assert_near(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
-    assert_near(j->angle_limits[1], a1, 1e-9);
+    assert_close(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
+    assert_close(j->angle_limits[1], a1, 1e-9);
     xpp_nudge(st, hi, -1, 1);
     j = &st->ses->scn.joint[st->joint];
-    assert_near(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
-    assert_near(j->angle_limits[1], a1 - xpp_row(hi)->large, 1e-9);
+    assert_close(j->angle_limits[0], a0 + xpp_row(lo)->small, 1e-9);
+    assert_close(j->angle_limits[1], a1 - xpp_row(hi)->large, 1e-9);
 }
 
 static void test_choices_cycle(void **state)
@@ -189,27 +184,27 @@ static void test_step_series(void **state)
     for (k = 0; k < n; k++) {
         if (k + 1 < n) {
             assert_int_equal(xpp_step_series(series[k], +1, 1, &next), 0);
-            assert_near(next, series[k + 1], 0);
+            assert_close(next, series[k + 1], 0);
             assert_int_equal(xpp_step_series(next, -1, 1, &next), 0);
-            assert_near(next, series[k], 0);
+            assert_close(next, series[k], 0);
         }
         if (k + 3 < n) {
             assert_int_equal(xpp_step_series(series[k], +1, 3, &next), 0);
-            assert_near(next, series[k + 3], 0);
+            assert_close(next, series[k + 3], 0);
         }
         if (k >= 3) {
             assert_int_equal(xpp_step_series(series[k], -1, 3, &next), 0);
-            assert_near(next, series[k - 3], 0);
+            assert_close(next, series[k - 3], 0);
         }
     }
     /* a value between two members: the neighbour in that direction */
     assert_int_equal(xpp_step_series(0.03, +1, 1, &next), 0);
-    assert_near(next, 0.05, 0);
+    assert_close(next, 0.05, 0);
     assert_int_equal(xpp_step_series(0.03, -1, 1, &next), 0);
-    assert_near(next, 0.02, 0);
+    assert_close(next, 0.02, 0);
     /* a member written with rounding error still counts as the member */
     assert_int_equal(xpp_step_series(0.1 * (1 + 1e-12), +1, 1, &next), 0);
-    assert_near(next, 0.2, 0);
+    assert_close(next, 0.2, 0);
     /* off the ends */
     assert_int_equal(xpp_step_series(5, +1, 1, &next), -1);
     assert_int_equal(xpp_step_series(0.0001, -1, 1, &next), -1);
@@ -224,9 +219,9 @@ static void test_step_row_follows_series(void **state)
     assert_int_equal(xpp_row(row)->kind, XPK_STEP);
     assert_int_equal(xpp_step_series(s0, +1, 1, &want), 0);
     xpp_nudge(st, row, +1, 0);
-    assert_near(get_num(st, "output.step"), want, 1e-15);
+    assert_close(get_num(st, "output.step"), want, 1e-15);
     xpp_nudge(st, row, -1, 0);
-    assert_near(get_num(st, "output.step"), s0, 1e-15);
+    assert_close(get_num(st, "output.step"), s0, 1e-15);
 }
 
 static void test_rows_name_keys_of_the_scenario(void **state)
