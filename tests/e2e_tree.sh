@@ -29,6 +29,7 @@ expected() {
     tests/*.c | tests/*.h | tests/*.sh | tests/fuzz-regress/README | tests/fuzz-regress/*/* | tests/data/*) return 0 ;;
     fuzz/*.c | fuzz/*.h | fuzz/*.dict | fuzz/corpus/*/*) return 0 ;;
     presets/*.eva | presets/*.sd) return 0 ;;
+    contrib/*/*) return 0 ;;
     esac
     return 1
 }
