@@ -5,6 +5,7 @@
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
+#include "inputs.h"
 
 #include <curses.h>
 #include <math.h>
@@ -75,9 +76,11 @@ static void draw_header(const xp_state *st)
     const eva_session *s = st->ses;
     const xp_rect *r = &st->lay.header;
     const char *base = strrchr(s->path, '/');
-    char left[EVA_PATH_MAX + 300], right[120], foot[100];
-    snprintf(left, sizeof left, " evadyn  %s%s  %s", base ? base + 1 : s->path,
-             ses_dirty(s) ? " [modified]" : "", s->scn.name);
+    char left[EVA_PATH_MAX + 700], right[120], foot[100], who[300];
+    /* which crew and payload the figures show (SPEC §10) */
+    inputs_short(&s->model, &s->scn, who, sizeof who);
+    snprintf(left, sizeof left, " evadyn  %s%s  %s  |  %s", base ? base + 1 : s->path,
+             ses_dirty(s) ? " [modified]" : "", s->scn.name, who);
     xv_footer(&xm_view, foot, sizeof foot); /* the table's foot labels: "? help  q quit" */
     snprintf(right, sizeof right, "%s%s ", st->play.playing ? "playing  " : "", foot + 1);
     xt_fill(r->y, r->x, r->w, XR_HEADER);

@@ -5,6 +5,7 @@
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
+#include "crew.h"
 #include "kinematics.h"
 
 #include <curses.h>
@@ -203,6 +204,45 @@ static void fig_payload(xp_canvas *c, const fig_proj *pj, const double C[2])
                 xc_dot(c, x + dx, y + dy, XR_PAYLOAD);
 }
 
+/* A polygon of n body-frame points (m, about body b's c.m.) at positions kp. */
+static void fig_body_poly(xp_canvas *c, const fig_proj *pj, const kin_pos *kp, int b,
+                          const double (*v)[2], int n, int role)
+{
+    double a[2], e[2];
+    int i;
+    for (i = 0; i < n; i++) {
+        const double *p0 = v[i], *p1 = v[(i + 1) % n];
+        a[0] = kp->com[b][0] + kp->cs[b][0] * p0[0] - kp->cs[b][1] * p0[1];
+        a[1] = kp->com[b][1] + kp->cs[b][1] * p0[0] + kp->cs[b][0] * p0[1];
+        e[0] = kp->com[b][0] + kp->cs[b][0] * p1[0] - kp->cs[b][1] * p1[1];
+        e[1] = kp->com[b][1] + kp->cs[b][1] * p1[0] + kp->cs[b][0] * p1[1];
+        fig_line(c, pj, a, e, role);
+    }
+}
+
+/* The head (a circle on the trunk, crew_head) and, when [payload] gives
+ * its size, the payload's outline to scale. */
+static void fig_head_and_payload(xp_canvas *c, const fig_proj *pj, const eva_model *m,
+                                 const double *q, int heavy)
+{
+    double v[16][2], hc[2], hr;
+    int tr = crew_head(m, hc, &hr), i;
+    kin_pos kp;
+    kin_positions(m, q, &kp);
+    if (tr >= 0) {
+        for (i = 0; i < 16; i++) {
+            v[i][0] = hc[0] + hr * cos(2 * 3.14159265358979323846 * i / 16);
+            v[i][1] = hc[1] + hr * sin(2 * 3.14159265358979323846 * i / 16);
+        }
+        fig_body_poly(c, pj, &kp, tr, (const double (*)[2])v, 16, XR_FIGURE);
+    }
+    if (heavy >= 0 && m->payload_size[0] > 0) {
+        double hx = 0.5 * m->payload_size[0], hy = 0.5 * m->payload_size[1];
+        double box[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+        fig_body_poly(c, pj, &kp, heavy, (const double (*)[2])box, 4, XR_PAYLOAD);
+    }
+}
+
 void xf_draw(xp_state *st)
 {
     const xp_rect *r = &st->lay.figure;
@@ -240,6 +280,7 @@ void xf_draw(xp_state *st)
     heavy = heaviest(m);
     fig_body(c, &pj, m, P, C, heavy);
     fig_joints(c, &pj, s, res, ks, P);
+    fig_head_and_payload(c, &pj, m, &res->q[(size_t)ks * (size_t)res->nq], heavy);
     if (heavy >= 0)
         fig_payload(c, &pj, C[heavy]);
     xc_blit(c, r->y + 1, r->x);
