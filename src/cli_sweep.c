@@ -82,7 +82,7 @@ typedef struct {
     const char *gp_path;        /* --gnuplot, likewise */
     const char *boundary;       /* --boundary KEY, NULL none */
     const char *vary_spec[SWEEP_MAX_AXES]; /* the --vary arguments, for messages */
-    const char *sets[256];      /* --set KEY=VALUE */
+    const char *sets[CLI_MAX_SETS]; /* --set KEY=VALUE */
     int nset;                   /* of them */
     int shard_auto;             /* 1: --shard auto */
     int shard_i, shard_n;       /* --shard I/N; 0, 0 when none */
@@ -110,16 +110,6 @@ static int parse_shard(const char *v, sweep_args *a)
     return 0;
 }
 
-/* One output option's path ("-" for standard output). */
-static int out_path(int argc, char **argv, int *i, const char *opt, const char **path)
-{
-    const char *v = cli_opt_value(argc, argv, i, opt);
-    if (!v || !*v)
-        return cli_usage_error("%s needs a file name (or - for standard output)", opt);
-    *path = v;
-    return 0;
-}
-
 static int parse_args(int argc, char **argv, sweep_args *a, sweep_spec *sp)
 {
     eva_diag d;
@@ -127,7 +117,11 @@ static int parse_args(int argc, char **argv, sweep_args *a, sweep_spec *sp)
     memset(a, 0, sizeof *a);
     for (i = 1; i < argc && rc == 0; i++) {
         const char *o = argv[i], *v;
-        if (cli_is_opt(o, "--vary")) {
+        if ((rc = cli_take_set(argc, argv, &i, a->sets, &a->nset)) ||
+            (rc = cli_take_file(argc, argv, &i, "--csv", 1, &a->csv_path)) ||
+            (rc = cli_take_file(argc, argv, &i, "--gnuplot", 1, &a->gp_path))) {
+            rc = rc < 0 ? -rc : 0;
+        } else if (cli_is_opt(o, "--vary")) {
             if (!(v = cli_opt_value(argc, argv, &i, "--vary")))
                 return cli_usage_error("%s needs KEY=FROM:TO:N", "--vary");
             if (sp->nax >= SWEEP_MAX_AXES)
@@ -142,21 +136,11 @@ static int parse_args(int argc, char **argv, sweep_args *a, sweep_spec *sp)
                 return EVA_EXIT_INPUT;
             }
             a->vary_spec[sp->nax++] = v;
-        } else if (cli_is_opt(o, "--set")) {
-            if (!(v = cli_opt_value(argc, argv, &i, "--set")))
-                return cli_usage_error("%s needs KEY=VALUE", "--set");
-            if (a->nset >= (int)(sizeof a->sets / sizeof a->sets[0]))
-                return cli_usage_error("too many --set options (limit %s)", "256");
-            a->sets[a->nset++] = v;
         } else if (cli_is_opt(o, "--jobs")) {
             if (!(v = cli_opt_value(argc, argv, &i, "--jobs")) ||
                 parse_int(v, 1, SWEEP_MAX_JOBS, &a->jobs) != 0)
                 return cli_usage_error("--jobs needs a whole number of workers from 1 to %s",
                                        "256");
-        } else if (cli_is_opt(o, "--csv")) {
-            rc = out_path(argc, argv, &i, "--csv", &a->csv_path);
-        } else if (cli_is_opt(o, "--gnuplot")) {
-            rc = out_path(argc, argv, &i, "--gnuplot", &a->gp_path);
         } else if (cli_is_opt(o, "--shard")) {
             if (!(v = cli_opt_value(argc, argv, &i, "--shard")))
                 return cli_usage_error("%s needs I/N, e.g. 2/4, or auto", "--shard");
@@ -488,10 +472,9 @@ static int merge_command(int argc, char **argv)
     }
     for (i = 2; i < argc && rc == 0; i++) {
         const char *o = argv[i];
-        if (cli_is_opt(o, "--csv"))
-            rc = out_path(argc, argv, &i, "--csv", &csv_path);
-        else if (cli_is_opt(o, "--gnuplot"))
-            rc = out_path(argc, argv, &i, "--gnuplot", &gp_path);
+        if ((rc = cli_take_file(argc, argv, &i, "--csv", 1, &csv_path)) ||
+            (rc = cli_take_file(argc, argv, &i, "--gnuplot", 1, &gp_path)))
+            rc = rc < 0 ? -rc : 0;
         else if (strcmp(o, "--table") == 0)
             table = 1;
         else if (o[0] == '-' && o[1] != '\0')
