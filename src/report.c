@@ -580,25 +580,24 @@ static void gp_range(double lo, double hi, int has_lim, const double lim[2], dou
     *b = hi + 0.18 * span;  /* room for the key */
 }
 
-static void gp_panel_title(const eva_report_in *in, int i, char *buf, size_t n)
+static void gp_panel_title(const eva_report_in *in, int i, int torque, char *buf, size_t n)
 {
     const eva_joint_summary *js = &in->sum->joint[i];
-    int len = snprintf(buf, n, "%s (%s): ", jname(in, i), jmode(in, i));
+    int len = snprintf(buf, n, "%s (%s) %s: ", jname(in, i), jmode(in, i),
+                       torque ? "torque" : "angle");
     if (len < 0 || (size_t)len >= n)
         return;
-    if (!js->angle_exceeded && !js->torque_exceeded) {
+    if (!torque && js->angle_exceeded)
+        snprintf(buf + len, n - (size_t)len, "past its limits from %.2f s (worst %.3g°)",
+                 js->angle_first_s, js->angle_worst);
+    else if (torque && js->torque_exceeded)
+        snprintf(buf + len, n - (size_t)len, "past its limits from %.2f s (worst %.3g N·m)",
+                 js->torque_first_s, js->torque_worst);
+    else if (torque ? !has_tlim(in, i) : !has_alim(in, i))
+        snprintf(buf + len, n - (size_t)len, "no %s data, no limit to check",
+                 torque ? "strength" : "mobility");
+    else
         snprintf(buf + len, n - (size_t)len, "ok");
-        return;
-    }
-    if (js->angle_exceeded) {
-        len += snprintf(buf + len, n - (size_t)len, "ANGLE from %.2f s (worst %.3g°)",
-                        js->angle_first_s, js->angle_worst);
-        if ((size_t)len >= n)
-            return;
-    }
-    if (js->torque_exceeded)
-        snprintf(buf + len, n - (size_t)len, "%sTORQUE from %.2f s (worst %.3g N·m)",
-                 js->angle_exceeded ? ", " : "", js->torque_first_s, js->torque_worst);
 }
 
 /* A figure title and, on a second line, the crew and payload it belongs to
@@ -619,7 +618,7 @@ static void gp_header(const eva_report_in *in, const char *target, FILE *out, in
 {
     static const char *const suffix[2] = {"", "-posture"};
     static const char *const what[2] = {
-        "one panel per joint: angle and torque against time",
+        "a row per joint: angle and torque against time, each with its limits",
         "stick figures, payload and hand path"};
     char title[400];
     snprintf(title, sizeof title, "the run of scenario \"%s\"", scn_title(in));
@@ -632,27 +631,69 @@ static void gp_header(const eva_report_in *in, const char *target, FILE *out, in
 #define GP_TORQUE_RGB "#c8461e"
 #define GP_TORQUE_DARK "#7a1f06"
 
-/* The two dashed limit lines of one quantity on its axes ("x1y1" angle,
- * "x1y2" torque), and, when the joint went past them, points on the samples
- * of data column `col` outside the band. `nplot` says whether a plot clause
- * came before. Returns the plot clauses added. */
-static int gp_limit_plots(FILE *out, int nplot, const char *axes, const char *what,
-                          const double lim[2], int col, int exceeded, const char *rgb,
-                          const char *dark)
+/* The two dashed limit lines of one quantity, and, when the joint went
+ * past them, points on the samples of data column `col` outside the band.
+ * `nplot` says whether a plot clause came before. Returns the clauses
+ * added. */
+static int gp_limit_plots(FILE *out, int nplot, const char *what, const double lim[2], int col,
+                          int exceeded, const char *rgb, const char *dark)
 {
-    fprintf(out, "%s%.9g axes %s with lines dt 2 lw 1.5 lc rgb \"%s\" "
-                 "title \"%s limits\", \\\n"
-                 "         %.9g axes %s with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
-            nplot ? ", \\\n         " : "", lim[0], axes, rgb, what, lim[1], axes, rgb);
+    fprintf(out, "%s%.9g with lines dt 2 lw 1.5 lc rgb \"%s\" title \"%s limits\", \\\n"
+                 "         %.9g with lines dt 2 lw 1.5 lc rgb \"%s\" notitle",
+            nplot ? ", \\\n         " : "", lim[0], rgb, what, lim[1], rgb);
     if (exceeded)
         fprintf(out, ", \\\n         $data using 1:(($%d < %.9g || $%d > %.9g) ? $%d : "
-                     "NaN) axes %s with points pt 7 ps 0.55 lc rgb \"%s\" "
-                     "title \"past %s limit\"",
-                col, lim[0], col, lim[1], col, axes, dark, what);
+                     "NaN) with points pt 7 ps 0.55 lc rgb \"%s\" title \"past %s limit\"",
+                col, lim[0], col, lim[1], col, dark, what);
     return 2;
 }
 
-static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int cols)
+/* One panel: a quantity of joint i against time, its limits when the joint
+ * has them, and otherwise a note that there is no such data. */
+static void gp_quantity_panel(const eva_report_in *in, FILE *out, int i, int torque)
+{
+    const eva_joint_summary *js = &in->sum->joint[i];
+    const eva_joint_cfg *c = jcfg(in, i);
+    int col = torque ? 5 + 4 * i : 2 + 4 * i;
+    int has = torque ? has_tlim(in, i) : has_alim(in, i);
+    const double *lim = !c ? NULL : torque ? c->torque_limits : c->angle_limits;
+    const eva_range *rg = torque ? &js->torque : &js->angle;
+    int exceeded = torque ? js->torque_exceeded : js->angle_exceeded;
+    const char *rgb = torque ? GP_TORQUE_RGB : GP_ANGLE_RGB;
+    const char *dark = torque ? GP_TORQUE_DARK : GP_ANGLE_DARK;
+    char title[512];
+    double lo, hi;
+    int nplot = 0;
+
+    /* The scale comes from the summarised samples and the limits only, so
+     * samples flagged before a failure cannot stretch it. */
+    gp_range(rg->min, rg->max, has, lim, &lo, &hi);
+    gp_panel_title(in, i, torque, title, sizeof title);
+    fprintf(out, "    # joint %d: %s %s (column %d)\n    set title ", i, jname(in, i),
+            torque ? "torque" : "angle", col);
+    gp_str(out, title);
+    fprintf(out, " tc rgb \"%s\" font \",11\"\n", exceeded ? "#b00000" : "#202020");
+    fprintf(out, "    set ylabel \"%s\" tc rgb \"%s\"\n    set ytics tc rgb \"%s\"\n",
+            torque ? (per_side(in) ? "torque (N·m per side)" : "torque (N·m)") : "angle (deg)",
+            rgb, rgb);
+    fprintf(out, "    set yrange [%.9g:%.9g]\n", lo, hi);
+    fprintf(out, "    plot ");
+    if (in->res->n > 0) {
+        fprintf(out, "$data using 1:%d with lines lw 2 lc rgb \"%s\" title \"%s\"", col, rgb,
+                torque ? "torque" : "angle");
+        nplot++;
+    }
+    if (has)
+        nplot += gp_limit_plots(out, nplot, torque ? "strength" : "mobility", lim, col, exceeded,
+                                rgb, dark);
+    if (!nplot)
+        fprintf(out, "NaN notitle");
+    fputc('\n', out);
+}
+
+/* Figure 1: a row per joint, its angle on the left and its torque on the
+ * right, each panel with its own scale and its own limits. */
+static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows)
 {
     const eva_result *r = in->res;
     int nq = njoints(in), i;
@@ -668,40 +709,14 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int co
                  "    set grid xtics ytics lc rgb \"#e0e0e0\" lw 1 dt 1\n"
                  "    set border lw 1.2\n"
                  "    set xrange [0:%.9g]\n"
-                 "    set ytics nomirror tc rgb \"%s\"\n"
-                 "    set y2tics nomirror tc rgb \"%s\"\n"
-                 "    set ylabel \"angle (deg)\" tc rgb \"%s\"\n"
-                 "    set y2label \"torque (N·m%s)\" tc rgb \"%s\"\n"
-                 "    unset key\n",
-            tend, GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_RGB, per_side(in) ? " per side" : "",
-            GP_TORQUE_RGB);
+                 "    set key top right horizontal font \",9\" samplen 2\n",
+            tend);
     if (r->failed)
         fprintf(out, "    set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb "
-                     "\"#b00000\" lw 1.5 dt 3 front\n",
-                r->fail_t, r->fail_t);
-    /* One legend for all panels, under the figure title (screen labels and
-     * arrows, dropped again after the first panel). */
-    fprintf(out,
-            "    set arrow 101 from screen 0.20, screen 0.95 to screen 0.235, screen 0.95 "
-            "nohead lw 2.5 lc rgb \"%s\"\n"
-            "    set label 101 \"angle (left axis)\" at screen 0.24, screen 0.95 left\n"
-            "    set arrow 102 from screen 0.355, screen 0.95 to screen 0.39, screen 0.95 "
-            "nohead lw 2.5 lc rgb \"%s\"\n"
-            "    set label 102 \"torque (right axis)\" at screen 0.395, screen 0.95 left\n"
-            "    set arrow 103 from screen 0.52, screen 0.95 to screen 0.54, screen 0.95 "
-            "nohead lw 1.5 dt 2 lc rgb \"%s\"\n"
-            "    set arrow 104 from screen 0.545, screen 0.95 to screen 0.565, screen 0.95 "
-            "nohead lw 1.5 dt 2 lc rgb \"%s\"\n"
-            "    set label 103 \"limits (colour of their axis)\" at screen 0.57, screen 0.95 "
-            "left\n"
-            "    set label 104 \"samples past a limit\" at screen 0.74, screen 0.95 left "
-            "point pt 7 ps 0.8 lc rgb \"%s\" offset 1.2, 0\n",
-            GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_RGB, GP_TORQUE_RGB, GP_ANGLE_DARK);
-    if (r->failed)
-        fprintf(out,
-                "    set arrow 105 from screen 0.87, screen 0.95 to screen 0.89, screen 0.95 "
-                "nohead lw 1.5 dt 3 lc rgb \"#b00000\"\n"
-                "    set label 105 \"run stopped\" at screen 0.895, screen 0.95 left\n");
+                     "\"#b00000\" lw 1.5 dt 3 front\n"
+                     "    set label 2 \"run stopped\" at %.9g, graph 0.08 right offset -0.5, 0 "
+                     "tc rgb \"#b00000\"\n",
+                r->fail_t, r->fail_t, r->fail_t);
     if (in->model) {
         /* the crew and payload under the figure (SPEC §10) */
         char sub[400];
@@ -710,56 +725,20 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows, int co
         gp_str(out, sub);
         fprintf(out, " at screen 0.5, screen 0.012 center font \",10\"\n");
     }
-    fprintf(out, "    set multiplot layout %d,%d rowsfirst margins 0.055, 0.945, 0.065, 0.89 "
-                 "spacing 0.1, %.3f title ",
-            rows, cols, rows > 3 ? 0.07 : 0.1);
-    snprintf(title, sizeof title, "%s: joint angles and torques%s, status %s", scn_title(in),
-             per_side(in) ? " per side" : "", sum_status(in->sum));
+    fprintf(out, "    set multiplot layout %d,2 rowsfirst margins 0.06, 0.98, 0.045, 0.93 "
+                 "spacing 0.07, %.3f title ",
+            rows, rows > 3 ? 0.045 : 0.08);
+    snprintf(title, sizeof title, "%s: joint angles (left) and torques%s (right), status %s",
+             scn_title(in), per_side(in) ? " per side" : "", sum_status(in->sum));
     gp_str(out, title);
     fprintf(out, " font \",15\"\n");
     for (i = 0; i < nq; i++) {
-        const eva_joint_summary *js = &in->sum->joint[i];
-        const eva_joint_cfg *c = jcfg(in, i);
-        int ca = 2 + 4 * i, ct = 5 + 4 * i;
-        int ok = !js->angle_exceeded && !js->torque_exceeded;
-        double a0, a1, t0, t1;
-        int nplot = 0;
-        gp_range(js->angle.min, js->angle.max, has_alim(in, i), c ? c->angle_limits : NULL,
-                 &a0, &a1);
-        gp_range(js->torque.min, js->torque.max, has_tlim(in, i), c ? c->torque_limits : NULL,
-                 &t0, &t1);
-        gp_panel_title(in, i, title, sizeof title);
-        fprintf(out, "    # joint %d: %s (columns %d angle, %d torque)\n", i, jname(in, i), ca,
-                ct);
-        fprintf(out, "    set title ");
-        gp_str(out, title);
-        fprintf(out, " tc rgb \"%s\" font \",11\"\n", ok ? "#202020" : "#b00000");
-        if (i == nq - cols)   /* x label from the first panel with none below it */
+        if (i == nq - 1)   /* x label on the bottom row only */
             fprintf(out, "    set xlabel \"t (s)\" offset 0, 0.5\n");
-        fprintf(out, "    set yrange [%.9g:%.9g]\n    set y2range [%.9g:%.9g]\n", a0, a1, t0, t1);
-        fprintf(out, "    plot ");
-        if (r->n > 0) {
-            fprintf(out, "$data using 1:%d axes x1y1 with lines lw 2 lc rgb \"%s\" "
-                         "title \"angle\", \\\n"
-                         "         $data using 1:%d axes x1y2 with lines lw 2 lc rgb \"%s\" "
-                         "title \"torque\"",
-                    ca, GP_ANGLE_RGB, ct, GP_TORQUE_RGB);
-            nplot += 2;
-        }
-        if (has_alim(in, i))
-            nplot += gp_limit_plots(out, nplot, "x1y1", "angle", c->angle_limits, ca,
-                                    js->angle_exceeded, GP_ANGLE_RGB, GP_ANGLE_DARK);
-        if (has_tlim(in, i))
-            nplot += gp_limit_plots(out, nplot, "x1y2", "torque", c->torque_limits, ct,
-                                    js->torque_exceeded, GP_TORQUE_RGB, GP_TORQUE_DARK);
-        if (!nplot)
-            fprintf(out, "NaN notitle");
-        fputc('\n', out);
+        gp_quantity_panel(in, out, i, 0);
+        gp_quantity_panel(in, out, i, 1);
         if (i == 0)
-            fprintf(out, "    unset label 101; unset label 102; unset label 103; "
-                         "unset label 104; unset label 105; unset label 106\n"
-                         "    unset arrow 101; unset arrow 102; unset arrow 103; "
-                         "unset arrow 104; unset arrow 105\n");
+            fprintf(out, "    unset label 106\n");
     }
     fprintf(out, "    unset multiplot\n");
 }
@@ -955,9 +934,8 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
 {
     const eva_result *r = in->res;
     int nq = njoints(in), k, ninst = 0;
-    int cols = nq <= 3 ? 1 : 2;
-    int rows = nq > 0 ? (nq + cols - 1) / cols : 1;
-    int width = 1600, height = 60 + 310 * rows;
+    int rows = nq > 0 ? nq : 1;
+    int width = 1600, height = 80 + 240 * rows;
     if (height < 900)
         height = 900;
 
@@ -975,10 +953,11 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
 
     gp_destinations(out);
 
-    fprintf(out, "# figure 1: one panel per joint, angle (left axis) and torque (right axis)\n"
+    fprintf(out, "# figure 1: a row per joint, angle (left) and torque (right), each with its "
+                 "limits\n"
                  "do for [dest in dests] {\n");
     gp_terminal(out, "", 0);
-    gp_joint_panels(in, out, rows, cols);
+    gp_joint_panels(in, out, rows);
     fprintf(out, "    if (dest eq \"file\") { set output }\n}\n\n");
 
     if (in->model) {

@@ -32,8 +32,9 @@ extract_svgs() {
     done
 }
 
-# --- a run that exceeds a limit
-"$EVADYN" run ../presets/sts63-fixed.eva --report "$tmp/fixed.html" >"$tmp/out" 2>"$tmp/err"
+# --- a run that exceeds a limit (figures rendered in a TMPDIR of our own)
+mkdir "$tmp/t"
+TMPDIR="$tmp/t" "$EVADYN" run ../presets/sts63-fixed.eva --report "$tmp/fixed.html" >"$tmp/out" 2>"$tmp/err"
 rc=$?
 check "fixed: exit 0" "[ $rc -eq 0 ]"
 check "fixed: nothing on stdout or stderr" "[ ! -s '$tmp/out' ] && [ ! -s '$tmp/err' ]"
@@ -58,7 +59,7 @@ for f in "$tmp"/svg/fig-*.svg; do
     check "fixed: $n renders to a non-blank PNG" \
         "rsvg-convert -f png -o '$tmp/$n.png' '$f' && [ \$(wc -c < '$tmp/$n.png') -gt 20000 ]"
 done
-check "fixed: no temporary directory left" "! ls -d \"\${TMPDIR:-/tmp}\"/evadyn-report.* 2>/dev/null | grep -q ."
+check "fixed: no temporary directory left" "[ -z \"\$(ls -A '$tmp/t')\" ]"
 
 # --- the same page from a scripted session, to stdout
 printf 'load ../presets/sts63-fixed.eva\nreport -\n' | "$EVADYN" script - >"$tmp/script.html" 2>"$tmp/err"

@@ -957,6 +957,56 @@ static void test_gnuplot_datablock(void **state)
     free(buf);
 }
 
+/* Figure 1 gives every joint its own angle panel and torque panel: a
+ * panel draws limit lines exactly when the joint has that limit, says "no
+ * ... data" otherwise, and its scale holds its extremes and its limits. */
+static void test_gnuplot_panels_own_limits(void **state)
+{
+    fixture *f = *state;
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    int i, torque;
+    report_gnuplot(&f->in, "fig.gp", fp);
+    fclose(fp);
+    for (i = 0; i < f->r.nq; i++) {
+        const eva_joint_cfg *c = &f->s.joint[i];
+        for (torque = 0; torque < 2; torque++) {
+            char head[96];
+            const char *p, *e;
+            double lo, hi;
+            int has = torque ? c->has_torque_limits : c->has_angle_limits;
+            const double *lim = torque ? c->torque_limits : c->angle_limits;
+            const eva_range *rg = torque ? &f->sum.joint[i].torque : &f->sum.joint[i].angle;
+            snprintf(head, sizeof head, "    # joint %d: %s %s ", i, names[i],
+                     torque ? "torque" : "angle");
+            p = strstr(buf, head);
+            assert_non_null(p);
+            e = strstr(p + 1, "    # joint ");
+            if (!e)
+                e = strstr(p, "unset multiplot");
+            assert_non_null(e);
+            {
+                char *panel = strndup(p, (size_t)(e - p));
+                const char *yr = strstr(panel, "set yrange [");
+                int limits = strstr(panel, torque ? "title \"strength limits\""
+                                                  : "title \"mobility limits\"") != NULL;
+                int note = strstr(panel, torque ? "no strength data" : "no mobility data") != NULL;
+                assert_non_null(yr);
+                assert_int_equal(sscanf(yr, "set yrange [%lf:%lf]", &lo, &hi), 2);
+                if (limits != has || note == has)
+                    fail_msg("joint %s %s: limits drawn %d, note %d, has limits %d", names[i],
+                             torque ? "torque" : "angle", limits, note, has);
+                assert_true(lo <= rg->min && hi >= rg->max);
+                if (has)
+                    assert_true(lo <= lim[0] && hi >= lim[1]);
+                free(panel);
+            }
+        }
+    }
+    free(buf);
+}
+
 /* Run gnuplot on a script in dir (cwd = dir); returns its exit status and
  * leaves its stderr in dir/gnuplot.err. */
 static int run_gnuplot(const char *dir, const char *args)
@@ -1184,6 +1234,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_mot, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sto, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_datablock, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_gnuplot_panels_own_limits, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_renders, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_formats_and_failure, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_no_samples, setup, teardown),
