@@ -248,7 +248,10 @@ int html_gnuplot_figures(FILE *out, html_gp_writer write, const void *user,
         remove_dir(dir, suffix, nfig);
         return eva_diag_set(d, script, 0, 0, "cannot write: %s", strerror(errno));
     }
-    write(user, script, fp);
+    /* The script names its figures relative to where gnuplot runs (the
+     * directory), so its text, and so the page, do not depend on where the
+     * temporary directory is. */
+    write(user, "fig.gp", fp);
     if (fclose(fp) != 0) {
         remove_dir(dir, suffix, nfig);
         return eva_diag_set(d, script, 0, 0, "write error: %s", strerror(errno));
