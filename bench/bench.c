@@ -19,6 +19,7 @@
 #include <sundials/sundials_dense.h>
 
 #include "dynamics.h"
+#include "ik.h"
 #include "kinematics.h"
 #include "load.h"
 #include "model.h"
@@ -152,8 +153,10 @@ static timing bench_sincos(void)
 }
 
 /* ns per factorisation and solve of a 3x3 system with SUNDIALS' dense
- * routines (the arm's Jacobian columns; different matrices each time). */
-static timing bench_lu3(void)
+ * routines or, with `written`, ik_lu3_factor/ik_lu3_solve, the same
+ * operations written out for n = 3 (the arm's Jacobian columns; different
+ * matrices each time). */
+static timing bench_lu3(int written)
 {
     enum { N = 1024 };
     static double a[N][3][3];
@@ -169,9 +172,15 @@ static timing bench_lu3(void)
         double t0 = now_s();
         for (i = 0; i < N; i++) {
             double b[3] = {1.0, 2.0, 3.0};
-            memcpy(lu, a[i], sizeof lu);
-            if (SUNDlsMat_denseGETRF(cols, 3, 3, piv) == 0)
-                SUNDlsMat_denseGETRS(cols, 3, piv, b);
+            if (written) {
+                ik_lu3 f;
+                if (ik_lu3_factor((const double(*)[3])a[i], &f) > 0.0)
+                    ik_lu3_solve(&f, b);
+            } else {
+                memcpy(lu, a[i], sizeof lu);
+                if (SUNDlsMat_denseGETRF(cols, 3, 3, piv) == 0)
+                    SUNDlsMat_denseGETRS(cols, 3, piv, b);
+            }
             acc += b[0];
         }
         t[rep] = now_s() - t0;
@@ -180,7 +189,61 @@ static timing bench_lu3(void)
     return summarise(t, reps, 1e9 / N);
 }
 
-/* Wall time of sim_run (s), and the samples of a run. */
+/* ns per inverse-kinematics solve along the sts63-fixed path, each from
+ * the last solved posture as a run does: Newton (ik_solve_at) from the
+ * posture predicted with the stored rates and accelerations, or the closed
+ * form (ik_solve_closed). The run gives the targets and rates. */
+static timing bench_ik(const eva_model *m, const eva_scenario *s, int closed)
+{
+    eva_result r;
+    eva_diag d;
+    ik_problem pr;
+    kin_pos kp;
+    double t[MAX_REPS], q[EVA_MAX_BODIES], acc = 0.0;
+    timing none = {NAN, NAN};
+    int drv[EVA_MAX_BODIES], nd = 0, i, rep, reps = 51, endpoint = eva_model_find_body(m, s->endpoint);
+    long k;
+    sim_result_init(&r);
+    if (sim_run(m, s, &r, &d) != 0 || endpoint < 0) {
+        sim_result_free(&r);
+        return none;
+    }
+    for (i = 0; i < m->nq; i++)
+        if (s->joint[i].mode == EVA_MODE_DRIVEN)
+            drv[nd++] = i;
+    ik_setup(&pr, m, endpoint, drv, nd, r.q);
+    for (rep = 0; rep < reps; rep++) {
+        double t0;
+        memcpy(q, r.q, sizeof(double) * (size_t)m->nq);
+        kin_positions(m, q, &kp);
+        t0 = now_s();
+        for (k = 1; k < r.n; k++) {
+            const double *tg = r.target + 3 * k;
+            if (closed) {
+                int its;
+                ik_solve_closed(m, &pr, tg, q, &kp, &its);
+            } else {
+                double dt = r.t[k] - r.t[k - 1];
+                for (i = 0; i < nd; i++) {
+                    size_t j = (size_t)(k - 1) * (size_t)m->nq + (size_t)drv[i];
+                    q[drv[i]] += r.qd[j] * dt + 0.5 * r.qdd[j] * dt * dt;
+                }
+                kin_positions_update(m, q, pr.dmask, &kp);
+                ik_solve_at(m, &pr, tg, q, &kp, NULL);
+            }
+            acc += q[drv[0]];
+        }
+        t[rep] = now_s() - t0;
+    }
+    sink = acc;
+    k = r.n - 1;
+    sim_result_free(&r);
+    return summarise(t, reps, 1e9 / (double)k);
+}
+
+/* Wall time of a run (s), and the samples of a run: sim_run_data on one
+ * sim_data and one result kept across the repetitions, as the session and
+ * the sweep workers run. */
 static timing bench_run(const eva_model *m, const eva_scenario *s, int reps, long *samples,
                         int *failed)
 {
@@ -189,22 +252,27 @@ static timing bench_run(const eva_model *m, const eva_scenario *s, int reps, lon
     double t[MAX_REPS];
     timing none = {NAN, NAN};
     int rep;
+    sim_data *sd = sim_data_new();
+    if (!sd)
+        return none;
     sim_result_init(&r);
     *samples = 0;
     *failed = 0;
     for (rep = 0; rep < reps; rep++) {
         double t0 = now_s();
-        int rc = sim_run(m, s, &r, &d);
+        int rc = sim_run_data(sd, m, s, &r, &d, NULL, NULL);
         t[rep] = now_s() - t0;
         if (rc < 0) {
             eva_diag_print(&d, stderr);
             sim_result_free(&r);
+            sim_data_free(sd);
             return none;
         }
         *samples = r.n;
         *failed = r.failed;
     }
     sim_result_free(&r);
+    sim_data_free(sd);
     return summarise(t, reps, 1.0);
 }
 
@@ -269,8 +337,16 @@ int main(void)
     /* What the figures above and below are built from, as Debian ships it. */
     row("  libm sincos, one angle", bench_sincos(), "ns", "",
         "one per pin in dyn_inverse (random angles up to 6 pi)");
-    row("  SUNDIALS 3x3 LU + solve", bench_lu3(), "ns", "",
-        "two per kinematic sample: Newton step, then rates and accelerations");
+    row("  SUNDIALS 3x3 LU + solve", bench_lu3(0), "ns", "",
+        "denseGETRF + denseGETRS, as Debian builds them");
+    row("  3x3 LU + solve written out (ik_lu3)", bench_lu3(1), "ns", "",
+        "the same operations for n = 3: two per kinematic sample");
+
+    /* Inverse kinematics along the fixed preset's path. */
+    row("  IK solve, Newton from prediction", bench_ik(mf, fixed, 0), "ns", "",
+        "ik_solve_at, as runs do: one step, two position updates, one 3x3 LU");
+    row("  IK solve, closed form (not used)", bench_ik(mf, fixed, 1), "ns", "",
+        "ik_solve_closed: one update, no LU; changes last bits (HACKING)");
 
     /* Kinematic run: sts63-fixed. */
     v = bench_run(mf, fixed, 51, &n, &failed);

@@ -30,6 +30,7 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
     pr->nd = nd;
     for (i = 0; i < nd; i++) {
         pr->d[i] = d[i];
+        pr->dmask |= (uint64_t)1 << d[i];
         pr->wscale[i] = 1.0;
     }
     /* Length scale: the farthest driven joint from the endpoint, so that
@@ -44,6 +45,14 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
             len = l;
     }
     pr->len = len > 1e-6 ? len : 1.0;
+    /* The driven pins in order from ground outward (by body: a body comes
+     * after its inboard body), for the closed form. */
+    for (i = 0; i < nd && nd == 3; i++) {
+        int j, r = d[i];
+        for (j = i; j > 0 && m->q_body[pr->chain[j - 1]] > m->q_body[r]; j--)
+            pr->chain[j] = pr->chain[j - 1];
+        pr->chain[j] = r;
+    }
     pr->tol = 1e-12;
     pr->max_iter = 60;
     pr->max_step = 0.3;
@@ -95,6 +104,36 @@ static void gram(const ik_problem *pr, double cols[][3], double lambda, double g
         }
 }
 
+/* Step k of the elimination (see ik_lu3_factor); 0 on a zero pivot. Inlined
+ * with k constant, so that every loop has a known trip count. */
+static inline int lu3_step(double lu[3][3], int piv[3], const int k)
+{
+    int l = k, i, j;
+    double mult;
+    for (i = k + 1; i < 3; i++)
+        if (fabs(lu[k][i]) > fabs(lu[k][l]))
+            l = i;
+    piv[k] = l;
+    if (lu[k][l] == 0.0)
+        return 0;
+    if (l != k)
+        for (j = 0; j < 3; j++) {
+            double t = lu[j][l];
+            lu[j][l] = lu[j][k];
+            lu[j][k] = t;
+        }
+    mult = 1.0 / lu[k][k];
+    for (i = k + 1; i < 3; i++)
+        lu[k][i] *= mult;
+    for (j = k + 1; j < 3; j++) {
+        double akj = lu[j][k];
+        if (akj != 0.0)
+            for (i = k + 1; i < 3; i++)
+                lu[j][i] -= akj * lu[k][i];
+    }
+    return 1;
+}
+
 double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
 {
     /* SUNDIALS' denseGETRF for n = 3, written out: for each column k the
@@ -103,40 +142,18 @@ double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
      * diagonal is scaled by 1/pivot and the columns to the right are
      * updated. The same operations in the same order, so the factors (and
      * the pivots' conditioning measure) are those of the library call. */
-    double (*lu)[3] = f->lu, umin, umax;
-    int k, i, j;
+    double u0, u1, u2, umin, umax;
     memcpy(f->lu, a, sizeof f->lu);
-    for (k = 0; k < 3; k++) {
-        int l = k;
-        double mult;
-        for (i = k + 1; i < 3; i++)
-            if (fabs(lu[k][i]) > fabs(lu[k][l]))
-                l = i;
-        f->piv[k] = l;
-        if (lu[k][l] == 0.0)
-            return f->cond = 0.0;
-        if (l != k)
-            for (j = 0; j < 3; j++) {
-                double t = lu[j][l];
-                lu[j][l] = lu[j][k];
-                lu[j][k] = t;
-            }
-        mult = 1.0 / lu[k][k];
-        for (i = k + 1; i < 3; i++)
-            lu[k][i] *= mult;
-        for (j = k + 1; j < 3; j++) {
-            double akj = lu[j][k];
-            if (akj != 0.0)
-                for (i = k + 1; i < 3; i++)
-                    lu[j][i] -= akj * lu[k][i];
-        }
-    }
-    umin = umax = fabs(lu[0][0]);
-    for (j = 1; j < 3; j++) {
-        double u = fabs(lu[j][j]);
-        umin = u < umin ? u : umin;
-        umax = u > umax ? u : umax;
-    }
+    if (!lu3_step(f->lu, f->piv, 0) || !lu3_step(f->lu, f->piv, 1) ||
+        !lu3_step(f->lu, f->piv, 2))
+        return f->cond = 0.0;
+    u0 = fabs(f->lu[0][0]);
+    u1 = fabs(f->lu[1][1]);
+    u2 = fabs(f->lu[2][2]);
+    umin = u1 < u0 ? u1 : u0;
+    umax = u1 > u0 ? u1 : u0;
+    umin = u2 < umin ? u2 : umin;
+    umax = u2 > umax ? u2 : umax;
     return f->cond = umax > 0.0 ? umin / umax : 0.0;
 }
 
@@ -352,15 +369,108 @@ int ik_singular_joint(const eva_model *m, const ik_problem *pr, const double *q)
     return who;
 }
 
+int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3], double *q,
+                   const kin_pos *kp)
+{
+    const double *P1, *P2, *P3, *C;
+    double u[2], v[2], e[2], d[2], w[2], a2, b2, ab, c0, s0, cg, sg, c2, s2, dt, ct, st;
+    double d1, d2;
+    if (pr->nd != 3)
+        return -1;
+    /* The pins from ground outward, P1, P2, P3, and the endpoint C. Only
+     * the driven pins move, so P1 stays, u = P2 - P1, v = P3 - P2 and
+     * e = C - P3 keep their lengths, and the endpoint angle turns by
+     * dt = d1 + d2 + d3. The target pose fixes where P3 must go:
+     * P3* = C* - R(dt) e. Its distance from P1 fixes the angle between u
+     * and v (law of cosines), on the side the arm bends now; then d1
+     * turns u + R(d2) v onto P3* - P1 and d3 is what is left of dt. */
+    P1 = kp->jp[m->q_body[pr->chain[0]]];
+    P2 = kp->jp[m->q_body[pr->chain[1]]];
+    P3 = kp->jp[m->q_body[pr->chain[2]]];
+    C = kp->com[pr->endpoint];
+    u[0] = P2[0] - P1[0];
+    u[1] = P2[1] - P1[1];
+    v[0] = P3[0] - P2[0];
+    v[1] = P3[1] - P2[1];
+    e[0] = C[0] - P3[0];
+    e[1] = C[1] - P3[1];
+    dt = kin_wrap(target[2] - kp->theta[pr->endpoint]);
+    ct = cos(dt);
+    st = sin(dt);
+    d[0] = target[0] - (ct * e[0] - st * e[1]) - P1[0];
+    d[1] = target[1] - (st * e[0] + ct * e[1]) - P1[1];
+    a2 = u[0] * u[0] + u[1] * u[1];
+    b2 = v[0] * v[0] + v[1] * v[1];
+    ab = sqrt(a2 * b2);
+    if (!(ab > 0.0))
+        return -1;
+    c0 = (u[0] * v[0] + u[1] * v[1]) / ab; /* the bend now, cos and sin */
+    s0 = (u[0] * v[1] - u[1] * v[0]) / ab;
+    cg = (d[0] * d[0] + d[1] * d[1] - a2 - b2) / (2.0 * ab); /* the bend wanted */
+    /* Out of reach, or (nearly) straight or folded: which side to bend to
+     * is not given by the posture; Newton's step control decides. */
+    if (!(cg > -1.0 && cg < 1.0) || fabs(s0) < 1e-6)
+        return -1;
+    sg = copysign(sqrt(1.0 - cg * cg), s0);
+    c2 = cg * c0 + sg * s0; /* R(d2) = R(wanted) R(now)^T */
+    s2 = sg * c0 - cg * s0;
+    d2 = atan2(s2, c2);
+    w[0] = u[0] + c2 * v[0] - s2 * v[1];
+    w[1] = u[1] + s2 * v[0] + c2 * v[1];
+    d1 = atan2(w[0] * d[1] - w[1] * d[0], w[0] * d[0] + w[1] * d[1]);
+    q[pr->chain[0]] += d1;
+    q[pr->chain[1]] += d2;
+    q[pr->chain[2]] += dt - d1 - d2;
+    return 0;
+}
+
+ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
+                          double *q, kin_pos *kp, int *iters)
+{
+    double r[3], save[3], e0, e1;
+    int j;
+    *iters = 0;
+    if (pr->nd != 3)
+        return IK_NO_CONVERGENCE;
+    e0 = residual(pr, kp, target, r);
+    if (e0 == 0.0)
+        return IK_OK; /* there already */
+    for (j = 0; j < 3; j++)
+        save[j] = q[pr->chain[j]];
+    if (ik_closed_form(m, pr, target, q, kp) != 0)
+        return e0 < pr->tol ? IK_OK : IK_NO_CONVERGENCE;
+    kin_positions_update(m, q, pr->dmask, kp);
+    e1 = residual(pr, kp, target, r);
+    /* Accepted within the tolerance; from a start within it already (a
+     * run's first sample: the path starts where the arm is, to rounding),
+     * only if it is closer, as ik_solve's polishing step. */
+    if (e1 < pr->tol && (e0 >= pr->tol || e1 < e0)) {
+        *iters = 1;
+        return IK_OK;
+    }
+    for (j = 0; j < 3; j++)
+        q[pr->chain[j]] = save[j];
+    kin_positions_update(m, q, pr->dmask, kp);
+    return e0 < pr->tol ? IK_OK : IK_NO_CONVERGENCE;
+}
+
 ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],
                    double *q, kin_pos *kp, int *iters)
+{
+    kin_positions(m, q, kp);
+    return ik_solve_at(m, pr, target, q, kp, iters);
+}
+
+ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double target[3],
+                      double *q, kin_pos *kp, int *iters)
 {
     double J[3 * EVA_MAX_BODIES], cols[EVA_MAX_BODIES][3];
     double r[3], bs[3], dx[EVA_MAX_BODIES], qtry[EVA_MAX_BODIES];
     double e, cond = 1.0;
     int it, j, nq = m->nq;
 
-    kin_positions(m, q, kp);
+    /* Only the driven joints move from here on: positions are updated for
+     * the bodies they move (kin_positions_update), the rest stays. */
     e = residual(pr, kp, target, r);
     for (it = 0; it < pr->max_iter; it++) {
         double big = 0.0, alpha = 1.0, lambda = 0.0;
@@ -398,7 +508,7 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
             double rt[3], et;
             for (j = 0; j < pr->nd; j++)
                 qtry[pr->d[j]] = q[pr->d[j]] + alpha * dx[j];
-            kin_positions(m, qtry, kp);
+            kin_positions_update(m, qtry, pr->dmask, kp);
             et = residual(pr, kp, target, rt);
             if (et < e) {
                 memcpy(q, qtry, sizeof(double) * (size_t)nq);
@@ -410,7 +520,7 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
             alpha *= 0.5;
         }
         if (!improved) {
-            kin_positions(m, q, kp);
+            kin_positions_update(m, q, pr->dmask, kp);
             break;
         }
     }

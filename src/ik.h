@@ -27,6 +27,8 @@ typedef struct {
     int endpoint;          /* body whose c.m. pose is prescribed */
     int nd;                /* driven coordinates, >= 3 */
     int d[EVA_MAX_BODIES]; /* their coordinate indices */
+    uint64_t dmask;        /* bit d[i] set for each driven coordinate */
+    int chain[3];          /* three driven: their coordinates from ground outward */
     double len;            /* m, length scale: position residuals are divided by it */
     double tol;            /* convergence bound on the scaled residual (dimensionless) */
     int max_iter;          /* Newton iterations per solve */
@@ -88,6 +90,29 @@ void ik_set_weights(ik_problem *pr, const double *w);
  * holds the positions at q and *iters (may be NULL) the iterations used. */
 ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],
                    double *q, kin_pos *kp, int *iters);
+
+/* ik_solve with kp already holding the positions at q on entry (the
+ * caller moved some joints and updated them, e.g. kin_positions_update):
+ * saves the first evaluation. */
+ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double target[3],
+                      double *q, kin_pos *kp, int *iters);
+
+/* Closed form for exactly three driven pins (all between ground and the
+ * endpoint, as the problem requires): the driven entries of q (rad) moved
+ * so that the endpoint reaches target, from the positions kp at q, keeping
+ * the side the arm bends to now. One sincos and two atan2, no iteration.
+ * Returns 0, or -1 (q untouched) when it does not apply: not three driven
+ * joints, target out of reach, or the arm (nearly) straight or folded,
+ * where the side to bend to is Newton's to find. kp is not updated. */
+int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3], double *q,
+                   const kin_pos *kp);
+
+/* ik_closed_form checked: kp (the positions at q on entry) is updated and
+ * the residual must be within the tolerance. IK_OK then, with *iters 1 (0
+ * when q reached the target already); otherwise q and kp are as on entry,
+ * *iters is 0 and IK_NO_CONVERGENCE says to use ik_solve_at. */
+ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
+                          double *q, kin_pos *kp, int *iters);
 
 /* Minimum-norm solution x[nd] of J_D x = b, where J (3 x nq, row-major) is
  * the endpoint Jacobian and J_D its driven columns. *cond (may be NULL)

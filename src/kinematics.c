@@ -70,8 +70,10 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
             body_position(m, q, k, kp);
 }
 
-void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
-                kin_vel *kv, kin_acc *ka)
+/* The outward pass of kin_motion; inlined with `want_acc` constant, so that
+ * each use compiles without the tests it does not need. */
+static inline void motion_pass(const eva_model *m, const kin_pos *kp, const double *qd,
+                               const double *qdd, kin_vel *kv, kin_acc *ka, const int want_acc)
 {
     int k;
     for (k = 0; k < m->nbody; k++) {
@@ -86,7 +88,7 @@ void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const d
             dy = kp->jp[k][1] - kp->com[p][1];
             vj[0] = kv->vel[p][0] - w * dy;
             vj[1] = kv->vel[p][1] + w * dx;
-            if (ka) {
+            if (want_acc) {
                 al = ka->alpha[p];
                 aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
                 aj[1] = ka->acc[p][1] + al * dx - w * w * dy;
@@ -103,11 +105,48 @@ void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const d
         dy = kp->com[k][1] - kp->jp[k][1];
         kv->vel[k][0] = vj[0] - w * dy;
         kv->vel[k][1] = vj[1] + w * dx;
-        if (ka) {
+        if (want_acc) {
             ka->alpha[k] = al;
             ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
             ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
         }
+    }
+}
+
+void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+                kin_vel *kv, kin_acc *ka)
+{
+    if (ka)
+        motion_pass(m, kp, qd, qdd, kv, ka, 1);
+    else
+        motion_pass(m, kp, qd, NULL, kv, NULL, 0);
+}
+
+void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
+                       const double *qdd, kin_acc *ka)
+{
+    int k;
+    /* kin_motion's acceleration terms alone, the angular velocities read
+     * from kv: the same operations, so the same values. */
+    for (k = 0; k < m->nbody; k++) {
+        const eva_body *b = &m->body[k];
+        double aj[2] = {0.0, 0.0}, w = kv->omega[k], al = 0.0, dx, dy;
+        if (b->parent >= 0) {
+            int p = b->parent;
+            double wp = kv->omega[p];
+            al = ka->alpha[p];
+            dx = kp->jp[k][0] - kp->com[p][0];
+            dy = kp->jp[k][1] - kp->com[p][1];
+            aj[0] = ka->acc[p][0] - al * dy - wp * wp * dx;
+            aj[1] = ka->acc[p][1] + al * dx - wp * wp * dy;
+        }
+        if (b->q >= 0)
+            al += qdd[b->q];
+        ka->alpha[k] = al;
+        dx = kp->com[k][0] - kp->jp[k][0];
+        dy = kp->com[k][1] - kp->jp[k][1];
+        ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
+        ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
     }
 }
 

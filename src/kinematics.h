@@ -45,6 +45,12 @@ void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin
 void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
                 kin_vel *kv, kin_acc *ka);
 
+/* Accelerations for qdd[nq] (rad/s^2) at positions kp and the velocities
+ * kv that kin_motion gave for the same rates: what kin_motion computes
+ * with ka, without recomputing kv. */
+void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
+                       const double *qdd, kin_acc *ka);
+
 /* Pose of body b's c.m.: x (m), y (m), angle (rad). */
 void kin_body_pose(const kin_pos *kp, int b, double pose[3]);
 

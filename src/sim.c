@@ -316,13 +316,14 @@ static void fail_singular(sim_ws *w, double t)
 }
 
 /* Solve the driven joints for the target at t (others as in w->q) and
- * their rates given the other joints' rates in w->qd. Fills kp, target,
- * pose; returns 0 or -1 after set_failure. */
+ * their rates given the other joints' rates in w->qd; w->kp holds the
+ * positions at w->q on entry. Fills kp, target, pose and the arm's factorisation; returns 0 or -1
+ * after set_failure. */
 static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
 {
     double b[3], x[EVA_MAX_BODIES];
     int i, r, its = 0, nq = w->nq;
-    ik_status st = ik_solve(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    ik_status st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
     w->ik_iters += its;
     if (st != IK_OK) {
         set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(st));
@@ -370,7 +371,11 @@ static int kinematic_sample(sim_ws *w, double t)
     kin_vel kv;
     kin_acc ka;
     int i;
+    /* Newton from the predicted posture. (ik_solve_closed would save a
+     * third of the sample, but its answer differs from Newton's in the
+     * last bits, which shows in the outputs: see HACKING, performance.) */
     predict_driven(w, t);
+    kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
     traj_motion_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;
@@ -386,7 +391,7 @@ static int kinematic_sample(sim_ws *w, double t)
     }
     for (i = 0; i < w->nd; i++)
         w->qdd[w->drv[i]] = x[i];
-    kin_motion(w->m, &w->kp, w->qd, w->qdd, &kv, &ka);
+    kin_accelerations(w->m, &w->kp, &kv, w->qdd, &ka); /* the same kv */
     dyn_inverse_from(w->m, &w->kp, &ka, w->tau);
     w->t_prev = t;
     return 0;
@@ -429,6 +434,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
      * the arm across to the other posture that reaches the same target. */
     if (w->cond > MIXED_PREDICT_COND)
         predict_driven(w, t);
+    kin_positions(w->m, w->q, &w->kp);
     traj_motion_eval(&w->tr, t, w->target, v, a);
     if (solve_driven(w, t, v, J) != 0)
         return -1;

@@ -228,6 +228,76 @@ static void test_lu3_matches_sundials(void **state)
     }
 }
 
+/* The closed form for three driven pins agrees with Newton to 1e-12 from
+ * the same start (the "upper" pin's body hangs off the trunk with an
+ * offset, so u, v and e are not along the links' axes), reaches the
+ * target, keeps the elbow's side; out of reach and a straight elbow are
+ * declined with q untouched. The driven joints are given out of order
+ * ({3, 1, 2}): the closed form sorts them from ground outward. */
+static void test_closed_form_matches_newton(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp;
+    uint64_t rng = 17;
+    int d[3] = {3, 1, 2}, trial, i;
+    (void)state;
+    build_arm(&m, 0);
+    for (trial = 0; trial < 400; trial++) {
+        double bend = tu_rand(&rng, 0.3, 2.5) * (trial % 2 ? -1.0 : 1.0);
+        double qt[4] = {tu_rand(&rng, -0.5, 0.5), tu_rand(&rng, -1, 2.5), bend,
+                        tu_rand(&rng, -0.8, 0.8)};
+        double q[4], qc[4], qn[4], target[3], pose[3];
+        kin_positions(&m, qt, &kp);
+        kin_body_pose(&kp, 3, target);
+        for (i = 0; i < 4; i++)
+            q[i] = qt[i] + (i ? tu_rand(&rng, -0.2, 0.2) : 0);
+        ik_setup(&pr, &m, 3, d, 3, q);
+        memcpy(qc, q, sizeof q);
+        memcpy(qn, q, sizeof q);
+        kin_positions(&m, qc, &kp);
+        assert_int_equal(ik_closed_form(&m, &pr, target, qc, &kp), 0);
+        assert_int_equal(ik_solve(&m, &pr, target, qn, &kp, NULL), IK_OK);
+        /* Newton stops within its tolerance (1e-12 of the scaled residual);
+         * a second call polishes its answer to rounding level */
+        assert_int_equal(ik_solve(&m, &pr, target, qn, &kp, NULL), IK_OK);
+        for (i = 0; i < 4; i++)
+            assert_close(qc[i], qn[i], 1e-12);
+        assert_true(qc[0] == q[0]); /* the held joint is untouched */
+        kin_positions(&m, qc, &kp);
+        kin_body_pose(&kp, 3, pose);
+        assert_close(pose[0], target[0], 1e-12);
+        assert_close(pose[1], target[1], 1e-12);
+        assert_close(kin_wrap(pose[2] - target[2]), 0, 1e-12);
+        /* and checked: ik_solve_closed accepts it as one iteration */
+        {
+            int its = -1;
+            memcpy(qc, q, sizeof q);
+            kin_positions(&m, qc, &kp);
+            assert_int_equal(ik_solve_closed(&m, &pr, target, qc, &kp, &its), IK_OK);
+            assert_int_equal(its, 1);
+            for (i = 0; i < 4; i++)
+                assert_close(qc[i], qn[i], 1e-12);
+        }
+    }
+    {
+        /* out of reach: declined, q as it was */
+        double q[4] = {0, 0.5, 1.0, 0.2}, q0[4], far[3] = {5, 5, 0};
+        memcpy(q0, q, sizeof q);
+        kin_positions(&m, q, &kp);
+        assert_int_equal(ik_closed_form(&m, &pr, far, q, &kp), -1);
+        assert_memory_equal(q, q0, sizeof q);
+        /* straight elbow: which side to bend to is Newton's business */
+        q[2] = 0.0;
+        kin_positions(&m, q, &kp);
+        kin_body_pose(&kp, 3, far);
+        far[0] -= 0.05;
+        memcpy(q0, q, sizeof q);
+        assert_int_equal(ik_closed_form(&m, &pr, far, q, &kp), -1);
+        assert_memory_equal(q, q0, sizeof q);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -237,6 +307,7 @@ int main(void)
         cmocka_unit_test(test_minimum_norm),
         cmocka_unit_test(test_weighted_minimum_norm),
         cmocka_unit_test(test_lu3_matches_sundials),
+        cmocka_unit_test(test_closed_form_matches_newton),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

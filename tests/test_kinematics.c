@@ -182,6 +182,54 @@ static void test_wrap(void **state)
     assert_close(kin_wrap(0.25), 0.25, 0);
 }
 
+/* kin_positions_update after some pins moved gives kin_positions' values
+ * bit for bit; kin_accelerations gives kin_motion's accelerations bit for
+ * bit from its velocities. */
+static void test_update_and_accelerations_exact(void **state)
+{
+    eva_model m;
+    uint64_t rng = 31;
+    int trial, i, k;
+    (void)state;
+    build_chain(&m);
+    for (trial = 0; trial < 200; trial++) {
+        double q[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES];
+        uint64_t changed = 0;
+        kin_pos full, upd;
+        kin_vel kv, kv2;
+        kin_acc ka, ka2;
+        for (i = 0; i < m.nq; i++) {
+            q[i] = tu_rand(&rng, -3, 3);
+            qd[i] = tu_rand(&rng, -2, 2);
+            qdd[i] = tu_rand(&rng, -5, 5);
+        }
+        kin_positions(&m, q, &upd);
+        for (i = 0; i < m.nq; i++)
+            if (tu_rand(&rng, 0, 1) < 0.5) {
+                q[i] += tu_rand(&rng, -0.5, 0.5);
+                changed |= (uint64_t)1 << i;
+            }
+        kin_positions_update(&m, q, changed, &upd);
+        kin_positions(&m, q, &full);
+        for (k = 0; k < m.nbody; k++) {
+            assert_true(upd.theta[k] == full.theta[k]);
+            for (i = 0; i < 2; i++) {
+                assert_true(upd.com[k][i] == full.com[k][i]);
+                assert_true(upd.jp[k][i] == full.jp[k][i]);
+                assert_true(upd.cs[k][i] == full.cs[k][i]);
+            }
+        }
+        kin_motion(&m, &full, qd, qdd, &kv, &ka);
+        kin_motion(&m, &full, qd, NULL, &kv2, &ka2);
+        kin_accelerations(&m, &full, &kv2, qdd, &ka2);
+        for (k = 0; k < m.nbody; k++) {
+            assert_true(ka.alpha[k] == ka2.alpha[k]);
+            assert_true(ka.acc[k][0] == ka2.acc[k][0]);
+            assert_true(ka.acc[k][1] == ka2.acc[k][1]);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -191,6 +239,7 @@ int main(void)
         cmocka_unit_test(test_velocities_fd),
         cmocka_unit_test(test_jacobian_dot_fd),
         cmocka_unit_test(test_wrap),
+        cmocka_unit_test(test_update_and_accelerations_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
