@@ -2,21 +2,22 @@
  *
  * Public: explorer_main(). The section under EVA_EXPLORER_INTERNAL is shared
  * by the explorer's own modules only (explorer*.c; htop's ScreenManager /
- * Panel / LineEditor / InfoScreen are the model):
- *   explorer.c          entry point, state, edits and re-runs, messages, signals
- *   explorer_view.c     the one event loop, the view stack, key-table dispatch,
- *                       footers and the help text generated from the tables
- *   explorer_mainview.c the main view: its key table and handlers, mouse, playback
- *   explorer_layout.c   pane rectangles for a terminal size (no curses)
- *   explorer_draw.c     header, status line, parameter pane, limit table
- *   explorer_canvas.c   dot canvas (braille or ASCII) and its blit
- *   explorer_trace.c    the trace pane (one joint, one quantity over time)
- *   explorer_figure.c   the stick figure pane
- *   explorer_edit.c     the line editor and y/n questions (overlay views)
- *   explorer_pager.c    the pager and the help screen (full-screen views)
- *   explorer_params.c   the editable parameter rows, nudges and step series
- *   explorer_sweep.c    the sweep view: map of the feasible region over marked keys
- *   explorer_term.c     terminal set-up/restore, colour roles, text output
+ * Panel / LineEditor / InfoScreen are the model); each file's public names
+ * carry its prefix:
+ *   explorer.c          xp_   entry point, state, edits and re-runs, messages, signals
+ *   explorer_view.c     xv_   the one event loop, the view stack, key-table dispatch,
+ *                             footers and the help text generated from the tables
+ *   explorer_mainview.c xm_   the main view: its key table and handlers, mouse, playback
+ *   explorer_layout.c   xl_   pane rectangles for a terminal size (no curses)
+ *   explorer_draw.c     xd_   header, status line, parameter pane, limit table
+ *   explorer_canvas.c   xc_   dot canvas (braille or ASCII) and its blit
+ *   explorer_trace.c    xtr_  the trace pane (one joint, one quantity over time)
+ *   explorer_figure.c   xf_   the stick figure pane
+ *   explorer_edit.c     xe_   the line editor and y/n questions (overlay views)
+ *   explorer_pager.c    xpg_  the pager and the help screen (full-screen views)
+ *   explorer_params.c   xpp_  the parameter rows (from the key table), nudges, step series
+ *   explorer_sweep.c    xs_   the sweep view: map of the feasible region over marked keys
+ *   explorer_term.c     xt_   terminal set-up/restore, colour roles, text output
  * HACKING.md ("Adding an explorer view / key") says how to extend it.
  */
 #ifndef EVA_EXPLORER_H
