@@ -14,25 +14,8 @@
 
 #include <cmocka.h>
 
-#define EVA_EXPLORER_INTERNAL
-#include "explorer.h"
+#include "testutil_explorer.h"
 #include "testutil.h"
-
-#define FIXED "../presets/sts63-fixed.eva"
-
-
-static int setup(void **state)
-{
-    xp_state *st = xp_state_new(FIXED, 0);
-    *state = st;
-    return st ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    xp_state_free(*state);
-    return 0;
-}
 
 /* The row that edits `key` (without "joint.NAME."), -1 if none. */
 static int row_of(const char *key, int side)
@@ -244,16 +227,18 @@ static void test_rows_name_keys_of_the_scenario(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_nudge_steps, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_nudge_through_zero_is_zero, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_joint_rows_edit_the_selected_joint, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_limit_rows_move_one_side, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_choices_cycle, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_joint_row_wraps, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_nudge_steps, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_nudge_through_zero_is_zero,
+                                        tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_joint_rows_edit_the_selected_joint, tu_xp_setup,
+                                        tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_limit_rows_move_one_side, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_choices_cycle, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_joint_row_wraps, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test(test_step_series),
-        cmocka_unit_test_setup_teardown(test_step_row_follows_series, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_step_row_follows_series, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario,
+                                        tu_xp_setup, tu_xp_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

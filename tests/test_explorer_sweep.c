@@ -12,23 +12,7 @@
 
 #include <cmocka.h>
 
-#define EVA_EXPLORER_INTERNAL
-#include "explorer.h"
-
-#define FIXED "../presets/sts63-fixed.eva"
-
-static int setup(void **state)
-{
-    xp_state *st = xp_state_new(FIXED, 0);
-    *state = st;
-    return st ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    xp_state_free(*state);
-    return 0;
-}
+#include "testutil_explorer.h"
 
 /* Select the row editing `key` (without "joint.NAME.") and press v. */
 static int mark(xp_state *st, const char *key)
@@ -121,11 +105,12 @@ static void test_non_numeric_refused(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_mark_two, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_third_keeps_the_newer, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_unmark_moves_up, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_joint_keys_marked_in_full, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_non_numeric_refused, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_mark_two, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_third_keeps_the_newer, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_unmark_moves_up, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_joint_keys_marked_in_full,
+                                        tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_non_numeric_refused, tu_xp_setup, tu_xp_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
