@@ -557,14 +557,13 @@ static inline void ft_get_set(const eva_scenario *s)
     if (!t)
         abort();
     *t = *s;
-    for (k = 0; scn_key_list[k]; k++) {
-        const char *pat = scn_key_list[k];
-        int joint = strncmp(pat, "joint.NAME.", 11) == 0;
-        for (i = 0; i < (joint ? s->njoint : 1); i++) {
-            if (joint)
-                snprintf(key, sizeof key, "joint.%s.%s", s->joint[i].name, pat + 11);
-            else
-                snprintf(key, sizeof key, "%s", pat);
+    for (k = 0; k < scn_nkeys; k++) {
+        const scn_key *K = &scn_keys[k];
+        int plain = scn_sections[K->sec].kind == SCN_PLAIN;
+        for (i = 0; i < scn_count(s, K->sec); i++) {
+            char elem[EVA_NAME_MAX];
+            scn_elem_name(s, K->sec, i, elem, sizeof elem);
+            scn_key_name(K, plain ? NULL : elem, key, sizeof key);
             FT_REQUIRE(scn_get(s, key, v, sizeof v) == 0, "scn_get(%s) failed", key);
             FT_REQUIRE(scn_set(t, key, v, &d) == 0, "scn_set(%s, '%s') of its own value: %s",
                        key, v, d.msg);

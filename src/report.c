@@ -19,8 +19,8 @@
 #include "gnuplot.h"
 #include "inputs.h"
 #include "kinematics.h"
+#include "text.h"
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 /* Number of instants drawn as stick figures in the posture figure. */
 #define POSTURE_INSTANTS 8
@@ -277,22 +277,13 @@ void report_table(const eva_report_in *in, FILE *out)
 /* ---------------------------------------------------------------------- */
 /* CSV                                                                     */
 
-/* sep, then NAME_suffix as one field: quoted (RFC 4180) when a joint name
- * holds the separator or a double quote. */
+/* sep, then NAME_suffix as one field (quoted when the name needs it). */
 static void csv_name(FILE *out, char sep, const char *name, const char *suffix)
 {
+    char sfx[64];
+    snprintf(sfx, sizeof sfx, "_%s", suffix);
     fputc(sep, out);
-    if (!strchr(name, sep) && !strchr(name, '"')) {
-        fprintf(out, "%s_%s", name, suffix);
-        return;
-    }
-    fputc('"', out);
-    for (; *name; name++) {
-        if (*name == '"')
-            fputc('"', out);
-        fputc(*name, out);
-    }
-    fprintf(out, "_%s\"", suffix);
+    txt_csv_field(out, sep, name, sfx);
 }
 
 static void csv_header(const eva_report_in *in, FILE *out, char sep, int with_target)
@@ -318,11 +309,11 @@ static void csv_row(const eva_report_in *in, FILE *out, int k, char sep, int wit
     int i;
     fprintf(out, "%.9g", r->t[k]);
     for (i = 0; i < njoints(in); i++)
-        fprintf(out, "%c%.9g%c%.9g%c%.9g%c%.9g", sep, sample(r->q, r, k, i) * RAD2DEG, sep,
-                sample(r->qd, r, k, i) * RAD2DEG, sep, sample(r->qdd, r, k, i) * RAD2DEG, sep,
+        fprintf(out, "%c%.9g%c%.9g%c%.9g%c%.9g", sep, sample(r->q, r, k, i) * TXT_RAD2DEG, sep,
+                sample(r->qd, r, k, i) * TXT_RAD2DEG, sep, sample(r->qdd, r, k, i) * TXT_RAD2DEG, sep,
                 sample(r->tau, r, k, i));
     fprintf(out, "%c%.9g%c%.9g%c%.9g", sep, r->pose[3 * (size_t)k], sep,
-            r->pose[3 * (size_t)k + 1], sep, r->pose[3 * (size_t)k + 2] * RAD2DEG);
+            r->pose[3 * (size_t)k + 1], sep, r->pose[3 * (size_t)k + 2] * TXT_RAD2DEG);
     if (with_target) {
         if (r->target)
             fprintf(out, "%c%.9g%c%.9g", sep, r->target[3 * (size_t)k], sep,
@@ -534,7 +525,7 @@ static void storage(const eva_report_in *in, FILE *out, int torques)
         fprintf(out, "%.9g", r->t[k]);
         for (i = 0; i < nq; i++)
             fprintf(out, "\t%.9g",
-                    torques ? sample(r->tau, r, k, i) : sample(r->q, r, k, i) * RAD2DEG);
+                    torques ? sample(r->tau, r, k, i) : sample(r->q, r, k, i) * TXT_RAD2DEG);
         fputc('\n', out);
     }
 }

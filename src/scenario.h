@@ -96,6 +96,122 @@ typedef struct {
     eva_segment_cfg seg[EVA_MAX_SEGMENTS];
 } eva_scenario;
 
+/* ------------------------------------------------------------------ */
+/* The key table (scenario_keys.c): every key once. Parsing, get/set,
+ * saving, --help and the man page check, the explorer's rows, the sweep's
+ * numeric test and undo's "joints changed" test all read it. HACKING.md
+ * ("Adding a scenario key") says how to add a key, a section, a family. */
+
+/* Sections, in the order the clean format writes them. */
+typedef enum {
+    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
+    SCN_SEC_JOINT,
+    SCN_NSEC
+} scn_sec_id;
+
+typedef enum {
+    SCN_PLAIN = 0,   /* [name], at most once; values live in eva_scenario */
+    SCN_NAMED,       /* [name.NAME], one element per NAME (joint.hip) */
+    SCN_INDEXED      /* [name.N], N = 1, 2, 3 ... in order, no gaps */
+} scn_sec_kind;
+
+typedef struct {
+    const char *name;     /* "trajectory", "joint" */
+    scn_sec_kind kind;    /* plain section or a family */
+    const char *comment;  /* written after the header by the clean format, NULL: none */
+    const char *example;  /* families: a full key for messages ("joint.hip.stiffness") */
+    /* Families only (0 for plain sections): where the elements live. */
+    size_t array;         /* offsetof(eva_scenario, ARRAY): first element */
+    size_t elem_size;     /* bytes of one element */
+    size_t count;         /* offsetof(eva_scenario, COUNT), an int */
+    int max;              /* capacity of the array */
+    size_t name_off;      /* SCN_NAMED: offset of the char[EVA_NAME_MAX] name */
+    size_t line_off;      /* offset of the int header line (0 when not from a file) */
+    int hidden_off;       /* offset of an int "not the user's" flag (never saved,
+                           * cleared by a set), -1 when none */
+    void (*init)(void *elem, const char *name); /* after the key defaults: the rest
+                           * of a new element (name is its NAME or N), NULL: none */
+} scn_section;
+
+typedef enum {
+    SCN_NUM,      /* double */
+    SCN_OPTNUM,   /* double or nothing: an int presence flag at has_off */
+    SCN_PAIR,     /* 'min max' (double[2], min <= max) or nothing (has_off) */
+    SCN_ENUM,     /* int, one of words[] (any case); the index is the value */
+    SCN_TEXT,     /* char[size], no '#' or control characters */
+    SCN_PATH,     /* same, not empty */
+    SCN_NAME      /* a body / joint name (1 to EVA_NAME_MAX-1, no blanks, '#=[]') */
+} scn_kind;
+
+enum {
+    SCN_F_REQUIRED = 1 << 0, /* a file must hold it */
+    SCN_F_ALWAYS = 1 << 1,   /* the clean format writes it even at its default */
+    SCN_F_MODEL = 1 << 2,    /* names the model: a change re-reads it; where the
+                              * file gave it is kept (model_line, model_col) */
+    SCN_F_JOINTS = 1 << 3    /* which joints the scenario has: a change re-resolves */
+};
+
+typedef struct {
+    scn_sec_id sec;           /* section it belongs to */
+    const char *name;         /* key inside the section */
+    scn_kind kind;            /* value syntax and storage */
+    const char *unit;         /* unit of the value as written ("m", "deg", "" none) */
+    double lo, hi;            /* numbers: allowed range (-HUGE_VAL/HUGE_VAL: none) */
+    int open;                 /* 1: lo excluded, 2: hi excluded, 3: both */
+    const char *const *words; /* SCN_ENUM: NULL-terminated value words */
+    const char *def;          /* default as file text, NULL: zero / empty */
+    const char *expect;       /* what a value must be, for diagnostics */
+    const char *comment;      /* units / meaning, written by the clean format */
+    const char *missing;      /* text after "missing required key 'K' in [S]", NULL:
+                               * " (EXPECT) in [S]" */
+    unsigned flags;           /* SCN_F_* */
+    int (*needed)(const void *elem); /* required when this says so (NULL: flags) */
+    size_t off;               /* value: offset in eva_scenario (plain) or element */
+    size_t has_off;           /* SCN_OPTNUM, SCN_PAIR: offset of the int presence flag */
+    size_t size;              /* text kinds: capacity in bytes */
+    const char *label;        /* short label for the explorer's rows */
+    double nudge[2];          /* explorer +/- steps: small, large (0: not nudged) */
+} scn_key;
+
+extern const scn_section scn_sections[SCN_NSEC];
+extern const scn_key scn_keys[];
+extern const int scn_nkeys;
+
+/* A key named in full: "trajectory.radius", "joint.hip.start", "segment.2.x". */
+typedef struct {
+    const scn_key *key;        /* the key */
+    char elem[EVA_NAME_MAX];   /* families: NAME or N, "" for plain sections */
+} scn_ref;
+
+/* Look up a full key name. Returns 0, or -1 with a message saying what keys
+ * there are (no file). */
+int scn_lookup(const char *key, scn_ref *r, eva_diag *d);
+
+/* "section.key", "joint.NAME.key", "segment.N.key" of key k; elem NULL gives
+ * the pattern (NAME / N), as --help and the man page spell it. */
+void scn_key_name(const scn_key *k, const char *elem, char *buf, size_t n);
+
+/* 1 when the key holds one number (what a sweep can vary). */
+int scn_key_numeric(const scn_key *k);
+
+/* Numeric value of a full key (rest without a value reads as start: what the
+ * spring uses). Returns 0, or -1 if the key is not numeric, has no value or
+ * names no element. */
+int scn_get_number(const eva_scenario *s, const char *key, double *v);
+
+/* Elements of family sec in s (1 for a plain section), and the NAME or N
+ * of element i ("" for a plain section). */
+int scn_count(const eva_scenario *s, scn_sec_id sec);
+void scn_elem_name(const eva_scenario *s, scn_sec_id sec, int i, char *buf, size_t n);
+
+/* Add an element NAME (or the next N) to family sec with every key at its
+ * default. Returns its index, or -1 with diag (bad name, exists, full). */
+int scn_add(eva_scenario *s, scn_sec_id sec, const char *name, eva_diag *d);
+
+/* 1 when a and b differ in any key with one of `flags`, or (for families
+ * holding such a key) in their elements' number or names. */
+int scn_differs(const eva_scenario *a, const eva_scenario *b, unsigned flags);
+
 /* Defaults for every key (SPEC §3); no joints. */
 void scn_defaults(eva_scenario *s);
 
@@ -136,10 +252,6 @@ int scn_save(const eva_scenario *s, const char *orig_text, const char *path, eva
 
 /* Render the scenario as file text (malloc'd), same rules as scn_save. */
 char *scn_format(const eva_scenario *s, const char *orig_text);
-
-/* Every settable key pattern, NULL-terminated ("trajectory.radius",
- * "joint.NAME.start", ...), for --help, the man page test and completion. */
-extern const char *const scn_key_list[];
 
 /* Index of the joint named `name` in s->joint[], -1 if none. */
 int scn_find_joint(const eva_scenario *s, const char *name);

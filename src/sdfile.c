@@ -49,12 +49,12 @@
 
 #include <assert.h>
 #include <errno.h>
-#include <locale.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fileio.h"
+#include "text.h"
 
 /* ---- small ASCII helpers (locale independent) ------------------------- */
 
@@ -293,9 +293,10 @@ static int looks_numeric(const tok *t)
 static int parse_number(ctx *c, const tok *t, int allow_bare, num *out)
 {
     const char *s = t->s;
-    size_t n = t->len, i = 0, j, digits = 0;
-    char buf[64], *end;
-    double v;
+    size_t n = t->len, i = 0, j, digits = 0, stop;
+    char buf[64];
+    double v = 0.0;
+    txt_num r;
     out->line = t->line;
     out->col = t->col;
     out->bare = 0;
@@ -346,12 +347,11 @@ static int parse_number(ctx *c, const tok *t, int allow_bare, num *out)
                             "number such as 1.5, -2e-3 or 0.8?", show(s + i, 1, cb),
                             show(s, t->len, buf));
     }
-    errno = 0;
-    v = strtod(s, &end);
-    if (end != s + n)
-        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)(end - s),
+    r = txt_parse_number(s, n, &v, &stop);
+    if (r == TXT_NUM_JUNK)
+        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)stop,
                             "cannot read the number '%s'", show(s, t->len, buf));
-    if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
+    if (r != TXT_NUM_OK)
         return eva_diag_set(c->d, c->fname, t->line, t->col,
                             "number '%s' is out of range: every value must be a finite double",
                             show(s, t->len, buf));
@@ -909,7 +909,6 @@ static int parse_all(parser *ps)
 int sdfile_parse(const char *text, const char *fname, eva_model *m, eva_diag *d)
 {
     parser *ps;
-    locale_t cloc, old = (locale_t)0;
     int r;
     assert(text && m);
     if (!fname)
@@ -929,15 +928,8 @@ int sdfile_parse(const char *text, const char *fname, eva_model *m, eva_diag *d)
     ps->c.lx.line = 1;
     ps->m = m;
     /* Numbers are read with '.' as the decimal point whatever the locale
-     * the program runs in (the explorer sets one for wide characters). */
-    cloc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-    if (cloc)
-        old = uselocale(cloc);
+     * the program runs in (txt_parse_number). */
     r = parse_all(ps);
-    if (cloc) {
-        uselocale(old);
-        freelocale(cloc);
-    }
     free(ps);
     return r;
 }

@@ -13,6 +13,7 @@
 
 #include "fileio.h"
 #include "load.h"
+#include "text.h"
 
 const char ses_help_text[] =
     "load FILE           read a scenario (.eva) and its model\n"
@@ -33,9 +34,7 @@ const char ses_help_text[] =
 
 double ses_now_ms(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+    return 1e3 * txt_clock_s();
 }
 
 eva_session *ses_new(void)
@@ -125,17 +124,11 @@ int ses_load(eva_session *s, const char *path, eva_diag *d)
     return 0;
 }
 
-/* Joints differ in number, names or bodies: the model must be re-resolved. */
-static int joints_changed(const eva_scenario *a, const eva_scenario *b)
+/* Another model file, or joints that differ in number, names or bodies:
+ * the model must be re-read and the scenario re-resolved. */
+static int model_changed(const eva_scenario *a, const eva_scenario *b)
 {
-    int i;
-    if (a->njoint != b->njoint)
-        return 1;
-    for (i = 0; i < a->njoint; i++)
-        if (strcmp(a->joint[i].name, b->joint[i].name) != 0 ||
-            strcmp(a->joint[i].body, b->joint[i].body) != 0)
-            return 1;
-    return 0;
+    return scn_differs(a, b, SCN_F_MODEL | SCN_F_JOINTS);
 }
 
 /* Make `next` the current state, dropping any redo states. */
@@ -171,7 +164,7 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
     *c = s->scn;
     if (scn_set(c, key, value, d) != 0) {
         rc = -1;
-    } else if (strcmp(c->model_file, s->scn.model_file) != 0 || joints_changed(c, &s->scn)) {
+    } else if (model_changed(c, &s->scn)) {
         eva_model *m = malloc(sizeof *m);
         if (!m)
             rc = eva_diag_set(d, NULL, 0, 0, "out of memory");
@@ -284,7 +277,7 @@ int ses_can_redo(const eva_session *s)
 static int goto_state(eva_session *s, int pos, eva_diag *d)
 {
     const eva_scenario *t = &s->hist[pos];
-    if (strcmp(t->model_file, s->scn.model_file) != 0 || joints_changed(t, &s->scn)) {
+    if (model_changed(t, &s->scn)) {
         eva_scenario *c = malloc(sizeof *c);
         eva_model *m = malloc(sizeof *m);
         int rc = 0;

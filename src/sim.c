@@ -32,8 +32,8 @@
 #include "path.h"
 #include "reach.h"
 #include "trajectory.h"
+#include "text.h"
 
-#define DEG (M_PI / 180.0)
 #define SIM_MAX_STEPS 1000000L      /* integrator steps in one run (a few seconds) */
 #define SIM_MAX_STEPS_TEXT "1000000"
 #define SIM_SQRT_EPS 1.4901161193847656e-08 /* sqrt(DBL_EPSILON), difference quotients */
@@ -253,8 +253,8 @@ static int prepare(sim_ws *w, eva_diag *d)
     int i;
     for (i = 0; i < w->nq; i++) {
         const eva_joint_cfg *j = &s->joint[i];
-        w->q0[i] = j->start * DEG;
-        w->rest[i] = (j->has_rest ? j->rest : j->start) * DEG;
+        w->q0[i] = j->start * TXT_DEG;
+        w->rest[i] = (j->has_rest ? j->rest : j->start) * TXT_DEG;
         w->kk[i] = side * j->stiffness;
         w->cc[i] = side * j->damping;
         w->q[i] = w->q0[i];
@@ -684,20 +684,13 @@ static int fd_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix Jac, vo
 
 #define SIM_POLL_S 0.05 /* s of run time between calls of the stop function */
 
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Asked to stop (polled every SIM_POLL_S)? Records the failure at t. */
 static int stop_requested(sim_ws *w, double t)
 {
     double now;
     if (!w->stop)
         return 0;
-    now = mono_s();
+    now = txt_clock_s();
     if (now < w->next_poll)
         return 0;
     w->next_poll = now + SIM_POLL_S;
@@ -991,7 +984,7 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
     w->stop = stop;
     w->stop_user = user;
-    w->next_poll = stop ? mono_s() + SIM_POLL_S : 0.0;
+    w->next_poll = stop ? txt_clock_s() + SIM_POLL_S : 0.0;
     r->duration = T;
     r->torque_scale = w->scale;
     r->compliant = w->nc > 0;

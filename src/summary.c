@@ -11,7 +11,8 @@
 #include <math.h>
 #include <string.h>
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
+#include "text.h"
+
 
 static void range_reset(eva_range *r)
 {
@@ -83,11 +84,11 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
         range_reset(&js->torque);
         for (k = 0; k < n; k++) {
             size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
-            double a = r->q[ix] * RAD2DEG;
+            double a = r->q[ix] * TXT_RAD2DEG;
             double tq = r->tau[ix];
             range_add(&js->angle, a);
-            range_add(&js->velocity, r->qd[ix] * RAD2DEG);
-            range_add(&js->acceleration, r->qdd[ix] * RAD2DEG);
+            range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
+            range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
             range_add(&js->torque, tq);
             if (angle_lim)
                 check_limit(a, r->t[k], jc->angle_limits, &js->angle_exceeded,

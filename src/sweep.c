@@ -22,6 +22,7 @@
 #include "evadyn.h"
 #include "load.h"
 #include "sim.h"
+#include "text.h"
 #include "summary.h"
 
 /* ------------------------------------------------------------------ */
@@ -47,16 +48,7 @@ char sweep_status_char(sweep_status s)
 /* A finite number filling exactly s[0..len). */
 static int parse_num(const char *s, size_t len, double *out)
 {
-    char buf[64], *end;
-    if (len == 0 || len >= sizeof buf)
-        return -1;
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    errno = 0;
-    *out = strtod(buf, &end);
-    if (*end != '\0' || errno == ERANGE || !isfinite(*out))
-        return -1;
-    return 0;
+    return txt_parse_number(s, len, out, NULL) == TXT_NUM_OK ? 0 : -1;
 }
 
 int sweep_parse_axis(const char *spec, sweep_axis *ax, eva_diag *d)
@@ -307,13 +299,6 @@ static void *worker_main(void *arg)
     pthread_cond_signal(&sh->cv);
     pthread_mutex_unlock(&sh->mu);
     return NULL;
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static void free_workers(sweep_worker *wk, int n)
@@ -652,11 +637,11 @@ static int run_bisect(const sweep_spec *sp, sweep_result *out, eva_diag *d)
 
 int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d)
 {
-    double t0 = now_s();
+    double t0 = txt_clock_s();
     int rc;
     memset(out, 0, sizeof *out);
     rc = sp->bisect ? run_bisect(sp, out, d) : run_slice(sp, out, d);
-    out->seconds = now_s() - t0;
+    out->seconds = txt_clock_s() - t0;
     if (rc != 0)
         sweep_result_free(out);
     return rc;

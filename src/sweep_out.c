@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "gnuplot.h"
+#include "text.h"
 
 /* A ratio for the CSV: empty when there is none. */
 static void put_ratio(FILE *out, double v)
@@ -70,11 +71,17 @@ void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *ou
         shard_preamble(sp, r, out);
     if (header || sp->nshard > 0) {
         fputs("index", out);
-        for (a = 0; a < sp->nax; a++)
-            fprintf(out, ",%s", sp->ax[a].key);
+        for (a = 0; a < sp->nax; a++) {
+            fputc(',', out);
+            txt_csv_field(out, ',', sp->ax[a].key, NULL);
+        }
         fputs(",status,limiting_joint,limiting_quantity,worst_ratio", out);
-        for (j = 0; j < r->nj; j++)
-            fprintf(out, ",%s_angle_ratio,%s_torque_ratio", r->jname[j], r->jname[j]);
+        for (j = 0; j < r->nj; j++) {
+            fputc(',', out);
+            txt_csv_field(out, ',', r->jname[j], "_angle_ratio");
+            fputc(',', out);
+            txt_csv_field(out, ',', r->jname[j], "_torque_ratio");
+        }
         fputc('\n', out);
     }
     for (k = 0; k < r->count; k++) {
@@ -88,9 +95,9 @@ void sweep_csv(const sweep_spec *sp, const sweep_result *r, int header, FILE *ou
             rest /= sp->ax[a].n;
             fprintf(out, ",%s", val);
         }
-        fprintf(out, ",%s,%s,%s,", sweep_status_name(c->status),
-                c->limiting_joint >= 0 ? r->jname[c->limiting_joint] : "",
-                c->limiting_joint >= 0 ? qty_name[c->limiting_qty] : "");
+        fprintf(out, ",%s,", sweep_status_name(c->status));
+        txt_csv_field(out, ',', c->limiting_joint >= 0 ? r->jname[c->limiting_joint] : "", NULL);
+        fprintf(out, ",%s,", c->limiting_joint >= 0 ? qty_name[c->limiting_qty] : "");
         put_ratio(out, c->worst);
         for (j = 0; j < 2 * r->nj; j++) {
             fputc(',', out);

@@ -1,4 +1,4 @@
-/* test_docs.c — every scenario key the code accepts (scn_key_list) is
+/* test_docs.c — every scenario key the code accepts (the key table) is
  * documented in the man page, and every documented key is accepted. */
 #include "testutil.h"
 
@@ -14,9 +14,11 @@ static void test_every_key_in_man_page(void **state)
     int i;
     (void)state;
     assert_non_null(man);
-    for (i = 0; scn_key_list[i]; i++) {
-        if (!strstr(man, scn_key_list[i]))
-            fail_msg("man page lacks scenario key %s", scn_key_list[i]);
+    for (i = 0; i < scn_nkeys; i++) {
+        char key[160];
+        scn_key_name(&scn_keys[i], NULL, key, sizeof key);
+        if (!strstr(man, key))
+            fail_msg("man page lacks scenario key %s", key);
     }
     free(man);
 }
@@ -31,14 +33,11 @@ static void test_every_key_settable(void **state)
     scn_defaults(&s);
     assert_int_equal(scn_set(&s, "joint.hip.body", "trunk", &d), 0);
     assert_int_equal(scn_set(&s, "model.file", "astronaut.sd", &d), 0);
-    for (i = 0; scn_key_list[i]; i++) {
-        char key[128], val[256];
-        const char *p = strstr(scn_key_list[i], "NAME");
-        if (p)
-            snprintf(key, sizeof key, "%.*ship%s", (int)(p - scn_key_list[i]), scn_key_list[i],
-                     p + 4);
-        else
-            snprintf(key, sizeof key, "%s", scn_key_list[i]);
+    for (i = 0; i < scn_nkeys; i++) {
+        char key[160], val[256];
+        const char *elem;
+        tu_key_instance(&scn_keys[i], key, sizeof key, &elem);
+        tu_key_element(&s, &scn_keys[i]);
         assert_int_equal(scn_get(&s, key, val, sizeof val), 0);
         if (scn_set(&s, key, val, &d) != 0)
             fail_msg("%s = '%s' does not set back: %s", key, val, d.msg);

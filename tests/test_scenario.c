@@ -22,6 +22,7 @@
 #include "load.h"
 #include "model.h"
 #include "scenario.h"
+#include "testutil.h"
 
 #define FIXED_PRESET "../presets/sts63-fixed.eva"
 #define COMPLIANT_PRESET "../presets/sts63-compliant.eva"
@@ -473,28 +474,118 @@ static void test_set_get(void **state)
     assert_int_equal(scn_get(&S, "trajectory.nosuch", buf, sizeof buf), -1);
 }
 
-/* Every key of scn_key_list can be read, and setting what was read changes
- * nothing; the list is exactly the keys a joint / section takes. */
+/* Every key of the table can be read, and setting what was read changes
+ * nothing; each key is in the table once. */
 static void test_key_list(void **state)
 {
-    char key[80], val[EVA_PATH_MAX];
-    int i;
+    char key[160], val[EVA_PATH_MAX];
+    int i, j;
     (void)state;
     load_ok(COMPLIANT_PRESET, &S, NULL);
     set_ok(&S, "joint.hip.rest", "-40");
-    for (i = 0; scn_key_list[i]; i++) {
-        const char *k = scn_key_list[i];
-        if (strncmp(k, "joint.NAME.", 11) == 0)
-            snprintf(key, sizeof key, "joint.hip.%s", k + 11);
-        else
-            snprintf(key, sizeof key, "%s", k);
+    for (i = 0; i < scn_nkeys; i++) {
+        const char *elem;
+        tu_key_instance(&scn_keys[i], key, sizeof key, &elem);
+        tu_key_element(&S, &scn_keys[i]);
         if (scn_get(&S, key, val, sizeof val))
             fail_msg("scn_get(%s) failed", key);
         T = S;
         set_ok(&T, key, val);
         assert_scn_equal(&S, &T);
+        for (j = 0; j < i; j++)
+            if (scn_keys[j].sec == scn_keys[i].sec &&
+                strcmp(scn_keys[j].name, scn_keys[i].name) == 0)
+                fail_msg("key %s is in the table twice", key);
     }
-    assert_int_equal(i, 22);
+}
+
+/* Every key's value as text equal in a and b, for every element of a
+ * (hidden ones aside) that b has too. */
+static void assert_keys_equal(const eva_scenario *a, const eva_scenario *b)
+{
+    char key[160], va[EVA_PATH_MAX + 8], vb[EVA_PATH_MAX + 8];
+    int k, i;
+    for (k = 0; k < scn_nkeys; k++) {
+        const scn_key *K = &scn_keys[k];
+        if (scn_sections[K->sec].kind == SCN_PLAIN) {
+            scn_key_name(K, NULL, key, sizeof key);
+            assert_int_equal(scn_get(a, key, va, sizeof va), 0);
+            assert_int_equal(scn_get(b, key, vb, sizeof vb), 0);
+            if (strcmp(va, vb) != 0)
+                fail_msg("%s: '%s' became '%s'", key, va, vb);
+            continue;
+        }
+        for (i = 0; K->sec == SCN_SEC_JOINT && i < a->njoint; i++) {
+            if (a->joint[i].implicit)
+                continue;
+            scn_key_name(K, a->joint[i].name, key, sizeof key);
+            assert_int_equal(scn_get(a, key, va, sizeof va), 0);
+            if (scn_get(b, key, vb, sizeof vb) != 0)
+                fail_msg("%s missing after the round trip", key);
+            if (strcmp(va, vb) != 0)
+                fail_msg("%s: '%s' became '%s'", key, va, vb);
+        }
+    }
+}
+
+/* Set key (an element's key as tu_key_instance names it) to a valid value
+ * other than the one it has: a number, pair, word or text by its kind. */
+static void set_other_value(eva_scenario *s, const scn_key *k, const char *key)
+{
+    static const char *const nums[] = {"0.375", "2.5", "-12.25", "1e-3", "250", NULL};
+    static const char *const pairs[] = {"-12.5 30.25", "0.125 0.5", NULL};
+    static const char *const texts[] = {"round trip text", "other dir/model.sd", NULL};
+    static const char *const names[] = {"trunk", "payload", NULL};
+    const char *const *cand = k->kind == SCN_PAIR ? pairs
+                              : k->kind == SCN_ENUM ? k->words
+                              : k->kind == SCN_NAME ? names
+                              : (k->kind == SCN_TEXT || k->kind == SCN_PATH) ? texts : nums;
+    char was[EVA_PATH_MAX + 8], now[EVA_PATH_MAX + 8];
+    eva_diag d;
+    int i;
+    assert_int_equal(scn_get(s, key, was, sizeof was), 0);
+    if (k->kind == SCN_ENUM && !k->words[1])
+        return; /* one possible value: round trip it as it is */
+    for (i = 0; cand[i]; i++) {
+        eva_scenario t = *s;
+        if (scn_set(&t, key, cand[i], &d) != 0)
+            continue;
+        assert_int_equal(scn_get(&t, key, now, sizeof now), 0);
+        if (strcmp(now, was) != 0) {
+            *s = t;
+            return;
+        }
+    }
+    fail_msg("no test value for %s: add one to set_other_value", key);
+}
+
+/* For every key of the table: a changed value survives format and parse,
+ * clean and keeping the original's layout; no other key moves. */
+static void test_table_round_trip(void **state)
+{
+    char key[160], *text = NULL;
+    int k;
+    (void)state;
+    load_ok(COMPLIANT_PRESET, &T, &text);
+    for (k = 0; k < scn_nkeys; k++) {
+        const char *elem, *orig[2] = {NULL, text};
+        int f;
+        S = T;
+        tu_key_instance(&scn_keys[k], key, sizeof key, &elem);
+        tu_key_element(&S, &scn_keys[k]);
+        set_other_value(&S, &scn_keys[k], key);
+        for (f = 0; f < 2; f++) {
+            eva_scenario *u = malloc(sizeof *u);
+            char *out = scn_format(&S, orig[f]);
+            assert_non_null(u);
+            assert_non_null(out);
+            parse_ok(out, u);
+            assert_keys_equal(&S, u);
+            free(out);
+            free(u);
+        }
+    }
+    free(text);
 }
 
 /* --set, then save and load: the override is what the file now says. */
@@ -1094,6 +1185,7 @@ int main(void)
         cmocka_unit_test(test_lenient_forms),
         cmocka_unit_test(test_set_get),
         cmocka_unit_test(test_key_list),
+        cmocka_unit_test(test_table_round_trip),
         cmocka_unit_test(test_set_round_trip),
         cmocka_unit_test(test_number_round_trip),
         cmocka_unit_test(test_save_load_clean),

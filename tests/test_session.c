@@ -346,11 +346,11 @@ static void test_save_load_roundtrip(void **state)
     assert_non_null(strstr(text, "# deg, plantarflexion (study)"));
     free(text);
     t = loaded(path);
-    for (i = 0; scn_key_list[i]; i++) {
-        const char *k = scn_key_list[i];
-        char a[EVA_LINE_MAX], b[EVA_LINE_MAX];
-        if (strstr(k, "NAME"))
+    for (i = 0; i < scn_nkeys; i++) {
+        char k[160], a[EVA_LINE_MAX], b[EVA_LINE_MAX];
+        if (scn_sections[scn_keys[i].sec].kind != SCN_PLAIN)
             continue;
+        scn_key_name(&scn_keys[i], NULL, k, sizeof k);
         assert_int_equal(scn_get(&s->scn, k, a, sizeof a), 0);
         assert_int_equal(scn_get(&t->scn, k, b, sizeof b), 0);
         assert_string_equal(a, b);

@@ -25,6 +25,25 @@ static inline double tu_rand(uint64_t *state, double lo, double hi)
     return lo + (hi - lo) * (double)(*state >> 11) / 9007199254740992.0;
 }
 
+/* Full name of key k for one element: joint.hip.KEY, segment.1.KEY, or the
+ * plain section.KEY; *elem gets the element ("hip", "1", ""). */
+static inline void tu_key_instance(const scn_key *k, char *buf, size_t n, const char **elem)
+{
+    scn_sec_kind kind = scn_sections[k->sec].kind;
+    *elem = kind == SCN_NAMED ? "hip" : kind == SCN_INDEXED ? "1" : "";
+    scn_key_name(k, kind == SCN_PLAIN ? NULL : *elem, buf, n);
+}
+
+/* Make sure the element a family key needs exists in s. */
+static inline void tu_key_element(eva_scenario *s, const scn_key *k)
+{
+    const char *elem;
+    char key[160], val[EVA_PATH_MAX];
+    tu_key_instance(k, key, sizeof key, &elem);
+    if (scn_sections[k->sec].kind != SCN_PLAIN && scn_get(s, key, val, sizeof val) != 0)
+        assert_true(scn_add(s, k->sec, elem, NULL) >= 0);
+}
+
 /* Assert |a - b| <= tol with a readable message. */
 #define assert_close(a, b, tol)                                                          \
     do {                                                                                 \

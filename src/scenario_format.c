@@ -1,0 +1,421 @@
+/* scenario_format.c — writing scenarios: the clean format (every section,
+ * each key with its unit comment), or keeping the comments and layout of
+ * the text the scenario was loaded from, rewriting only changed values and
+ * appending new keys and sections. */
+#include "scenario_impl.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fileio.h"
+
+/* ------------------------------------------------------------------ */
+/* Growable output buffer                                              */
+
+typedef struct {
+    char *p;      /* text, NUL-terminated when not oom */
+    size_t len;   /* bytes used */
+    size_t cap;   /* bytes allocated */
+    int oom;      /* 1 after an allocation failure */
+} sbuf;
+
+static void sb_add(sbuf *b, const char *s, size_t n)
+{
+    if (b->oom)
+        return;
+    if (b->len + n + 1 > b->cap) {
+        size_t cap = b->cap ? b->cap : 1024;
+        char *np;
+        while (cap < b->len + n + 1)
+            cap *= 2;
+        np = realloc(b->p, cap);
+        if (!np) {
+            b->oom = 1;
+            return;
+        }
+        b->p = np;
+        b->cap = cap;
+    }
+    memcpy(b->p + b->len, s, n);
+    b->len += n;
+    b->p[b->len] = '\0';
+}
+
+static void sb_str(sbuf *b, const char *s)
+{
+    sb_add(b, s, strlen(s));
+}
+
+static void sb_spaces(sbuf *b, size_t n)
+{
+    while (n--)
+        sb_add(b, " ", 1);
+}
+
+/* ------------------------------------------------------------------ */
+/* The clean format                                                    */
+
+#define COMMENT_COL 27 /* 0-based column of '#' in the clean format */
+
+/* "  # comment" from where the line started, aligned to COMMENT_COL. */
+static void emit_comment(sbuf *b, size_t start, const char *comment)
+{
+    size_t w;
+    if (!comment)
+        return;
+    w = b->oom ? 0 : b->len - start;
+    sb_spaces(b, w < COMMENT_COL ? COMMENT_COL - w : 1);
+    sb_str(b, "# ");
+    sb_str(b, comment);
+}
+
+static void emit_key(sbuf *b, const void *base, const scn_key *k)
+{
+    char v[EVA_PATH_MAX + 8];
+    size_t start = b->len;
+    scnk_get(base, k, v, sizeof v);
+    sb_str(b, k->name);
+    sb_str(b, *v ? " = " : " =");
+    sb_str(b, v);
+    emit_comment(b, start, k->comment);
+    sb_str(b, "\n");
+}
+
+/* [name] or [name.ELEM] (elem NULL for a plain section). */
+static void emit_header(sbuf *b, scn_sec_id sec, const char *elem)
+{
+    size_t start = b->len;
+    sb_str(b, "[");
+    sb_str(b, scn_sections[sec].name);
+    if (elem) {
+        sb_str(b, ".");
+        sb_str(b, elem);
+    }
+    sb_str(b, "]");
+    emit_comment(b, start, scn_sections[sec].comment);
+    sb_str(b, "\n");
+}
+
+/* Key k needs writing: required, not at its default, or always written. */
+static int key_wanted(const void *base, const scn_key *k, const char *elem, int always)
+{
+    return (always && (k->flags & SCN_F_ALWAYS)) || scnk_required(base, k) ||
+           scnk_differs_default(base, k, elem);
+}
+
+/* A whole section (element i of a family) the clean way. */
+static void emit_section(sbuf *b, const eva_scenario *s, scn_sec_id sec, int i)
+{
+    const void *base = scnk_cbase(s, sec, i);
+    char en[EVA_NAME_MAX];
+    int k;
+    scnk_elem_name(s, sec, i, en, sizeof en);
+    emit_header(b, sec, scn_sections[sec].kind == SCN_PLAIN ? NULL : en);
+    for (k = 0; k < scn_nkeys; k++)
+        if (scn_keys[k].sec == sec && key_wanted(base, &scn_keys[k], en, 1))
+            emit_key(b, base, &scn_keys[k]);
+}
+
+static char *format_clean(const eva_scenario *s)
+{
+    sbuf b = {0};
+    int sec, i, first = 1;
+    sb_str(&b, "# evadyn scenario: SI units (m, s, kg, N*m), angles in degrees.\n");
+    for (sec = 0; sec < SCN_NSEC; sec++)
+        for (i = 0; i < scnk_count(s, (scn_sec_id)sec); i++) {
+            if (scnk_hidden(s, (scn_sec_id)sec, i))
+                continue;
+            if (!first)
+                sb_str(&b, "\n");
+            first = 0;
+            emit_section(&b, s, (scn_sec_id)sec, i);
+        }
+    if (b.oom) {
+        free(b.p);
+        return NULL;
+    }
+    return b.p;
+}
+
+/* ------------------------------------------------------------------ */
+/* Keeping the original's layout                                       */
+
+/* The line with its value replaced by val, keeping the comment (aligned
+ * where it was when there is room; on a line of its own above when the
+ * result would be longer than a line may be). */
+static void rewrite_line(sbuf *b, const char *p, size_t len, const scnp_line *ls,
+                         const char *val)
+{
+    size_t start = b->len, w;
+    size_t tail = ls->comment < len ? 1 + (len - ls->comment) : 0;
+    if (ls->val + 1 + strlen(val) + tail > EVA_LINE_MAX) {
+        if (ls->comment < len) {
+            sb_add(b, p + ls->comment, len - ls->comment);
+            sb_str(b, "\n");
+        }
+        sb_add(b, p + ls->name, ls->name_len);
+        sb_str(b, *val ? " = " : " =");
+        sb_str(b, val);
+        sb_str(b, "\n");
+        return;
+    }
+    if (ls->val_len > 0) {
+        sb_add(b, p, ls->val);
+    } else {
+        sb_add(b, p, ls->eq + 1);
+        if (*val)
+            sb_str(b, " ");
+    }
+    sb_str(b, val);
+    if (ls->comment < len) {
+        w = b->oom ? 0 : b->len - start;
+        sb_spaces(b, w < ls->comment ? ls->comment - w : 1);
+        sb_add(b, p + ls->comment, len - ls->comment);
+    }
+    sb_str(b, "\n");
+}
+
+typedef struct {
+    int sec;      /* section, -1 before any section */
+    int sj;       /* element index in s (families; 0 for plain sections) */
+    int oj;       /* element index in the original */
+    int drop;     /* 1: element not in s, leave the section out */
+} fmt_cur;
+
+typedef struct {
+    const eva_scenario *s;       /* what is written */
+    const eva_scenario *o;       /* what the original text holds */
+    int slot0[SCN_NSEC];         /* first slot of each section */
+    unsigned char *written;      /* [slot][key]: key already in the output */
+    unsigned char *present;      /* [slot]: section / element in the original */
+} fmt_state;
+
+static int slot(const fmt_state *st, int sec, int elem)
+{
+    return st->slot0[sec] + elem;
+}
+
+static unsigned char *written(fmt_state *st, int sec, int elem, int k)
+{
+    return &st->written[(size_t)slot(st, sec, elem) * (size_t)scn_nkeys + (size_t)k];
+}
+
+/* Keys of the current section that the original lacks but the scenario
+ * needs (required, or not at the default). */
+static void flush_missing(sbuf *b, fmt_state *st, const fmt_cur *c)
+{
+    const void *base;
+    char en[EVA_NAME_MAX];
+    int k;
+    if (c->sec < 0 || c->drop)
+        return;
+    base = scnk_cbase(st->s, (scn_sec_id)c->sec, c->sj);
+    scnk_elem_name(st->s, (scn_sec_id)c->sec, c->sj, en, sizeof en);
+    for (k = 0; k < scn_nkeys; k++) {
+        unsigned char *wr;
+        if ((int)scn_keys[k].sec != c->sec)
+            continue;
+        wr = written(st, c->sec, c->sj, k);
+        if (*wr)
+            continue;
+        if (key_wanted(base, &scn_keys[k], en, 0))
+            emit_key(b, base, &scn_keys[k]);
+        *wr = 1;
+    }
+}
+
+/* A section header of the original: which section and element it starts. */
+static void on_header(fmt_state *st, fmt_cur *c, const char *p, const scnp_line *ls)
+{
+    const char *en = NULL;
+    size_t el = 0;
+    c->sec = scnp_section_of(p + ls->name, ls->name_len, &en, &el);
+    c->sj = c->oj = 0;
+    c->drop = c->sec < 0;
+    if (c->drop || scn_sections[c->sec].kind == SCN_PLAIN) {
+        if (!c->drop)
+            st->present[slot(st, c->sec, 0)] = 1;
+        return;
+    }
+    c->oj = scnk_find_elem(st->o, (scn_sec_id)c->sec, en, el);
+    c->sj = scnk_find_elem(st->s, (scn_sec_id)c->sec, en, el);
+    if (c->sj >= 0 && scnk_hidden(st->s, (scn_sec_id)c->sec, c->sj))
+        c->sj = -1;
+    c->drop = c->sj < 0 || c->oj < 0;
+    if (!c->drop)
+        st->present[slot(st, c->sec, c->sj)] = 1;
+}
+
+/* A key line of the original: kept when its value is unchanged. */
+static void on_keyline(sbuf *b, fmt_state *st, const fmt_cur *c, const char *p, size_t len,
+                       size_t raw, const scnp_line *ls)
+{
+    char a[EVA_PATH_MAX + 8], v[EVA_PATH_MAX + 8];
+    int k = c->sec >= 0 ? scnk_find((scn_sec_id)c->sec, p + ls->name, ls->name_len) : -1;
+    unsigned char *wr;
+    if (k < 0) /* cannot happen for text that parsed */
+        return;
+    wr = written(st, c->sec, c->sj, k);
+    if (*wr) /* duplicate: cannot happen for text that parsed */
+        return;
+    *wr = 1;
+    scnk_get(scnk_cbase(st->o, (scn_sec_id)c->sec, c->oj), &scn_keys[k], a, sizeof a);
+    scnk_get(scnk_cbase(st->s, (scn_sec_id)c->sec, c->sj), &scn_keys[k], v, sizeof v);
+    if (strcmp(a, v) == 0) {
+        sb_add(b, p, raw);
+        sb_str(b, "\n");
+    } else {
+        rewrite_line(b, p, len, ls, v);
+    }
+}
+
+/* Sections and elements the original lacks, at the end. */
+static void append_missing(sbuf *b, fmt_state *st)
+{
+    int sec, i;
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        if (scn_sections[sec].kind != SCN_PLAIN) {
+            for (i = 0; i < scnk_count(st->s, (scn_sec_id)sec); i++) {
+                if (scnk_hidden(st->s, (scn_sec_id)sec, i) || st->present[slot(st, sec, i)])
+                    continue;
+                sb_str(b, "\n");
+                emit_section(b, st->s, (scn_sec_id)sec, i);
+            }
+        } else if (!st->present[slot(st, sec, 0)]) {
+            sbuf keysb = {0};
+            fmt_cur tc = {sec, 0, 0, 0};
+            flush_missing(&keysb, st, &tc);
+            if (keysb.len) {
+                sb_str(b, "\n");
+                emit_header(b, (scn_sec_id)sec, NULL);
+                sb_add(b, keysb.p, keysb.len);
+            }
+            if (keysb.oom)
+                b->oom = 1;
+            free(keysb.p);
+        }
+    }
+}
+
+/* Walk the original line by line; blank and comment lines inside a section
+ * wait in pend so that missing keys go before a trailing comment block. */
+static int keep_lines(sbuf *b, fmt_state *st, const char *orig)
+{
+    sbuf pend = {0};
+    fmt_cur c = {-1, 0, 0, 0};
+    size_t pos = scnp_skip_bom(orig), len, raw;
+    const char *p;
+    if (pos)
+        sb_add(b, orig, pos);
+    while (scnp_next_line(orig, &pos, &p, &len, &raw)) {
+        scnp_line ls;
+        if (scnp_scan_line(p, len, &ls) || raw > EVA_LINE_MAX) {
+            free(pend.p);
+            return -1; /* cannot happen for text that parsed */
+        }
+        if (ls.kind == SCNP_SECTION) {
+            flush_missing(b, st, &c);
+            sb_add(b, pend.p ? pend.p : "", pend.len);
+            pend.len = 0;
+            on_header(st, &c, p, &ls);
+            if (!c.drop) {
+                sb_add(b, p, raw);
+                sb_str(b, "\n");
+            }
+        } else if (c.drop) {
+            continue;
+        } else if (ls.kind == SCNP_BLANK) {
+            sbuf *to = c.sec < 0 ? b : &pend;
+            sb_add(to, p, raw);
+            sb_str(to, "\n");
+        } else {
+            sb_add(b, pend.p ? pend.p : "", pend.len);
+            pend.len = 0;
+            on_keyline(b, st, &c, p, len, raw, &ls);
+        }
+    }
+    flush_missing(b, st, &c);
+    sb_add(b, pend.p ? pend.p : "", pend.len);
+    if (pend.oom)
+        b->oom = 1;
+    free(pend.p);
+    return 0;
+}
+
+static char *format_keep(const eva_scenario *s, const char *orig, const eva_scenario *o)
+{
+    sbuf b = {0};
+    fmt_state st;
+    int sec, slots = 0, rc;
+    memset(&st, 0, sizeof st);
+    st.s = s;
+    st.o = o;
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        st.slot0[sec] = slots;
+        slots += scn_sections[sec].kind == SCN_PLAIN ? 1 : scn_sections[sec].max;
+    }
+    st.written = calloc((size_t)slots * (size_t)scn_nkeys, 1);
+    st.present = calloc((size_t)slots, 1);
+    if (!st.written || !st.present) {
+        free(st.written);
+        free(st.present);
+        return NULL;
+    }
+    rc = keep_lines(&b, &st, orig);
+    if (rc == 0)
+        append_missing(&b, &st);
+    free(st.written);
+    free(st.present);
+    if (rc) {
+        free(b.p);
+        return format_clean(s);
+    }
+    if (b.oom) {
+        free(b.p);
+        return NULL;
+    }
+    if (!b.p) {
+        b.p = malloc(1);
+        if (b.p)
+            b.p[0] = '\0';
+    }
+    return b.p;
+}
+
+char *scn_format(const eva_scenario *s, const char *orig_text)
+{
+    if (orig_text) {
+        eva_diag d;
+        eva_scenario *o = malloc(sizeof *o);
+        char *out = NULL;
+        if (!o)
+            return NULL;
+        if (scn_parse(orig_text, "", o, &d) == 0)
+            out = format_keep(s, orig_text, o);
+        else
+            out = format_clean(s);
+        free(o);
+        return out;
+    }
+    return format_clean(s);
+}
+
+int scn_save(const eva_scenario *s, const char *orig_text, const char *path, eva_diag *d)
+{
+    eva_atomic a;
+    char *text = scn_format(s, orig_text);
+    if (!text)
+        return eva_diag_set(d, path, 0, 0, "out of memory while formatting the scenario");
+    if (eva_atomic_open(&a, path, d)) {
+        free(text);
+        return -1;
+    }
+    if (fputs(text, a.fp) == EOF) {
+        free(text);
+        eva_atomic_abort(&a);
+        return eva_diag_set(d, path, 0, 0, "write error");
+    }
+    free(text);
+    return eva_atomic_commit(&a, d);
+}

@@ -1,0 +1,107 @@
+/* scenario_impl.h — what the scenario_*.c files share and nothing else
+ * includes: element access for families and the value codec of the key
+ * table. Names say where they live: scnk_ in scenario_keys.c, scnp_ in
+ * scenario_parse.c. */
+#ifndef EVA_SCENARIO_IMPL_H
+#define EVA_SCENARIO_IMPL_H
+
+#include <stddef.h>
+#include "scenario.h"
+
+/* Number of elements of family section sec in s (1 for a plain section). */
+int scnk_count(const eva_scenario *s, scn_sec_id sec);
+
+/* Base a key of sec is stored against: s itself for a plain section,
+ * element i of the family otherwise. */
+void *scnk_base(eva_scenario *s, scn_sec_id sec, int i);
+const void *scnk_cbase(const eva_scenario *s, scn_sec_id sec, int i);
+
+/* NAME or N of element i of a family ("" for a plain section). */
+void scnk_elem_name(const eva_scenario *s, scn_sec_id sec, int i, char *buf, size_t n);
+
+/* Element whose NAME / N is name[0..len), -1 if none. */
+int scnk_find_elem(const eva_scenario *s, scn_sec_id sec, const char *name, size_t len);
+
+/* 1 when element i is hidden (added by resolve, never saved). */
+int scnk_hidden(const eva_scenario *s, scn_sec_id sec, int i);
+
+/* Header line of element i (0 when not from a file). */
+int scnk_elem_line(const eva_scenario *s, scn_sec_id sec, int i);
+
+/* Element defaults: zeros, every key's default, then the section's init. */
+void scnk_elem_defaults(scn_sec_id sec, void *elem, const char *name);
+
+/* The file form of key k stored against base. */
+void scnk_get(const void *base, const scn_key *k, char *buf, size_t n);
+
+/* Validate v (trimmed) for k and store it against base; nothing is stored
+ * on error. err gets "expected ..., got ..."; *errpos the offset in v. */
+int scnk_set(void *base, const scn_key *k, const char *v, char *err, size_t errn,
+             size_t *errpos);
+
+/* 1 when k is required of the element (or plain section) at base. */
+int scnk_required(const void *base, const scn_key *k);
+
+/* 1 when k at base differs from its default (elem: NAME or N). */
+int scnk_differs_default(const void *base, const scn_key *k, const char *elem);
+
+/* Index of key name[0..len) in section sec, -1 if none. */
+int scnk_find(scn_sec_id sec, const char *name, size_t len);
+
+/* "a, b, c" of the keys of a section, for "unknown key" messages. */
+void scnk_names(scn_sec_id sec, char *buf, size_t n);
+
+/* "[scenario], [model], ... or [joint.NAME]" of every section. */
+void scnk_section_list(char *buf, size_t n, int brackets);
+
+/* Full key into buf, "joint.hip.stiffness" (elem "" for plain sections). */
+void scnk_full(const scn_key *k, const char *elem, char *buf, size_t n);
+
+/* Up to 60 bytes of s for a message, control bytes shown as '?'. */
+const char *scnk_echo(const char *s, size_t len, char *buf, size_t n);
+
+/* A joint NAME or body name: 1 to EVA_NAME_MAX-1 bytes, none of them
+ * blank, control, '#', '=', '[' or ']'. */
+int scnk_valid_name(const char *s, size_t len);
+
+/* An element name of family sec: a valid NAME, or N = 1..max without a
+ * leading zero. */
+int scnk_valid_elem(scn_sec_id sec, const char *s, size_t len);
+
+/* Add element `name` at the end of family sec (defaults). Returns its
+ * index, or -1 when the family is full. */
+int scnk_add_elem(eva_scenario *s, scn_sec_id sec, const char *name, size_t len);
+
+/* ---- the line scanner (scenario_parse.c), shared with the keeping format */
+
+enum { SCNP_BLANK, SCNP_SECTION, SCNP_KEY };
+
+typedef struct {
+    int kind;           /* SCNP_BLANK, SCNP_SECTION or SCNP_KEY */
+    size_t name;        /* offset of the section name (inside []) or key */
+    size_t name_len;    /* its length */
+    size_t eq;          /* offset of '=' (key lines) */
+    size_t val;         /* offset of the trimmed value (key lines) */
+    size_t val_len;     /* its length */
+    size_t comment;     /* offset of '#', or the line length when none */
+    size_t err_at;      /* offset of the trouble when scanning fails */
+    const char *err;    /* what was expected, NULL when the line is fine */
+    char msg[400];      /* room for a composed err */
+} scnp_line;
+
+/* Scan one line p[0..len). Returns 0, or -1 with ls->err and ls->err_at. */
+int scnp_scan_line(const char *p, size_t len, scnp_line *ls);
+
+/* Next line of text at *pos: sets *line and *len (without "\n" or "\r\n");
+ * *raw_len includes everything up to the newline. Returns 0 at the end. */
+int scnp_next_line(const char *text, size_t *pos, const char **line, size_t *len,
+                   size_t *raw_len);
+
+/* Bytes of a UTF-8 byte order mark at the start of text (0 or 3). */
+size_t scnp_skip_bom(const char *text);
+
+/* Section header text -> section; for families *elem and *elen get the NAME
+ * or N after the dot. Returns -1 for an unknown section. */
+int scnp_section_of(const char *name, size_t len, const char **elem, size_t *elen);
+
+#endif

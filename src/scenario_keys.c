@@ -1,0 +1,619 @@
+/* scenario_keys.c — the key table: every scenario key once, with its
+ * syntax, range, default, unit, flags and where its value lives; and the
+ * one codec that reads and writes a value of any key (get, set, defaults,
+ * lookup by full name). HACKING.md, "Adding a scenario key", says how to
+ * add a key, a plain section or a family of sections.
+ */
+#include "scenario_impl.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "text.h"
+
+/* ------------------------------------------------------------------ */
+/* The tables                                                          */
+
+static void joint_init(void *elem, const char *name)
+{
+    eva_joint_cfg *j = elem;
+    snprintf(j->name, sizeof j->name, "%s", name);
+    snprintf(j->body, sizeof j->body, "%s", name); /* body = NAME unless given */
+    j->q = -1;
+}
+
+const scn_section scn_sections[SCN_NSEC] = {
+    [SCN_SEC_SCENARIO] = {.name = "scenario"},
+    [SCN_SEC_MODEL] = {.name = "model"},
+    [SCN_SEC_TRAJECTORY] = {.name = "trajectory", .comment = "path of the endpoint body's c.m."},
+    [SCN_SEC_OUTPUT] = {.name = "output"},
+    [SCN_SEC_SOLVER] = {.name = "solver", .comment = "compliant runs only"},
+    [SCN_SEC_JOINT] = {.name = "joint", .kind = SCN_NAMED, .example = "joint.hip.stiffness",
+                       .array = offsetof(eva_scenario, joint),
+                       .elem_size = sizeof(eva_joint_cfg),
+                       .count = offsetof(eva_scenario, njoint), .max = EVA_MAX_BODIES,
+                       .name_off = offsetof(eva_joint_cfg, name),
+                       .line_off = offsetof(eva_joint_cfg, line),
+                       .hidden_off = (int)offsetof(eva_joint_cfg, implicit),
+                       .init = joint_init},
+};
+
+static const char *const w_yesno[] = {"no", "yes", NULL};
+static const char *const w_shape[] = {"circle", NULL};
+static const char *const w_direction[] = {"ccw", "cw", NULL};
+static const char *const w_mode[] = {"fixed", "compliant", "driven", NULL};
+
+static int needs_spring(const void *elem)
+{
+    return ((const eva_joint_cfg *)elem)->mode == EVA_MODE_COMPLIANT;
+}
+
+/* Ranges of numbers. */
+#define R_ANY .lo = -HUGE_VAL, .hi = HUGE_VAL
+#define R_GE0 .lo = 0.0, .hi = HUGE_VAL
+#define R_GT0 .lo = 0.0, .hi = HUGE_VAL, .open = 1
+#define R_ANGLE .lo = -360.0, .hi = 360.0
+#define R_TOL .lo = 0.0, .hi = 1.0, .open = 3
+/* Where a value lives. */
+#define S_AT(f) .off = offsetof(eva_scenario, f)
+#define S_TEXT(f) S_AT(f), .size = sizeof(((eva_scenario *)0)->f)
+#define J_AT(f) .off = offsetof(eva_joint_cfg, f)
+#define J_TEXT(f) J_AT(f), .size = sizeof(((eva_joint_cfg *)0)->f)
+#define J_HAS(f) .has_off = offsetof(eva_joint_cfg, f)
+
+#define EXPECT_BODY "a body name (1 to 31 characters without spaces, '#', '=', '[' or ']')"
+#define TOP SCN_F_ALWAYS
+
+const scn_key scn_keys[] = {
+    {SCN_SEC_SCENARIO, "name", SCN_TEXT, .flags = TOP, S_TEXT(name), .label = "name",
+     .expect = "text of at most 127 characters without '#' or control characters"},
+
+    {SCN_SEC_MODEL, "file", SCN_PATH, .flags = TOP | SCN_F_REQUIRED | SCN_F_MODEL,
+     S_TEXT(model_file), .label = "model file",
+     .expect = "a file path (1 to 1023 characters without '#' or control characters)",
+     .comment = "SD/FAST system description, relative to this file"},
+    {SCN_SEC_MODEL, "endpoint", SCN_NAME, .flags = TOP, S_TEXT(endpoint), .def = "hand",
+     .label = "endpoint", .expect = EXPECT_BODY,
+     .comment = "body whose c.m. pose follows the trajectory"},
+    {SCN_SEC_MODEL, "bilateral", SCN_ENUM, .flags = TOP, S_AT(bilateral), .words = w_yesno,
+     .def = "no", .label = "bilateral", .expect = "yes or no",
+     .comment = "yes: report torques and limits per side"},
+
+    {SCN_SEC_TRAJECTORY, "shape", SCN_ENUM, .flags = TOP, S_AT(traj.shape), .words = w_shape,
+     .def = "circle", .label = "shape", .expect = "circle (the only shape so far)",
+     .comment = "the only shape so far"},
+    {SCN_SEC_TRAJECTORY, "radius", SCN_NUM, .flags = TOP | SCN_F_REQUIRED, S_AT(traj.radius),
+     R_GE0, .unit = "m", .def = "0.15", .label = "radius", .nudge = {0.005, 0.05},
+     .expect = "a length in metres >= 0", .comment = "m"},
+    {SCN_SEC_TRAJECTORY, "period", SCN_NUM, .flags = TOP | SCN_F_REQUIRED, S_AT(traj.period),
+     R_GT0, .unit = "s", .def = "10", .label = "period", .nudge = {0.5, 5},
+     .expect = "a time in seconds > 0", .comment = "s per revolution"},
+    {SCN_SEC_TRAJECTORY, "revolutions", SCN_NUM, .flags = TOP, S_AT(traj.revolutions), R_GT0,
+     .def = "1", .label = "revolutions", .nudge = {0.25, 1},
+     .expect = "a number of revolutions > 0", .comment = "number of revolutions (> 0)"},
+    {SCN_SEC_TRAJECTORY, "direction", SCN_ENUM, .flags = TOP, S_AT(traj.direction),
+     .words = w_direction, .def = "ccw", .label = "direction", .expect = "ccw or cw",
+     .comment = "ccw | cw, seen from +z"},
+    {SCN_SEC_TRAJECTORY, "center_angle", SCN_NUM, .flags = TOP, S_AT(traj.center_angle),
+     R_ANGLE, .unit = "deg", .label = "centre angle", .nudge = {5, 45},
+     .expect = "an angle in degrees from -360 to 360",
+     .comment = "deg, direction start -> centre, 0 = +x (anterior)"},
+    {SCN_SEC_TRAJECTORY, "ramp", SCN_NUM, .flags = TOP, S_AT(traj.ramp), R_GE0, .unit = "s",
+     .label = "ramp", .nudge = {0.5, 5}, .expect = "a time in seconds >= 0",
+     .comment = "s to reach full path speed (0: start at full speed)"},
+
+    {SCN_SEC_OUTPUT, "step", SCN_NUM, .flags = TOP, S_AT(step), R_GT0, .unit = "s",
+     .def = "0.01", .label = "output step", .expect = "a time in seconds > 0",
+     .comment = "s between samples"},
+
+    {SCN_SEC_SOLVER, "rtol", SCN_NUM, .flags = TOP, S_AT(rtol), R_TOL, .def = "1e-8",
+     .label = "rtol", .expect = "a relative tolerance > 0 and < 1",
+     .comment = "relative tolerance"},
+    {SCN_SEC_SOLVER, "atol", SCN_NUM, .flags = TOP, S_AT(atol), R_GT0, .def = "1e-10",
+     .label = "atol", .expect = "an absolute tolerance > 0", .comment = "absolute tolerance"},
+
+    {SCN_SEC_JOINT, "body", SCN_NAME, .flags = SCN_F_REQUIRED | SCN_F_JOINTS, J_TEXT(body),
+     .label = "body", .expect = EXPECT_BODY, .comment = "the pin joint of this body",
+     .missing = "; expected " EXPECT_BODY " naming the body whose pin joint this is"},
+    {SCN_SEC_JOINT, "start", SCN_NUM, .flags = SCN_F_ALWAYS, J_AT(start), R_ANGLE,
+     .unit = "deg", .label = "start", .nudge = {1, 10},
+     .expect = "an angle in degrees from -360 to 360", .comment = "deg at t = 0"},
+    {SCN_SEC_JOINT, "mode", SCN_ENUM, .flags = SCN_F_ALWAYS, J_AT(mode), .words = w_mode,
+     .def = "fixed", .label = "mode", .expect = "fixed, compliant or driven",
+     .comment = "fixed | compliant | driven"},
+    {SCN_SEC_JOINT, "stiffness", SCN_NUM, J_AT(stiffness), R_GE0, .unit = "N*m/rad",
+     .needed = needs_spring, .label = "stiffness", .nudge = {10, 100},
+     .expect = "a stiffness in N*m/rad >= 0", .comment = "N*m/rad (per side if bilateral)",
+     .missing = ": a compliant joint needs stiffness (N*m/rad) and damping (N*m*s/rad)"},
+    {SCN_SEC_JOINT, "damping", SCN_NUM, J_AT(damping), R_GE0, .unit = "N*m*s/rad",
+     .needed = needs_spring, .label = "damping", .nudge = {5, 50},
+     .expect = "a damping in N*m*s/rad >= 0", .comment = "N*m*s/rad (per side if bilateral)",
+     .missing = ": a compliant joint needs stiffness (N*m/rad) and damping (N*m*s/rad)"},
+    {SCN_SEC_JOINT, "rest", SCN_OPTNUM, J_AT(rest), J_HAS(has_rest), R_ANGLE, .unit = "deg",
+     .label = "rest", .nudge = {1, 10},
+     .expect = "an angle in degrees from -360 to 360, or nothing (rest = start)",
+     .comment = "deg, spring rest angle; empty = start"},
+    {SCN_SEC_JOINT, "angle_limits", SCN_PAIR, .flags = SCN_F_ALWAYS, J_AT(angle_limits),
+     J_HAS(has_angle_limits), R_ANGLE, .unit = "deg", .label = "angle", .nudge = {1, 10},
+     .expect = "two angles in degrees 'min max' with min <= max, each from -360 to 360, "
+               "or nothing for no data",
+     .comment = "deg min max, space-suit mobility; empty = no data"},
+    {SCN_SEC_JOINT, "torque_limits", SCN_PAIR, .flags = SCN_F_ALWAYS, J_AT(torque_limits),
+     J_HAS(has_torque_limits), R_ANY, .unit = "N*m", .label = "torque", .nudge = {1, 10},
+     .expect = "two torques in N*m 'min max' with min <= max, or nothing for no data",
+     .comment = "N*m min max (per side if bilateral); empty = no data"},
+};
+
+const int scn_nkeys = (int)(sizeof scn_keys / sizeof scn_keys[0]);
+
+/* The codec stores enums through an int. */
+_Static_assert(sizeof(eva_mode) == sizeof(int) && sizeof(eva_direction) == sizeof(int) &&
+                   sizeof(eva_shape) == sizeof(int),
+               "enum keys are stored as int");
+
+/* ------------------------------------------------------------------ */
+/* Elements of families                                                */
+
+int scnk_count(const eva_scenario *s, scn_sec_id sec)
+{
+    const scn_section *S = &scn_sections[sec];
+    int n;
+    if (S->kind == SCN_PLAIN)
+        return 1;
+    memcpy(&n, (const char *)s + S->count, sizeof n);
+    return n;
+}
+
+static void set_count(eva_scenario *s, scn_sec_id sec, int n)
+{
+    memcpy((char *)s + scn_sections[sec].count, &n, sizeof n);
+}
+
+void *scnk_base(eva_scenario *s, scn_sec_id sec, int i)
+{
+    const scn_section *S = &scn_sections[sec];
+    if (S->kind == SCN_PLAIN)
+        return s;
+    assert(i >= 0 && i < S->max);
+    return (char *)s + S->array + (size_t)i * S->elem_size;
+}
+
+const void *scnk_cbase(const eva_scenario *s, scn_sec_id sec, int i)
+{
+    return scnk_base((eva_scenario *)s, sec, i);
+}
+
+void scnk_elem_name(const eva_scenario *s, scn_sec_id sec, int i, char *buf, size_t n)
+{
+    const scn_section *S = &scn_sections[sec];
+    if (S->kind == SCN_NAMED)
+        snprintf(buf, n, "%s", (const char *)scnk_cbase(s, sec, i) + S->name_off);
+    else if (S->kind == SCN_INDEXED)
+        snprintf(buf, n, "%d", i + 1);
+    else
+        snprintf(buf, n, "%s", "");
+}
+
+int scnk_find_elem(const eva_scenario *s, scn_sec_id sec, const char *name, size_t len)
+{
+    int i, n = scnk_count(s, sec);
+    char nm[EVA_NAME_MAX];
+    for (i = 0; i < n; i++) {
+        scnk_elem_name(s, sec, i, nm, sizeof nm);
+        if (strlen(nm) == len && memcmp(nm, name, len) == 0)
+            return i;
+    }
+    return -1;
+}
+
+int scnk_hidden(const eva_scenario *s, scn_sec_id sec, int i)
+{
+    const scn_section *S = &scn_sections[sec];
+    int h = 0;
+    if (S->kind != SCN_PLAIN && S->hidden_off >= 0)
+        memcpy(&h, (const char *)scnk_cbase(s, sec, i) + S->hidden_off, sizeof h);
+    return h;
+}
+
+int scnk_elem_line(const eva_scenario *s, scn_sec_id sec, int i)
+{
+    const scn_section *S = &scn_sections[sec];
+    int line = 0;
+    if (S->kind != SCN_PLAIN)
+        memcpy(&line, (const char *)scnk_cbase(s, sec, i) + S->line_off, sizeof line);
+    return line;
+}
+
+void scnk_elem_defaults(scn_sec_id sec, void *elem, const char *name)
+{
+    const scn_section *S = &scn_sections[sec];
+    char err[400];
+    size_t epos;
+    int k;
+    memset(elem, 0, S->elem_size);
+    for (k = 0; k < scn_nkeys; k++)
+        if (scn_keys[k].sec == sec && scn_keys[k].def) {
+            int rc = scnk_set(elem, &scn_keys[k], scn_keys[k].def, err, sizeof err, &epos);
+            assert(rc == 0); /* a default the key refuses is a table error */
+            (void)rc;
+        }
+    if (S->init)
+        S->init(elem, name);
+}
+
+int scnk_valid_elem(scn_sec_id sec, const char *s, size_t len)
+{
+    const scn_section *S = &scn_sections[sec];
+    size_t i;
+    long v = 0;
+    if (S->kind == SCN_NAMED)
+        return scnk_valid_name(s, len);
+    if (len == 0 || len > 6 || s[0] == '0')
+        return 0;
+    for (i = 0; i < len; i++) {
+        if (s[i] < '0' || s[i] > '9')
+            return 0;
+        v = 10 * v + (s[i] - '0');
+    }
+    return v >= 1 && v <= S->max;
+}
+
+int scnk_add_elem(eva_scenario *s, scn_sec_id sec, const char *name, size_t len)
+{
+    const scn_section *S = &scn_sections[sec];
+    int n = scnk_count(s, sec);
+    char nm[EVA_NAME_MAX];
+    if (n >= S->max)
+        return -1;
+    snprintf(nm, sizeof nm, "%.*s", (int)len, name);
+    scnk_elem_defaults(sec, scnk_base(s, sec, n), nm);
+    set_count(s, sec, n + 1);
+    return n;
+}
+
+/* ------------------------------------------------------------------ */
+/* Names and messages                                                  */
+
+const char *scnk_echo(const char *s, size_t len, char *buf, size_t n)
+{
+    size_t i, m = len > 60 ? 60 : len;
+    if (m > n - 4)
+        m = n - 4;
+    for (i = 0; i < m; i++)
+        buf[i] = txt_ctrl((unsigned char)s[i]) ? '?' : s[i];
+    if (m < len) {
+        memcpy(buf + i, "...", 3);
+        i += 3;
+    }
+    buf[i] = '\0';
+    return buf;
+}
+
+int scnk_valid_name(const char *s, size_t len)
+{
+    size_t i;
+    if (len == 0 || len >= EVA_NAME_MAX)
+        return 0;
+    for (i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (txt_ctrl(c) || c == ' ' || c == '#' || c == '=' || c == '[' || c == ']')
+            return 0;
+    }
+    return 1;
+}
+
+int scnk_find(scn_sec_id sec, const char *name, size_t len)
+{
+    int k;
+    for (k = 0; k < scn_nkeys; k++)
+        if (scn_keys[k].sec == sec && strlen(scn_keys[k].name) == len &&
+            memcmp(scn_keys[k].name, name, len) == 0)
+            return k;
+    return -1;
+}
+
+void scnk_names(scn_sec_id sec, char *buf, size_t n)
+{
+    size_t used = 0;
+    int k;
+    buf[0] = '\0';
+    for (k = 0; k < scn_nkeys; k++) {
+        int w;
+        if (scn_keys[k].sec != sec)
+            continue;
+        w = snprintf(buf + used, n - used, "%s%s", used ? ", " : "", scn_keys[k].name);
+        if (w < 0 || (size_t)w >= n - used)
+            return;
+        used += (size_t)w;
+    }
+}
+
+/* "NAME" or "N": how a family's element is spelled in patterns. */
+static const char *elem_pattern(scn_sec_id sec)
+{
+    return scn_sections[sec].kind == SCN_INDEXED ? "N" : "NAME";
+}
+
+void scnk_section_list(char *buf, size_t n, int brackets)
+{
+    size_t used = 0;
+    int sec;
+    buf[0] = '\0';
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        const scn_section *S = &scn_sections[sec];
+        const char *sep = sec == 0 ? "" : sec == SCN_NSEC - 1 ? " or " : ", ";
+        char one[80];
+        int w;
+        if (S->kind == SCN_PLAIN)
+            snprintf(one, sizeof one, brackets ? "[%s]" : "%s.KEY", S->name);
+        else
+            snprintf(one, sizeof one, brackets ? "[%s.%s]" : "%s.%s.KEY", S->name,
+                     elem_pattern((scn_sec_id)sec));
+        w = snprintf(buf + used, n - used, "%s%s", sep, one);
+        if (w < 0 || (size_t)w >= n - used)
+            return;
+        used += (size_t)w;
+    }
+}
+
+void scnk_full(const scn_key *k, const char *elem, char *buf, size_t n)
+{
+    if (scn_sections[k->sec].kind != SCN_PLAIN)
+        snprintf(buf, n, "%s.%s.%s", scn_sections[k->sec].name, elem, k->name);
+    else
+        snprintf(buf, n, "%s.%s", scn_sections[k->sec].name, k->name);
+}
+
+void scn_key_name(const scn_key *k, const char *elem, char *buf, size_t n)
+{
+    scnk_full(k, elem ? elem : elem_pattern(k->sec), buf, n);
+}
+
+int scn_key_numeric(const scn_key *k)
+{
+    return k->kind == SCN_NUM || k->kind == SCN_OPTNUM;
+}
+
+/* ------------------------------------------------------------------ */
+/* The value codec                                                     */
+
+static double *num_at(void *base, const scn_key *k)
+{
+    return (double *)((char *)base + k->off);
+}
+
+static int *int_at(void *base, size_t off)
+{
+    return (int *)((char *)base + off);
+}
+
+static void fmt_pair(int has, const double v[2], char *buf, size_t n)
+{
+    char a[40], b[40];
+    if (!has) {
+        snprintf(buf, n, "%s", "");
+        return;
+    }
+    txt_fmt_double(v[0], a, sizeof a);
+    txt_fmt_double(v[1], b, sizeof b);
+    snprintf(buf, n, "%s %s", a, b);
+}
+
+static const char *enum_word(const scn_key *k, int v)
+{
+    int i;
+    for (i = 0; k->words[i]; i++)
+        if (i == v)
+            return k->words[i];
+    return "?";
+}
+
+void scnk_get(const void *cbase, const scn_key *k, char *buf, size_t n)
+{
+    void *base = (void *)cbase; /* read only */
+    switch (k->kind) {
+    case SCN_NUM: txt_fmt_double(*num_at(base, k), buf, n); return;
+    case SCN_OPTNUM:
+        if (*int_at(base, k->has_off))
+            txt_fmt_double(*num_at(base, k), buf, n);
+        else
+            snprintf(buf, n, "%s", "");
+        return;
+    case SCN_PAIR: fmt_pair(*int_at(base, k->has_off), num_at(base, k), buf, n); return;
+    case SCN_ENUM: snprintf(buf, n, "%s", enum_word(k, *int_at(base, k->off))); return;
+    case SCN_TEXT: case SCN_PATH: case SCN_NAME:
+        snprintf(buf, n, "%s", (const char *)base + k->off);
+        return;
+    }
+    buf[0] = '\0';
+}
+
+static int in_range(const scn_key *k, double v)
+{
+    return ((k->open & 1) ? v > k->lo : v >= k->lo) && ((k->open & 2) ? v < k->hi : v <= k->hi);
+}
+
+/* "expected X, got 'v' (why)" into err. */
+static void expected(char *err, size_t errn, const char *expect, const char *v, const char *why)
+{
+    char e[80];
+    if (*v)
+        snprintf(err, errn, "expected %s, got '%s'%s", expect, scnk_echo(v, strlen(v), e, sizeof e),
+                 why);
+    else
+        snprintf(err, errn, "expected %s, got nothing", expect);
+}
+
+static const char *num_why(txt_num r)
+{
+    return r == TXT_NUM_OK ? " (out of range)" : txt_num_why(r);
+}
+
+static int want_num(const scn_key *k, const char *v, double *out, char *err, size_t errn)
+{
+    double x = 0.0;
+    txt_num r = txt_parse_number(v, strlen(v), &x, NULL);
+    if (r == TXT_NUM_OK && in_range(k, x)) {
+        *out = x;
+        return 0;
+    }
+    expected(err, errn, k->expect, v, num_why(r));
+    return -1;
+}
+
+/* "min max" or nothing. *errpos: offset in v of the trouble. */
+static int want_pair(const scn_key *k, const char *v, int *has, double out[2], char *err,
+                     size_t errn, size_t *errpos)
+{
+    size_t off[3], len[3], i = 0;
+    int ntok = 0, t;
+    double x[2];
+    while (v[i]) {
+        while (txt_blank((unsigned char)v[i]))
+            i++;
+        if (!v[i] || ntok == 3)
+            break;
+        off[ntok] = i;
+        while (v[i] && !txt_blank((unsigned char)v[i]))
+            i++;
+        len[ntok] = i - off[ntok];
+        ntok++;
+    }
+    if (ntok == 0) {
+        *has = 0;
+        return 0;
+    }
+    if (ntok != 2) {
+        expected(err, errn, k->expect, v, ntok == 1 ? " (one number)" : " (more than two numbers)");
+        return -1;
+    }
+    for (t = 0; t < 2; t++) {
+        txt_num r = txt_parse_number(v + off[t], len[t], &x[t], NULL);
+        if (r != TXT_NUM_OK || !in_range(k, x[t])) {
+            expected(err, errn, k->expect, v, num_why(r));
+            *errpos = off[t];
+            return -1;
+        }
+    }
+    if (x[0] > x[1]) {
+        expected(err, errn, k->expect, v, " (min is greater than max)");
+        return -1;
+    }
+    *has = 1;
+    out[0] = x[0];
+    out[1] = x[1];
+    return 0;
+}
+
+static int want_text(const scn_key *k, const char *v, char *dst, char *err, size_t errn)
+{
+    size_t len = strlen(v), i;
+    int ok = len < k->size;
+    if (k->kind == SCN_NAME)
+        ok = len < k->size && scnk_valid_name(v, len);
+    else if (k->kind == SCN_PATH && len == 0)
+        ok = 0;
+    for (i = 0; ok && i < len; i++)
+        if (txt_ctrl((unsigned char)v[i]) || v[i] == '#')
+            ok = 0;
+    if (!ok) {
+        expected(err, errn, k->expect, v, "");
+        return -1;
+    }
+    memcpy(dst, v, len + 1);
+    return 0;
+}
+
+int scnk_set(void *base, const scn_key *k, const char *v, char *err, size_t errn,
+             size_t *errpos)
+{
+    double x = 0.0, pr[2] = {0.0, 0.0};
+    int has = 0, i;
+    *errpos = 0;
+    switch (k->kind) {
+    case SCN_NUM: return want_num(k, v, num_at(base, k), err, errn);
+    case SCN_OPTNUM:
+        if (*v && want_num(k, v, &x, err, errn))
+            return -1;
+        *int_at(base, k->has_off) = *v != '\0';
+        *num_at(base, k) = x;
+        return 0;
+    case SCN_PAIR:
+        if (want_pair(k, v, &has, pr, err, errn, errpos))
+            return -1;
+        *int_at(base, k->has_off) = has;
+        memcpy(num_at(base, k), pr, sizeof pr);
+        return 0;
+    case SCN_ENUM:
+        for (i = 0; k->words[i]; i++)
+            if (txt_word_eq(v, k->words[i])) {
+                *int_at(base, k->off) = i;
+                return 0;
+            }
+        expected(err, errn, k->expect, v, "");
+        return -1;
+    case SCN_TEXT: case SCN_PATH: case SCN_NAME:
+        return want_text(k, v, (char *)base + k->off, err, errn);
+    }
+    expected(err, errn, k->expect, v, "");
+    return -1;
+}
+
+int scnk_required(const void *base, const scn_key *k)
+{
+    if (k->flags & SCN_F_REQUIRED)
+        return 1;
+    return k->needed && base && k->needed(base);
+}
+
+int scnk_differs_default(const void *base, const scn_key *k, const char *elem)
+{
+    char a[EVA_PATH_MAX + 8], b[EVA_PATH_MAX + 8];
+    const scn_section *S = &scn_sections[k->sec];
+    void *d;
+    if (S->kind == SCN_PLAIN) {
+        d = malloc(sizeof(eva_scenario));
+        if (d)
+            scn_defaults(d);
+    } else {
+        d = malloc(S->elem_size);
+        if (d)
+            scnk_elem_defaults(k->sec, d, elem);
+    }
+    if (!d)
+        return 1;
+    scnk_get(base, k, a, sizeof a);
+    scnk_get(d, k, b, sizeof b);
+    free(d);
+    return strcmp(a, b) != 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* Defaults                                                            */
+
+void scn_defaults(eva_scenario *s)
+{
+    char err[400];
+    size_t epos;
+    int k;
+    memset(s, 0, sizeof *s);
+    for (k = 0; k < scn_nkeys; k++)
+        if (scn_sections[scn_keys[k].sec].kind == SCN_PLAIN && scn_keys[k].def) {
+            int rc = scnk_set(s, &scn_keys[k], scn_keys[k].def, err, sizeof err, &epos);
+            assert(rc == 0); /* a default the key refuses is a table error */
+            (void)rc;
+        }
+}
+
+const char *scn_mode_name(eva_mode m)
+{
+    return (unsigned)m < 3 ? w_mode[m] : "?";
+}
+
+const char *scn_direction_name(eva_direction d)
+{
+    return (unsigned)d < 2 ? w_direction[d] : "?";
+}

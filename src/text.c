@@ -1,0 +1,189 @@
+/* text.c — see text.h. */
+#include "text.h"
+
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+int txt_blank(int c)
+{
+    return c == ' ' || c == '\t';
+}
+
+int txt_ctrl(int c)
+{
+    return (c >= 0 && c < 0x20) || c == 0x7f;
+}
+
+static int ascii_lower(int c)
+{
+    return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c;
+}
+
+int txt_word_eq(const char *a, const char *b)
+{
+    return txt_word_eqn(a, strlen(a), b);
+}
+
+int txt_word_eqn(const char *a, size_t alen, const char *b)
+{
+    size_t i;
+    for (i = 0; i < alen; i++)
+        if (!b[i] || ascii_lower((unsigned char)a[i]) != ascii_lower((unsigned char)b[i]))
+            return 0;
+    return b[alen] == '\0';
+}
+
+/* ------------------------------------------------------------------ */
+/* The C locale, made once for every thread                            */
+
+static locale_t c_loc = (locale_t)0;
+static pthread_once_t c_loc_once = PTHREAD_ONCE_INIT;
+
+static void c_loc_make(void)
+{
+    c_loc = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+}
+
+/* Switch the calling thread to the C locale; returns the locale to restore
+ * (0 when the C locale could not be made: then nothing was switched). */
+static locale_t c_enter(void)
+{
+    pthread_once(&c_loc_once, c_loc_make);
+    return c_loc != (locale_t)0 ? uselocale(c_loc) : (locale_t)0;
+}
+
+static void c_leave(locale_t old)
+{
+    if (old != (locale_t)0)
+        uselocale(old);
+}
+
+/* ------------------------------------------------------------------ */
+/* Numbers                                                             */
+
+txt_num txt_parse_number(const char *s, size_t len, double *out, size_t *stop)
+{
+    char small[128], *buf = small, *end;
+    double v;
+    size_t i, used;
+    int plain = 1, e;
+    locale_t old;
+    if (stop)
+        *stop = 0;
+    if (len == 0 || txt_blank((unsigned char)s[0]))
+        return TXT_NUM_JUNK;
+    for (i = 0; i < len; i++)
+        if (s[i] == '\0' || !strchr("0123456789+-.eE", s[i]))
+            plain = 0;
+    if (len >= sizeof small && !(buf = malloc(len + 1)))
+        return TXT_NUM_JUNK; /* longer than any number written by hand */
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    old = c_enter();
+    errno = 0;
+    v = strtod(buf, &end);
+    e = errno;
+    c_leave(old);
+    used = (size_t)(end - buf);
+    if (buf != small)
+        free(buf);
+    if (stop)
+        *stop = used;
+    if (used != len)
+        return TXT_NUM_JUNK;
+    if (e == ERANGE && fabs(v) > 1.0)
+        return TXT_NUM_HUGE;
+    if (!isfinite(v))
+        return TXT_NUM_NONFINITE;
+    if (!plain)
+        return TXT_NUM_JUNK; /* hexadecimal and the like */
+    *out = v;
+    return TXT_NUM_OK;
+}
+
+const char *txt_num_why(txt_num r)
+{
+    switch (r) {
+    case TXT_NUM_OK: return "";
+    case TXT_NUM_JUNK: return " (not a number)";
+    case TXT_NUM_NONFINITE: return " (not a finite number)";
+    case TXT_NUM_HUGE: return " (too large for a double)";
+    }
+    return " (out of range)";
+}
+
+void txt_fmt_double(double v, char *buf, size_t n)
+{
+    char tmp[64], out[64];
+    int p;
+    size_t i, o = 0;
+    locale_t old = c_enter();
+    for (p = 15; p <= 17; p++) {
+        double r;
+        snprintf(tmp, sizeof tmp, "%.*g", p, v);
+        r = strtod(tmp, NULL);
+        if (memcmp(&r, &v, sizeof v) == 0)
+            break;
+    }
+    c_leave(old);
+    for (i = 0; tmp[i] && o < sizeof out - 1; i++) {
+        out[o++] = tmp[i];
+        if (tmp[i] == 'e') {
+            i++;
+            if (tmp[i] == '-')
+                out[o++] = '-';
+            else if (tmp[i] != '+')
+                i--;
+            while (tmp[i + 1] == '0' && tmp[i + 2] >= '0' && tmp[i + 2] <= '9')
+                i++;
+        }
+    }
+    out[o] = '\0';
+    snprintf(buf, n, "%s", out);
+}
+
+/* ------------------------------------------------------------------ */
+/* CSV and the clock                                                   */
+
+static int needs_quotes(const char *s, char sep)
+{
+    for (; s && *s; s++)
+        if (*s == sep || *s == '"' || *s == '\n' || *s == '\r')
+            return 1;
+    return 0;
+}
+
+static void put_quoted(FILE *out, const char *s)
+{
+    for (; s && *s; s++) {
+        if (*s == '"')
+            fputc('"', out);
+        fputc(*s, out);
+    }
+}
+
+void txt_csv_field(FILE *out, char sep, const char *text, const char *suffix)
+{
+    if (!needs_quotes(text, sep) && !needs_quotes(suffix, sep)) {
+        fputs(text, out);
+        if (suffix)
+            fputs(suffix, out);
+        return;
+    }
+    fputc('"', out);
+    put_quoted(out, text);
+    put_quoted(out, suffix);
+    fputc('"', out);
+}
+
+double txt_clock_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
