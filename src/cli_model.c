@@ -143,11 +143,13 @@ int cli_model(int argc, char **argv)
         }
     }
 
-    /* Stage 4: describe; then write. */
-    if (is_scenario(src))
-        print_crew(m, s, stdout);
-    if (!write || strcmp(write, "-") != 0)
+    /* Stage 4: describe (unless the file goes to standard output); then
+     * write. */
+    if (!write || strcmp(write, "-") != 0) {
+        if (is_scenario(src))
+            print_crew(m, s, stdout);
         eva_model_print(m, stdout);
+    }
     if (write) {
         write_header(m, src, header, sizeof header);
         if (sdwrite_file(m, header, write, &d) != 0) {
