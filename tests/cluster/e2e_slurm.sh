@@ -40,9 +40,12 @@ job=""
 cleanup() {
     trap - EXIT INT TERM HUP
     if [ -n "$job" ]; then
-        scancel "$job" 2>/dev/null
+        # shellcheck disable=SC2086
+        scancel $job 2>/dev/null
         i=0
-        while [ -n "$(squeue -h -j "$job" 2>/dev/null)" ] && [ $i -lt 50 ]; do sleep 0.2; i=$((i + 1)); done
+        while [ -n "$(squeue -h -j "$(echo $job | tr ' ' ,)" 2>/dev/null)" ] && [ $i -lt 50 ]; do
+            sleep 0.2; i=$((i + 1))
+        done
     fi
     for p in $pids; do kill "$p" 2>/dev/null; done
     for p in $pids; do
@@ -135,24 +138,37 @@ cd "$tmp/work" || fail_with_logs "work directory"
 "$EVADYN" sweep "$scn" $args --csv one.csv --gnuplot sweep.gp >one.txt 2>&1
 mv sweep.gp one.gp
 start=$(date +%s)
+# a 0-based array of 4 tasks and a 1-based one of 3, submitted together
 job=$(SWEEP_SCENARIO=$scn SWEEP_ARGS=$args SWEEP_DIR=parts EVADYN=$EVADYN \
     sbatch --parsable --array=0-3 --cpus-per-task=1 --output="$tmp/task-%a.log" \
     "$root/contrib/slurm/sweep.sbatch" 2>"$tmp/sbatch.log")
-check "sbatch accepts the array job" "[ -n '$job' ]"
-[ -n "$job" ] || fail_with_logs "sbatch"
-wait_for 90 "[ -z \"\$(squeue -h -j '$job' 2>/dev/null)\" ]" || fail_with_logs "the array job ends within 90 s"
-ok "the array job ends ($(($(date +%s) - start)) s)"
-check "every task exited 0" "[ \$(scontrol show job '$job' 2>/dev/null | grep -c 'ExitCode=0:0') -eq 4 ]"
+job1=$(SWEEP_SCENARIO=$scn SWEEP_ARGS=$args SWEEP_DIR=parts1 EVADYN=$EVADYN \
+    sbatch --parsable --array=1-3 --cpus-per-task=1 --output="$tmp/task1-%a.log" \
+    "$root/contrib/slurm/sweep.sbatch" 2>>"$tmp/sbatch.log")
+check "sbatch accepts the array jobs" "[ -n '$job' ] && [ -n '$job1' ]"
+[ -n "$job" ] && [ -n "$job1" ] || fail_with_logs "sbatch"
+job="$job $job1" # cleanup cancels both
+jobs_csv=$(echo "$job" | tr ' ' ,)
+wait_for 90 "[ -z \"\$(squeue -h -j '$jobs_csv' 2>/dev/null)\" ]" || fail_with_logs "the array jobs end within 90 s"
+ok "the array jobs end ($(($(date +%s) - start)) s)"
+check "every task exited 0" \
+    "[ \$(for j in $job; do scontrol show job \$j; done 2>/dev/null | grep -c 'ExitCode=0:0') -eq 7 ]"
 check "four shard CSVs, parts/part-0..3.csv" "[ \$(ls parts/part-*.csv 2>/dev/null | wc -l) -eq 4 ]"
-check "task 0 ran shard 1/4, task 3 shard 4/4" \
+check "0-based: task 0 ran shard 1/4, task 3 shard 4/4" \
     "head -n 1 parts/part-0.csv | grep -q 'shard 1/4' && head -n 1 parts/part-3.csv | grep -q 'shard 4/4'"
-check "each task used the one CPU Slurm gave it" "grep -q '^# jobs: 1\$' parts/part-2.csv"
+check "1-based: task 1 ran shard 1/3, task 3 shard 3/3" \
+    "head -n 1 parts1/part-1.csv | grep -q 'shard 1/3' && head -n 1 parts1/part-3.csv | grep -q 'shard 3/3'"
+check "each task used the one CPU Slurm gave it" \
+    "[ \$(grep -l '^# jobs: 1\$' parts/part-*.csv parts1/part-*.csv | wc -l) -eq 7 ]"
 "$EVADYN" sweep merge parts/part-3.csv parts/part-1.csv parts/part-0.csv parts/part-2.csv \
     --csv merged.csv --gnuplot sweep.gp >merged.txt 2>"$tmp/merge.log"
 check "merge: exit 0" "[ \$? -eq 0 ]"
 check "merge: the CSV equals the one-machine sweep's byte for byte" "cmp -s one.csv merged.csv"
 check "merge: the gnuplot map too" "cmp -s one.gp sweep.gp"
 check "merge: the report after its first line too" "[ \"\$(sed 1d one.txt)\" = \"\$(sed 1d merged.txt)\" ]"
+"$EVADYN" sweep merge parts1/part-2.csv parts1/part-3.csv parts1/part-1.csv --csv merged1.csv \
+    >/dev/null 2>>"$tmp/merge.log"
+check "merge of the 1-based array: the same CSV" "cmp -s one.csv merged1.csv"
 cd "$root" || true
 
 echo "e2e_slurm: $fails failed"
