@@ -1,5 +1,7 @@
-/* sweep.h — parameter sweeps: every combination of one or two varied keys,
- * run in parallel, with the worst peak-to-limit ratio of each joint.
+/* sweep.h — the sweep engine: every combination of one or two varied keys,
+ * run in parallel, with the worst peak-to-limit ratio of each joint. It
+ * touches no argv, stderr or exit code: the outputs are in sweep_out.h, the
+ * merge of shards in sweep_merge.h, `evadyn sweep` in cli_sweep.h.
  *
  * A sweep is a grid: axis 0 (the first --vary, "key1") varies fastest, so
  * combination `index` has key1 value index % n1 and key2 value index / n1.
@@ -119,8 +121,9 @@ int sweep_complete(const sweep_spec *sp, const sweep_result *r);
  * boundary search needs: each row's two ends, then halving the interval
  * between the largest ok and the smallest other cell, so a row of n values
  * costs at most 2 + ceil(log2(n - 1)) cells; it finds the full grid's
- * boundary wherever a row is ok below some value and not above it). Each worker has its own scenario
- * copy and result (allocated once, reused across its cells); the model is
+ * boundary wherever a row is ok below some value and not above it).
+ * Each worker has its own scenario copy, result and run data (allocated
+ * once per batch of cells, reused across its cells); the model is
  * shared unless a varied key is model.file, then each cell re-reads it.
  * Invalid and failing cells are results, not errors. Returns 0, or -1 with
  * diag (out of memory, threads). Free with sweep_result_free. */
