@@ -229,7 +229,12 @@ static void draw_view(xp_state *st, int running)
     else
         snprintf(line, sizeof line, " Sweep: %s", x->key);
     xt_put(0, 0, COLS, XR_HEADER, line);
-    if (st->sw.have)
+    if (st->sw.have && sp->bisect)
+        xt_putf(1, 1, COLS - 2, XR_DIM,
+                "%ld of %ld cells (boundary by bisection; b: the whole map), %d jobs, %.2f s%s",
+                r->count, sweep_total(sp->ax, sp->nax), sp->jobs, r->seconds,
+                st->sw.stopped ? ", stopped" : "");
+    else if (st->sw.have)
         xt_putf(1, 1, COLS - 2, XR_DIM, "%ld cells, %d jobs, %.2f s%s", r->count, sp->jobs,
                 r->seconds, st->sw.stopped ? ", stopped (? cells not run)" : "");
     /* Column labels: the first and last key1 value. */
@@ -292,9 +297,9 @@ static void draw_view(xp_state *st, int running)
             sweep_cell_text(r, c, why, sizeof why);
         if (y)
             snprintf(line, sizeof line, " %s = %s, %s = %s: %s", x->key, a, y->key, b,
-                     c ? why : "");
+                     c ? why : "not run");
         else
-            snprintf(line, sizeof line, " %s = %s: %s", x->key, a, c ? why : "");
+            snprintf(line, sizeof line, " %s = %s: %s", x->key, a, c ? why : "not run");
         xt_put(LINES - 3, 0, COLS, c ? status_role(c->status) : XR_NORMAL, line);
     }
     if (st->msg.text[0])
@@ -367,6 +372,10 @@ static void export_map(xp_state *st, int gnuplot)
     eva_atomic f;
     eva_diag d;
     const eva_scenario *s = &st->ses->scn;
+    if (gnuplot && st->sw.spec.bisect && st->sw.spec.nax > 1) {
+        xp_msg(st, XR_ERROR, "the gnuplot map needs every cell: b runs the whole map");
+        return;
+    }
     xp_export_name(st, gnuplot ? "-sweep.gp" : "-sweep.csv", path, sizeof path);
     if (eva_atomic_open(&f, path, &d) == 0) {
         if (gnuplot)
@@ -470,6 +479,16 @@ static int h_rerun(xp_state *st, int key)
     return XD_ALL;
 }
 
+/* b: the boundary alone, by bisection of the first key (fewer cells: the
+ * map shows only those run), or the whole map again. */
+static int h_bisect(xp_state *st, int key)
+{
+    (void)key;
+    st->sw.spec.bisect = !st->sw.spec.bisect;
+    rerun_map(st, 0);
+    return XD_ALL;
+}
+
 static int h_export(xp_state *st, int key)
 {
     if (st->sw.have)
@@ -495,6 +514,8 @@ static const xp_key keys[] = {
     { { 'r', 0 }, "r", "edit the ranges (KEY=FROM:TO:N, one or two) and run them", "r ranges",
       h_ranges, 0 },
     { { 'R', 0 }, "R", "run the map again", "R re-run", h_rerun, 0 },
+    { { 'b', 0 }, "b", "the boundary alone, by bisection of the first key (fewer cells); "
+      "b again: the whole map", "b boundary", h_bisect, 0 },
     { { 'g', 'c', 0 }, "g c", "export the map: ./NAME-sweep.gp (gnuplot), ./NAME-sweep.csv",
       "g c export", h_export, 0 },
     { { '?', XK(KEY_F(1)), 0 }, "? F1", "the help", NULL, xpg_help, 0 },

@@ -149,6 +149,11 @@ check "sweep: the cursor's cell described" "grep -q 'trajectory.radius = .*, tra
 T send-keys -t e2e r C-u 'trajectory.radius=0.02:0.06:3 trajectory.period=10:20:2' Enter
 check "sweep: new ranges run" "wait_for ' 6 cells, '"
 check "sweep: boundary beside each row" "grep -Eq '^ +(10|20)  ([.XF?] ){3} +([0-9.]+|none)' '$tmp/screen'"
+T send-keys -t e2e b
+check "sweep: b finds the boundary by bisection" \
+    "wait_for '[0-9] of 6 cells (boundary by bisection' && grep -Eq '^ +(10|20)  .* +([0-9.]+|none)\$' '$tmp/screen'"
+T send-keys -t e2e b
+check "sweep: b again runs the whole map" "wait_for ' 6 cells, '"
 T send-keys -t e2e g
 check "sweep: map exported" "wait_for 'wrote the map.s gnuplot script' && grep -q 'gnuplot script of a sweep' '$tmp/sts63-fixed-sweep.gp'"
 T send-keys -t e2e c
