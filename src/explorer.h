@@ -364,15 +364,20 @@ int xtr_time_at(const xp_state *st, int x, double *t);
 void xf_draw(xp_state *st);
 
 /* ---- explorer_params.c ---- */
-enum { XPK_NUM, XPK_DIR, XPK_MODE, XPK_JOINT, XPK_LIMIT, XPK_STEP, XPK_HEADING };
+/* Row kinds: a number nudged by steps, a number along the 1-2-5 series, a
+ * choice of words, one side of a 'min max' pair, the joint selector, a
+ * section heading. */
+enum { XPK_NUM, XPK_STEP, XPK_CHOICE, XPK_LIMIT, XPK_JOINT, XPK_HEADING };
+/* One row, derived from the scenario's key table (scn_keys). */
 typedef struct {
-    const char *label;               /* shown at the left */
-    const char *key;                 /* scenario key, joint keys without "joint.NAME." */
+    const scn_key *k;                /* the key, NULL for a heading or the joint selector */
+    char key[48];                    /* its name: "trajectory.radius"; in a family "start" */
+    char label[24];                  /* shown at the left: the key's label (+ " min"/" max") */
+    char unit[16];                   /* shown after the value: the key's, without '*' */
     int kind;                        /* XPK_* */
-    int per_joint;                   /* key belongs to the selected joint */
-    int side;                        /* limits: 0 min, 1 max */
+    int per_joint;                   /* the key belongs to the selected joint */
+    int side;                        /* XPK_LIMIT: 0 min, 1 max */
     double small, large;             /* key units, nudge steps (+/- and >/<) */
-    const char *unit;                /* shown after the value */
 } xp_param;
 int xpp_count(void);
 const xp_param *xpp_row(int i);

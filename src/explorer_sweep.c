@@ -42,7 +42,7 @@ int xs_toggle(xp_state *st)
     const xp_param *p = xpp_row(st->par.row);
     char key[160];
     int k;
-    if (!p || p->kind != XPK_NUM) {
+    if (!p || p->kind != XPK_NUM || !scn_key_numeric(p->k)) {
         xp_msg(st, XR_WARN, "only numeric parameters can be swept (radius, period, "
                             "stiffness, ...)");
         return XD_STATUS;
@@ -77,25 +77,20 @@ int xs_toggle(xp_state *st)
     return XD_PARAMS | XD_STATUS;
 }
 
-/* 1 when text is one finite number and nothing else (a numeric key). */
-static int is_number(const char *text)
-{
-    char *end;
-    double v = strtod(text, &end);
-    while (*end == ' ')
-        end++;
-    return end != text && *end == '\0' && isfinite(v);
-}
-
 /* Current numeric value of a scenario key; 0 on failure. */
 static double key_value(const xp_state *st, const char *key)
 {
-    char buf[64];
     double v;
-    if (scn_get(&st->ses->scn, key, buf, sizeof buf) != 0)
-        return 0.0;
-    v = strtod(buf, NULL);
-    return isfinite(v) ? v : 0.0;
+    return scn_get_number(&st->ses->scn, key, &v) == 0 && isfinite(v) ? v : 0.0;
+}
+
+/* 1 when key names one number of this scenario (what a sweep can vary). */
+static int sweepable(const xp_state *st, const char *key)
+{
+    scn_ref ref;
+    double v;
+    return scn_lookup(key, &ref, NULL) == 0 && scn_key_numeric(ref.key) &&
+           scn_get_number(&st->ses->scn, key, &v) == 0;
 }
 
 /* Default axis around the current value: half to one and a half times it,
@@ -334,7 +329,6 @@ static int edit_ranges(xp_state *st)
                       NULL, 0))
         return 0;
     for (tok = strtok_r(buf, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
-        char val[64];
         if (n == SWEEP_MAX_AXES) {
             xp_msg(st, XR_ERROR, "sweep: at most two keys");
             return 0;
@@ -345,7 +339,7 @@ static int edit_ranges(xp_state *st)
             xp_msg(st, XR_ERROR, "sweep %.60s: %s", tok, b);
             return 0;
         }
-        if (scn_get(&st->ses->scn, ax[n].key, val, sizeof val) != 0 || !is_number(val)) {
+        if (!sweepable(st, ax[n].key)) {
             xp_msg(st, XR_ERROR, "sweep: '%s' is not a numeric key of this scenario",
                    ax[n].key);
             return 0;

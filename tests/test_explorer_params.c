@@ -3,7 +3,9 @@
  * row's small and large step and nothing else, each nudge is one undo step,
  * per-joint rows edit the selected joint only, limit rows move one side,
  * choices cycle back to where they started, and the output step walks the
- * 1-2-5 series. Runs with cwd = tests/ (presets at ../presets/). */
+ * 1-2-5 series. The rows themselves come from the scenario's key table:
+ * labels, units and steps are the table's, in its order. Runs with
+ * cwd = tests/ (presets at ../presets/). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -23,7 +25,7 @@ static int row_of(const char *key, int side)
     int i;
     for (i = 0; i < xpp_count(); i++) {
         const xp_param *p = xpp_row(i);
-        if (p->key && strcmp(p->key, key) == 0 && p->side == side)
+        if (p->k && strcmp(p->key, key) == 0 && p->side == side)
             return i;
     }
     fail_msg("no parameter row for %s", key);
@@ -141,6 +143,33 @@ static void test_choices_cycle(void **state)
     assert_string_equal(m, m0);
 }
 
+static void test_dim_rows(void **state)
+{
+    xp_state *st = *state;
+    int rest = row_of("rest", 0), stiff = row_of("stiffness", 0), dim;
+    char val[64];
+    st->joint = scn_find_joint(&st->ses->scn, "ankle");
+    assert_int_equal(xp_apply_set(st, "joint.ankle.mode", "fixed") & XD_STATUS, XD_STATUS);
+    /* spring keys are dim on a joint that is not compliant */
+    xpp_value(st, stiff, val, sizeof val, &dim);
+    assert_int_equal(dim, 1);
+    xp_apply_set(st, "joint.ankle.mode", "compliant");
+    xp_apply_set(st, "joint.ankle.stiffness", "100");
+    xp_apply_set(st, "joint.ankle.damping", "10");
+    xp_apply_set(st, "joint.ankle.rest", "");
+    xpp_value(st, stiff, val, sizeof val, &dim);
+    assert_int_equal(dim, 0);
+    assert_string_equal(val, "100");
+    /* a rest without a value shows the start angle it reads as, dim */
+    xpp_value(st, rest, val, sizeof val, &dim);
+    assert_int_equal(dim, 1);
+    assert_true(strtod(val, NULL) == get_num(st, "joint.ankle.start"));
+    xp_apply_set(st, "joint.ankle.rest", "7");
+    xpp_value(st, rest, val, sizeof val, &dim);
+    assert_int_equal(dim, 0);
+    assert_string_equal(val, "7");
+}
+
 static void test_joint_row_wraps(void **state)
 {
     xp_state *st = *state;
@@ -207,6 +236,63 @@ static void test_step_row_follows_series(void **state)
     assert_close(get_num(st, "output.step"), s0, 1e-15);
 }
 
+/* Rows of key k, in order (a pair has two). */
+static int rows_of_key(const scn_key *k, int *first)
+{
+    int i, n = 0;
+    for (i = 0; i < xpp_count(); i++)
+        if (xpp_row(i)->k == k) {
+            if (n++ == 0)
+                *first = i;
+        }
+    return n;
+}
+
+static void test_rows_from_the_key_table(void **state)
+{
+    int i, last = -1, first = 0;
+    (void)state;
+    for (i = 0; i < scn_nkeys; i++) {
+        const scn_key *k = &scn_keys[i];
+        int n = rows_of_key(k, &first), r;
+        if (n == 0)
+            continue;
+        /* table order */
+        assert_true(first > last);
+        last = first;
+        /* a pair gives a min and a max row, anything else one row */
+        assert_int_equal(n, k->kind == SCN_PAIR ? 2 : 1);
+        for (r = first; r < first + n; r++) {
+            const xp_param *p = xpp_row(r);
+            char unit[32] = "", label[64];
+            size_t o = 0;
+            const char *u;
+            for (u = k->unit ? k->unit : ""; *u; u++)
+                if (*u != '*')
+                    unit[o++] = *u;
+            assert_string_equal(p->unit, unit);
+            snprintf(label, sizeof label, "%s%s", k->label,
+                     k->kind != SCN_PAIR ? "" : p->side ? " max" : " min");
+            assert_string_equal(p->label, label);
+            assert_true(p->small == k->nudge[0] && p->large == k->nudge[1]);
+            assert_int_equal(p->per_joint, scn_sections[k->sec].kind == SCN_NAMED);
+            /* numbers without steps walk the series */
+            if (scn_key_numeric(k))
+                assert_int_equal(p->kind, k->nudge[0] > 0 ? XPK_NUM : XPK_STEP);
+        }
+    }
+    /* every key with nudge steps in the task's sections is a row */
+    for (i = 0; i < scn_nkeys; i++) {
+        const scn_key *k = &scn_keys[i];
+        if ((k->sec == SCN_SEC_TRAJECTORY || k->sec == SCN_SEC_JOINT) && k->nudge[0] > 0)
+            if (rows_of_key(k, &first) == 0)
+                fail_msg("key %s has nudge steps but no row", k->name);
+        /* texts and names are edited with ':set' */
+        if (k->kind == SCN_TEXT || k->kind == SCN_PATH || k->kind == SCN_NAME)
+            assert_int_equal(rows_of_key(k, &first), 0);
+    }
+}
+
 static void test_rows_name_keys_of_the_scenario(void **state)
 {
     xp_state *st = *state;
@@ -215,7 +301,7 @@ static void test_rows_name_keys_of_the_scenario(void **state)
     for (i = 0; i < xpp_count(); i++) {
         const xp_param *p = xpp_row(i);
         char key[160], val[128];
-        if (!p->key)
+        if (!p->k)
             continue;
         xpp_key(st, i, key, sizeof key);
         if (scn_get(&st->ses->scn, key, val, sizeof val) != 0)
@@ -234,9 +320,11 @@ int main(void)
                                         tu_xp_teardown),
         cmocka_unit_test_setup_teardown(test_limit_rows_move_one_side, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test_setup_teardown(test_choices_cycle, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test_setup_teardown(test_dim_rows, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test_setup_teardown(test_joint_row_wraps, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test(test_step_series),
         cmocka_unit_test_setup_teardown(test_step_row_follows_series, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test(test_rows_from_the_key_table),
         cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario,
                                         tu_xp_setup, tu_xp_teardown),
     };

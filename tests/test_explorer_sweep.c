@@ -20,7 +20,7 @@ static int mark(xp_state *st, const char *key)
     int i;
     for (i = 0; i < xpp_count(); i++) {
         const xp_param *p = xpp_row(i);
-        if (p->key && strcmp(p->key, key) == 0) {
+        if (p->k && strcmp(p->key, key) == 0) {
             st->par.row = i;
             return xs_toggle(st);
         }
@@ -79,7 +79,7 @@ static void test_joint_keys_marked_in_full(void **state)
     assert_int_equal(xs_marked(st, "start"), 0);
     /* its large nudge sizes the default range */
     for (i = 0; i < xpp_count(); i++)
-        if (xpp_row(i)->key && strcmp(xpp_row(i)->key, "start") == 0)
+        if (xpp_row(i)->k && strcmp(xpp_row(i)->key, "start") == 0)
             assert_true(st->sw.big[0] == xpp_row(i)->large);
     /* the same key of another joint is another key */
     st->joint = scn_find_joint(&st->ses->scn, "wrist");
