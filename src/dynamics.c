@@ -96,15 +96,18 @@ void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
     for (s = 0; s < nq; s++) {
         int sb = m->q_body[s];
         uint64_t moves_s = m->body[sb].qmask; /* pins inboard of s, and s */
-        M[s * nq + s] = A[sb];
+        /* in locals: the stores to M could alias kp and m for the compiler */
+        double as = A[sb], bx = B[sb][0], by = B[sb][1];
+        double px = kp->jp[sb][0], py = kp->jp[sb][1];
+        double *Ms = M + (size_t)s * (size_t)nq;
+        Ms[s] = as;
         for (r = 0; r < s; r++) {
             double v = 0.0;
             if (moves_s & ((uint64_t)1 << r)) {
                 int rb = m->q_body[r];
-                v = A[sb] + (kp->jp[sb][0] - kp->jp[rb][0]) * B[sb][0] +
-                    (kp->jp[sb][1] - kp->jp[rb][1]) * B[sb][1];
+                v = as + (px - kp->jp[rb][0]) * bx + (py - kp->jp[rb][1]) * by;
             }
-            M[r * nq + s] = M[s * nq + r] = v;
+            M[r * nq + s] = Ms[r] = v;
         }
     }
 }

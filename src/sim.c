@@ -18,6 +18,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <time.h>
 
 #include <cvode/cvode.h>
@@ -109,6 +110,25 @@ void sim_result_free(eva_result *r)
     sim_result_init(r);
 }
 
+#define SIM_HUGE_PAGE ((size_t)2 << 20) /* bytes, a transparent huge page (x86-64) */
+
+/* A block for the samples. Long runs (a million samples are some 200 MB)
+ * spent more time in the kernel's page faults, one per 4 kB touched, than
+ * in their sampling: blocks of several huge pages are aligned to one and
+ * asked to be backed by huge pages (a hint; the kernel may refuse). */
+static void *block_alloc(size_t bytes)
+{
+    void *p = NULL;
+    if (bytes < 4 * SIM_HUGE_PAGE)
+        return malloc(bytes);
+    if (posix_memalign(&p, SIM_HUGE_PAGE, bytes) != 0)
+        return NULL;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(p, bytes - bytes % SIM_HUGE_PAGE, MADV_HUGEPAGE);
+#endif
+    return p;
+}
+
 /* Allocate the result for n samples of nq joints (one block). */
 static int result_alloc(eva_result *r, int nq, long n)
 {
@@ -118,7 +138,7 @@ static int result_alloc(eva_result *r, int nq, long n)
         return 0;
     }
     free(r->t);
-    r->t = malloc(sizeof(double) * per * (size_t)n);
+    r->t = block_alloc(sizeof(double) * per * (size_t)n);
     if (!r->t) {
         sim_result_init(r);
         return -1;
@@ -411,7 +431,7 @@ static int kinematic_sample(sim_ws *w, double t)
  * (solved with the rates' factorisation of the arm, w->fac) and
  * the compliant rows become the nc x nc system
  *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
- * solved by SUNDIALS' dense LU. Returns 0 or -1 after set_failure. */
+ * solved by SUNDIALS' dense LU (written out for nc = 3: ik_lu3). Returns 0 or -1 after set_failure. */
 static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3], h[EVA_MAX_BODIES];
@@ -471,11 +491,24 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
             w->sys[j][i] = sij;
         }
     }
-    for (j = 0; j < nc; j++)
-        cols[j] = w->sys[j];
-    if (SUNDlsMat_denseGETRF(cols, nc, nc, piv) != 0)
-        goto singular;
-    SUNDlsMat_denseGETRS(cols, nc, piv, z);
+    if (nc == 3) {
+        /* three compliant joints (the legs): the written-out 3x3 LU, the
+         * same operations as the library's */
+        double a3[3][3];
+        ik_lu3 f;
+        for (j = 0; j < 3; j++)
+            for (i = 0; i < 3; i++)
+                a3[j][i] = w->sys[j][i];
+        if (ik_lu3_factor((const double(*)[3])a3, &f) == 0.0)
+            goto singular;
+        ik_lu3_solve(&f, z);
+    } else {
+        for (j = 0; j < nc; j++)
+            cols[j] = w->sys[j];
+        if (SUNDlsMat_denseGETRF(cols, nc, nc, piv) != 0)
+            goto singular;
+        SUNDlsMat_denseGETRS(cols, nc, piv, z);
+    }
     for (i = 0; i < nc; i++)
         w->qdd[w->cmp[i]] = z[i];
     for (k = 0; k < 3; k++) {
