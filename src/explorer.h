@@ -223,6 +223,7 @@ typedef struct {
     int wrapped_for;                 /* columns text was wrapped for, -1 none */
     int nlines, widest;              /* lines; columns of the widest */
     int top, left;                   /* first line and column shown */
+    const char *seek;                /* first draw: start at the line that begins so */
 } xp_pager_view;
 
 /* Where the editor sits (recomputed after a resize). */
@@ -421,7 +422,8 @@ int xe_ask(xp_state *st, const char *question, const char *keys);
 /* Scrollable full-screen text; returns when dismissed. prose: word-wrap
  * and show lines starting with '#' as headings; else scroll sideways. */
 void xpg_pager(xp_state *st, const char *title, const char *text, int prose);
-/* The help screen (`?`): xv_help_text in the pager; flags. */
+/* The help screen (`?`): xv_help_text in the pager, opened at the section
+ * of the view it was asked from; flags. */
 int xpg_help(xp_state *st, int key);
 
 #endif /* EVA_EXPLORER_INTERNAL */

@@ -99,6 +99,24 @@ static void draw_line(const xp_pager_view *pg, int y, const char *p, size_t len)
     xt_put(y, 1, COLS - 2, role, buf + skip);
 }
 
+/* Start at the first line that begins with pg->seek (once). */
+static void seek_line(xp_pager_view *pg)
+{
+    const char *p = pg->text;
+    int line = 0;
+    size_t n = strlen(pg->seek);
+    while (*p && strncmp(p, pg->seek, n) != 0) {
+        const char *nl = strchr(p, '\n');
+        if (!nl)
+            break;
+        p = nl + 1;
+        line++;
+    }
+    if (*p)
+        pg->top = line;
+    pg->seek = NULL;
+}
+
 static void pager_draw(xp_state *st, int flags)
 {
     xp_pager_view *pg = &st->pager;
@@ -108,6 +126,8 @@ static void pager_draw(xp_state *st, int flags)
     (void)flags;
     if (pg->wrapped_for != COLS)
         rewrap(pg); /* prose is word-wrapped to the width; tables scroll sideways */
+    if (pg->seek)
+        seek_line(pg);
     erase();
     xt_fill(0, 0, COLS, XR_HEADER);
     xt_put(0, 1, COLS - 2, XR_HEADER, pg->title);
@@ -215,10 +235,13 @@ static const xp_view pager_view = {
     .unbound = h_close, /* any other key closes */
 };
 
-void xpg_pager(xp_state *st, const char *title, const char *text, int prose)
+/* The pager on text, opened at the line that begins with seek (NULL: top). */
+static void pager_at(xp_state *st, const char *title, const char *text, int prose,
+                     const char *seek)
 {
     xp_pager_view *pg = &st->pager;
     memset(pg, 0, sizeof *pg);
+    pg->seek = seek;
     pg->title = title;
     pg->orig = pg->text = text;
     pg->prose = prose;
@@ -228,11 +251,20 @@ void xpg_pager(xp_state *st, const char *title, const char *text, int prose)
     memset(pg, 0, sizeof *pg);
 }
 
+void xpg_pager(xp_state *st, const char *title, const char *text, int prose)
+{
+    pager_at(st, title, text, prose, NULL);
+}
+
 int xpg_help(xp_state *st, int key)
 {
     static char text[12288];
+    char seek[160] = "";
+    const xp_view *from = st->depth > 0 ? st->view[st->depth - 1] : NULL;
     (void)key;
     xv_help_text(text, sizeof text);
-    xpg_pager(st, "evadyn explorer help", text, 1);
+    if (from && from != &xm_view)
+        snprintf(seek, sizeof seek, "#%s", from->title); /* its own keys first */
+    pager_at(st, "evadyn explorer help", text, 1, seek[0] ? seek : NULL);
     return XD_ALL | XD_LAYOUT;
 }

@@ -146,6 +146,10 @@ T send-keys -t e2e S
 check "sweep: map shown" "wait_for 'Sweep: trajectory.radius across' && wait_for '[0-9]* cells, [0-9]* jobs'"
 check "sweep: map has cells" "grep -Eq '^ +[0-9.]+  ([.XF?] )+' '$tmp/screen'"
 check "sweep: the cursor's cell described" "grep -q 'trajectory.radius = .*, trajectory.period = .*: ' '$tmp/screen'"
+T send-keys -t e2e '?'
+check "sweep: ? lists the sweep view's keys" "wait_for 'Sweep view (S)' && grep -q 'edit the ranges' '$tmp/screen'"
+T send-keys -t e2e q
+check "sweep: help closed, map again" "wait_for 'Sweep: trajectory.radius across' && wait_gone 'evadyn explorer help'"
 T send-keys -t e2e r C-u 'trajectory.radius=0.02:0.06:3 trajectory.period=10:20:2' Enter
 check "sweep: new ranges run" "wait_for ' 6 cells, '"
 check "sweep: boundary beside each row" "grep -Eq '^ +(10|20)  ([.XF?] ){3} +([0-9.]+|none)' '$tmp/screen'"
