@@ -31,6 +31,7 @@ typedef struct {
 typedef struct {
     char name[128];             /* "# scenario:" */
     char path[EVA_PATH_MAX];    /* "# file:" */
+    char inputs[80];            /* "# inputs:" (SHA-256 of scenario and model), "" none */
     int nax;                    /* "# vary:" lines */
     sweep_axis ax[SWEEP_MAX_AXES];
     int nj;                     /* "# joint:" lines */
@@ -83,6 +84,8 @@ static int read_meta(shard_file *f, shard_meta *mt, eva_diag *d)
             snprintf(mt->name, sizeof mt->name, "%s", v);
         } else if ((v = meta_value(f->line, "file"))) {
             snprintf(mt->path, sizeof mt->path, "%s", v);
+        } else if ((v = meta_value(f->line, "inputs"))) {
+            snprintf(mt->inputs, sizeof mt->inputs, "%s", v);
         } else if ((v = meta_value(f->line, "vary"))) {
             if (mt->nax >= SWEEP_MAX_AXES || sweep_parse_axis(v, &mt->ax[mt->nax], d) != 0)
                 return file_error(f, d, "expected '# vary: KEY=FROM:TO:N' (one or two)");
@@ -127,6 +130,7 @@ static int start_sweep(sweep_merged *m, const shard_meta *mt, const char *header
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld sweep cells", total);
     snprintf(m->scn->name, sizeof m->scn->name, "%s", mt->name);
     snprintf(m->scn->path, sizeof m->scn->path, "%s", mt->path);
+    snprintf(m->inputs, sizeof m->inputs, "%s", mt->inputs);
     m->spec.base = m->scn;
     for (j = 0; j < mt->nj; j++)
         memcpy(m->res.jname[j], mt->jname[j], EVA_NAME_MAX);
@@ -147,6 +151,10 @@ static int same_sweep(const sweep_merged *m, const shard_meta *mt, const shard_f
                mt->ax[a].n == m->spec.ax[a].n;
     for (j = 0; same && j < mt->nj; j++)
         same = strcmp(mt->jname[j], m->res.jname[j]) == 0;
+    if (same && strcmp(mt->inputs, m->inputs) != 0)
+        return eva_diag_set(d, f->path, (int)f->lineno, 1,
+                            "a shard of the same grid as %s but from other inputs (the "
+                            "scenario's values, its --set options or the model differ)", first);
     if (same)
         return 0;
     return eva_diag_set(d, f->path, (int)f->lineno, 1,

@@ -26,6 +26,7 @@ typedef struct {
     sweep_spec spec;            /* the sweep the shards are parts of (base = scn) */
     eva_scenario *scn;          /* only its name and path are set */
     sweep_result res;           /* every cell, index order; ratio NULL (the rows hold them) */
+    char inputs[80];            /* the first shard's "# inputs:" fingerprint */
     char *header;               /* the CSV header line, no newline */
     char **row;                 /* [total] each cell's CSV row, no newline; NULL missing */
     int *part;                  /* [total] file the row came from, -1 none */

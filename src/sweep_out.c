@@ -5,8 +5,10 @@
 #include "sweep_out.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "digest.h"
 #include "gnuplot.h"
 #include "text.h"
 
@@ -23,11 +25,35 @@ static void put_ratio(FILE *out, double v)
 
 static const char *const qty_name[2] = {"angle", "torque"};
 
+/* The fingerprint of what every cell starts from: SHA-256 of the base
+ * scenario as file text (after --set) and of the model's source, so that
+ * shards run with other --set values or another model do not merge. */
+static void inputs_digest(const sweep_spec *sp, char out[DIGEST_HEX_LEN + 1])
+{
+    char *text = scn_format(sp->base, NULL), *all;
+    const char *msha = sp->model ? sp->model->source_sha256 : "";
+    size_t tl = text ? strlen(text) : 0, ml = strlen(msha);
+    all = malloc(tl + ml + 2);
+    if (!all) {
+        snprintf(out, DIGEST_HEX_LEN + 1, "unknown");
+        free(text);
+        return;
+    }
+    if (text)
+        memcpy(all, text, tl);
+    all[tl] = '\n';
+    memcpy(all + tl + 1, msha, ml + 1);
+    digest_sha256_hex(all, tl + ml + 1, out);
+    free(all);
+    free(text);
+}
+
 /* A shard's lines before the header: what it is a part of, exactly
  * enough for evadyn sweep merge (SWEEP_SHARD_TAG, sweep_out.h). */
 static void shard_preamble(const sweep_spec *sp, const sweep_result *r, FILE *out)
 {
     long total = sweep_total(sp->ax, sp->nax);
+    char sha[DIGEST_HEX_LEN + 1];
     int a, j;
     fprintf(out, "%s %d/%d: cells ", SWEEP_SHARD_TAG, sp->shard, sp->nshard);
     if (r->count > 0)
@@ -36,7 +62,9 @@ static void shard_preamble(const sweep_spec *sp, const sweep_result *r, FILE *ou
         fputs("none", out);
     fprintf(out, " of %ld (evadyn sweep merge rebuilds the whole sweep from every shard)\n",
             total);
-    fprintf(out, "# scenario: %s\n# file: %s\n", sp->base->name, sp->base->path);
+    inputs_digest(sp, sha);
+    fprintf(out, "# scenario: %s\n# file: %s\n# inputs: %s\n", sp->base->name, sp->base->path,
+            sha);
     for (a = 0; a < sp->nax; a++)
         fprintf(out, "# vary: %s=%.17g:%.17g:%d\n", sp->ax[a].key, sp->ax[a].from,
                 sp->ax[a].to, sp->ax[a].n);

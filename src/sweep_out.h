@@ -19,6 +19,7 @@
  * it self-describing for evadyn sweep merge:
  *   # evadyn sweep shard I/N: cells A..B of T (...)     SWEEP_SHARD_TAG first
  *   # scenario: NAME        # file: PATH
+ *   # inputs: SHA-256 of the base scenario's text (after --set) and the model
  *   # vary: KEY=FROM:TO:N   (FROM, TO to 17 digits; one line per key)
  *   # joint: NAME           (one line per column joint, in order)
  *   # jobs: J               # seconds: S

@@ -116,6 +116,11 @@ check "merge: a shard cut short: exit 2" "[ \$? -eq 2 ] && grep -q 'cut short' '
 "$EVADYN" sweep "$fixed" --vary trajectory.radius=0.05:0.3:5 --shard 1/2 --csv "$tmp/other" >/dev/null 2>&1
 "$EVADYN" sweep merge "$tmp/s1" "$tmp/other" >"$tmp/o" 2>"$tmp/e"
 check "merge: shards of another sweep: exit 2" "[ \$? -eq 2 ] && grep -q 'a shard of another sweep' '$tmp/e'"
+# shellcheck disable=SC2086
+"$EVADYN" sweep "$fixed" $vary --shard 3/5 --set joint.hip.start=-50 --csv "$tmp/s3set" >/dev/null 2>&1
+"$EVADYN" sweep merge "$tmp/s1" "$tmp/s2" "$tmp/s3set" "$tmp/s4" "$tmp/s5" >"$tmp/o" 2>"$tmp/e"
+check "merge: a shard run with another --set: exit 2" \
+    "[ \$? -eq 2 ] && grep -q '^evadyn: $tmp/s3set:[0-9]*:1: a shard of the same grid .* but from other inputs' '$tmp/e'"
 # more shards than cells: empty shards, merged all the same
 for i in $(seq 1 20); do
     # shellcheck disable=SC2086
