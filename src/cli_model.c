@@ -133,6 +133,12 @@ int cli_model(int argc, char **argv)
         goto out;
     }
 
+    {
+        char warn[256];
+        if (inputs_warning(m, warn, sizeof warn))
+            fprintf(stderr, "evadyn: warning: %s: %s\n", src, warn);
+    }
+
     /* Stage 3: the output file is checked before anything is printed, so a
      * bad --write leaves nothing half done. */
     if (write) {

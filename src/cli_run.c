@@ -11,6 +11,7 @@
 #include "diag.h"
 #include "evadyn.h"
 #include "fileio.h"
+#include "inputs.h"
 #include "load.h"
 #include "model.h"
 #include "report.h"
@@ -165,6 +166,13 @@ int cli_run(int argc, char **argv)
         eva_diag_print(&d, stderr);
         free(w);
         return EVA_EXIT_INPUT;
+    }
+
+    /* A crew outside NASA's range runs, but says so (SPEC §10). */
+    {
+        char warn[256];
+        if (inputs_warning(&w->model, warn, sizeof warn))
+            fprintf(stderr, "evadyn: warning: %s: %s\n", w->scn.path, warn);
     }
 
     /* Stage 3: run; a numerical failure still reports what was computed. */

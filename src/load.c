@@ -8,9 +8,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "crew.h"
 #include "digest.h"
 #include "fileio.h"
 #include "sdfile.h"
+#include "sdwrite.h"
 
 #ifndef EVA_DATADIR
 #define EVA_DATADIR "/usr/local/share/evadyn"
@@ -31,6 +33,59 @@ static int read_model_file(const char *path, eva_model *m, eva_diag *d)
     return r;
 }
 
+/* The body from [crew] (de Leva 1996, crew.h) with the study's payload
+ * (what astronaut.sd holds) until [payload] says otherwise; its digest is
+ * that of the .sd text `evadyn model --write` gives for it. */
+static int build_crew_model(const eva_scenario *s, eva_model *m, eva_diag *d)
+{
+    eva_crew c = {1, s->crew.stature, s->crew.mass, (eva_sex)s->crew.sex};
+    crew_payload p;
+    char *text;
+    if (s->model_file[0]) /* set by --set or an edit; a file says so at parse time */
+        return eva_diag_set(d, s->path[0] ? s->path : NULL, s->model_line, s->model_col,
+                            "[crew] and model.file exclude each other: the body comes from "
+                            "stature, mass and sex or from a model file, not both");
+    if (!s->crew.has_stature || !s->crew.has_mass)
+        return eva_diag_set(d, s->path[0] ? s->path : NULL, 0, 0,
+                            "[crew] needs crew.stature (m) and crew.mass (kg)");
+    crew_default_payload(&p);
+    if (crew_build(&c, &p, m, d))
+        return -1;
+    text = sdwrite_format(m, NULL);
+    if (!text)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    digest_sha256_hex(text, strlen(text), m->source_sha256);
+    free(text);
+    return 0;
+}
+
+/* [payload]: each given key replaces the value of the body welded to the
+ * endpoint (added when there is none). An unknown endpoint is left to
+ * scn_resolve to report. */
+static int apply_payload(const eva_scenario *s, eva_model *m, eva_diag *d)
+{
+    const eva_payload_cfg *pc = &s->payload;
+    int e = eva_model_find_body(m, s->endpoint);
+    crew_payload p;
+    if (!(pc->has_mass || pc->has_izz || pc->has_grip || pc->has_size) || e < 0)
+        return 0;
+    crew_payload_of(m, e, &p);
+    if (pc->has_mass)
+        p.mass = pc->mass;
+    if (pc->has_izz)
+        p.izz = pc->izz;
+    if (pc->has_grip)
+        memcpy(p.grip, pc->grip, sizeof p.grip);
+    if (pc->has_size)
+        memcpy(p.size, pc->size, sizeof p.size);
+    if (crew_apply_payload(m, e, &p, d)) {
+        char msg[sizeof d->msg];
+        snprintf(msg, sizeof msg, "%s", d->msg);
+        return eva_diag_set(d, s->path[0] ? s->path : NULL, 0, 0, "[payload]: %s", msg);
+    }
+    return 0;
+}
+
 int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
 {
     /* Work on copies so that a failure leaves the caller's scenario and
@@ -45,6 +100,11 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
         goto out;
     }
     *ns = *s;
+    if (scn_has_crew(ns)) {
+        if (build_crew_model(ns, nm, d))
+            goto out;
+        goto built;
+    }
     if (!ns->model_file[0]) {
         eva_diag_set(d, ns->path[0] ? ns->path : NULL, 0, 0,
                      "key 'model.file': expected the path of an SD/FAST system description "
@@ -72,6 +132,9 @@ int eva_reload_model(eva_scenario *s, eva_model *m, eva_diag *d)
         }
     }
     if (read_model_file(path, nm, d))
+        goto out;
+built:
+    if (apply_payload(ns, nm, d))
         goto out;
     if (scn_resolve(ns, nm, d))
         goto out;

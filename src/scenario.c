@@ -105,8 +105,8 @@ static int set_ref(eva_scenario *s, const char *key, const scn_ref *r, const cha
     if (S->kind == SCN_PLAIN) {
         if (scnk_set(s, k, val, err, sizeof err, &epos))
             return eva_diag_set(d, NULL, 0, 0, "key '%s': %s", kb, err);
-        if (k->flags & SCN_F_MODEL)
-            s->model_line = s->model_col = 0; /* no longer the file's value */
+        if ((k->flags & SCN_F_MODEL) && k->kind == SCN_PATH)
+            s->model_line = s->model_col = 0; /* model.file: no longer the file's value */
         return 0;
     }
     elem = malloc(S->elem_size);
@@ -347,6 +347,9 @@ static int check_section(const eva_scenario *s, scn_sec_id sec, eva_diag *d)
         for (k = 0; k < scn_nkeys && rc == 0; k++) {
             const scn_key *key = &scn_keys[k];
             if (key->sec != sec)
+                continue;
+            /* an unused key at its default (model.file of a [crew] scenario) */
+            if (!scnk_required(base, key) && !scnk_differs_default(base, key, nm))
                 continue;
             scnk_get(base, key, v, sizeof v);
             if (S->kind != SCN_PLAIN && key->kind == SCN_NAME && !v[0])

@@ -78,6 +78,29 @@ typedef struct {
     double ramp;              /* s to reach full path speed, 0 = start at full speed */
 } eva_trajectory_cfg;
 
+/* [crew]: the body from anthropometry instead of model.file (SPEC §10). */
+typedef struct {
+    int has_stature;          /* 0: not given */
+    double stature;           /* m */
+    int has_mass;             /* 0: not given */
+    double mass;              /* kg, body mass */
+    int sex;                  /* eva_sex: male | female (de Leva's table) */
+} eva_crew_cfg;
+
+/* [payload]: the body welded to the endpoint; each given key replaces the
+ * model's value (SPEC §10). */
+typedef struct {
+    int has_mass;             /* 0: the model's */
+    double mass;              /* kg */
+    int has_izz;              /* 0: the model's */
+    double izz;               /* kg*m^2 about its c.m. */
+    int has_grip;             /* 0: the model's */
+    double grip[2];           /* m: c.m. beyond the endpoint c.m., distal along the
+                               * endpoint body, then sideways (+x of its frame) */
+    int has_size;             /* 0: not given (figures draw a 0.3 m square) */
+    double size[2];           /* m, width and height, figures only */
+} eva_payload_cfg;
+
 typedef struct {
     char path[EVA_PATH_MAX];       /* scenario file it was read from, "" if none */
     char name[128];                /* [scenario] name */
@@ -86,6 +109,8 @@ typedef struct {
                                     * set otherwise (--set, an edit, a default) */
     char endpoint[EVA_NAME_MAX];   /* [model] endpoint body */
     int bilateral;                 /* [model] bilateral: torques/limits per side */
+    eva_crew_cfg crew;             /* [crew], instead of model.file */
+    eva_payload_cfg payload;       /* [payload] */
     eva_trajectory_cfg traj;       /* [trajectory] */
     double step;                   /* s, [output] step between samples */
     double rtol;                   /* [solver] relative tolerance */
@@ -104,7 +129,8 @@ typedef struct {
 
 /* Sections, in the order the clean format writes them. */
 typedef enum {
-    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
+    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_CREW, SCN_SEC_PAYLOAD, SCN_SEC_TRAJECTORY,
+    SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
     SCN_SEC_JOINT,
     SCN_NSEC
 } scn_sec_id;
@@ -137,6 +163,7 @@ typedef enum {
     SCN_NUM,      /* double */
     SCN_OPTNUM,   /* double or nothing: an int presence flag at has_off */
     SCN_PAIR,     /* 'min max' (double[2], min <= max) or nothing (has_off) */
+    SCN_VEC2,     /* 'a b' (double[2], any order) or nothing (has_off) */
     SCN_ENUM,     /* int, one of words[] (any case); the index is the value */
     SCN_TEXT,     /* char[size], no '#' or control characters */
     SCN_PATH,     /* same, not empty */
@@ -265,6 +292,10 @@ int scn_path_segments(const eva_scenario *s, void *out);
  * (path_segment_invalid). Returns 0, or -1 with diag at the segment's
  * header line ("segment.N: ..."). */
 int scn_path_check(const eva_scenario *s, eva_diag *d);
+
+/* 1 when the scenario builds its body from [crew] (stature, mass or a
+ * female sex given) instead of reading model.file. */
+int scn_has_crew(const eva_scenario *s);
 
 /* Text names of enum values. */
 const char *scn_mode_name(eva_mode m);

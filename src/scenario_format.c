@@ -104,6 +104,19 @@ static int key_wanted(const void *base, const scn_key *k, const char *elem, int 
            scnk_differs_default(base, k, elem);
 }
 
+/* 0 for a plain section with nothing to write ([crew] and [payload] when
+ * not used): the clean format leaves it out. */
+static int section_wanted(const eva_scenario *s, scn_sec_id sec)
+{
+    int k;
+    if (scn_sections[sec].kind != SCN_PLAIN)
+        return 1;
+    for (k = 0; k < scn_nkeys; k++)
+        if (scn_keys[k].sec == sec && key_wanted(s, &scn_keys[k], "", 1))
+            return 1;
+    return 0;
+}
+
 /* A whole section (element i of a family) the clean way. */
 static void emit_section(sbuf *b, const eva_scenario *s, scn_sec_id sec, int i)
 {
@@ -124,7 +137,7 @@ static char *format_clean(const eva_scenario *s)
     sb_str(&b, "# evadyn scenario: SI units (m, s, kg, N*m), angles in degrees.\n");
     for (sec = 0; sec < SCN_NSEC; sec++)
         for (i = 0; i < scnk_count(s, (scn_sec_id)sec); i++) {
-            if (scnk_hidden(s, (scn_sec_id)sec, i))
+            if (scnk_hidden(s, (scn_sec_id)sec, i) || !section_wanted(s, (scn_sec_id)sec))
                 continue;
             if (!first)
                 sb_str(&b, "\n");
@@ -265,6 +278,9 @@ static void on_keyline(sbuf *b, fmt_state *st, const fmt_cur *c, const char *p, 
     if (strcmp(a, v) == 0) {
         sb_add(b, p, raw);
         sb_str(b, "\n");
+    } else if (!*v && scn_keys[k].kind == SCN_PATH) {
+        /* a path no longer used (model.file of a scenario now on [crew]):
+         * the line goes, an empty path would not read back */
     } else {
         rewrite_line(b, p, len, ls, v);
     }

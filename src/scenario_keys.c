@@ -28,6 +28,8 @@ static void joint_init(void *elem, const char *name)
 const scn_section scn_sections[SCN_NSEC] = {
     [SCN_SEC_SCENARIO] = {.name = "scenario"},
     [SCN_SEC_MODEL] = {.name = "model"},
+    [SCN_SEC_CREW] = {.name = "crew", .comment = "the body from anthropometry, instead of model.file"},
+    [SCN_SEC_PAYLOAD] = {.name = "payload", .comment = "the body welded to the endpoint"},
     [SCN_SEC_TRAJECTORY] = {.name = "trajectory", .comment = "path of the endpoint body's c.m."},
     [SCN_SEC_OUTPUT] = {.name = "output"},
     [SCN_SEC_SOLVER] = {.name = "solver", .comment = "compliant runs only"},
@@ -45,6 +47,22 @@ static const char *const w_yesno[] = {"no", "yes", NULL};
 static const char *const w_shape[] = {"circle", NULL};
 static const char *const w_direction[] = {"ccw", "cw", NULL};
 static const char *const w_mode[] = {"fixed", "compliant", "driven", NULL};
+static const char *const w_sex[] = {"male", "female", NULL}; /* eva_sex order */
+
+int scn_has_crew(const eva_scenario *s)
+{
+    return s->crew.has_stature || s->crew.has_mass || s->crew.sex != EVA_SEX_MALE;
+}
+
+static int needs_crew(const void *base)
+{
+    return scn_has_crew(base);
+}
+
+static int needs_model_file(const void *base)
+{
+    return !scn_has_crew(base);
+}
 
 static int needs_spring(const void *elem)
 {
@@ -71,16 +89,52 @@ const scn_key scn_keys[] = {
     {SCN_SEC_SCENARIO, "name", SCN_TEXT, .flags = TOP, S_TEXT(name), .label = "name",
      .expect = "text of at most 127 characters without '#' or control characters"},
 
-    {SCN_SEC_MODEL, "file", SCN_PATH, .flags = TOP | SCN_F_REQUIRED | SCN_F_MODEL,
+    {SCN_SEC_MODEL, "file", SCN_PATH, .flags = SCN_F_MODEL, .needed = needs_model_file,
      S_TEXT(model_file), .label = "model file",
      .expect = "a file path (1 to 1023 characters without '#' or control characters)",
-     .comment = "SD/FAST system description, relative to this file"},
+     .comment = "SD/FAST system description, relative to this file",
+     .missing = " (the path of an SD/FAST .sd file) in [model], or a [crew] section"},
     {SCN_SEC_MODEL, "endpoint", SCN_NAME, .flags = TOP, S_TEXT(endpoint), .def = "hand",
      .label = "endpoint", .expect = EXPECT_BODY,
      .comment = "body whose c.m. pose follows the trajectory"},
     {SCN_SEC_MODEL, "bilateral", SCN_ENUM, .flags = TOP, S_AT(bilateral), .words = w_yesno,
      .def = "no", .label = "bilateral", .expect = "yes or no",
      .comment = "yes: report torques and limits per side"},
+
+    /* [crew]: de Leva (1996) segments (crew.h); the ranges are what a
+     * human can have (NASA's crew range 1.486-1.946 m is a warning, load.c) */
+    {SCN_SEC_CREW, "stature", SCN_OPTNUM, .flags = SCN_F_MODEL, .needed = needs_crew,
+     S_AT(crew.stature), .has_off = offsetof(eva_scenario, crew.has_stature), .lo = 0.5,
+     .hi = 2.5, .open = 3, .unit = "m", .label = "stature", .nudge = {0.01, 0.1},
+     .expect = "a stature in metres > 0.5 and < 2.5", .comment = "m"},
+    {SCN_SEC_CREW, "mass", SCN_OPTNUM, .flags = SCN_F_MODEL, .needed = needs_crew,
+     S_AT(crew.mass), .has_off = offsetof(eva_scenario, crew.has_mass), .lo = 20, .hi = 250,
+     .open = 3, .unit = "kg", .label = "body mass", .nudge = {1, 10},
+     .expect = "a body mass in kg > 20 and < 250", .comment = "kg"},
+    {SCN_SEC_CREW, "sex", SCN_ENUM, .flags = SCN_F_MODEL, .needed = needs_crew, S_AT(crew.sex),
+     .words = w_sex, .def = "male", .label = "sex", .expect = "male or female",
+     .comment = "male | female: de Leva (1996) segment tables"},
+
+    {SCN_SEC_PAYLOAD, "mass", SCN_OPTNUM, .flags = SCN_F_MODEL, S_AT(payload.mass),
+     .has_off = offsetof(eva_scenario, payload.has_mass), R_GE0, .unit = "kg",
+     .label = "payload mass", .nudge = {10, 100},
+     .expect = "a mass in kg >= 0, or nothing (the model's)", .comment = "kg"},
+    {SCN_SEC_PAYLOAD, "izz", SCN_OPTNUM, .flags = SCN_F_MODEL, S_AT(payload.izz),
+     .has_off = offsetof(eva_scenario, payload.has_izz), R_GE0, .unit = "kg*m^2",
+     .label = "payload Izz", .nudge = {1, 10},
+     .expect = "a moment of inertia in kg*m^2 >= 0, or nothing (the model's)",
+     .comment = "kg*m^2 about its c.m."},
+    {SCN_SEC_PAYLOAD, "grip", SCN_VEC2, .flags = SCN_F_MODEL, S_AT(payload.grip),
+     .has_off = offsetof(eva_scenario, payload.has_grip), .lo = -100, .hi = 100, .unit = "m",
+     .label = "grip",
+     .expect = "two lengths in metres 'distal sideways', each from -100 to 100, or nothing "
+               "(the model's)",
+     .comment = "m: c.m. beyond the endpoint c.m., distal along it, then sideways (+x)"},
+    {SCN_SEC_PAYLOAD, "size", SCN_VEC2, .flags = SCN_F_MODEL, S_AT(payload.size),
+     .has_off = offsetof(eva_scenario, payload.has_size), .lo = 0, .hi = 100, .open = 1,
+     .unit = "m", .label = "size",
+     .expect = "two lengths in metres 'width height', each > 0 and <= 100, or nothing",
+     .comment = "m, width and height, for figures only"},
 
     {SCN_SEC_TRAJECTORY, "shape", SCN_ENUM, .flags = TOP, S_AT(traj.shape), .words = w_shape,
      .def = "circle", .label = "shape", .expect = "circle (the only shape so far)",
@@ -422,7 +476,9 @@ void scnk_get(const void *cbase, const scn_key *k, char *buf, size_t n)
         else
             snprintf(buf, n, "%s", "");
         return;
-    case SCN_PAIR: fmt_pair(*int_at(base, k->has_off), num_at(base, k), buf, n); return;
+    case SCN_PAIR: case SCN_VEC2:
+        fmt_pair(*int_at(base, k->has_off), num_at(base, k), buf, n);
+        return;
     case SCN_ENUM: snprintf(buf, n, "%s", enum_word(k, *int_at(base, k->off))); return;
     case SCN_TEXT: case SCN_PATH: case SCN_NAME:
         snprintf(buf, n, "%s", (const char *)base + k->off);
@@ -498,7 +554,7 @@ static int want_pair(const scn_key *k, const char *v, int *has, double out[2], c
             return -1;
         }
     }
-    if (x[0] > x[1]) {
+    if (k->kind == SCN_PAIR && x[0] > x[1]) {
         expected(err, errn, k->expect, v, " (min is greater than max)");
         return -1;
     }
@@ -541,7 +597,7 @@ int scnk_set(void *base, const scn_key *k, const char *v, char *err, size_t errn
         *int_at(base, k->has_off) = *v != '\0';
         *num_at(base, k) = x;
         return 0;
-    case SCN_PAIR:
+    case SCN_PAIR: case SCN_VEC2:
         if (want_pair(k, v, &has, pr, err, errn, errpos))
             return -1;
         *int_at(base, k->has_off) = has;

@@ -279,7 +279,7 @@ static int on_key(parse_state *ps, const char *p, const scnp_line *ls, char *val
     if (scnk_set(scnk_base(s, key->sec, ps->elem >= 0 ? ps->elem : 0), key, val, err,
                  sizeof err, &epos))
         return fail(ps, ls->val + epos + 1, "key '%s': %s", kb, err);
-    if (key->flags & SCN_F_MODEL) {
+    if ((key->flags & SCN_F_MODEL) && key->kind == SCN_PATH) { /* model.file */
         s->model_line = ps->lineno;
         s->model_col = (int)ls->val + 1;
     }
@@ -328,6 +328,20 @@ static int check_required(parse_state *ps)
     return 0;
 }
 
+/* [crew] and model.file exclude each other (SPEC §10): the error is at the
+ * [crew] header and names the model.file line too. */
+static int check_crew_or_file(parse_state *ps)
+{
+    int kf = scnk_find(SCN_SEC_MODEL, "file", 4);
+    int fline = kf >= 0 ? *seen_at(ps, SCN_SEC_MODEL, -1, kf) : 0;
+    if (!scn_has_crew(&ps->s) || !fline)
+        return 0;
+    ps->lineno = ps->sec_line[SCN_SEC_CREW] ? ps->sec_line[SCN_SEC_CREW] : fline;
+    return fail(ps, 1, "[crew] (line %d) and model.file (line %d) exclude each other: the body "
+                "comes from stature, mass and sex or from a model file, not both",
+                ps->lineno, fline);
+}
+
 static int parse_lines(const char *text, parse_state *ps, char *val)
 {
     size_t pos = scnp_skip_bom(text), len, raw;
@@ -345,6 +359,8 @@ static int parse_lines(const char *text, parse_state *ps, char *val)
         if (ls.kind == SCNP_KEY && on_key(ps, p, &ls, val))
             return -1;
     }
+    if (check_crew_or_file(ps))
+        return -1;
     return check_required(ps);
 }
 

@@ -36,5 +36,69 @@ sed "s|^file = astronaut.sd|file = $tmp/w.sd|" ../presets/sts63-fixed.eva >"$tmp
 "$EVADYN" run "$tmp/fixed-w.eva" --csv "$tmp/w.csv"
 check "round trip: same CSV" "cmp -s '$tmp/a.csv' '$tmp/w.csv'"
 
+# --- the study presets on the equivalent [crew]: the same CSV, byte for byte
+to_crew() { # scenario -> the same scenario with [crew] 1.78 m, 80 kg, male
+    sed 's|^file = astronaut.sd.*$||; s|^\[model\]|[crew]\nstature = 1.78\nmass = 80\nsex = male\n\n[model]|' "$1"
+}
+for p in fixed compliant; do
+    to_crew ../presets/sts63-$p.eva >"$tmp/crew-$p.eva"
+    "$EVADYN" run ../presets/sts63-$p.eva --csv "$tmp/$p-file.csv"
+    "$EVADYN" run "$tmp/crew-$p.eva" --csv "$tmp/$p-crew.csv" 2>"$tmp/err"
+    check "$p: [crew] 1.78/80/male gives the model.file CSV" "cmp -s '$tmp/$p-file.csv' '$tmp/$p-crew.csv'"
+    check "$p: no warning" "[ ! -s '$tmp/err' ]"
+done
+"$EVADYN" run "$tmp/crew-fixed.eva" >"$tmp/t"
+check "crew table: the crew line" "grep -q '^crew      1.78 m, 80 kg, male' '$tmp/t'"
+check "crew table: the model is [crew]" "grep -q '^model     \[crew\]' '$tmp/t'"
+
+# --- [crew] with model.file: one error naming both lines
+printf '[crew]\nstature = 1.7\nmass = 70\n' >"$tmp/both.eva"
+cat ../presets/sts63-fixed.eva >>"$tmp/both.eva"
+"$EVADYN" run "$tmp/both.eva" >"$tmp/o" 2>"$tmp/err"
+check "both: exit 2" "[ $? -eq 2 ]"
+fl=$(grep -n '^file = ' "$tmp/both.eva" | cut -d: -f1)
+check "both: FILE:1:1 names both lines" "grep -q \"both.eva:1:1: \[crew\] (line 1) and model.file (line $fl) exclude each other\" '$tmp/err'"
+
+# --- values no human has: FILE:LINE:COL errors; outside NASA's range: a warning
+bad_value() { # name key value pattern
+    sed "s|^$2 = .*|$2 = $3|" ../presets/crew-large.eva >"$tmp/bad.eva"
+    line=$(grep -n "^$2 = " "$tmp/bad.eva" | cut -d: -f1)
+    "$EVADYN" run "$tmp/bad.eva" >"$tmp/o" 2>"$tmp/err"
+    rc=$?
+    check "$1: exit 2" "[ $rc -eq 2 ]"
+    check "$1: FILE:$line:COL" "grep -q \"bad.eva:$line:[0-9]*: key 'crew.$2'.*$4\" '$tmp/err'"
+}
+bad_value "stature 0.5" stature 0.5 "> 0.5 and < 2.5"
+bad_value "stature 2.6" stature 2.6 "> 0.5 and < 2.5"
+bad_value "mass 20" mass 20 "> 20 and < 250"
+bad_value "mass 300" mass 300 "> 20 and < 250"
+bad_value "sex" sex other "male or female"
+sed 's|^stature = .*|stature = 1.40|' ../presets/crew-large.eva >"$tmp/short.eva"
+"$EVADYN" run "$tmp/short.eva" --json "$tmp/short.json" --table >"$tmp/t" 2>"$tmp/err"
+check "stature 1.40: runs" "[ -s '$tmp/t' ]"
+check "stature 1.40: warning on stderr" "grep -q 'warning: .*1.4 m is outside NASA' '$tmp/err'"
+check "stature 1.40: warning in the table" "grep -q '^warning   crew stature 1.4 m' '$tmp/t'"
+check "stature 1.40: warning in the JSON" "grep -q '\"warnings\": \[\"crew stature 1.4 m' '$tmp/short.json'"
+
+# --- [payload]: a different payload is a different run, and says so
+printf '\n[payload]\nmass = 600\n' >>"$tmp/crew-fixed.eva"
+"$EVADYN" run "$tmp/crew-fixed.eva" --csv "$tmp/p.csv" --json "$tmp/p.json" --sto "$tmp/p.sto" --table >"$tmp/t"
+check "payload: the table says 600 kg" "grep -q '^payload   600 kg' '$tmp/t'"
+check "payload: the JSON says 600 kg" "grep -q '\"mass_kg\": 600' '$tmp/p.json'"
+check "payload: the .sto header says 600 kg" "grep -q '^inputs: .*payload 600 kg' '$tmp/p.sto'"
+check "payload: the torques differ" "! cmp -s '$tmp/p.csv' '$tmp/fixed-crew.csv'"
+"$EVADYN" run ../presets/sts63-fixed.eva --set payload.mass=600 --csv "$tmp/p2.csv"
+check "payload: --set on model.file gives the same run" "cmp -s '$tmp/p.csv' '$tmp/p2.csv'"
+
+# --- the crew presets written as .sd run the same
+for w in small large; do
+    "$EVADYN" model ../presets/crew-$w.eva --write "$tmp/$w.sd" >/dev/null
+    sed '/^\[crew\]/,/^$/d' ../presets/crew-$w.eva | sed "s|^\[model\]|[model]\nfile = $tmp/$w.sd|" \
+        >"$tmp/$w-file.eva"
+    "$EVADYN" run ../presets/crew-$w.eva --csv "$tmp/$w-a.csv" 2>/dev/null
+    "$EVADYN" run "$tmp/$w-file.eva" --csv "$tmp/$w-b.csv" 2>/dev/null
+    check "crew-$w: its written .sd gives the same CSV" "[ -s '$tmp/$w-a.csv' ] && cmp -s '$tmp/$w-a.csv' '$tmp/$w-b.csv'"
+done
+
 echo "e2e_crew: $fails failed"
 [ "$fails" -eq 0 ]

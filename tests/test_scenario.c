@@ -532,11 +532,12 @@ static void assert_keys_equal(const eva_scenario *a, const eva_scenario *b)
  * other than the one it has: a number, pair, word or text by its kind. */
 static void set_other_value(eva_scenario *s, const scn_key *k, const char *key)
 {
-    static const char *const nums[] = {"0.375", "2.5", "-12.25", "1e-3", "250", NULL};
+    static const char *const nums[] = {"0.375", "2.5", "-12.25", "1e-3", "250", "1.625", "62.5",
+                                       NULL};
     static const char *const pairs[] = {"-12.5 30.25", "0.125 0.5", NULL};
     static const char *const texts[] = {"round trip text", "other dir/model.sd", NULL};
     static const char *const names[] = {"trunk", "payload", NULL};
-    const char *const *cand = k->kind == SCN_PAIR ? pairs
+    const char *const *cand = (k->kind == SCN_PAIR || k->kind == SCN_VEC2) ? pairs
                               : k->kind == SCN_ENUM ? k->words
                               : k->kind == SCN_NAME ? names
                               : (k->kind == SCN_TEXT || k->kind == SCN_PATH) ? texts : nums;
@@ -564,6 +565,7 @@ static void set_other_value(eva_scenario *s, const scn_key *k, const char *key)
 static void test_table_round_trip(void **state)
 {
     char key[160], *text = NULL;
+    eva_diag dd;
     int k;
     (void)state;
     load_ok(COMPLIANT_PRESET, &T, &text);
@@ -573,6 +575,13 @@ static void test_table_round_trip(void **state)
         S = T;
         tu_key_instance(&scn_keys[k], key, sizeof key, &elem);
         tu_key_element(&S, &scn_keys[k]);
+        if (scn_keys[k].sec == SCN_SEC_CREW) {
+            /* [crew] replaces model.file: a crew scenario of the preset */
+            S.model_file[0] = '\0';
+            S.model_line = S.model_col = 0;
+            assert_int_equal(scn_set(&S, "crew.stature", "1.78", &dd), 0);
+            assert_int_equal(scn_set(&S, "crew.mass", "80", &dd), 0);
+        }
         set_other_value(&S, &scn_keys[k], key);
         for (f = 0; f < 2; f++) {
             eva_scenario *u = malloc(sizeof *u);
