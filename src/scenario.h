@@ -129,8 +129,8 @@ typedef struct {
 
 /* Sections, in the order the clean format writes them. */
 typedef enum {
-    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_CREW, SCN_SEC_PAYLOAD, SCN_SEC_TRAJECTORY,
-    SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
+    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
+    SCN_SEC_CREW, SCN_SEC_PAYLOAD,
     SCN_SEC_JOINT,
     SCN_NSEC
 } scn_sec_id;
