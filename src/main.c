@@ -86,7 +86,7 @@ int main(int argc, char **argv)
     if (cmd && (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 ||
                 strcmp(cmd, "help") == 0)) {
         fputs(usage_text, stdout);
-        return EVA_EXIT_OK;
+        return cli_finish_stdout(EVA_EXIT_OK);
     }
     /* `evadyn run --help` and friends: the usage, which covers every
      * command's options (a file named --help can still be given as
@@ -98,12 +98,12 @@ int main(int argc, char **argv)
         for (i = 2; i < argc; i++)
             if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
                 fputs(usage_text, stdout);
-                return EVA_EXIT_OK;
+                return cli_finish_stdout(EVA_EXIT_OK);
             }
     }
     if (cmd && (strcmp(cmd, "--version") == 0 || strcmp(cmd, "-V") == 0)) {
         printf("evadyn %s\n", EVA_VERSION);
-        return EVA_EXIT_OK;
+        return cli_finish_stdout(EVA_EXIT_OK);
     }
     /* Headless commands: a signal removes the temporaries of outputs being
      * written, and a write error on standard output is an error. */

@@ -251,13 +251,12 @@ static void test_output_checks(void **state)
 }
 
 /* A signal while a temporary is open removes it; the process dies by the
- * signal. */
-static void test_signal_removes_temporaries(void **state)
+ * signal (a shell reports 128+signal). */
+static void signal_case(int sig)
 {
     char path[300];
     pid_t pid;
     int status, p[2];
-    (void)state;
     at(path, sizeof path, "big.csv");
     assert_int_equal(pipe(p), 0);
     pid = fork();
@@ -266,6 +265,7 @@ static void test_signal_removes_temporaries(void **state)
         eva_atomic a;
         eva_diag d;
         close(p[0]);
+        signal(sig, SIG_DFL);
         eva_atomic_cleanup_on_signals();
         if (eva_atomic_open(&a, path, &d) != 0)
             _exit(1);
@@ -283,11 +283,33 @@ static void test_signal_removes_temporaries(void **state)
     }
     close(p[0]);
     assert_int_equal(entries(), 1); /* the temporary */
-    kill(pid, SIGTERM);
+    kill(pid, sig);
     assert_int_equal(waitpid(pid, &status, 0), pid);
     assert_true(WIFSIGNALED(status));
-    assert_int_equal(WTERMSIG(status), SIGTERM);
+    assert_int_equal(WTERMSIG(status), sig);
     assert_int_equal(entries(), 0);
+}
+
+static void test_signal_removes_temporaries(void **state)
+{
+    (void)state;
+    signal_case(SIGINT);
+    signal_case(SIGTERM);
+    signal_case(SIGHUP);
+    signal_case(SIGPIPE);
+}
+
+/* A signal the parent ignores (nohup) stays ignored. */
+static void test_ignored_signal_stays_ignored(void **state)
+{
+    struct sigaction old, sa;
+    (void)state;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGHUP, &sa, &old);
+    eva_atomic_cleanup_on_signals();
+    sigaction(SIGHUP, &old, &sa);
+    assert_true(sa.sa_handler == SIG_IGN);
 }
 
 int main(void)
@@ -306,6 +328,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_two_outputs_one_file_refused, setup, teardown),
         cmocka_unit_test_setup_teardown(test_output_checks, setup, teardown),
         cmocka_unit_test_setup_teardown(test_signal_removes_temporaries, setup, teardown),
+        cmocka_unit_test(test_ignored_signal_stays_ignored),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,168 @@
+#!/bin/sh
+# End-to-end: faults around the files evadyn writes and reads (issue #16).
+# Output paths are written through symlinks and checked before the run
+# (writable, not an input, not another output); write errors on standard
+# output are errors; a signal leaves no temporaries and ends the process
+# with 128+signal; FIFOs and devices as inputs are refused without
+# blocking; saving keeps a file's mode; control bytes do not reach the
+# terminal.
+set -u
+EVADYN=${EVADYN:-../evadyn}
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $1"; }
+bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+skip() { echo "SKIP $1"; }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+cp "$here/../presets/astronaut.sd" "$here/../presets/sts63-fixed.eva" \
+    "$here/../presets/sts63-compliant.eva" "$tmp/"
+cd "$tmp" || exit 1
+F=sts63-fixed.eva
+C=sts63-compliant.eva
+# a guard so that a regression that blocks fails instead of hanging
+T="timeout 20"
+# no temporary of an atomic write in directory $1
+no_temps() { ! ls -a "$1" | grep -q '^\..*\.......$'; }
+
+# ---- output paths -------------------------------------------------------------
+"$EVADYN" run "$F" --csv ref.csv >/dev/null
+
+# a symlink to standard output: the redirect gets the data, the link stays
+ln -s /proc/self/fd/1 L
+"$EVADYN" run "$F" --csv L >got.csv 2>err.txt
+check "--csv LINK-TO-STDOUT > file: exit 0" "[ \$? -eq 0 ]"
+check "--csv LINK-TO-STDOUT > file: the redirect holds the CSV" "cmp -s got.csv ref.csv"
+check "--csv LINK-TO-STDOUT: the link is still a link" "[ -L L ]"
+"$EVADYN" run "$F" --csv /dev/stdout >got2.csv 2>err.txt
+check "--csv /dev/stdout > file: the redirect holds the CSV" "cmp -s got2.csv ref.csv && [ -L /dev/stdout ]"
+"$EVADYN" run "$F" --csv /dev/stdout | cat >got3.csv
+check "--csv /dev/stdout | cat: the pipe gets the CSV" "cmp -s got3.csv ref.csv"
+
+# a symlink to a regular file: the target is replaced, the link kept
+mkdir sub
+echo old >sub/target.csv
+ln -s sub/target.csv link.csv
+"$EVADYN" run "$F" --csv link.csv >/dev/null 2>err.txt
+check "--csv LINK: written through to the target" "[ -L link.csv ] && cmp -s sub/target.csv ref.csv"
+check "--csv LINK: the temporary was in the target's directory" "no_temps sub && no_temps ."
+ln -s sub/new.csv dangling.csv
+"$EVADYN" run "$F" --csv dangling.csv >/dev/null 2>err.txt
+check "--csv DANGLING-LINK: creates the target" "[ -L dangling.csv ] && cmp -s sub/new.csv ref.csv"
+
+# an output that is an input is refused before running, by device and inode
+cp "$F" keep.eva
+cp keep.eva keep.orig
+ln keep.eva hard.eva
+ln -s astronaut.sd model-link.csv
+for out in keep.eva ./keep.eva hard.eva; do
+    "$EVADYN" run keep.eva --csv "$out" >out.txt 2>err.txt
+    rc=$?
+    check "--csv $out (the scenario): exit 2, scenario intact" \
+        "[ $rc -eq 2 ] && cmp -s keep.eva keep.orig && grep -q '^evadyn: $out: .*the scenario' err.txt"
+done
+cp astronaut.sd astronaut.orig
+"$EVADYN" run "$F" --json model-link.csv >out.txt 2>err.txt
+check "--json LINK-TO-THE-MODEL: exit 2, model intact" \
+    "[ \$? -eq 2 ] && cmp -s astronaut.sd astronaut.orig && grep -q 'its model' err.txt"
+"$EVADYN" run "$F" --csv same.csv --json ./same.csv >out.txt 2>err.txt
+check "two outputs, one file: exit 2, nothing written" \
+    "[ \$? -eq 2 ] && [ ! -e same.csv ] && grep -q 'give each output its own file' err.txt"
+"$EVADYN" run "$F" --csv /dev/null --json /dev/null >out.txt 2>err.txt
+check "two outputs to /dev/null are fine" "[ \$? -eq 0 ]"
+
+# every output path is checked before the simulation
+rm -f ok.csv
+"$EVADYN" run "$F" --csv ok.csv --json /nonexistent/x.json >out.txt 2>err.txt
+check "bad second output: exit 2 and the first not written" \
+    "[ \$? -eq 2 ] && [ ! -e ok.csv ] && grep -q '^evadyn: /nonexistent/x.json: ' err.txt && no_temps ."
+
+# a name of 250 bytes (NAME_MAX is 255): the temporary must fit as well
+long=$(head -c 250 /dev/zero | tr '\000' n)
+"$EVADYN" run "$F" --csv "$long" >out.txt 2>err.txt
+check "250-byte output name: written" "[ \$? -eq 0 ] && cmp -s '$long' ref.csv && no_temps ."
+rm -f "$long"
+
+# ---- standard output write errors -----------------------------------------------
+if [ -w /dev/full ]; then
+    full() {
+        name=$1
+        shift
+        "$@" >/dev/full 2>err.txt
+        rc=$?
+        check "$name > /dev/full: exit 2 with one message" \
+            "[ $rc -eq 2 ] && [ \$(wc -l <err.txt) -eq 1 ] && grep -q 'write error' err.txt"
+    }
+    full "run" "$EVADYN" run "$F"
+    full "run --csv -" "$EVADYN" run "$F" --csv -
+    full "model" "$EVADYN" model astronaut.sd
+    full "sweep" "$EVADYN" sweep "$F" --vary trajectory.radius=0.05:0.1:2 --jobs 1
+    printf 'load %s\nhelp\n' "$F" >help.script
+    full "script" "$EVADYN" script help.script
+    full "--help" "$EVADYN" run --help
+else
+    skip "standard output write errors (no /dev/full)"
+fi
+
+# ---- signals --------------------------------------------------------------------
+# A long run or sweep ended by SIGTERM/SIGHUP: no temporary, status 128+signal.
+# (SIGINT is covered by test_fileio: a shell starts background jobs with
+# SIGINT ignored, and an ignored signal stays ignored.)
+signal_case() {
+    name=$1 sig=$2 num=$3
+    shift 3
+    rm -rf sig && mkdir sig
+    "$@" >/dev/null 2>err.txt &
+    pid=$!
+    i=0
+    while [ $i -lt 100 ] && ! ls -a sig | grep -q '^\.'"o.csv"; do sleep 0.1; i=$((i + 1)); done
+    kill -"$sig" $pid
+    wait $pid
+    rc=$?
+    check "$name, SIG$sig: exit $((128 + num))" "[ $rc -eq $((128 + num)) ]"
+    check "$name, SIG$sig: no temporary left" "[ -z \"\$(ls -A sig)\" ]"
+}
+long_run="$EVADYN run $C --set trajectory.revolutions=20000 --set output.step=1 --csv sig/o.csv"
+long_sweep="$EVADYN sweep $C --vary trajectory.radius=0.05:0.12:50 --vary trajectory.period=5:20:20 --jobs 1 --csv sig/o.csv"
+signal_case "run" TERM 15 $long_run
+signal_case "run" HUP 1 $long_run
+signal_case "sweep" TERM 15 $long_sweep
+signal_case "sweep" HUP 1 $long_sweep
+
+# ---- FIFOs and devices as inputs --------------------------------------------------
+mkfifo in.fifo
+sed 's/^file = astronaut.sd/file = in.fifo/' "$F" >fifo-model.eva
+$T "$EVADYN" model in.fifo >out.txt 2>err.txt
+check "model FIFO: exit 2 at once, says FIFO" "[ \$? -eq 2 ] && grep -q '^evadyn: in.fifo: is a FIFO' err.txt"
+$T "$EVADYN" run in.fifo >out.txt 2>err.txt
+check "run FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO.*regular file' err.txt"
+$T "$EVADYN" run fifo-model.eva >out.txt 2>err.txt
+check "scenario whose model.file is a FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO' err.txt"
+printf 'load in.fifo\n' >fifo.script
+$T "$EVADYN" script fifo.script >out.txt 2>err.txt
+check "script 'load FIFO': exit 2 at once" "[ \$? -eq 2 ] && grep -q '^evadyn: fifo.script:1: .*FIFO' err.txt"
+$T "$EVADYN" script in.fifo >out.txt 2>err.txt
+check "script FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO' err.txt"
+$T "$EVADYN" model /dev/zero >out.txt 2>err.txt
+check "model /dev/zero: exit 2, a character device" "[ \$? -eq 2 ] && grep -q 'character device' err.txt"
+
+# ---- saving keeps mode and owner --------------------------------------------------
+cp "$F" private.eva
+chmod 600 private.eva
+owner=$(stat -c %u:%g private.eva)
+printf 'load private.eva\nset trajectory.radius 0.1\nsave\n' >save.script
+"$EVADYN" script save.script >out.txt 2>err.txt
+check "save keeps mode 600" "[ \$? -eq 0 ] && [ \$(stat -c %a private.eva) = 600 ] && grep -q 'radius = 0.1' private.eva"
+check "save keeps the owner" "[ \$(stat -c %u:%g private.eva) = $owner ]"
+chmod 640 ref.csv
+"$EVADYN" run "$F" --csv ref.csv >/dev/null 2>&1
+check "an output keeps its mode 640" "[ \$(stat -c %a ref.csv) = 640 ]"
+
+# ---- text that leaves the program ---------------------------------------------------
+printf 'load %s\nfrob\033]0;pwned\007\n' "$F" >esc.script
+"$EVADYN" script esc.script >out.txt 2>err.txt
+check "control bytes from a script are escaped in messages" \
+    "[ \$? -eq 2 ] && ! grep -q \"\$(printf '\\033')\" err.txt && grep -q 'frob\\\\x1b]0;pwned\\\\x07' err.txt"
+
+[ "$fails" -eq 0 ]
