@@ -7,6 +7,7 @@
 
 #include "crew.h"
 #include "evadyn.h"
+#include "path.h"
 #include "report.h"
 
 static const char *scenario_path(const eva_scenario *s)
@@ -56,6 +57,16 @@ static void payload_text(const eva_model *m, const eva_scenario *s, char *buf, s
 static void path_text(const eva_scenario *s, char *buf, size_t n)
 {
     const eva_trajectory_cfg *t = &s->traj;
+    if (t->shape == EVA_SHAPE_PATH) {
+        /* "path of 3 segments: line 2 s, hold 1 s, arc 4 s" */
+        size_t used;
+        int i;
+        snprintf(buf, n, "path of %d segment%s:", s->nseg, s->nseg == 1 ? "" : "s");
+        for (i = 0; i < s->nseg && (used = strlen(buf)) + 1 < n; i++)
+            snprintf(buf + used, n - used, "%s %s %g s", i ? "," : "",
+                     path_kind_name((path_kind)s->seg[i].kind), s->seg[i].duration);
+        return;
+    }
     snprintf(buf, n, "circle r %g m, period %g s, %g rev %s, centre at %g deg, ramp %g s",
              t->radius, t->period, t->revolutions, scn_direction_name(t->direction),
              t->center_angle, t->ramp);
@@ -158,7 +169,18 @@ void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *ou
     } else {
         fputs("null", out);
     }
-    if (s) {
+    if (s && s->traj.shape == EVA_SHAPE_PATH) {
+        int i;
+        json_key(out, in, "path", 0);
+        fputs("{\"shape\": \"path\", \"segments\": [", out);
+        for (i = 0; i < s->nseg; i++) {
+            fprintf(out, "%s{\"kind\": \"%s\", \"duration_s\": ", i ? ", " : "",
+                    path_kind_name((path_kind)s->seg[i].kind));
+            json_num(out, s->seg[i].duration);
+            fputc('}', out);
+        }
+        fputs("]}", out);
+    } else if (s) {
         json_key(out, in, "path", 0);
         fputs("{\"shape\": \"circle\", \"radius_m\": ", out);
         json_num(out, s->traj.radius);
