@@ -340,7 +340,9 @@ static void key_needs(const sweep_spec *sp, int *reload, int *resolve)
     for (a = 0; a < sp->nax; a++) {
         const char *k = sp->ax[a].key;
         size_t kl = strlen(k);
-        if (strcmp(k, "model.file") == 0)
+        scn_ref ref;
+        /* keys that name or build the model (model.file, [crew], [payload]) */
+        if (scn_lookup(k, &ref, NULL) == 0 && (ref.key->flags & SCN_F_MODEL))
             *reload = 1;
         else if (strcmp(k, "model.endpoint") == 0 ||
                  (strncmp(k, "joint.", 6) == 0 && kl > 5 && strcmp(k + kl - 5, ".body") == 0))

@@ -61,8 +61,8 @@ check "both: FILE:1:1 names both lines" "grep -q \"both.eva:1:1: \[crew\] (line 
 
 # --- values no human has: FILE:LINE:COL errors; outside NASA's range: a warning
 bad_value() { # name key value pattern
-    sed "s|^$2 = .*|$2 = $3|" ../presets/crew-large.eva >"$tmp/bad.eva"
-    line=$(grep -n "^$2 = " "$tmp/bad.eva" | cut -d: -f1)
+    sed "0,/^$2 = .*/s||$2 = $3|" ../presets/crew-large.eva >"$tmp/bad.eva" # [crew]'s, the first
+    line=$(grep -n -m1 "^$2 = " "$tmp/bad.eva" | cut -d: -f1)
     "$EVADYN" run "$tmp/bad.eva" >"$tmp/o" 2>"$tmp/err"
     rc=$?
     check "$1: exit 2" "[ $rc -eq 2 ]"
@@ -99,6 +99,16 @@ for w in small large; do
     "$EVADYN" run "$tmp/$w-file.eva" --csv "$tmp/$w-b.csv" 2>/dev/null
     check "crew-$w: its written .sd gives the same CSV" "[ -s '$tmp/$w-a.csv' ] && cmp -s '$tmp/$w-a.csv' '$tmp/$w-b.csv'"
 done
+
+# --- a sweep over the crew rebuilds the body in every cell
+"$EVADYN" sweep ../presets/crew-large.eva --vary crew.stature=1.6:1.94:3 --jobs 1 --csv "$tmp/sw.csv" \
+    >/dev/null 2>&1
+check "sweep crew.stature: three different cells" \
+    "[ \$(awk -F, 'NR > 1 { print \$6 }' '$tmp/sw.csv' | sort -u | wc -l) -eq 3 ]"
+"$EVADYN" sweep ../presets/sts63-fixed.eva --vary payload.mass=0:1200:2 --jobs 1 --csv "$tmp/sw2.csv" \
+    >/dev/null 2>&1
+check "sweep payload.mass: the torques differ" \
+    "[ \"\$(sed -n 2p '$tmp/sw2.csv' | cut -d, -f3-)\" != \"\$(sed -n 3p '$tmp/sw2.csv' | cut -d, -f3-)\" ]"
 
 echo "e2e_crew: $fails failed"
 [ "$fails" -eq 0 ]
