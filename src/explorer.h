@@ -140,8 +140,7 @@ typedef struct {
     int nkeys;                       /* its rows */
     void (*draw)(xp_state *st, int flags); /* draw (no refresh); flags XD_* */
     int (*tick)(xp_state *st);       /* after a timeout and every key: flags; NULL none */
-    int timeout_ms;                  /* ms a key is waited for (0: 250), -1: tick's choice */
-    int (*timeout_fn)(const xp_state *st); /* ms, when timeout_ms is -1 */
+    int (*wait_ms)(const xp_state *st); /* ms a key is waited for before a tick; NULL: 250 */
     xp_handler unbound;              /* a key not in the table; NULL: ignored */
     int after_key;                   /* XD_* flags added after every key */
     int overlay;                     /* drawn over the view beneath (editor, question) */

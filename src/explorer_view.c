@@ -128,7 +128,7 @@ int xv_run(xp_state *st, const xp_view *v)
             xv_draw(st, flags);
             refresh();
         }
-        ms = v->timeout_ms < 0 ? v->timeout_fn(st) : v->timeout_ms ? v->timeout_ms : 250;
+        ms = v->wait_ms ? v->wait_ms(st) : 250;
         timeout(ms);
         if (xt_getkey(&key) != 0)
             key = 0;
