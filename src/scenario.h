@@ -13,12 +13,7 @@
 #include "diag.h"
 #include "evadyn.h"
 #include "model.h"
-
-typedef enum {
-    EVA_MODE_FIXED = 0,     /* held at start; torque is what holding it takes */
-    EVA_MODE_COMPLIANT = 1, /* passive spring-damper about rest */
-    EVA_MODE_DRIVEN = 2     /* actuated so the endpoint follows the trajectory */
-} eva_mode;
+#include "task.h"
 
 typedef enum {
     EVA_SHAPE_CIRCLE = 0,   /* the circle of SPEC §3 */
@@ -238,6 +233,18 @@ int scn_add(eva_scenario *s, scn_sec_id sec, const char *name, eva_diag *d);
 /* 1 when a and b differ in any key with one of `flags`, or (for families
  * holding such a key) in their elements' number or names. */
 int scn_differs(const eva_scenario *a, const eva_scenario *b, unsigned flags);
+
+/* Compile the scenario against its model into the task a run reads
+ * (task.h): every model coordinate with its joint (a pin without a section
+ * fixed at 0 deg), angles in radians, stiffness, damping and torque limits
+ * on the model (both sides when bilateral), the path in SI. s need not be
+ * resolved: joints are matched to coordinates by body. Returns 0, or -1
+ * with diag (unknown endpoint or body, a bad path). */
+int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
+
+/* The part of scn_compile that needs no model: the path (is_path, circle,
+ * segments) into t. Returns 0, or -1 with diag. */
+int scn_compile_path(const eva_scenario *s, eva_task *t, eva_diag *d);
 
 /* Defaults for every key (SPEC §3); no joints. */
 void scn_defaults(eva_scenario *s);

@@ -42,7 +42,8 @@
 /* Run workspace: what one run needs besides the const model and scenario. */
 typedef struct {
     const eva_model *m;          /* the model */
-    const eva_scenario *s;       /* the resolved scenario */
+    const eva_scenario *s;       /* the resolved scenario (names, file for messages) */
+    eva_task task;               /* what the run reads: the scenario compiled (scn_compile) */
     int nq;                      /* coordinates */
     int endpoint;                /* endpoint body */
     int nd, nc;                  /* driven, compliant joints */
@@ -155,16 +156,12 @@ static int result_alloc(eva_result *r, int nq, long n)
     return 0;
 }
 
-/* The segment path of a path scenario from the start pose. */
-static int path_motion(traj_motion *tm, const eva_scenario *s, const double start[3],
-                       eva_diag *d)
+/* The segment path of a task from the start pose. */
+static int path_motion(traj_motion *tm, const eva_task *t, const eva_scenario *s,
+                       const double start[3], eva_diag *d)
 {
-    path_segment seg[PATH_MAX_SEGMENTS];
-    if (scn_path_check(s, d) != 0)
-        return -1;
-    scn_path_segments(s, seg);
     tm->is_path = 1;
-    if (path_init(&tm->path, seg, s->nseg, start) != 0)
+    if (path_init(&tm->path, t->seg, t->nseg, start) != 0)
         return eva_diag_set(d, s->path, 0, 0, "the path's segments cannot be laid out");
     return 0;
 }
@@ -172,19 +169,22 @@ static int path_motion(traj_motion *tm, const eva_scenario *s, const double star
 long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
 {
     static _Thread_local traj_motion tm; /* a path is too large for every caller's stack */
+    static _Thread_local eva_task tt;    /* so is the task's path */
     traj_circle *tr = &tm.circle;
     const double zero[3] = {0, 0, 0};
     double T, k;
     long n;
-    if (s->traj.shape == EVA_SHAPE_PATH) {
+    if (scn_compile_path(s, &tt, d) != 0)
+        return -1;
+    if (tt.is_path) {
         if (!(s->step > 0))
             return eva_diag_set(d, s->path, 0, 0, "output step must be positive");
-        if (path_motion(&tm, s, zero, d) != 0)
+        if (path_motion(&tm, &tt, s, zero, d) != 0)
             return -1;
     } else if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
         return eva_diag_set(d, s->path, 0, 0,
                             "period, revolutions and output step must be positive");
-    else if ((tm.is_path = 0, traj_init(tr, &s->traj, zero)) != 0)
+    else if ((tm.is_path = 0, traj_init(tr, &tt.circle, zero)) != 0)
         return eva_diag_set(d, s->path, 0, 0,
                             "trajectory.ramp of %g s covers more than the %g revolutions "
                             "(the ramp alone takes ramp/(2*period) revolutions)",
@@ -236,20 +236,19 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
         return eva_diag_set(d, s->path, 0, 0,
                             "scenario has %d joints but the model has %d pins (not resolved?)",
                             s->njoint, m->nq);
-    w->endpoint = eva_model_find_body(m, s->endpoint);
-    if (w->endpoint < 0)
-        return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
-                            s->endpoint);
+    if (scn_compile(s, m, &w->task, d) != 0)
+        return -1;
+    w->endpoint = w->task.endpoint;
     for (i = 0; i < m->nq; i++) {
         const eva_joint_cfg *j = &s->joint[i];
-        if (j->mode == EVA_MODE_DRIVEN) {
+        if (w->task.joint[i].mode == EVA_MODE_DRIVEN) {
             if (!(m->body[w->endpoint].qmask & ((uint64_t)1 << i)))
                 return eva_diag_set(d, s->path, j->line, 0,
                                     "joint '%s' is driven but does not move the endpoint '%s'; "
                                     "only joints between ground and the endpoint can drive it",
                                     j->name, s->endpoint);
             w->drv[w->nd++] = i;
-        } else if (j->mode == EVA_MODE_COMPLIANT) {
+        } else if (w->task.joint[i].mode == EVA_MODE_COMPLIANT) {
             w->cmp[w->nc++] = i;
         }
     }
@@ -268,33 +267,32 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
 /* Stage: start posture, springs and the path. */
 static int prepare(sim_ws *w, eva_diag *d)
 {
-    const eva_scenario *s = w->s;
-    double side = s->bilateral ? 2.0 : 1.0;
+    const eva_task *t = &w->task;
     int i;
     for (i = 0; i < w->nq; i++) {
-        const eva_joint_cfg *j = &s->joint[i];
-        w->q0[i] = j->start * TXT_DEG;
-        w->rest[i] = (j->has_rest ? j->rest : j->start) * TXT_DEG;
-        w->kk[i] = side * j->stiffness;
-        w->cc[i] = side * j->damping;
+        const eva_task_joint *j = &t->joint[i];
+        w->q0[i] = j->start;
+        w->rest[i] = j->rest;
+        w->kk[i] = j->stiffness;
+        w->cc[i] = j->damping;
         w->q[i] = w->q0[i];
         w->qd[i] = w->qdd[i] = 0.0;
     }
-    w->scale = 1.0 / side;
+    w->scale = t->torque_scale;
     kin_positions(w->m, w->q, &w->kp);
     kin_body_pose(&w->kp, w->endpoint, w->pose);
     w->tr.is_path = 0;
-    if (s->traj.shape == EVA_SHAPE_PATH) {
-        if (path_motion(&w->tr, s, w->pose, d) != 0)
+    if (t->is_path) {
+        if (path_motion(&w->tr, t, w->s, w->pose, d) != 0)
             return -1;
-    } else if (traj_init(&w->tr.circle, &s->traj, w->pose) != 0) {
-        return eva_diag_set(d, s->path, 0, 0, "trajectory.ramp is longer than the run");
+    } else if (traj_init(&w->tr.circle, &t->circle, w->pose) != 0) {
+        return eva_diag_set(d, w->s->path, 0, 0, "trajectory.ramp is longer than the run");
     }
     ik_setup(&w->ik, w->m, w->endpoint, w->drv, w->nd, w->q);
     if (w->nd > 3) {
         double wt[EVA_MAX_BODIES];
         for (i = 0; i < w->nd; i++)
-            wt[i] = s->joint[w->drv[i]].weight > 0.0 ? s->joint[w->drv[i]].weight : 1.0;
+            wt[i] = t->joint[w->drv[i]].weight;
         ik_set_weights(&w->ik, wt);
     }
     return 0;
@@ -853,7 +851,7 @@ static int cvode_start(sim_data *sd, double t0, double tend)
         }
         sd->ny = ny;
     }
-    if (CVodeSStolerances(sd->cv, w->s->rtol, w->s->atol) != CV_SUCCESS ||
+    if (CVodeSStolerances(sd->cv, w->task.rtol, w->task.atol) != CV_SUCCESS ||
         CVodeSetStopTime(sd->cv, tend) != CV_SUCCESS) {
         set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
         return -1;

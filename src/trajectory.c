@@ -3,15 +3,15 @@
 
 #include <math.h>
 
-int traj_init(traj_circle *tr, const eva_trajectory_cfg *cfg, const double start[3])
+int traj_init(traj_circle *tr, const traj_circle_cfg *cfg, const double start[3])
 {
-    double ca = cfg->center_angle * M_PI / 180.0;
+    double ca = cfg->center_angle;
     double total = 2.0 * M_PI * cfg->revolutions; /* rad of path angle */
     tr->radius = cfg->radius;
     tr->center[0] = start[0] + cfg->radius * cos(ca);
     tr->center[1] = start[1] + cfg->radius * sin(ca);
     tr->theta0 = M_PI + ca;
-    tr->sign = cfg->direction == EVA_DIR_CW ? -1.0 : 1.0;
+    tr->sign = cfg->sign;
     tr->omega = 2.0 * M_PI / cfg->period;
     tr->ramp = cfg->ramp;
     tr->angle = start[2];

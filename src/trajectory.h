@@ -12,7 +12,6 @@
 #define EVA_TRAJECTORY_H
 
 #include "path.h"
-#include "scenario.h"
 
 typedef struct {
     double center[2];  /* m, circle centre */
@@ -25,9 +24,20 @@ typedef struct {
     double duration;   /* s, end of the run: revolutions done */
 } traj_circle;
 
-/* Set up from the scenario and the endpoint's start pose (x, y, angle).
+/* The circle as a run needs it, in SI (scn_compile fills it from
+ * [trajectory]). */
+typedef struct {
+    double radius;        /* m */
+    double period;        /* s per revolution */
+    double revolutions;   /* revolutions (> 0) */
+    double sign;          /* +1 counter-clockwise seen from +z, -1 clockwise */
+    double center_angle;  /* rad, direction start -> centre, 0 = +x */
+    double ramp;          /* s to reach full path speed, 0 = start at full speed */
+} traj_circle_cfg;
+
+/* Set up from the circle and the endpoint's start pose (x, y, angle).
  * Returns 0, or -1 when the ramp alone would exceed the revolutions. */
-int traj_init(traj_circle *tr, const eva_trajectory_cfg *cfg, const double start[3]);
+int traj_init(traj_circle *tr, const traj_circle_cfg *cfg, const double start[3]);
 
 /* Pose, its rate and its acceleration at time t (s): x, y (m, m/s, m/s^2)
  * and angle (rad, rad/s, rad/s^2). Any output pointer may be NULL. */

@@ -227,7 +227,7 @@ static void test_smooth_profile(void **state)
  * (SPEC §3) of the same radius, period and centre angle, sample for sample. */
 static void test_arc_is_circle(void **state)
 {
-    eva_trajectory_cfg c;
+    traj_circle_cfg c;
     traj_circle tr;
     path_segment s = seg(PATH_ARC, PATH_CONSTANT, 10.0);
     path_plan p;
@@ -238,8 +238,8 @@ static void test_arc_is_circle(void **state)
     c.radius = 0.15;
     c.period = 10.0;
     c.revolutions = 1;
-    c.direction = EVA_DIR_CCW;
-    c.center_angle = 30.0;
+    c.sign = 1.0; /* ccw */
+    c.center_angle = 30.0 * M_PI / 180.0;
     assert_int_equal(traj_init(&tr, &c, start), 0);
     s.radius = 0.15;
     s.center_angle = 30.0 * M_PI / 180.0;

@@ -3,21 +3,21 @@
 
 #include "trajectory.h"
 
-static void cfg(eva_trajectory_cfg *c, double r, double T, double rev, int cw, double ca,
+static void cfg(traj_circle_cfg *c, double r, double T, double rev, int cw, double ca,
                 double ramp)
 {
     memset(c, 0, sizeof *c);
     c->radius = r;
     c->period = T;
     c->revolutions = rev;
-    c->direction = cw ? EVA_DIR_CW : EVA_DIR_CCW;
-    c->center_angle = ca;
+    c->sign = cw ? -1.0 : 1.0;
+    c->center_angle = ca * M_PI / 180.0;
     c->ramp = ramp;
 }
 
 static void test_geometry(void **state)
 {
-    eva_trajectory_cfg c;
+    traj_circle_cfg c;
     traj_circle tr;
     const double start[3] = {0.4, 1.1, 0.3};
     double p[3], t;
@@ -45,7 +45,7 @@ static void test_geometry(void **state)
  * (centre_angle 90), the point is at the centre's +x side. */
 static void test_direction(void **state)
 {
-    eva_trajectory_cfg c;
+    traj_circle_cfg c;
     traj_circle tr;
     const double start[3] = {0, 0, 0};
     double p[3];
@@ -77,7 +77,7 @@ static void check_derivatives(const traj_circle *tr, double t)
 
 static void test_derivatives(void **state)
 {
-    eva_trajectory_cfg c;
+    traj_circle_cfg c;
     traj_circle tr;
     const double start[3] = {0.2, -0.1, 0};
     double t;
@@ -96,7 +96,7 @@ static void test_derivatives(void **state)
  * continuous, and the run lasts until the revolutions are done. */
 static void test_ramp(void **state)
 {
-    eva_trajectory_cfg c;
+    traj_circle_cfg c;
     traj_circle tr;
     const double start[3] = {0, 0, 0};
     double v[3], a[3], a2[3], p[3], speed;

@@ -1,0 +1,103 @@
+/* scenario_compile.c — scn_compile: the scenario against its model, into
+ * the task a run reads (task.h). The one place where degrees become
+ * radians and per-side values become the model's (both sides). */
+#include "scenario_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "text.h"
+
+/* Coordinate r as a pin without a section: fixed at 0, named after its body. */
+static void implicit_joint(eva_task_joint *tj, const eva_model *m, int r)
+{
+    memset(tj, 0, sizeof *tj);
+    snprintf(tj->name, sizeof tj->name, "%s", m->body[m->q_body[r]].name);
+    tj->scn_joint = -1;
+    tj->mode = EVA_MODE_FIXED;
+    tj->weight = 1.0;
+}
+
+/* Joint j of the scenario as coordinate data; side: 2 when bilateral. */
+static void task_joint(eva_task_joint *tj, const eva_joint_cfg *j, int index, double side)
+{
+    memset(tj, 0, sizeof *tj);
+    snprintf(tj->name, sizeof tj->name, "%s", j->name);
+    tj->scn_joint = index;
+    tj->mode = j->mode;
+    tj->start = j->start * TXT_DEG;
+    tj->rest = (j->has_rest ? j->rest : j->start) * TXT_DEG;
+    tj->stiffness = side * j->stiffness;
+    tj->damping = side * j->damping;
+    tj->weight = j->weight > 0.0 ? j->weight : 1.0;
+    tj->has_angle_limits = j->has_angle_limits;
+    tj->angle_limits[0] = j->angle_limits[0] * TXT_DEG;
+    tj->angle_limits[1] = j->angle_limits[1] * TXT_DEG;
+    tj->has_torque_limits = j->has_torque_limits;
+    tj->torque_limits[0] = side * j->torque_limits[0];
+    tj->torque_limits[1] = side * j->torque_limits[1];
+}
+
+/* Stage: every coordinate's joint, matched by body. */
+static int compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
+{
+    double side = s->bilateral ? 2.0 : 1.0;
+    int r, i;
+    t->nq = m->nq;
+    for (r = 0; r < m->nq; r++)
+        implicit_joint(&t->joint[r], m, r);
+    for (i = 0; i < s->njoint; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        const char *body = j->body[0] ? j->body : j->name;
+        int k = eva_model_find_body(m, body);
+        if (j->implicit)
+            continue; /* resolve's stand-in for a pin without a section */
+        if (k < 0 || m->body[k].q < 0)
+            return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
+                                "joint '%s': body '%s' has no pin joint in the model", j->name,
+                                body);
+        task_joint(&t->joint[m->body[k].q], j, i, side);
+    }
+    for (i = 0; i < s->njoint; i++) /* resolve's names of pins without a section */
+        if (s->joint[i].implicit && s->joint[i].q >= 0 && s->joint[i].q < m->nq &&
+            t->joint[s->joint[i].q].scn_joint < 0)
+            snprintf(t->joint[s->joint[i].q].name, EVA_NAME_MAX, "%s", s->joint[i].name);
+    return 0;
+}
+
+/* Stage: the path in SI. The centre angle is converted as the circle always
+ * was (angle * pi / 180), so runs keep their last bits. */
+int scn_compile_path(const eva_scenario *s, eva_task *t, eva_diag *d)
+{
+    t->is_path = s->traj.shape == EVA_SHAPE_PATH;
+    t->circle.radius = s->traj.radius;
+    t->circle.period = s->traj.period;
+    t->circle.revolutions = s->traj.revolutions;
+    t->circle.sign = s->traj.direction == EVA_DIR_CW ? -1.0 : 1.0;
+    t->circle.center_angle = s->traj.center_angle * M_PI / 180.0;
+    t->circle.ramp = s->traj.ramp;
+    t->nseg = 0;
+    if (!t->is_path)
+        return 0;
+    if (scn_path_check(s, d) != 0)
+        return -1;
+    t->nseg = scn_path_segments(s, t->seg);
+    return 0;
+}
+
+int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
+{
+    memset(t, 0, sizeof *t);
+    t->endpoint = eva_model_find_body(m, s->endpoint);
+    if (t->endpoint < 0)
+        return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
+                            s->endpoint);
+    if (compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
+        return -1;
+    t->torque_scale = 1.0 / (s->bilateral ? 2.0 : 1.0);
+    t->step = s->step;
+    t->rtol = s->rtol;
+    t->atol = s->atol;
+    return 0;
+}

@@ -1,0 +1,56 @@
+/* task.h — a scenario compiled against its model (scn_compile in
+ * scenario_compile.c), in the manner of MuJoCo's mjSpec -> mjModel: what a
+ * run needs, once, in SI units and model coordinates. Degrees and per-side
+ * values are converted here and nowhere else; sim reads the task.
+ *
+ * Adding an input: a field (with its unit) in eva_task_joint for something
+ * per joint (suit, strength, ...) or in eva_task for the run (crew, payload,
+ * segments, ...), filled in scn_compile from the scenario's key, converted
+ * to SI there. HACKING.md, "The compiled task", says the same.
+ */
+#ifndef EVA_TASK_H
+#define EVA_TASK_H
+
+#include "evadyn.h"
+#include "path.h"
+#include "trajectory.h"
+
+typedef enum {
+    EVA_MODE_FIXED = 0,     /* held at start; torque is what holding it takes */
+    EVA_MODE_COMPLIANT = 1, /* passive spring-damper about rest */
+    EVA_MODE_DRIVEN = 2     /* actuated so the endpoint follows the trajectory */
+} eva_mode;
+
+/* One model coordinate as the run sees it. */
+typedef struct {
+    char name[EVA_NAME_MAX];  /* joint name the outputs show */
+    int scn_joint;            /* index in the scenario's joint[], -1: a pin without a
+                               * section (fixed at 0) */
+    eva_mode mode;            /* fixed | compliant | driven */
+    double start;             /* rad, angle at t = 0 */
+    double rest;              /* rad, spring rest angle (= start unless given) */
+    double stiffness;         /* N*m/rad on the model: both sides when bilateral */
+    double damping;           /* N*m*s/rad on the model: both sides when bilateral */
+    double weight;            /* dimensionless > 0, IK weight of a driven joint (1 default) */
+    int has_angle_limits;     /* 0: no mobility data */
+    double angle_limits[2];   /* rad, min max */
+    int has_torque_limits;    /* 0: no strength data */
+    double torque_limits[2];  /* N*m on the model (both sides when bilateral), min max */
+} eva_task_joint;
+
+/* The whole run. */
+typedef struct {
+    int nq;                              /* model coordinates */
+    eva_task_joint joint[EVA_MAX_BODIES]; /* by model coordinate */
+    int endpoint;                        /* body whose c.m. follows the path */
+    double torque_scale;                 /* reported torque / model torque (0.5 bilateral) */
+    int is_path;                         /* 0: the circle, 1: the segments */
+    traj_circle_cfg circle;              /* the circle, SI */
+    int nseg;                            /* segments when is_path */
+    path_segment seg[PATH_MAX_SEGMENTS]; /* the segments, SI */
+    double step;                         /* s between output samples */
+    double rtol;                         /* integrator relative tolerance */
+    double atol;                         /* integrator absolute tolerance */
+} eva_task;
+
+#endif
