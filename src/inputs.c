@@ -28,7 +28,7 @@ static int endpoint_of(const eva_model *m, const eva_scenario *s)
     return s ? eva_model_find_body(m, s->endpoint) : -1;
 }
 
-static void crew_text(const eva_model *m, char *buf, size_t n)
+void inputs_crew(const eva_model *m, char *buf, size_t n)
 {
     if (m->crew.known)
         snprintf(buf, n, "%g m, %g kg, %s", m->crew.stature, m->crew.mass,
@@ -38,7 +38,7 @@ static void crew_text(const eva_model *m, char *buf, size_t n)
 }
 
 /* "1201 kg, izz 290 kg*m^2, grip 0.65 0 m[, size 1.2 x 1 m]" or "none". */
-static void payload_text(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+void inputs_payload(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
 {
     crew_payload p;
     int k = crew_payload_of(m, endpoint_of(m, s), &p);
@@ -88,9 +88,9 @@ void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
     fprintf(out, "file      %s\n", scenario_path(s));
     fprintf(out, "model     %s, sha256 %s\n", model_source(m),
             m->source_sha256[0] ? m->source_sha256 : "(unknown)");
-    crew_text(m, buf, sizeof buf);
+    inputs_crew(m, buf, sizeof buf);
     fprintf(out, "crew      %s\n", buf);
-    payload_text(m, s, buf, sizeof buf);
+    inputs_payload(m, s, buf, sizeof buf);
     fprintf(out, "payload   %s\n", buf);
     if (s) {
         path_text(s, buf, sizeof buf);

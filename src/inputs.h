@@ -31,6 +31,12 @@ void inputs_oneline(const eva_model *m, const eva_scenario *s, char *buf, size_t
  * for a figure's or a header's short line. */
 void inputs_short(const eva_model *m, const eva_scenario *s, char *buf, size_t n);
 
+/* The crew ("1.78 m, 80 kg, male" or that the model file's bodies are
+ * used) and the payload ("1201 kg, izz 290 kg*m^2, grip 0.65 0 m (body
+ * payload)") as the table prints them. */
+void inputs_crew(const eva_model *m, char *buf, size_t n);
+void inputs_payload(const eva_model *m, const eva_scenario *s, char *buf, size_t n);
+
 /* The NASA-range warning for the model's crew into buf ("" when none).
  * Returns 1 when there is one. */
 int inputs_warning(const eva_model *m, char *buf, size_t n);

@@ -15,6 +15,7 @@
 
 #include "evadyn.h"
 #include "html.h"
+#include "inputs.h"
 
 /* The figure writer html_gnuplot_figures calls. */
 static void write_run_script(const void *user, const char *target, FILE *out)
@@ -59,9 +60,25 @@ static void put_inputs(const eva_report_in *in, FILE *out)
     fputs("<h2>Inputs</h2>\n<table>\n", out);
     if (in->scn) {
         put_input(out, "scenario file", in->scn->path[0] ? in->scn->path : "(not from a file)");
-        scn_model_path(in->scn, model, sizeof model);
-        put_input(out, "model file", model);
+        if (in->model && in->model->crew.known) {
+            put_input(out, "model", "[crew] (de Leva 1996 segments)");
+        } else {
+            scn_model_path(in->scn, model, sizeof model);
+            put_input(out, "model file", model);
+        }
         put_input(out, "endpoint", in->scn->endpoint);
+    }
+    if (in->model) {
+        /* who and what (SPEC §10) */
+        char buf[512];
+        put_input(out, "model sha256",
+                  in->model->source_sha256[0] ? in->model->source_sha256 : "(unknown)");
+        inputs_crew(in->model, buf, sizeof buf);
+        put_input(out, "crew", buf);
+        inputs_payload(in->model, in->scn, buf, sizeof buf);
+        put_input(out, "payload", buf);
+        if (inputs_warning(in->model, buf, sizeof buf))
+            put_input(out, "warning", buf);
     }
     put_input(out, "evadyn", EVA_VERSION);
     fputs("</table>\n", out);
