@@ -389,9 +389,10 @@ static int kinematic_sample(sim_ws *w, double t)
     kin_vel kv;
     kin_acc ka;
     int i;
-    /* Newton from the predicted posture. (ik_solve_closed would save a
-     * third of the sample, but its answer differs from Newton's in the
-     * last bits, which shows in the outputs: see HACKING, performance.) */
+    /* Newton from the predicted posture. (ik_solve_closed from the last
+     * posture, with the prediction only where it declines, would save about
+     * a fifth of the sample, but its answer differs from Newton's in the
+     * last bits, which shows in the outputs: HACKING, performance notes.) */
     predict_driven(w, t);
     kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
     traj_motion_eval(&w->tr, t, w->target, v, a);
