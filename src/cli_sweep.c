@@ -303,6 +303,20 @@ static int stdout_free(const char *csv_path, const char *gp_path)
     return (!csv_path || strcmp(csv_path, "-") != 0) && (!gp_path || strcmp(gp_path, "-") != 0);
 }
 
+/* The base scenario cannot run at all: every cell is invalid. Bad input,
+ * as for `evadyn run` (exit 2, nothing written); d says why. */
+static int all_invalid(const sweep_result *r, eva_diag *d)
+{
+    long i;
+    if (r->count <= 0)
+        return 0;
+    for (i = 0; i < r->count; i++)
+        if (r->cell[i].status != SWEEP_INVALID)
+            return 0;
+    eva_diag_set(d, NULL, 0, 0, "no combination can run; the first says: %s", r->cell[0].reason);
+    return 1;
+}
+
 static int run_sweep(const sweep_args *a, sweep_spec *sp)
 {
     sweep_result res;
@@ -332,9 +346,11 @@ static int run_sweep(const sweep_args *a, sweep_spec *sp)
     rc2 = sweep_run(sp, &res, &d);
     if (pr.shown)
         fprintf(stderr, "\r%72s\r", "");
-    if (rc2 != 0) {
+    if (rc2 != 0 || all_invalid(&res, &d)) {
         eva_diag_print(&d, stderr);
         abort_outputs(a->csv_path, a->gp_path, &csv, &gp);
+        if (rc2 == 0)
+            sweep_result_free(&res);
         return EVA_EXIT_INPUT;
     }
     if (a->csv_path) {

@@ -100,13 +100,13 @@ static int set_ref(eva_scenario *s, const char *key, const scn_ref *r, const cha
     char err[400], kb[EVA_NAME_MAX + 80];
     size_t epos = 0;
     void *elem, *base;
-    int i = -1, rc;
+    int i = -1, rc, *at_line, *at_col;
     scnk_full(k, r->elem, kb, sizeof kb);
     if (S->kind == SCN_PLAIN) {
         if (scnk_set(s, k, val, err, sizeof err, &epos))
             return eva_diag_set(d, NULL, 0, 0, "key '%s': %s", kb, err);
-        if ((k->flags & SCN_F_MODEL) && k->kind == SCN_PATH)
-            s->model_line = s->model_col = 0; /* model.file: no longer the file's value */
+        if (scnp_key_pos(s, k, &at_line, &at_col))
+            *at_line = *at_col = 0; /* no longer the file's value */
         return 0;
     }
     elem = malloc(S->elem_size);
@@ -396,7 +396,7 @@ int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d)
                 break;
             used += (size_t)w;
         }
-        return eva_diag_set(d, s->path, 0, 0,
+        return eva_diag_set(d, s->path, s->endpoint_line, s->endpoint_col,
                             "key 'model.endpoint': no body '%s' in the model; bodies are: %s",
                             s->endpoint, bodies);
     }

@@ -103,6 +103,9 @@ typedef struct {
     int model_line, model_col;     /* where the model.file value was read, 0 when
                                     * set otherwise (--set, an edit, a default) */
     char endpoint[EVA_NAME_MAX];   /* [model] endpoint body */
+    int endpoint_line, endpoint_col;       /* where model.endpoint was read, as model_line */
+    int revolutions_line, revolutions_col; /* where trajectory.revolutions was read, likewise */
+    int step_line, step_col;               /* where output.step was read, likewise */
     int bilateral;                 /* [model] bilateral: torques/limits per side */
     eva_crew_cfg crew;             /* [crew], instead of model.file */
     eva_payload_cfg payload;       /* [payload] */

@@ -100,6 +100,12 @@ int scnp_next_line(const char *text, size_t *pos, const char **line, size_t *len
 /* Bytes of a UTF-8 byte order mark at the start of text (0 or 3). */
 size_t scnp_skip_bom(const char *text);
 
+/* The keys whose place in the file is kept for later messages (model.file,
+ * model.endpoint, trajectory.revolutions, output.step: the model is read,
+ * the endpoint resolved and the run's length checked after parsing): 1
+ * with pointers to the scenario's line and column fields, 0 otherwise. */
+int scnp_key_pos(eva_scenario *s, const scn_key *k, int **line, int **col);
+
 /* Section header text -> section; for families *elem and *elen get the NAME
  * or N after the dot. Returns -1 for an unknown section. */
 int scnp_section_of(const char *name, size_t len, const char **elem, size_t *elen);

@@ -19,6 +19,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "fileio.h"
@@ -127,6 +128,28 @@ int scnp_next_line(const char *text, size_t *pos, const char **line, size_t *len
     if (n > 0 && p[n - 1] == '\r')
         n--;
     *len = n;
+    return 1;
+}
+
+int scnp_key_pos(eva_scenario *s, const scn_key *k, int **line, int **col)
+{
+    if (scn_sections[k->sec].kind != SCN_PLAIN)
+        return 0;
+    if ((k->flags & SCN_F_MODEL) && k->kind == SCN_PATH) {
+        *line = &s->model_line;
+        *col = &s->model_col;
+    } else if (k->off == offsetof(eva_scenario, endpoint)) {
+        *line = &s->endpoint_line;
+        *col = &s->endpoint_col;
+    } else if (k->off == offsetof(eva_scenario, traj.revolutions)) {
+        *line = &s->revolutions_line;
+        *col = &s->revolutions_col;
+    } else if (k->off == offsetof(eva_scenario, step)) {
+        *line = &s->step_line;
+        *col = &s->step_col;
+    } else {
+        return 0;
+    }
     return 1;
 }
 
@@ -249,6 +272,7 @@ static int on_section(parse_state *ps, const char *p, const scnp_line *ls)
 
 static int on_key(parse_state *ps, const char *p, const scnp_line *ls, char *val)
 {
+    int *at_line, *at_col;
     eva_scenario *s = &ps->s;
     char e1[80], names[200], err[400], kb[EVA_NAME_MAX + 80], en[EVA_NAME_MAX];
     const scn_key *key;
@@ -279,9 +303,9 @@ static int on_key(parse_state *ps, const char *p, const scnp_line *ls, char *val
     if (scnk_set(scnk_base(s, key->sec, ps->elem >= 0 ? ps->elem : 0), key, val, err,
                  sizeof err, &epos))
         return fail(ps, ls->val + epos + 1, "key '%s': %s", kb, err);
-    if ((key->flags & SCN_F_MODEL) && key->kind == SCN_PATH) { /* model.file */
-        s->model_line = ps->lineno;
-        s->model_col = (int)ls->val + 1;
+    if (scnp_key_pos(s, key, &at_line, &at_col)) {
+        *at_line = ps->lineno;
+        *at_col = (int)ls->val + 1;
     }
     return 0;
 }

@@ -923,6 +923,11 @@ int sdfile_parse(const char *text, const char *fname, eva_model *m, eva_diag *d)
         return eva_diag_set(d, fname, 0, 0, "out of memory");
     ps->c.fname = fname;
     ps->c.d = d;
+    /* A UTF-8 byte-order mark (editors on Windows write one) is not text,
+     * as in .eva files; columns count from after it. */
+    if ((unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
+        (unsigned char)text[2] == 0xBF)
+        text += 3;
     ps->c.lx.p = text;
     ps->c.lx.line_start = text;
     ps->c.lx.line = 1;

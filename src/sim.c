@@ -166,13 +166,35 @@ static int path_motion(traj_motion *tm, const eva_task *t, const eva_scenario *s
     return 0;
 }
 
+/* A run longer than EVA_MAX_SAMPLES samples: the exact count, and the key
+ * that made it long, at its place in the file when it came from there
+ * (revolutions when there are several, else the output step). */
+static int too_many_samples(const eva_scenario *s, double T, double need, eva_diag *d)
+{
+    char count[48];
+    if (need < 1e15)
+        snprintf(count, sizeof count, "%.0f", need);
+    else
+        snprintf(count, sizeof count, "%.3g", need);
+    if (s->traj.shape != EVA_SHAPE_PATH && s->traj.revolutions > 1)
+        return eva_diag_set(d, s->path, s->revolutions_line, s->revolutions_col,
+                            "trajectory.revolutions = %g makes a run of %g s, which at "
+                            "output.step %g s needs %s samples; the limit is %ld (fewer "
+                            "revolutions or a larger output.step)",
+                            s->traj.revolutions, T, s->step, count, (long)EVA_MAX_SAMPLES);
+    return eva_diag_set(d, s->path, s->step_line, s->step_col,
+                        "a run of %g s at output.step %g s needs %s samples; the limit is %ld "
+                        "(raise output.step)",
+                        T, s->step, count, (long)EVA_MAX_SAMPLES);
+}
+
 long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
 {
     static _Thread_local traj_motion tm; /* a path is too large for every caller's stack */
     static _Thread_local eva_task tt;    /* so is the task's path */
     traj_circle *tr = &tm.circle;
     const double zero[3] = {0, 0, 0};
-    double T, k;
+    double T, k, need;
     long n;
     if (scn_compile_path(s, &tt, d) != 0)
         return -1;
@@ -191,14 +213,12 @@ long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
                             s->traj.ramp, s->traj.revolutions);
     T = traj_motion_duration(&tm);
     k = floor(T / s->step + 1e-9);
-    if (!isfinite(k) || k + 2 > (double)EVA_MAX_SAMPLES)
-        return eva_diag_set(d, s->path, 0, 0,
-                            "a run of %g s at output.step %g s needs %.3g samples; the limit "
-                            "is %ld (raise output.step)",
-                            T, s->step, k + 1, (long)EVA_MAX_SAMPLES);
-    n = (long)k + 1;
-    if (T - k * s->step > 1e-9 * (T > 1 ? T : 1))
-        n++; /* last sample at the end time itself */
+    need = k + 1;
+    if (isfinite(k) && T - k * s->step > 1e-9 * (T > 1 ? T : 1))
+        need++; /* last sample at the end time itself */
+    if (!isfinite(need) || need > (double)EVA_MAX_SAMPLES)
+        return too_many_samples(s, T, need, d);
+    n = (long)need;
     if (duration)
         *duration = T;
     return n;

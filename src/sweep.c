@@ -45,7 +45,7 @@ char sweep_status_char(sweep_status s)
     return (unsigned)s < sizeof ch ? ch[s] : '?';
 }
 
-/* A finite number filling exactly s[0..len). */
+/* A finite number filling exactly s[0..len), read as --set reads it. */
 static int parse_num(const char *s, size_t len, double *out)
 {
     return txt_parse_number(s, len, out, NULL) == TXT_NUM_OK ? 0 : -1;
@@ -103,6 +103,11 @@ double sweep_value(const sweep_axis *ax, int i)
         return ax->from;
     if (i >= ax->n - 1)
         return ax->to;
+    if (!isfinite(ax->to - ax->from)) {
+        /* the span overflows (-1.7e308..1.7e308): weigh the ends instead */
+        double f = (double)i / (double)(ax->n - 1);
+        return ax->from * (1.0 - f) + ax->to * f;
+    }
     return ax->from + (ax->to - ax->from) * (double)i / (double)(ax->n - 1);
 }
 

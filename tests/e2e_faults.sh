@@ -130,6 +130,36 @@ signal_case "run" HUP 1 $long_run
 signal_case "sweep" TERM 15 $long_sweep
 signal_case "sweep" HUP 1 $long_sweep
 
+# ---- exit codes -------------------------------------------------------------------
+# a sweep whose base scenario cannot run at all is bad input, as for run
+"$EVADYN" sweep "$F" --set joint.wrist.mode=fixed --vary trajectory.radius=0.05:0.1:3 \
+    --csv nocells.csv >out.txt 2>err.txt
+check "sweep, no cell can run: exit 2, says why, writes nothing" \
+    "[ \$? -eq 2 ] && grep -q 'three driven joints' err.txt && [ ! -e nocells.csv ] && [ ! -s out.txt ]"
+# --vary takes what --set takes; the middle of a huge range is finite
+"$EVADYN" sweep "$F" --vary trajectory.ramp=1e-320:2e-320:2 --jobs 1 --csv sub.csv >/dev/null 2>err.txt
+check "--vary 1e-320 as --set takes it" "[ \$? -eq 0 ] && [ \$(wc -l <sub.csv) -eq 3 ]"
+# a .sd with a UTF-8 byte-order mark reads as without
+printf '\357\273\277' >bom.sd
+cat astronaut.sd >>bom.sd
+"$EVADYN" model bom.sd >bom.out 2>err.txt
+"$EVADYN" model astronaut.sd >plain.out
+sed 1d bom.out >bom.body
+sed 1d plain.out >plain.body
+check "a .sd with a BOM: the same model" "[ -s plain.body ] && cmp -s bom.body plain.body && [ ! -s err.txt ]"
+# endpoint = nosuch: line and column
+sed 's/^endpoint = hand /endpoint = nosuch /' "$F" >nosuch.eva
+"$EVADYN" run nosuch.eva >out.txt 2>err.txt
+check "endpoint = nosuch: FILE:LINE:COL" "[ \$? -eq 2 ] && grep -Eq '^evadyn: nosuch.eva:[0-9]+:[0-9]+: .*nosuch' err.txt"
+# the sample limit: the exact count, and the revolutions line when they are to blame
+"$EVADYN" run "$F" --set trajectory.period=1 --set output.step=0.0000005 >out.txt 2>err.txt
+check "sample limit: says 2000001" "[ \$? -eq 2 ] && grep -q 'needs 2000001 samples; the limit is 2000000' err.txt"
+sed 's/^revolutions = 1 /revolutions = 300000 /' "$F" >revs.eva
+line=$(grep -n '^revolutions' revs.eva | cut -d: -f1)
+"$EVADYN" run revs.eva >out.txt 2>err.txt
+check "sample limit from trajectory.revolutions: names its line" \
+    "[ \$? -eq 2 ] && grep -q '^evadyn: revs.eva:$line:[0-9]*: trajectory.revolutions = 300000' err.txt"
+
 # ---- FIFOs and devices as inputs --------------------------------------------------
 mkfifo in.fifo
 sed 's/^file = astronaut.sd/file = in.fifo/' "$F" >fifo-model.eva

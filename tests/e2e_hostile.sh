@@ -144,7 +144,7 @@ else
 fi
 case_ "missing model file" pos  missing-model.eva      "model.file.*nosuch.sd.*No such file" run missing-model.eva
 case_ "joint on a missing body" pos missing-joint-body.eva "no body 'forarm'"           run missing-joint-body.eva
-case_ "missing endpoint"   file missing-endpoint.eva   "no body 'hnd'"                  run missing-endpoint.eva
+case_ "missing endpoint"   pos  missing-endpoint.eva   "no body 'hnd'"                  run missing-endpoint.eva
 case_ "duplicate section"  pos  duplicate-section.eva  "duplicate section"              run duplicate-section.eva
 case_ "65 joint sections"  pos  too-many-joints.eva    "too many joint sections.*64"    run too-many-joints.eva
 case_ "tilted pin"         pos  tilted.sd              "tilted pin.*planar subset"      run m-tilted.eva

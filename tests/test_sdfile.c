@@ -387,6 +387,22 @@ static void test_whole_file_errors(void **state)
     assert_string_equal(diag.file, "no/such/file.sd");
 }
 
+/* A UTF-8 byte-order mark is skipped, as in .eva files: the same model as
+ * without it, and columns on line 1 count from after it. */
+static void test_byte_order_mark(void **state)
+{
+    (void)state;
+    expect_ok("\xEF\xBB\xBF" "body = a inb = $ground joint = pin mass = 2\n");
+    assert_int_equal(model.nbody, 1);
+    NEAR(model.body[0].mass, 2.0);
+    assert_int_equal(parse("\xEF\xBB\xBF" "bodyy = a\n"), -1);
+    assert_int_equal(diag.line, 1);
+    assert_int_equal(diag.col, 1);
+    assert_non_null(strstr(diag.msg, "bodyy"));
+    /* a BOM anywhere else is not one */
+    assert_int_equal(parse("body = a inb = $ground joint = pin mass = 2\n\xEF\xBB\xBF\n"), -1);
+}
+
 static void test_long_line(void **state)
 {
     size_t n = EVA_LINE_MAX + 10;
@@ -464,6 +480,7 @@ int main(void)
         cmocka_unit_test(test_numeric_locale),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_whole_file_errors),
+        cmocka_unit_test(test_byte_order_mark),
         cmocka_unit_test(test_long_line),
         cmocka_unit_test(test_mutations),
     };

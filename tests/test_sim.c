@@ -298,6 +298,52 @@ static void test_sample_times(void **state)
     sim_result_free(&r);
 }
 
+/* The sample limit is exact: a run of EVA_MAX_SAMPLES samples runs (the
+ * count is n = T/step + 1 on the grid), one more is refused and the
+ * message gives the count itself, not a rounded one. */
+static void test_sample_limit_exact(void **state)
+{
+    eva_scenario s;
+    eva_diag d;
+    char want[64];
+    (void)state;
+    fixed_scenario(&s, 0.15, 1.0, 1.0 / (double)(EVA_MAX_SAMPLES - 1));
+    assert_int_equal(sim_sample_count(&s, NULL, &d), EVA_MAX_SAMPLES);
+    s.step = 1.0 / (double)EVA_MAX_SAMPLES;
+    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    snprintf(want, sizeof want, "needs %ld samples; the limit is %ld", EVA_MAX_SAMPLES + 1,
+             EVA_MAX_SAMPLES);
+    assert_non_null(strstr(d.msg, want));
+}
+
+/* A run too long because of trajectory.revolutions names that key, at its
+ * line and column when it came from the file. */
+static void test_sample_limit_names_revolutions(void **state)
+{
+    static const char text[] = "[model]\nfile = x.sd\n[trajectory]\nperiod = 10\n"
+                               "revolutions =  300000\nradius = 0.1\n[output]\nstep = 0.01\n";
+    eva_scenario s;
+    eva_diag d;
+    (void)state;
+    assert_int_equal(scn_parse(text, "r.eva", &s, &d), 0);
+    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_string_equal(d.file, "r.eva");
+    assert_int_equal(d.line, 5);
+    assert_int_equal(d.col, 16);
+    assert_non_null(strstr(d.msg, "trajectory.revolutions = 300000"));
+    /* set afterwards: no longer the file's place */
+    assert_int_equal(scn_set(&s, "trajectory.revolutions", "400000", &d), 0);
+    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(d.line, 0);
+    /* one revolution at a tiny step: the step is to blame */
+    assert_int_equal(scn_set(&s, "trajectory.revolutions", "1", &d), 0);
+    assert_int_equal(scn_parse("[model]\nfile = x.sd\n[trajectory]\nradius = 0.1\nperiod = 1\n"
+                               "[output]\nstep = 1e-7\n", "t.eva", &s, &d), 0);
+    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(d.line, 7);
+    assert_int_equal(d.col, 8);
+}
+
 /* ---- compliant runs ---- */
 
 /* One free pendulum-like body beside a 3R arm on ground, springs only on
@@ -688,6 +734,8 @@ int main(void)
         cmocka_unit_test(test_out_of_reach),
         cmocka_unit_test(test_singular_start),
         cmocka_unit_test(test_sample_times),
+        cmocka_unit_test(test_sample_limit_exact),
+        cmocka_unit_test(test_sample_limit_names_revolutions),
         cmocka_unit_test(test_spring_damper_closed_form),
         cmocka_unit_test(test_compliant_energy),
         cmocka_unit_test(test_stiff_limit),

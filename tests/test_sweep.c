@@ -169,6 +169,31 @@ static void test_parse_axis(void **state)
     assert_int_equal(sweep_parse_axis("trajectory.radius=0:1:-3", &ax, &d), -1);
 }
 
+/* --vary reads numbers as --set does: a subnormal such as 1e-320 is one
+ * (scn_set takes it), and the values between ends whose difference
+ * overflows are finite, the middle of a symmetric range exactly 0. */
+static void test_axis_extremes(void **state)
+{
+    sweep_axis ax;
+    eva_diag d;
+    eva_scenario s;
+    char text[64];
+    int i;
+    (void)state;
+    assert_int_equal(sweep_parse_axis("trajectory.ramp=1e-320:1e-319:2", &ax, &d), 0);
+    assert_true(ax.from == 1e-320);
+    sweep_value_text(&ax, 0, text, sizeof text);
+    scn_defaults(&s);
+    assert_int_equal(scn_set(&s, "trajectory.ramp", text, &d), 0);
+    assert_true(s.traj.ramp == 1e-320);
+    assert_int_equal(sweep_parse_axis("joint.hip.stiffness=-1.7e308:1.7e308:5", &ax, &d), 0);
+    for (i = 0; i < 5; i++)
+        assert_true(isfinite(sweep_value(&ax, i)));
+    assert_true(sweep_value(&ax, 2) == 0.0);
+    assert_true(fabs(sweep_value(&ax, 1) + 0.85e308) <= 0.85e308 * 1e-15);
+    assert_true(sweep_value(&ax, 4) == 1.7e308);
+}
+
 /* Shards are contiguous, in order, tile [0, total) and differ in size by
  * at most one. */
 static void test_shards_tile(void **state)
@@ -625,6 +650,7 @@ int main(void)
         cmocka_unit_test(test_band_ratio_closed_forms),
         cmocka_unit_test(test_band_ratio_matches_exceeded),
         cmocka_unit_test(test_parse_axis),
+        cmocka_unit_test(test_axis_extremes),
         cmocka_unit_test(test_shards_tile),
         cmocka_unit_test(test_cells_equal_single_runs_fixed),
         cmocka_unit_test(test_cells_equal_single_runs_compliant),
