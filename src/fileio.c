@@ -157,6 +157,17 @@ static char live_name[LIVE_MAX][EVA_PATH_MAX];     /* temporaries being written 
 static volatile sig_atomic_t live_used[LIVE_MAX];  /* 1 while live_name[i] exists */
 static pthread_mutex_t live_lock = PTHREAD_MUTEX_INITIALIZER;
 
+/* The signals that remove the temporaries. */
+static const int cleanup_sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
+
+static void cleanup_signals(sigset_t *set)
+{
+    size_t i;
+    sigemptyset(set);
+    for (i = 0; i < sizeof cleanup_sigs / sizeof cleanup_sigs[0]; i++)
+        sigaddset(set, cleanup_sigs[i]);
+}
+
 static int live_add(const char *tmp)
 {
     int i, slot = -1;
@@ -197,16 +208,15 @@ static void cleanup_handler(int sig)
 
 void eva_atomic_cleanup_on_signals(void)
 {
-    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
     size_t i;
-    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+    for (i = 0; i < sizeof cleanup_sigs / sizeof cleanup_sigs[0]; i++) {
         struct sigaction sa, old;
-        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+        if (sigaction(cleanup_sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
             continue; /* nohup and friends: stay ignored */
         memset(&sa, 0, sizeof sa);
         sa.sa_handler = cleanup_handler;
         sigfillset(&sa.sa_mask);
-        sigaction(sigs[i], &sa, NULL);
+        sigaction(cleanup_sigs[i], &sa, NULL);
     }
 }
 
@@ -306,6 +316,7 @@ static int open_in_place(eva_atomic *a, const struct stat *st, eva_diag *d)
 
 int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d)
 {
+    sigset_t cleanup_set, old_mask;
     struct stat st;
     const char *base;
     int fd, e;
@@ -332,16 +343,22 @@ int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d)
     base = base ? base + 1 : a->target;
     if (!*base)
         return eva_diag_set(d, path, 0, 0, "output path names a directory, expected a file");
+    cleanup_signals(&cleanup_set);
     if (temp_name(a->target, a->tmp, sizeof a->tmp) != 0) {
         a->tmp[0] = '\0';
         return eva_diag_set(d, NULL, 0, 0, "output path is too long: %.60s...", path);
     }
+    /* No signal between creating the temporary and listing it for removal. */
+    pthread_sigmask(SIG_BLOCK, &cleanup_set, &old_mask);
     fd = mkstemp(a->tmp);
+    e = errno;
+    if (fd >= 0)
+        a->slot = live_add(a->tmp);
+    pthread_sigmask(SIG_SETMASK, &old_mask, NULL);
     if (fd < 0) {
         a->tmp[0] = '\0';
-        return eva_diag_set(d, path, 0, 0, "cannot write: %s", strerror(errno));
+        return eva_diag_set(d, path, 0, 0, "cannot write: %s", strerror(e));
     }
-    a->slot = live_add(a->tmp);
     copy_mode(fd, a->target);
     a->fp = fdopen(fd, "w");
     if (!a->fp) {
