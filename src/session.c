@@ -364,7 +364,8 @@ int ses_save(eva_session *s, const char *path, eva_diag *d)
         path = s->path;
     }
     own = same_file(path, s->path);
-    if (!own && !same_dir(path, s->scn.path) && s->scn.model_file[0] != '/') {
+    if (!own && !same_dir(path, s->scn.path) && s->scn.model_file[0] &&
+        s->scn.model_file[0] != '/') { /* ([crew] scenarios name no model file) */
         /* a copy in another directory: name the model so that it still
          * loads from there */
         eva_scenario *c = malloc(sizeof *c);

@@ -110,5 +110,12 @@ check "sweep crew.stature: three different cells" \
 check "sweep payload.mass: the torques differ" \
     "[ \"\$(sed -n 2p '$tmp/sw2.csv' | cut -d, -f3-)\" != \"\$(sed -n 3p '$tmp/sw2.csv' | cut -d, -f3-)\" ]"
 
+# --- a [crew] scenario saved in another directory loads from there
+mkdir -p "$tmp/elsewhere"
+printf 'load ../presets/crew-large.eva\nset crew.mass 85\nset payload.grip 0.5 0.1\nsave %s\nload %s\nget crew.mass\nget payload.grip\nrun\n' \
+    "$tmp/elsewhere/s.eva" "$tmp/elsewhere/s.eva" | "$EVADYN" script - >"$tmp/o" 2>"$tmp/err"
+check "save elsewhere: reloads" "[ $? -eq 0 ] && grep -q '^crew.mass = 85' '$tmp/o' && grep -q '^payload.grip = 0.5 0.1' '$tmp/o'"
+check "save elsewhere: no model file written in" "! grep -q '^file' '$tmp/elsewhere/s.eva'"
+
 echo "e2e_crew: $fails failed"
 [ "$fails" -eq 0 ]
