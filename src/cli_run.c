@@ -87,6 +87,12 @@ static int parse(int argc, char **argv, run_opts *o)
         return cli_usage_error("'run' needs a scenario file%s", "");
     if (!o->table && o->nout == 0)
         o->table = 1;
+    /* Standard output holds one format: two would interleave unreadably. */
+    for (i = 0, r = o->table; i < o->nout; i++)
+        if (strcmp(o->out[i].path, "-") == 0 && r++)
+            return cli_usage_error("only one output can go to standard output ('-'); %s and "
+                                   "another output both asked for it",
+                                   o->out[i].opt);
     return 0;
 }
 

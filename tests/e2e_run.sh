@@ -121,5 +121,13 @@ check "model: lists payload" "grep -q 'payload' '$tmp/m'"
 expect=$(awk '$1 == "mass" { s += $3 } END { printf "%.3f", s }' ../presets/astronaut.sd)
 check "model: total mass $expect kg" "grep -q 'total mass: $expect' '$tmp/m'"
 
+# --- standard output takes one format, as sweep's does
+"$EVADYN" run ../presets/sts63-fixed.eva --csv - --json - >"$tmp/two" 2>"$tmp/err"
+check "stdout: two formats on - refused with exit 2" "[ $? -eq 2 ] && [ ! -s '$tmp/two' ] && grep -q 'standard output' '$tmp/err'"
+"$EVADYN" run ../presets/sts63-fixed.eva --table --json - >"$tmp/two" 2>"$tmp/err"
+check "stdout: --table with --json - refused" "[ $? -eq 2 ] && [ ! -s '$tmp/two' ]"
+"$EVADYN" run ../presets/sts63-fixed.eva --json - --csv "$tmp/one.csv" >"$tmp/one" 2>"$tmp/err"
+check "stdout: one format on - with a file beside it works" "[ $? -eq 0 ] && head -c 1 '$tmp/one' | grep -q '{' && [ -s '$tmp/one.csv' ]"
+
 echo "e2e_run: $fails failed"
 [ "$fails" -eq 0 ]
