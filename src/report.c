@@ -155,42 +155,63 @@ static void put_rule(FILE *out, int w)
     fputc('\n', out);
 }
 
-void report_table(const eva_report_in *in, FILE *out)
-{
-    const eva_result *r = in->res;
-    const eva_summary *sm = in->sum;
-    int nq = njoints(in), i, nw = 5, alw = 9, tlw = 10, sw = 6, gap, width, nbad;
-    char buf[64];
-    static const char *const group[4] = {"angle (deg)", "vel (deg/s)", "acc (deg/s^2)",
-                                         "torque (N*m)"};
+/* Column widths of the table: the longest name, limit text and status. */
+typedef struct {
+    int nw, alw, tlw, sw;  /* characters: name, angle limits, torque limits, status */
+    int gap;               /* spaces before the limit and status columns */
+    int width;             /* characters of a row */
+} table_cols;
 
+static void table_widths(const eva_report_in *in, table_cols *tc)
+{
+    int nq = njoints(in), i;
+    char buf[64];
+    tc->nw = 5;
+    tc->alw = 9;
+    tc->tlw = 10;
+    tc->sw = 6;
     for (i = 0; i < nq; i++) {
         const eva_joint_cfg *c = jcfg(in, i);
         int l = (int)strlen(jname(in, i));
-        if (l > nw)
-            nw = l;
+        if (l > tc->nw)
+            tc->nw = l;
         limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
-        if ((int)strlen(buf) > alw)
-            alw = (int)strlen(buf);
+        if ((int)strlen(buf) > tc->alw)
+            tc->alw = (int)strlen(buf);
         limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
-        if ((int)strlen(buf) > tlw)
-            tlw = (int)strlen(buf);
-        l = (int)strlen(sum_joint_status(&sm->joint[i]));
-        if (l > sw)
-            sw = l;
+        if ((int)strlen(buf) > tc->tlw)
+            tc->tlw = (int)strlen(buf);
+        l = (int)strlen(sum_joint_status(&in->sum->joint[i]));
+        if (l > tc->sw)
+            tc->sw = l;
     }
     /* Two spaces before the limit and status columns when that fits in
      * 120 columns, one otherwise. */
-    width = nw + 1 + 9 + 4 * 14 + alw + tlw + sw;
-    gap = width + 6 <= 120 ? 2 : 1;
-    width += 3 * gap;
+    tc->width = tc->nw + 1 + 9 + 4 * 14 + tc->alw + tc->tlw + tc->sw;
+    tc->gap = tc->width + 6 <= 120 ? 2 : 1;
+    tc->width += 3 * tc->gap;
+}
 
-    /* Header. */
-    nbad = count_exceeded(in);
+static int count_at_limit(const eva_report_in *in)
+{
+    int i, c = 0;
+    for (i = 0; i < njoints(in); i++)
+        if (in->sum->joint[i].angle_at_limit || in->sum->joint[i].torque_at_limit)
+            c++;
+    return c;
+}
+
+/* The lines above the table: inputs, the run, its status, where it stopped
+ * and which samples the summary covers. */
+static void table_header(const eva_report_in *in, FILE *out)
+{
+    const eva_result *r = in->res;
+    const eva_summary *sm = in->sum;
+    int nq = njoints(in), nbad = count_exceeded(in), nat = count_at_limit(in);
     fprintf(out, "scenario  %s\n", scn_title(in));
     if (in->model)
         inputs_table(in->model, in->scn, out); /* what the run came from (SPEC §10) */
-    fprintf(out, "run       %g s planned, %d samples", r->duration, sm->samples);
+    fprintf(out, "run       %g s planned, %d samples", r->duration, r->n > 0 ? r->n : 0);
     if (r->n > 0)
         fprintf(out, " (t = %g .. %g s)", r->t[0], r->t[r->n - 1]);
     fprintf(out, ", %s\n", r->compliant ? "compliant (integrated)" : "kinematic");
@@ -198,6 +219,10 @@ void report_table(const eva_report_in *in, FILE *out)
         fprintf(out, "status    FAILED%s\n", nbad ? " (limits exceeded before it stopped)" : "");
     else if (nbad)
         fprintf(out, "status    EXCEEDED: %d of %d joints past a limit\n", nbad, nq);
+    else if (nat)
+        fprintf(out, "status    AT LIMIT: %d of %d joints on a limit or past it by no more than "
+                     "the tolerance (%g deg, %g N*m)\n",
+                nat, nq, sm->angle_tol, sm->torque_tol);
     else
         fprintf(out, "status    ok: every joint within its limits\n");
     fprintf(out, "units     angle deg, velocity deg/s, acceleration deg/s^2, torque N*m%s\n",
@@ -209,32 +234,41 @@ void report_table(const eva_report_in *in, FILE *out)
             fprintf(out, " (joint %s)", jname(in, r->fail_joint));
         fputc('\n', out);
     }
+    if (sm->flagged > 0)
+        fprintf(out, "summary   of the %d samples t = %g .. %g s: the last %d, within %g s of "
+                     "the failure, are flagged and left out\n",
+                sm->samples, r->t[0], sm->valid_end_s, sm->flagged, sm->failure_window);
     fputc('\n', out);
+}
 
-    /* Column heads: quantity groups, then min/max. */
-    fprintf(out, "%-*s %-9s", nw, "", "");
-    for (i = 0; i < 4; i++) {
+/* One row per joint: extremes, limits, status. */
+static void table_rows(const eva_report_in *in, const table_cols *tc, FILE *out)
+{
+    static const char *const group[4] = {"angle (deg)", "vel (deg/s)", "acc (deg/s^2)",
+                                         "torque (N*m)"};
+    int nq = njoints(in), i, g, gap = tc->gap;
+    char buf[64];
+    fprintf(out, "%-*s %-9s", tc->nw, "", "");
+    for (g = 0; g < 4; g++) {
         fputc(' ', out);
-        put_centered(out, group[i], 13);
+        put_centered(out, group[g], 13);
     }
-    fprintf(out, "%*s%-*s%*s%s\n", gap, "", alw, "angle lim", gap, "", "torque lim");
-    fprintf(out, "%-*s %-9s", nw, "joint", "mode");
-    for (i = 0; i < 4; i++)
+    fprintf(out, "%*s%-*s%*s%s\n", gap, "", tc->alw, "angle lim", gap, "", "torque lim");
+    fprintf(out, "%-*s %-9s", tc->nw, "joint", "mode");
+    for (g = 0; g < 4; g++)
         fprintf(out, " %6s %6s", "min", "max");
-    fprintf(out, "%*s%-*s%*s%-*s%*s%s\n", gap, "", alw, "(deg)", gap, "", tlw, "(N*m)", gap, "",
-            "status");
-    put_rule(out, width);
-
+    fprintf(out, "%*s%-*s%*s%-*s%*s%s\n", gap, "", tc->alw, "(deg)", gap, "", tc->tlw, "(N*m)",
+            gap, "", "status");
+    put_rule(out, tc->width);
     for (i = 0; i < nq; i++) {
-        const eva_joint_summary *js = &sm->joint[i];
+        const eva_joint_summary *js = &in->sum->joint[i];
         const eva_joint_cfg *c = jcfg(in, i);
         const eva_range *rg[4];
-        int g;
         rg[0] = &js->angle;
         rg[1] = &js->velocity;
         rg[2] = &js->acceleration;
         rg[3] = &js->torque;
-        fprintf(out, "%-*s %-9s", nw, jname(in, i), jmode(in, i));
+        fprintf(out, "%-*s %-9s", tc->nw, jname(in, i), jmode(in, i));
         for (g = 0; g < 4; g++) {
             char a[32], b[32];
             cell_num(a, sizeof a, rg[g]->min);
@@ -242,36 +276,82 @@ void report_table(const eva_report_in *in, FILE *out)
             fprintf(out, " %6s %6s", a, b);
         }
         limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
-        fprintf(out, "%*s%-*s", gap, "", alw, buf);
+        fprintf(out, "%*s%-*s", gap, "", tc->alw, buf);
         limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
-        fprintf(out, "%*s%-*s%*s%s\n", gap, "", tlw, buf, gap, "", sum_joint_status(js));
+        fprintf(out, "%*s%-*s%*s%s\n", gap, "", tc->tlw, buf, gap, "", sum_joint_status(js));
     }
-    put_rule(out, width);
+    put_rule(out, tc->width);
+}
 
-    /* Violations: when each started and how far past the band it went. */
-    if (nbad) {
-        fprintf(out, "limit violations:\n  %-*s  %-6s  %14s  %12s  %s\n", nw, "joint", "limit",
-                "first past (s)", "worst excess", "limits");
-        for (i = 0; i < nq; i++) {
-            const eva_joint_summary *js = &sm->joint[i];
-            const eva_joint_cfg *c = jcfg(in, i);
-            char worst[32];
-            if (js->angle_exceeded) {
-                limit_str(buf, sizeof buf, 1, c->angle_limits);
-                snprintf(worst, sizeof worst, "%.3g deg", js->angle_worst);
-                fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s deg\n", nw, jname(in, i), "angle",
-                        js->angle_first_s, worst, buf);
-            }
-            if (js->torque_exceeded) {
-                limit_str(buf, sizeof buf, 1, c->torque_limits);
-                snprintf(worst, sizeof worst, "%.3g N*m", js->torque_worst);
-                fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s N*m\n", nw, jname(in, i), "torque",
-                        js->torque_first_s, worst, buf);
-            }
-        }
-    } else if (!sm->failed) {
-        fprintf(out, "no limit exceeded (\"-\": no limit data for that joint)\n");
+/* Violations: when each started and how far past the band it went. */
+static void table_violations(const eva_report_in *in, const table_cols *tc, FILE *out)
+{
+    int nq = njoints(in), i, nw = tc->nw;
+    char buf[64];
+    if (!count_exceeded(in)) {
+        if (!in->sum->failed)
+            fprintf(out, "no limit exceeded (\"-\": no limit data for that joint)\n");
+        return;
     }
+    fprintf(out, "limit violations:\n  %-*s  %-6s  %14s  %12s  %s\n", nw, "joint", "limit",
+            "first past (s)", "worst excess", "limits");
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &in->sum->joint[i];
+        const eva_joint_cfg *c = jcfg(in, i);
+        char worst[32];
+        if (js->angle_exceeded) {
+            limit_str(buf, sizeof buf, 1, c->angle_limits);
+            snprintf(worst, sizeof worst, "%.3g deg", js->angle_worst);
+            fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s deg\n", nw, jname(in, i), "angle",
+                    js->angle_first_s, worst, buf);
+        }
+        if (js->torque_exceeded) {
+            limit_str(buf, sizeof buf, 1, c->torque_limits);
+            snprintf(worst, sizeof worst, "%.3g N*m", js->torque_worst);
+            fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s N*m\n", nw, jname(in, i), "torque",
+                    js->torque_first_s, worst, buf);
+        }
+    }
+}
+
+/* "12.3 deg  9.5%" (or "-" without a limit), a margin cell. */
+static void margin_str(char *buf, size_t n, double m, double pct, const char *unit, int at)
+{
+    if (!isfinite(m)) {
+        snprintf(buf, n, "-");
+        return;
+    }
+    snprintf(buf, n, "%.3g %s (%.3g%%)%s", m == 0.0 ? 0.0 : m, unit, pct == 0.0 ? 0.0 : pct,
+             at ? " at limit" : "");
+}
+
+/* Margins: the least distance inside each limit over the run. */
+static void table_margins(const eva_report_in *in, const table_cols *tc, FILE *out)
+{
+    int nq = njoints(in), i;
+    fprintf(out, "margins (least distance inside each limit over the samples summarised, "
+                 "and %% of the limit range; negative: past it):\n"
+                 "  %-*s  %-26s  %s\n",
+            tc->nw, "joint", "angle", "torque");
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &in->sum->joint[i];
+        char a[64], t[64];
+        margin_str(a, sizeof a, js->angle_margin, js->angle_margin_pct, "deg",
+                   js->angle_at_limit);
+        margin_str(t, sizeof t, js->torque_margin, js->torque_margin_pct, "N*m",
+                   js->torque_at_limit);
+        fprintf(out, "  %-*s  %-26s  %s\n", tc->nw, jname(in, i), a, t);
+    }
+}
+
+void report_table(const eva_report_in *in, FILE *out)
+{
+    table_cols tc;
+    table_widths(in, &tc);
+    table_header(in, out);
+    table_rows(in, &tc, out);
+    table_violations(in, &tc, out);
+    table_margins(in, &tc, out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -390,6 +470,45 @@ static void json_limits(FILE *out, const char *key, int has, const double lim[2]
     fputc(']', out);
 }
 
+/* Which samples the summary covers and the tolerances it used (SPEC §12). */
+static void json_summary_scope(const eva_summary *sm, FILE *out)
+{
+    fprintf(out, ",\n  \"summary\": {\"samples\": %d, \"flagged\": %d, \"valid_until_s\": ",
+            sm->samples, sm->flagged);
+    json_num(out, sm->valid_end_s);
+    fputs(", \"flagged_window_s\": ", out);
+    json_num(out, sm->failure_window);
+    fputs("},\n  \"check\": {\"angle_tolerance_deg\": ", out);
+    json_num(out, sm->angle_tol);
+    fputs(", \"torque_tolerance_Nm\": ", out);
+    json_num(out, sm->torque_tol);
+    fputc('}', out);
+}
+
+/* "margins": how far inside each limit the joint stayed (negative: past). */
+static void json_margins(const eva_joint_summary *js, const eva_joint_cfg *c, FILE *out)
+{
+    int q;
+    fputs("\"margins\": {", out);
+    for (q = 0; q < 2; q++) {
+        int has = c && (q ? c->has_torque_limits : c->has_angle_limits);
+        double m = q ? js->torque_margin : js->angle_margin;
+        double pct = q ? js->torque_margin_pct : js->angle_margin_pct;
+        fprintf(out, "%s\"%s\": ", q ? ", " : "", q ? "torque" : "angle");
+        if (!has || !isfinite(m)) {
+            fputs("null", out);
+            continue;
+        }
+        fputs("{\"value\": ", out);
+        json_num(out, m);
+        fputs(", \"pct\": ", out);
+        json_num(out, pct);
+        fprintf(out, ", \"at_limit\": %s}",
+                (q ? js->torque_at_limit : js->angle_at_limit) ? "true" : "false");
+    }
+    fputc('}', out);
+}
+
 void report_json(const eva_report_in *in, FILE *out)
 {
     const eva_result *r = in->res;
@@ -406,12 +525,13 @@ void report_json(const eva_report_in *in, FILE *out)
     report_json_string(out, sum_status(sm));
     fputs(",\n  \"duration_s\": ", out);
     json_num(out, r->duration);
-    fprintf(out, ",\n  \"samples\": %d", sm->samples);
+    fprintf(out, ",\n  \"samples\": %d", r->n > 0 ? r->n : 0);
     fputs(",\n  \"end_s\": ", out);
     if (r->n > 0)
         json_num(out, r->t[r->n - 1]);
     else
         fputs("null", out);
+    json_summary_scope(sm, out);
     fprintf(out, ",\n  \"bilateral\": %s", per_side(in) ? "true" : "false");
     fprintf(out, ",\n  \"units\": {\"angle\": \"deg\", \"velocity\": \"deg/s\", "
                  "\"acceleration\": \"deg/s^2\", \"torque\": \"%s\", \"time\": \"s\"}",
@@ -458,7 +578,9 @@ void report_json(const eva_report_in *in, FILE *out)
             json_num(out, js->torque_worst);
             fputc('}', out);
         }
-        fputs("]}", out);
+        fputs("],\n     ", out);
+        json_margins(js, c, out);
+        fputs("}", out);
     }
     fputs(nq ? "\n  ],\n" : "],\n", out);
     fputs("  \"failure\": ", out);
@@ -669,7 +791,16 @@ static void gp_quantity_panel(const eva_report_in *in, FILE *out, int i, int tor
             rgb, rgb);
     fprintf(out, "    set yrange [%.9g:%.9g]\n", lo, hi);
     fprintf(out, "    plot ");
-    if (in->res->n > 0) {
+    if (in->res->n > 0 && in->sum->flagged > 0) {
+        /* the samples summarised, then the flagged ones in grey */
+        double v = in->sum->valid_end_s;
+        fprintf(out, "$data using 1:(($1 <= %.9g) ? $%d : NaN) with lines lw 2 lc rgb \"%s\" "
+                     "title \"%s\", \\\n"
+                     "         $data using 1:(($1 >= %.9g) ? $%d : NaN) with lines lw 1.5 "
+                     "lc rgb \"#a0a0a0\" title \"flagged: approaching the failure\"",
+                v, col, rgb, torque ? "torque" : "angle", v, col);
+        nplot += 2;
+    } else if (in->res->n > 0) {
         fprintf(out, "$data using 1:%d with lines lw 2 lc rgb \"%s\" title \"%s\"", col, rgb,
                 torque ? "torque" : "angle");
         nplot++;
@@ -700,7 +831,7 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows)
                  "    set grid xtics ytics lc rgb \"#e0e0e0\" lw 1 dt 1\n"
                  "    set border lw 1.2\n"
                  "    set xrange [0:%.9g]\n"
-                 "    set key top right horizontal font \",9\" samplen 2\n",
+                 "    set key top right horizontal opaque font \",9\" samplen 2\n",
             tend);
     if (r->failed)
         fprintf(out, "    set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb "

@@ -113,6 +113,11 @@ typedef struct {
     double step;                   /* s, [output] step between samples */
     double rtol;                   /* [solver] relative tolerance */
     double atol;                   /* [solver] absolute tolerance */
+    struct {
+        double angle_tolerance;    /* deg: a violation up to this is "at limit" */
+        double torque_tolerance;   /* N*m (per side when bilateral): the same for torque */
+        double failure_window;     /* s: samples this close before a failure are flagged */
+    } check;                       /* [check] (SPEC §12) */
     int njoint;                    /* joint sections */
     eva_joint_cfg joint[EVA_MAX_BODIES];
     int nseg;                      /* [segment.N] sections, N = 1..nseg */

@@ -1,10 +1,12 @@
 /* summary.c — per-joint extremes and limit checks of a run (SPEC §5).
  *
- * Reads the samples a result holds (all of them, also when the run stopped
- * early) and, for every joint, the extremes of angle, velocity, acceleration
- * and reported torque, and for each limit band the scenario gives: whether a
- * sample lies outside, the time of the first such sample and the largest
- * distance outside the band.
+ * Reads the samples a result holds (after a failure, those before the
+ * flagged window; summary.h) and, for every joint, the extremes of angle,
+ * velocity, acceleration and reported torque, and for each limit band the
+ * scenario gives: whether a sample lies outside by more than the
+ * tolerance, the time of the first such sample, the largest distance
+ * outside the band, whether the joint reached the band ("at limit"), and the
+ * least distance inside it (the margin).
  */
 #include "summary.h"
 
@@ -47,37 +49,105 @@ static double excess(double v, const double lim[2])
     return 0.0;
 }
 
-/* One limit check: first sample outside and the worst excess. */
-static void check_limit(double v, double t, const double lim[2], int *exceeded,
-                        double *first_s, double *worst)
+/* The check of one quantity against one limit band over the samples. */
+typedef struct {
+    int on;          /* the joint has this limit */
+    double lim[2];   /* the band, in the quantity's reported unit */
+    double tol;      /* tolerance, same unit */
+    int exceeded;    /* some sample past the band by more than tol */
+    int touched;     /* some sample within tol of the band, or past it */
+    double first_s;  /* s, first sample past by more than tol */
+    double worst;    /* largest distance outside */
+    double margin;   /* least distance inside (negative: past) */
+} limit_check;
+
+static void check_init(limit_check *c, int on, const double lim[2], double tol)
 {
-    double e = excess(v, lim);
-    if (e > 0.0) {
-        if (!*exceeded) {
-            *exceeded = 1;
-            *first_s = t;
-        }
-        if (e > *worst)
-            *worst = e;
+    memset(c, 0, sizeof *c);
+    c->on = on;
+    if (on) {
+        c->lim[0] = lim[0];
+        c->lim[1] = lim[1];
     }
+    c->tol = tol;
+    c->margin = HUGE_VAL;
+}
+
+static void check_add(limit_check *c, double v, double t)
+{
+    double e, inside;
+    if (!c->on || isnan(v))
+        return;
+    e = excess(v, c->lim);
+    inside = fmin(v - c->lim[0], c->lim[1] - v);
+    if (inside < c->margin)
+        c->margin = inside;
+    if (inside <= c->tol)
+        c->touched = 1;
+    if (e > c->worst)
+        c->worst = e;
+    if (e > c->tol && !c->exceeded) {
+        c->exceeded = 1;
+        c->first_s = t;
+    }
+}
+
+/* Copy a finished check into the joint summary's fields. */
+static void check_finish(const limit_check *c, int n, int *exceeded, int *at_limit,
+                         double *first_s, double *worst, double *margin, double *pct)
+{
+    double width = c->lim[1] - c->lim[0];
+    *exceeded = c->exceeded;
+    *at_limit = c->on && !c->exceeded && c->touched;
+    *first_s = c->first_s;
+    *worst = c->exceeded ? c->worst : 0.0;
+    if (!c->on || n <= 0) {
+        *margin = NAN;
+        *pct = NAN;
+        return;
+    }
+    *margin = c->margin;
+    *pct = width > 0.0 ? 100.0 * c->margin / width : NAN;
+}
+
+/* Samples summarised: all of them, or after a failure those before the
+ * last `window` seconds (at least the first sample). */
+static int valid_samples(const eva_result *r, double window)
+{
+    int n = r->n < 0 ? 0 : r->n;
+    if (!r->failed || n == 0 || !(window > 0.0))
+        return n;
+    while (n > 1 && r->t[n - 1] > r->fail_t - window)
+        n--;
+    return n;
 }
 
 void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
 {
-    int i, k, nq = r->nq, n = r->n;
+    int i, k, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
         nq = EVA_MAX_BODIES;
-    if (n < 0)
-        n = 0;
+
+    /* Stage 1: the tolerances, and which samples count. */
+    out->angle_tol = s ? s->check.angle_tolerance : 0.0;
+    out->torque_tol = s ? s->check.torque_tolerance : 0.0;
+    out->failure_window = s ? s->check.failure_window : 0.0;
+    n = valid_samples(r, out->failure_window);
     out->nq = nq;
     out->samples = n;
+    out->flagged = (r->n > 0 ? r->n : 0) - n;
+    out->valid_end_s = n > 0 ? r->t[n - 1] : NAN;
     out->failed = r->failed;
+
+    /* Stage 2: per joint, extremes and both limit checks in one pass. */
     for (i = 0; i < nq; i++) {
         eva_joint_summary *js = &out->joint[i];
         const eva_joint_cfg *jc = (s && i < s->njoint) ? &s->joint[i] : NULL;
-        int angle_lim = jc && jc->has_angle_limits;
-        int torque_lim = jc && jc->has_torque_limits;
+        limit_check ca, ct;
+        check_init(&ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL, out->angle_tol);
+        check_init(&ct, jc && jc->has_torque_limits, jc ? jc->torque_limits : NULL,
+                   out->torque_tol);
         range_reset(&js->angle);
         range_reset(&js->velocity);
         range_reset(&js->acceleration);
@@ -90,20 +160,24 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
             range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
             range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
             range_add(&js->torque, tq);
-            if (angle_lim)
-                check_limit(a, r->t[k], jc->angle_limits, &js->angle_exceeded,
-                            &js->angle_first_s, &js->angle_worst);
-            if (torque_lim)
-                check_limit(tq, r->t[k], jc->torque_limits, &js->torque_exceeded,
-                            &js->torque_first_s, &js->torque_worst);
+            check_add(&ca, a, r->t[k]);
+            check_add(&ct, tq, r->t[k]);
         }
         range_finish(&js->angle, n);
         range_finish(&js->velocity, n);
         range_finish(&js->acceleration, n);
         range_finish(&js->torque, n);
+        check_finish(&ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
+                     &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
+        check_finish(&ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
+                     &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
         if (js->angle_exceeded || js->torque_exceeded)
             out->exceeded = 1;
+        else if (js->angle_at_limit || js->torque_at_limit)
+            out->at_limit = 1;
     }
+    if (out->exceeded)
+        out->at_limit = 0;
 }
 
 const char *sum_joint_status(const eva_joint_summary *js)
@@ -114,6 +188,8 @@ const char *sum_joint_status(const eva_joint_summary *js)
         return "ANGLE";
     if (js->torque_exceeded)
         return "TORQUE";
+    if (js->angle_at_limit || js->torque_at_limit)
+        return "at limit";
     return "ok";
 }
 
@@ -121,5 +197,5 @@ const char *sum_status(const eva_summary *sm)
 {
     if (sm->failed)
         return "failed";
-    return sm->exceeded ? "exceeded" : "ok";
+    return sm->exceeded ? "exceeded" : sm->at_limit ? "at limit" : "ok";
 }

@@ -193,7 +193,8 @@ static void test_ok_when_within(void **state)
     fixture *f = *state;
     eva_scenario s = f->s;
     eva_summary sm;
-    /* Limits exactly at the extremes: touching is not exceeding. */
+    /* Limits exactly at the extremes: touching is not exceeding, but the
+     * joint is at its limit (SPEC §12). */
     s.joint[0].angle_limits[0] = C0 - A0;
     s.joint[0].angle_limits[1] = C0 + A0;
     s.joint[0].torque_limits[0] = -T0;
@@ -203,7 +204,7 @@ static void test_ok_when_within(void **state)
     assert_int_equal(sm.exceeded, 0);
     assert_int_equal(sm.joint[0].angle_exceeded, 0);
     assert_int_equal(sm.joint[0].torque_exceeded, 0);
-    assert_string_equal(sum_status(&sm), "ok");
+    assert_string_equal(sum_status(&sm), "at limit");
 }
 
 static void test_failed_partial(void **state)
@@ -263,6 +264,96 @@ static void test_more_joints_than_sections(void **state)
     assert_int_equal(sm.joint[0].angle_exceeded, 1);
 }
 
+/* SPEC §12: a violation no larger than the tolerance is "at limit", not
+ * exceeded; a larger one is exceeded. Joint 0's angle peaks at C0 + A0
+ * exactly (a sample at t = P/4). */
+static void test_tolerance_at_limit(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_summary sm;
+    s.check.angle_tolerance = 0.1;
+    s.check.torque_tolerance = 0.1;
+    s.joint[0].angle_limits[1] = C0 + A0 - 0.05;   /* 0.05 deg past at the peak */
+    s.joint[0].torque_limits[0] = -2.0 * T0;       /* torque well inside */
+    s.joint[2].has_angle_limits = 0;
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.joint[0].angle_exceeded, 0);
+    assert_int_equal(sm.joint[0].angle_at_limit, 1);
+    assert_int_equal(sm.exceeded, 0);
+    assert_int_equal(sm.at_limit, 1);
+    assert_string_equal(sum_joint_status(&sm.joint[0]), "at limit");
+    assert_string_equal(sum_status(&sm), "at limit");
+    assert_true(fabs(sm.joint[0].angle_margin - -0.05) < 1e-9);
+
+    s.joint[0].angle_limits[1] = C0 + A0 - 0.2;    /* 0.2 deg past: exceeded */
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.joint[0].angle_exceeded, 1);
+    assert_int_equal(sm.joint[0].angle_at_limit, 0);
+    assert_true(fabs(sm.joint[0].angle_worst - 0.2) < 1e-9);
+    assert_string_equal(sum_status(&sm), "exceeded");
+    assert_int_equal(sm.at_limit, 0);
+
+    s.joint[0].angle_limits[1] = C0 + A0;          /* exactly on it: at limit */
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.joint[0].angle_exceeded, 0);
+    assert_int_equal(sm.joint[0].angle_at_limit, 1);
+    assert_true(fabs(sm.joint[0].angle_margin) < 1e-9);
+}
+
+/* Margins: the least distance inside the band over the samples, in units
+ * and in % of the band's width, negative when past it. */
+static void test_margins(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_summary sm;
+    double width;
+    s.joint[0].angle_limits[0] = C0 - A0 - 1.0;    /* 1 deg below the trough */
+    s.joint[0].angle_limits[1] = C0 + A0 + 3.0;    /* 3 deg above the peak */
+    sum_compute(&s, &f->r, &sm);
+    width = 2.0 * A0 + 4.0;
+    assert_true(fabs(sm.joint[0].angle_margin - 1.0) < 1e-9);
+    assert_true(fabs(sm.joint[0].angle_margin_pct - 100.0 / width) < 1e-9);
+    assert_int_equal(sm.joint[0].angle_at_limit, 0);
+    assert_int_equal(sm.joint[0].angle_exceeded, 0);
+    /* torque T0 cos reaches -T0 against a lower limit of -0.8 T0 */
+    assert_true(fabs(sm.joint[0].torque_margin - -0.2 * T0) < 1e-9);
+    assert_true(fabs(sm.joint[0].torque_margin_pct - 100.0 * -0.2 * T0 / (2.8 * T0)) < 1e-9);
+    /* a joint without limits has none */
+    assert_true(isnan(sm.joint[1].angle_margin) && isnan(sm.joint[1].torque_margin));
+}
+
+/* After a failure the samples of the last check.failure_window seconds are
+ * flagged: a spike there sets no extreme and no violation, and the summary
+ * says where the samples it used end. */
+static void test_failure_window_flags_spike(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_summary sm;
+    int n = 500, k, i;
+    f->r.n = n;
+    f->r.failed = 1;
+    f->r.fail_t = f->r.t[n - 1] + H;
+    for (k = n - 3; k < n; k++)            /* the singular spike */
+        for (i = 0; i < 3; i++)
+            f->r.tau[(size_t)k * 3 + i] = 1e6;
+    s.check.failure_window = 0.05;          /* samples after fail_t - 0.05 */
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.flagged, 4);        /* t > fail_t - 0.05: the last 4 */
+    assert_int_equal(sm.samples, n - 4);
+    assert_true(fabs(sm.valid_end_s - f->r.t[n - 5]) < 1e-12);
+    for (i = 0; i < 3; i++)
+        assert_true(sm.joint[i].torque.max < 1e3);
+    assert_int_equal(sm.joint[0].torque_exceeded, 1);  /* the real violation stays */
+    /* without the window the spike is what the summary sees */
+    s.check.failure_window = 0.0;
+    sum_compute(&s, &f->r, &sm);
+    assert_int_equal(sm.flagged, 0);
+    assert_true(sm.joint[1].torque.max == 1e6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -272,6 +363,9 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_failed_partial, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failed_without_samples, setup, teardown),
         cmocka_unit_test_setup_teardown(test_more_joints_than_sections, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_tolerance_at_limit, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_margins, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_failure_window_flags_spike, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
