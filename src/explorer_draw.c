@@ -115,9 +115,9 @@ static void draw_status(const xp_state *st)
         snprintf(buf, sizeof buf, " %.0f ms", s->run_ms);
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_DIM, buf);
     } else if (s->run_state == SES_RUN_OK) {
-        int exc = s->sum.exceeded;
-        snprintf(buf, sizeof buf, " %s ", exc ? "EXCEEDED" : "ok");
-        x += xt_putc(r->y, x, r->w - (x - r->x), exc ? XR_EXCEEDED : XR_OK, buf);
+        int exc = s->sum.exceeded, at = s->sum.at_limit;
+        snprintf(buf, sizeof buf, " %s ", exc ? "EXCEEDED" : at ? "AT LIMIT" : "ok");
+        x += xt_putc(r->y, x, r->w - (x - r->x), exc ? XR_EXCEEDED : at ? XR_WARN : XR_OK, buf);
         snprintf(buf, sizeof buf, "run %.0f ms, %d samples", s->run_ms, s->res.n);
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_DIM, buf);
     }
@@ -266,10 +266,13 @@ static void table_head(const xp_state *st, const int show[NCOL])
     right[0] = '\0';
     if (have && s->run_state == SES_RUN_INPUT)
         snprintf(right, sizeof right, "last good result (%s)",
-                 s->res.failed ? "failed" : sm->exceeded ? "exceeded" : "ok");
+                 s->res.failed ? "failed" : sum_status(sm));
     else if (have)
         snprintf(right, sizeof right, "%s",
-                 s->res.failed ? "run failed" : sm->exceeded ? "LIMITS EXCEEDED" : "all within limits");
+                 s->res.failed    ? "run failed"
+                 : sm->exceeded ? "LIMITS EXCEEDED"
+                 : sm->at_limit ? "AT LIMIT (within tolerance)"
+                                : "all within limits");
     xd_title_bar(r, st->focus == XP_PANE_TABLE, title, right);
     for (c = 0; c < NCOL; c++) {
         if (!show[c])
@@ -307,6 +310,10 @@ static xp_role status_cell(const eva_joint_cfg *jc, const eva_joint_summary *js,
     if (!jc->has_angle_limits && !jc->has_torque_limits) {
         snprintf(buf, n, " no limits");
         return XR_DIM;
+    }
+    if (js->angle_at_limit || js->torque_at_limit) {
+        snprintf(buf, n, " at limit");
+        return XR_WARN;
     }
     snprintf(buf, n, " ok");
     return XR_OK;

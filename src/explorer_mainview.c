@@ -294,7 +294,9 @@ static int h_message(xp_state *st, int key)
     } else if (s->run_state == SES_RUN_OK) {
         used += (size_t)snprintf(text + used, sizeof text - used,
                                  "#Last run: %s, %d samples, %.1f ms\n\n",
-                                 s->sum.exceeded ? "limits exceeded" : "all joints within limits",
+                                 s->sum.exceeded   ? "limits exceeded"
+                                 : s->sum.at_limit ? "a joint at its limit (within tolerance)"
+                                                   : "all joints within limits",
                                  s->res.n, s->run_ms);
     }
     if (st->msg.text[0] && used < sizeof text)

@@ -186,7 +186,8 @@ static xp_role status_role(sweep_status s)
     case SWEEP_OK: return XR_OK;
     case SWEEP_EXCEEDED: return XR_EXCEEDED;
     case SWEEP_FAILED: return XR_WARN;
-    case SWEEP_INVALID: break;
+    case SWEEP_AT_LIMIT: return XR_WARN;
+    case SWEEP_INVALID: case SWEEP_NSTATUS: break;
     }
     return XR_DIM;
 }
@@ -280,7 +281,7 @@ static void draw_view(xp_state *st, int running)
         }
     }
     xt_putc(LINES - 4, 1, COLS - 2, XR_DIM,
-            ". ok  X limit exceeded  F failed  ? invalid or not run   right: largest value "
+            ". ok  ~ at limit  X exceeded  F failed  ? invalid or not run   right: largest value "
             "within limits");
     if (st->sw.have && !running) {
         const sweep_cell *c = sweep_grid_cell(sp, r, st->sw.x, st->sw.y);

@@ -35,14 +35,21 @@ const char *sweep_status_name(sweep_status s)
     case SWEEP_EXCEEDED: return "exceeded";
     case SWEEP_FAILED: return "failed";
     case SWEEP_INVALID: return "invalid";
+    case SWEEP_AT_LIMIT: return "at_limit";
+    case SWEEP_NSTATUS: break;
     }
     return "?";
 }
 
 char sweep_status_char(sweep_status s)
 {
-    static const char ch[] = {'.', 'X', 'F', '?'};
+    static const char ch[] = {'.', 'X', 'F', '?', '~'};
     return (unsigned)s < sizeof ch ? ch[s] : '?';
+}
+
+int sweep_status_within(sweep_status s)
+{
+    return s == SWEEP_OK || s == SWEEP_AT_LIMIT;
 }
 
 /* A finite number filling exactly s[0..len), read as --set reads it. */
@@ -117,27 +124,29 @@ void sweep_value_text(const sweep_axis *ax, int i, char *buf, size_t n)
 }
 
 /* See sweep.h for the definition and why it is 1 exactly at a limit. */
-double sweep_band_ratio(const double lim[2], double vmin, double vmax)
+double sweep_band_ratio(const double lim[2], double ref, double vmin, double vmax)
 {
     double lo = lim[0] < lim[1] ? lim[0] : lim[1];
     double hi = lim[0] < lim[1] ? lim[1] : lim[0];
-    double mid, half, a, b;
-    if (isnan(vmin) || isnan(vmax))
+    double past, eps, r = 0.0;
+    if (isnan(vmin) || isnan(vmax) || isnan(ref))
         return NAN;
-    if (lo < 0.0 && hi > 0.0) {
-        a = vmax / hi;
-        b = vmin / lo;
-        return a > b ? a : b;
-    }
-    mid = 0.5 * (lo + hi);
-    half = 0.5 * (hi - lo);
-    a = vmax - mid;
-    b = mid - vmin;
-    if (b > a)
-        a = b;
-    if (half <= 0.0)
-        return a <= 0.0 ? 1.0 : HUGE_VAL;
-    return a / half;
+    /* Past the band: 1 plus the excess in band widths. */
+    past = vmax - hi > lo - vmin ? vmax - hi : lo - vmin;
+    if (past > 0.0)
+        return hi > lo ? 1.0 + past / (hi - lo) : HUGE_VAL;
+    if (vmax >= hi || vmin <= lo)
+        return 1.0;                   /* on a limit */
+    /* Inside: the share of the room from the reference used on each side;
+     * motions at rounding level (a held joint's degrees from radians) are
+     * none. */
+    ref = ref < lo ? lo : ref > hi ? hi : ref;
+    eps = 1e-9 * (1.0 + fabs(ref));
+    if (vmax > ref + eps)
+        r = (vmax - ref) / (hi - ref);
+    if (vmin < ref - eps && (ref - vmin) / (ref - lo) > r)
+        r = (ref - vmin) / (ref - lo);
+    return r;
 }
 
 void sweep_shard(long total, int i, int n, long *first, long *count)
@@ -255,7 +264,9 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
                  fj >= 0 && fj < s->njoint ? s->joint[fj].name : "",
                  fj >= 0 && fj < s->njoint ? ")" : "");
     } else {
-        c->status = w->sum->exceeded ? SWEEP_EXCEEDED : SWEEP_OK;
+        c->status = w->sum->exceeded   ? SWEEP_EXCEEDED
+                    : w->sum->at_limit ? SWEEP_AT_LIMIT
+                                       : SWEEP_OK;
     }
 
     /* Stage 3: ratios of every joint, and the worst. */
@@ -268,10 +279,11 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
         jc = &s->joint[k];
         js = &w->sum->joint[k];
         if (jc->has_angle_limits)
-            ratio[2 * j] = sweep_band_ratio(jc->angle_limits, js->angle.min, js->angle.max);
+            ratio[2 * j] =
+                sweep_band_ratio(jc->angle_limits, jc->start, js->angle.min, js->angle.max);
         if (jc->has_torque_limits)
             ratio[2 * j + 1] =
-                sweep_band_ratio(jc->torque_limits, js->torque.min, js->torque.max);
+                sweep_band_ratio(jc->torque_limits, 0.0, js->torque.min, js->torque.max);
         for (q = 0; q < 2; q++) {
             double v = ratio[2 * j + q];
             if (!isnan(v) && (isnan(c->worst) || v > c->worst)) {
@@ -626,7 +638,7 @@ static int run_bisect(const sweep_spec *sp, sweep_result *out, eva_diag *d)
             int r2 = (int)(out->index[k] / n), col = (int)(out->index[k] % n);
             int p = x->to >= x->from ? col : n - 1 - col;
             bisect_row *w = &row[r2];
-            if (out->cell[k].status == SWEEP_OK) {
+            if (sweep_status_within(out->cell[k].status)) {
                 if (p > w->lo)
                     w->lo = p;
             } else if (p < w->hi) {
@@ -691,7 +703,8 @@ int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2)
     int i1, ib = -1;
     for (i1 = 0; i1 < x->n; i1++) {
         const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
-        if (c && c->status == SWEEP_OK && (ib < 0 || sweep_value(x, i1) > sweep_value(x, ib)))
+        if (c && sweep_status_within(c->status) &&
+            (ib < 0 || sweep_value(x, i1) > sweep_value(x, ib)))
             ib = i1;
     }
     return ib;

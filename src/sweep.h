@@ -10,15 +10,19 @@
  * the outcome and, for every joint, the ratios of its peaks to its limits.
  *
  * Ratio of a quantity (angle in deg, or reported torque in N*m per side) to
- * its limit band [lo, hi] over a run whose extremes are vmin and vmax
- * (sweep_band_ratio):
- *   - band strictly around zero (lo < 0 < hi): the fraction of the way from
- *     zero to the limit on the side reached, max(vmax/hi, vmin/lo);
- *   - otherwise (zero on or outside the band, e.g. knee 0..120 deg): the
- *     distance from the band's middle in half-widths,
- *     max(vmax - mid, mid - vmin) / half, mid = (lo+hi)/2, half = (hi-lo)/2.
- * Either way the ratio is 1 exactly at a limit and above 1 only when a
- * sample lies outside the band, so ratio > 1 <=> that limit is exceeded.
+ * its limit band [lo, hi] over a run whose extremes are vmin and vmax, from
+ * a reference value ref: the joint's start angle for angles, zero torque
+ * for torques (sweep_band_ratio, SPEC §12):
+ *   - inside the band: the fraction of the room available from ref to each
+ *     limit that the run used, max((vmax - ref)/(hi - ref),
+ *     (ref - vmin)/(ref - lo)) over the sides it moved to by more than
+ *     1e-9 (1 + |ref|) (rounding of a held joint is no motion); 1 when a
+ *     sample sits on a limit, including a start on it;
+ *   - past the band by e: 1 + e/(hi - lo).
+ * So an elbow starting at 125 deg of 0..130 that does not move scores 0,
+ * not 0.92; the ratio is 1 exactly at a limit and above 1 only when a sample
+ * lies outside the band. Whether that is "at limit" or exceeded is the
+ * summary's tolerance (check.*_tolerance), carried in the cell's status.
  * A band of zero width gives 1 when every sample sits on it, else +inf.
  */
 #ifndef EVA_SWEEP_H
@@ -44,8 +48,13 @@ typedef enum {
     SWEEP_OK = 0,       /* ran to the end, every joint within its limits */
     SWEEP_EXCEEDED = 1, /* ran to the end, some limit exceeded */
     SWEEP_FAILED = 2,   /* stopped early (numerical trouble); ratios from the samples kept */
-    SWEEP_INVALID = 3   /* could not run: bad value for the key, or the scenario cannot run */
+    SWEEP_INVALID = 3,  /* could not run: bad value for the key, or the scenario cannot run */
+    SWEEP_AT_LIMIT = 4, /* ran to the end within limits, some joint at one within tolerance */
+    SWEEP_NSTATUS = 5
 } sweep_status;
+
+/* 1 for the outcomes that pass --check: ok and at limit. */
+int sweep_status_within(sweep_status s);
 
 typedef struct {
     sweep_status status;  /* outcome */
@@ -104,8 +113,9 @@ long sweep_total(const sweep_axis *ax, int nax);
 double sweep_value(const sweep_axis *ax, int i);
 void sweep_value_text(const sweep_axis *ax, int i, char *buf, size_t n);
 
-/* Ratio of the extremes [vmin, vmax] to the band lim = {lo, hi} (above). */
-double sweep_band_ratio(const double lim[2], double vmin, double vmax);
+/* Ratio of the extremes [vmin, vmax] to the band lim = {lo, hi} from ref
+ * (above). */
+double sweep_band_ratio(const double lim[2], double ref, double vmin, double vmax);
 
 /* Slice I (1-based) of N of `total` combinations: contiguous blocks,
  * [floor((I-1)*total/N), floor(I*total/N)). */
@@ -131,7 +141,8 @@ int sweep_run(const sweep_spec *sp, sweep_result *out, eva_diag *d);
 
 void sweep_result_free(sweep_result *r);
 
-/* Map character of a status: '.' ok, 'X' exceeded, 'F' failed, '?' invalid. */
+/* Map character of a status: '.' ok, '~' at limit, 'X' exceeded, 'F' failed,
+ * '?' invalid. */
 char sweep_status_char(sweep_status s);
 
 /* The cell at grid position (i1 along key1, i2 along key2), NULL when
@@ -142,7 +153,7 @@ const sweep_cell *sweep_grid_cell(const sweep_spec *sp, const sweep_result *r, i
  * limits (status ok), -1 when none. */
 int sweep_row_best(const sweep_spec *sp, const sweep_result *r, int i2);
 
-/* Status word: "ok", "exceeded", "failed", "invalid". */
+/* Status word: "ok", "exceeded", "failed", "invalid", "at_limit". */
 const char *sweep_status_name(sweep_status s);
 
 #endif

@@ -145,9 +145,16 @@ void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size
         snprintf(buf, n, "failed at t = %.4g s: %s", c->fail_t, c->reason);
     else if (c->limiting_joint < 0)
         snprintf(buf, n, "%s, no limits to compare", sweep_status_name(c->status));
+    else if (c->worst < 1.0)
+        snprintf(buf, n, "%s %s uses %.3g%% of its room to the limit",
+                 r->jname[c->limiting_joint], qty_name[c->limiting_qty], 100.0 * c->worst);
+    else if (c->worst == 1.0)
+        snprintf(buf, n, "%s %s reaches its limit", r->jname[c->limiting_joint],
+                 qty_name[c->limiting_qty]);
     else
-        snprintf(buf, n, "%s %s reaches %.3gx its limit", r->jname[c->limiting_joint],
-                 qty_name[c->limiting_qty], c->worst);
+        snprintf(buf, n, "%s %s goes past its limit (ratio %.4g)%s", r->jname[c->limiting_joint],
+                 qty_name[c->limiting_qty], c->worst,
+                 c->status == SWEEP_AT_LIMIT ? ", within tolerance" : "");
 }
 
 /* A number for a datablock: NaN where there is none. */
@@ -220,7 +227,7 @@ void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name
         const sweep_cell *c = &r->cell[k];
         nfail += c->status == SWEEP_FAILED;
         ninvalid += c->status == SWEEP_INVALID;
-        if ((c->status == SWEEP_OK || c->status == SWEEP_EXCEEDED) && c->worst > top)
+        if ((sweep_status_within(c->status) || c->status == SWEEP_EXCEEDED) && c->worst > top)
             top = c->worst;
     }
     top = top * 1.15 > 1.5 ? top * 1.15 : 1.5;
@@ -358,7 +365,7 @@ static void report_map(const sweep_spec *sp, const sweep_result *r, int lw, FILE
         }
         fputc('\n', out);
     }
-    fputs("\n. ok   X limit exceeded   F failed   ? invalid\n\n", out);
+    fputs("\n. ok   ~ at limit (within tolerance)   X limit exceeded   F failed   ? invalid\n\n", out);
 }
 
 /* Boundary: the largest key1 value within limits at each key2 value,
@@ -383,7 +390,8 @@ static void report_boundary(const sweep_spec *sp, const sweep_result *r, int lw,
             any |= sweep_grid_cell(sp, r, i1, i2) != NULL;
         for (i1 = 0; i1 < x->n; i1++) {
             const sweep_cell *c = sweep_grid_cell(sp, r, i1, i2);
-            if (!c || c->status == SWEEP_OK || (best && sweep_value(x, i1) <= sweep_value(x, ib)))
+            if (!c || sweep_status_within(c->status) ||
+                (best && sweep_value(x, i1) <= sweep_value(x, ib)))
                 continue;
             if (!next || sweep_value(x, i1) < sweep_value(x, in)) {
                 next = c;
@@ -416,9 +424,9 @@ static void report_boundary(const sweep_spec *sp, const sweep_result *r, int lw,
 /* Outcome counts, with the first failed and invalid cell's reason. */
 static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out)
 {
-    long count[4] = {0, 0, 0, 0}, k;
-    const sweep_cell *first_bad[4] = {NULL, NULL, NULL, NULL};
-    long first_bad_ix[4] = {0, 0, 0, 0};
+    long count[SWEEP_NSTATUS] = {0}, k;
+    const sweep_cell *first_bad[SWEEP_NSTATUS] = {NULL};
+    long first_bad_ix[SWEEP_NSTATUS] = {0};
     char a[64];
 
     for (k = 0; k < r->count; k++) {
@@ -429,8 +437,9 @@ static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out
             first_bad_ix[s] = sweep_cell_index(r, k);
         }
     }
-    fprintf(out, "\n%ld ok, %ld exceeded, %ld failed, %ld invalid\n", count[SWEEP_OK],
-            count[SWEEP_EXCEEDED], count[SWEEP_FAILED], count[SWEEP_INVALID]);
+    fprintf(out, "\n%ld ok, %ld at limit, %ld exceeded, %ld failed, %ld invalid\n",
+            count[SWEEP_OK], count[SWEEP_AT_LIMIT], count[SWEEP_EXCEEDED], count[SWEEP_FAILED],
+            count[SWEEP_INVALID]);
     for (k = SWEEP_FAILED; k <= SWEEP_INVALID; k++) {
         long rest;
         int ax;

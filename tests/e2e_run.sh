@@ -121,6 +121,31 @@ check "model: lists payload" "grep -q 'payload' '$tmp/m'"
 expect=$(awk '$1 == "mass" { s += $3 } END { printf "%.3f", s }' ../presets/astronaut.sd)
 check "model: total mass $expect kg" "grep -q 'total mass: $expect' '$tmp/m'"
 
+# --- honest margins (SPEC §12): the compliant preset's shoulder starts on
+# its 0 deg limit and dips 0.03 deg below it: at limit, not exceeded
+comp=../presets/sts63-compliant.eva
+wide="joint.wrist.angle_limits=-90 90"
+"$EVADYN" run "$comp" --json "$tmp/c.json" 2>/dev/null
+check "at limit: shoulder reported at limit" "grep -q '\"name\": \"shoulder\", \"mode\": \"driven\", \"status\": \"at limit\"' '$tmp/c.json'"
+check "at limit: wrist (1.5 deg past) still exceeded" "grep -q '\"name\": \"wrist\", \"mode\": \"driven\", \"status\": \"ANGLE\"' '$tmp/c.json'"
+"$EVADYN" run "$comp" --set "$wide" --check >"$tmp/t" 2>&1
+check "at limit: does not fail --check" "[ $? -eq 0 ] && grep -q '^status    AT LIMIT' '$tmp/t'"
+check "at limit: the margins block says so" "grep -q '^  shoulder  -0.0287 deg .* at limit' '$tmp/t'"
+# a 0.2 deg violation (lower limit moved up so the dip passes it by 0.2)
+"$EVADYN" run "$comp" --set "$wide" --set "joint.shoulder.angle_limits=0.1713 180" --check >"$tmp/t" 2>&1
+check "0.2 deg past: exceeded and fails --check" "[ $? -eq 1 ] && grep -q '^shoulder .* ANGLE$' '$tmp/t'"
+"$EVADYN" run "$comp" --set "$wide" --set check.angle_tolerance=0.01 --check >/dev/null 2>&1
+check "a tighter tolerance makes the dip exceeded" "[ $? -eq 1 ]"
+
+# --- after a failure the samples approaching it are flagged
+"$EVADYN" run ../presets/sts63-fixed.eva --set trajectory.radius=0.16 --json "$tmp/f.json" 2>/dev/null
+check "failure: JSON says where the valid samples end" \
+    "grep -q '\"summary\": {\"samples\": [0-9]*, \"flagged\": [1-9][0-9]*, \"valid_until_s\": 4.1' '$tmp/f.json'"
+check "failure: no violation from the flagged samples (shoulder torque spike)" \
+    "! grep -q '\"name\": \"shoulder\".*TORQUE' '$tmp/f.json' && grep -q '\"name\": \"shoulder\", \"mode\": \"driven\", \"status\": \"ok\"' '$tmp/f.json'"
+check "failure: every violation starts before the flagged samples" \
+    "grep -o '\"first_s\": [0-9.e+-]*' '$tmp/f.json' | awk '\$2 > 4.14 { bad = 1 } END { exit bad }'"
+
 # --- standard output takes one format, as sweep's does
 "$EVADYN" run ../presets/sts63-fixed.eva --csv - --json - >"$tmp/two" 2>"$tmp/err"
 check "stdout: two formats on - refused with exit 2" "[ $? -eq 2 ] && [ ! -s '$tmp/two' ] && grep -q 'standard output' '$tmp/err'"

@@ -71,66 +71,69 @@ static char *csv_text(const sweep_spec *sp, const sweep_result *r, int header)
 static void test_band_ratio_closed_forms(void **state)
 {
     const double wrist_tq[2] = {-17.2, 13.1}; /* around zero */
-    const double knee[2] = {0.0, 120.0};      /* zero on the edge */
-    const double hip[2] = {-70.0, 0.0};
-    const double off[2] = {10.0, 30.0};       /* zero outside */
+    const double elbow[2] = {0.0, 130.0};
+    const double shoulder[2] = {0.0, 180.0};
     const double point[2] = {5.0, 5.0};
     (void)state;
-    /* around zero: the fraction of the way to the limit on the side reached */
-    assert_close(sweep_band_ratio(wrist_tq, -17.2, 13.1), 1.0, 1e-15);
-    assert_close(sweep_band_ratio(wrist_tq, -8.6, 0.0), 0.5, 1e-15);
-    assert_close(sweep_band_ratio(wrist_tq, -1.0, 6.55), 0.5, 1e-15);
-    assert_close(sweep_band_ratio(wrist_tq, -1.0, 26.2), 2.0, 1e-15);
-    assert_close(sweep_band_ratio(wrist_tq, 2.0, 3.0), 3.0 / 13.1, 1e-15); /* one-sided */
-    /* zero on the edge: half-widths from the middle */
-    assert_close(sweep_band_ratio(knee, 60.0, 60.0), 0.0, 1e-15);
-    assert_close(sweep_band_ratio(knee, 30.0, 90.0), 0.5, 1e-15);
-    assert_close(sweep_band_ratio(knee, 0.0, 120.0), 1.0, 1e-15);
-    assert_close(sweep_band_ratio(knee, -12.0, 60.0), 1.2, 1e-15);
-    assert_close(sweep_band_ratio(hip, -53.5, -53.5), 18.5 / 35.0, 1e-15);
-    assert_close(sweep_band_ratio(off, 20.0, 40.0), 2.0, 1e-15);
+    /* torque from zero: the fraction of the way to the limit on the side reached */
+    assert_close(sweep_band_ratio(wrist_tq, 0.0, -8.6, 0.0), 0.5, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, 0.0, -1.0, 6.55), 0.5, 1e-15);
+    assert_close(sweep_band_ratio(wrist_tq, 0.0, 2.0, 3.0), 3.0 / 13.1, 1e-15); /* one-sided */
+    assert_close(sweep_band_ratio(wrist_tq, 0.0, -17.2, 13.1), 1.0, 1e-15);      /* on both */
+    /* past the band: 1 plus the excess in band widths */
+    assert_close(sweep_band_ratio(wrist_tq, 0.0, -1.0, 26.2), 1.0 + 13.1 / 30.3, 1e-15);
+    /* angle from the start posture (SPEC §12): an elbow starting at 125 of
+     * 0..130 that does not move uses none of its room, not 0.92 of it */
+    assert_close(sweep_band_ratio(elbow, 125.0, 125.0, 125.0), 0.0, 0.0);
+    assert_close(sweep_band_ratio(elbow, 125.0, 62.5, 127.5), 0.5, 1e-15);   /* both sides half */
+    assert_close(sweep_band_ratio(elbow, 125.0, 100.0, 129.0), 0.8, 1e-15);  /* 4 of 5 up */
+    assert_close(sweep_band_ratio(elbow, 125.0, 25.0, 125.0), 0.8, 1e-15);   /* 100 of 125 down */
+    /* a start on a limit: reaching it is 1, going past it by e is 1 + e/width */
+    assert_close(sweep_band_ratio(shoulder, 0.0, 0.0, 25.6), 1.0, 0.0);
+    assert_close(sweep_band_ratio(shoulder, 0.0, -0.0287, 25.6), 1.0 + 0.0287 / 180.0, 1e-15);
+    /* a start outside the band counts from the nearer limit */
+    assert_close(sweep_band_ratio(elbow, 140.0, 65.0, 100.0), 0.5, 1e-15);
     /* limits given max first are the same band */
     {
-        const double rev[2] = {120.0, 0.0};
-        assert_close(sweep_band_ratio(rev, -12.0, 60.0), 1.2, 1e-15);
+        const double rev[2] = {130.0, 0.0};
+        assert_close(sweep_band_ratio(rev, 125.0, 100.0, 129.0), 0.8, 1e-15);
     }
     /* a band of zero width: on it 1, off it infinite */
-    assert_close(sweep_band_ratio(point, 5.0, 5.0), 1.0, 0.0);
-    assert_true(isinf(sweep_band_ratio(point, 5.0, 5.1)));
+    assert_close(sweep_band_ratio(point, 5.0, 5.0, 5.0), 1.0, 0.0);
+    assert_true(isinf(sweep_band_ratio(point, 5.0, 5.0, 5.1)));
     /* no samples */
-    assert_true(isnan(sweep_band_ratio(knee, NAN, NAN)));
+    assert_true(isnan(sweep_band_ratio(elbow, 0.0, NAN, NAN)));
 }
 
-/* Over many random bands and ranges: ratio > 1 exactly when the range
- * leaves the band, and the ratio grows with the excursion. */
+/* Over many random bands, references and ranges: ratio > 1 exactly when the
+ * range leaves the band, ratio >= 1 exactly when it reaches it, and the
+ * ratio grows with the excursion. */
 static void test_band_ratio_matches_exceeded(void **state)
 {
     uint64_t rng = 99;
     int k;
     (void)state;
     for (k = 0; k < 20000; k++) {
-        double lim[2], lo, hi, a, b, vmin, vmax, r, r2;
+        double lim[2], lo, hi, a, b, vmin, vmax, ref, r, r2;
         lo = tu_rand(&rng, -100, 100);
         hi = lo + tu_rand(&rng, 0.1, 100);
-        if (k % 3 == 0) { /* zero on an edge */
-            hi -= lo;
-            lo = 0.0;
-        } else if (k % 3 == 1) {
-            lo -= hi;
-            hi = 0.0;
-        }
         lim[0] = lo;
         lim[1] = hi;
+        ref = tu_rand(&rng, lo, hi);
         a = tu_rand(&rng, -150, 150);
         b = tu_rand(&rng, -150, 150);
         vmin = a < b ? a : b;
         vmax = a < b ? b : a;
-        r = sweep_band_ratio(lim, vmin, vmax);
+        if (vmin > ref)   /* a run starts at its reference */
+            vmin = ref;
+        if (vmax < ref)
+            vmax = ref;
+        r = sweep_band_ratio(lim, ref, vmin, vmax);
         if (vmin < lo || vmax > hi)
             assert_true(r > 1.0);
         else
-            assert_true(r <= 1.0);
-        r2 = sweep_band_ratio(lim, vmin - 1.0, vmax + 1.0);
+            assert_true(r <= 1.0 && r >= 0.0);
+        r2 = sweep_band_ratio(lim, ref, vmin - 1.0, vmax + 1.0);
         assert_true(r2 >= r);
     }
 }
@@ -259,7 +262,9 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
     if (res.failed)
         assert_int_equal(c->status, SWEEP_FAILED);
     else
-        assert_int_equal(c->status, sum.exceeded ? SWEEP_EXCEEDED : SWEEP_OK);
+        assert_int_equal(c->status, sum.exceeded   ? SWEEP_EXCEEDED
+                                    : sum.at_limit ? SWEEP_AT_LIMIT
+                                                   : SWEEP_OK);
     /* The ratios, from the summary's extremes by the documented rule,
      * written out here independently of sweep_band_ratio. */
     for (j = 0; j < s->njoint; j++) {
@@ -277,14 +282,31 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
                 assert_true(isnan(ratio[2 * j + q]));
                 continue;
             }
-            if (lim[0] < 0 && lim[1] > 0)
-                expect = fmax(vmax / lim[1], vmin / lim[0]);
-            else
-                expect = fmax(vmax - 0.5 * (lim[0] + lim[1]), 0.5 * (lim[0] + lim[1]) - vmin) /
-                         (0.5 * (lim[1] - lim[0]));
+            {
+                /* the documented rule, from the start angle (or zero torque) */
+                double ref = q ? 0.0 : jc->start, width = lim[1] - lim[0];
+                double past = fmax(vmax - lim[1], lim[0] - vmin);
+                if (ref < lim[0])
+                    ref = lim[0];
+                if (ref > lim[1])
+                    ref = lim[1];
+                if (past > 0.0)
+                    expect = 1.0 + past / width;
+                else if (vmax >= lim[1] || vmin <= lim[0])
+                    expect = 1.0;
+                else
+                    expect = fmax(vmax > ref + 1e-9 * (1 + fabs(ref))
+                                      ? (vmax - ref) / (lim[1] - ref) : 0.0,
+                                  vmin < ref - 1e-9 * (1 + fabs(ref))
+                                      ? (ref - vmin) / (ref - lim[0]) : 0.0);
+            }
             assert_close(ratio[2 * j + q], expect, 1e-12 * (1 + fabs(expect)));
-            /* and it says what the summary says */
-            assert_int_equal(ratio[2 * j + q] > 1.0, exceeded);
+            /* and it says what the summary says: exceeded only past the
+             * tolerance, so a ratio above 1 may still be "at limit" */
+            if (exceeded)
+                assert_true(ratio[2 * j + q] > 1.0);
+            if (ratio[2 * j + q] <= 1.0)
+                assert_int_equal(exceeded, 0);
             if (isnan(worst) || expect > worst) {
                 worst = expect;
                 worst_j = j;
@@ -568,8 +590,9 @@ static void test_csv_header(void **state)
     assert_int_equal(sweep_run(&sp, &r, &d), 0);
     c = csv_text(&sp, &r, 1);
     assert_memory_equal(c, want, strlen(want));
-    /* legs have no strength data: their torque ratios are empty */
-    assert_non_null(strstr(c + strlen(want), ",0.525,,"));
+    /* the fixed ankle uses none of its room from its start (ratio 0), and
+     * legs have no strength data: their torque ratios are empty */
+    assert_non_null(strstr(c + strlen(want), ",0,,0,,0,,"));
     free(c);
     sweep_result_free(&r);
     unload(&l);
