@@ -597,6 +597,54 @@ static void test_table_round_trip(void **state)
     free(text);
 }
 
+/* Every indexed family ([segment.N]): N = 1, 2, 3 ... in order. A file
+ * whose first such section is N = 2 is an error at that header's line and
+ * column; --set may add only the next N; get of a missing N fails. (Runs
+ * for each SCN_INDEXED section the table holds.) */
+static void test_indexed_families(void **state)
+{
+    char *text, *bad, key[160], val[EVA_PATH_MAX + 8];
+    int sec, k, nfam = 0;
+    eva_diag d;
+    (void)state;
+    text = tu_slurp(COMPLIANT_PRESET);
+    assert_non_null(text);
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        const scn_section *F = &scn_sections[sec];
+        size_t n = strlen(text) + 200;
+        int lines = 1;
+        const char *c;
+        if (F->kind != SCN_INDEXED)
+            continue;
+        nfam++;
+        for (k = 0; k < scn_nkeys && scn_keys[k].sec != (scn_sec_id)sec; k++)
+            ;
+        assert_true(k < scn_nkeys);
+        for (c = text; *c; c++)
+            lines += *c == '\n';
+        bad = malloc(n);
+        assert_non_null(bad);
+        snprintf(bad, n, "%s\n[%s.2]\n", text, F->name);
+        assert_int_equal(scn_parse(bad, "t.eva", &S, &d), -1);
+        assert_int_equal(d.line, lines + 1);
+        assert_int_equal(d.col, (int)strlen(F->name) + 3); /* at the N */
+        free(bad);
+        load_ok(COMPLIANT_PRESET, &S, NULL);
+        scn_key_name(&scn_keys[k], "2", key, sizeof key);
+        assert_int_equal(scn_get(&S, key, val, sizeof val), -1);
+        assert_int_equal(scn_add(&S, (scn_sec_id)sec, "1", NULL), 0);
+        scn_key_name(&scn_keys[k], "1", key, sizeof key);
+        assert_int_equal(scn_get(&S, key, val, sizeof val), 0);
+        scn_key_name(&scn_keys[k], "3", key, sizeof key);
+        assert_int_equal(scn_set(&S, key, val, &d), -1); /* a gap */
+        scn_key_name(&scn_keys[k], "2", key, sizeof key);
+        assert_int_equal(scn_set(&S, key, val, &d), 0); /* the next one */
+        assert_int_equal(scn_count(&S, (scn_sec_id)sec), 2);
+    }
+    free(text);
+    (void)nfam; /* none yet is fine: the test covers families as they are added */
+}
+
 /* --set, then save and load: the override is what the file now says. */
 static void test_set_round_trip(void **state)
 {
@@ -1195,6 +1243,7 @@ int main(void)
         cmocka_unit_test(test_set_get),
         cmocka_unit_test(test_key_list),
         cmocka_unit_test(test_table_round_trip),
+        cmocka_unit_test(test_indexed_families),
         cmocka_unit_test(test_set_round_trip),
         cmocka_unit_test(test_number_round_trip),
         cmocka_unit_test(test_save_load_clean),
