@@ -195,4 +195,17 @@ printf 'load %s\nfrob\033]0;pwned\007\n' "$F" >esc.script
 check "control bytes from a script are escaped in messages" \
     "[ \$? -eq 2 ] && ! grep -q \"\$(printf '\\033')\" err.txt && grep -q 'frob\\\\x1b]0;pwned\\\\x07' err.txt"
 
+# invalid UTF-8 in a name comes out as U+FFFD: the JSON is valid UTF-8
+if command -v python3 >/dev/null 2>&1; then
+    sed "s/^name = .*/name = a$(printf '\377')$(printf '\303\251')b$(printf '\355\240\200')z/" "$F" >utf.eva
+    "$EVADYN" run utf.eva --json utf.json >/dev/null 2>err.txt
+    if python3 -c 'import json,sys; d=json.load(open(sys.argv[1], encoding="utf-8")); sys.exit(d["scenario"] != "a\ufffd\u00e9b\ufffd\ufffd\ufffdz")' utf.json; then
+        ok "invalid UTF-8 in a name: valid JSON with U+FFFD"
+    else
+        bad "invalid UTF-8 in a name: valid JSON with U+FFFD"
+    fi
+else
+    skip "invalid UTF-8 in JSON (no python3)"
+fi
+
 [ "$fails" -eq 0 ]
