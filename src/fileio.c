@@ -525,3 +525,15 @@ int eva_outputs_check(const eva_named_path *outs, int nout, const eva_named_path
     }
     return 0;
 }
+
+int eva_write_text(const char *path, const char *text, eva_diag *d)
+{
+    eva_atomic a;
+    if (eva_atomic_open(&a, path, d) != 0)
+        return -1;
+    if (fputs(text, a.fp) == EOF || ferror(a.fp)) {
+        eva_atomic_abort(&a);
+        return eva_diag_set(d, path, 0, 0, "write error");
+    }
+    return eva_atomic_commit(&a, d);
+}

@@ -43,6 +43,10 @@ int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d);
  * temporary is removed on failure). */
 int eva_atomic_commit(eva_atomic *a, eva_diag *d);
 
+/* Write a whole NUL-terminated text to path atomically ("-": stdout).
+ * Returns 0 or -1 with diag. */
+int eva_write_text(const char *path, const char *text, eva_diag *d);
+
 /* Drop the temporary file; the target is untouched. */
 void eva_atomic_abort(eva_atomic *a);
 

@@ -419,19 +419,11 @@ char *scn_format(const eva_scenario *s, const char *orig_text)
 
 int scn_save(const eva_scenario *s, const char *orig_text, const char *path, eva_diag *d)
 {
-    eva_atomic a;
     char *text = scn_format(s, orig_text);
+    int rc;
     if (!text)
         return eva_diag_set(d, path, 0, 0, "out of memory while formatting the scenario");
-    if (eva_atomic_open(&a, path, d)) {
-        free(text);
-        return -1;
-    }
-    if (fputs(text, a.fp) == EOF) {
-        free(text);
-        eva_atomic_abort(&a);
-        return eva_diag_set(d, path, 0, 0, "write error");
-    }
+    rc = eva_write_text(path, text, d);
     free(text);
-    return eva_atomic_commit(&a, d);
+    return rc;
 }

@@ -131,19 +131,11 @@ char *sdwrite_format(const eva_model *m, const char *header)
 
 int sdwrite_file(const eva_model *m, const char *header, const char *path, eva_diag *d)
 {
-    eva_atomic a;
     char *text = sdwrite_format(m, header);
+    int rc;
     if (!text)
         return eva_diag_set(d, path, 0, 0, "out of memory");
-    if (eva_atomic_open(&a, path, d)) {
-        free(text);
-        return -1;
-    }
-    if (fputs(text, a.fp) == EOF) {
-        free(text);
-        eva_atomic_abort(&a);
-        return eva_diag_set(d, path, 0, 0, "write failed");
-    }
+    rc = eva_write_text(path, text, d);
     free(text);
-    return eva_atomic_commit(&a, d);
+    return rc;
 }
