@@ -215,15 +215,22 @@ int xp_run_command(xp_state *st, const char *line)
 _Noreturn void xp_die_by_signal(xp_state *st, int sig)
 {
     char rec[EVA_PATH_MAX + 16];
-    int kept = 0;
-    if (ses_dirty(st->ses) && st->ses->path[0]) {
-        eva_diag d;
-        ses_recovery_path(st->ses->path, rec, sizeof rec);
-        kept = ses_save(st->ses, rec, &d) == 0;
-    }
+    int dirty = ses_dirty(st->ses) && st->ses->path[0], kept = 0;
+    eva_diag d;
+    if (dirty)
+        kept = ses_save_recovery(st->ses, rec, sizeof rec, &d) == 0;
     xt_restore();
-    if (kept)
-        fprintf(stderr, "evadyn: unsaved edits written to %s\n", rec);
+    if (kept) {
+        fprintf(stderr, "evadyn: unsaved edits written to ");
+        eva_print_escaped(stderr, rec);
+        fputc('\n', stderr);
+    } else if (dirty) {
+        char why[EVA_PATH_MAX + 600];
+        eva_diag_format(&d, why, sizeof why);
+        fprintf(stderr, "evadyn: unsaved edits could not be kept: ");
+        eva_print_escaped(stderr, why);
+        fputc('\n', stderr);
+    }
     signal(sig, SIG_DFL);
     raise(sig);
     _exit(128 + sig);

@@ -324,6 +324,57 @@ void ses_recovery_path(const char *path, char *buf, size_t n)
     snprintf(buf, n, "%s.recover", path);
 }
 
+/* $XDG_STATE_HOME/evadyn (or ~/.local/state/evadyn), made 0700 if need be,
+ * into buf. -1 when neither variable gives a directory. */
+static int state_dir(char *buf, size_t n)
+{
+    const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
+    char base[EVA_PATH_MAX];
+    if (xdg && xdg[0] == '/')
+        snprintf(base, sizeof base, "%s", xdg);
+    else if (home && home[0] == '/')
+        snprintf(base, sizeof base, "%s/.local/state", home);
+    else
+        return -1;
+    if ((size_t)snprintf(buf, n, "%s/evadyn", base) >= n)
+        return -1;
+    {
+        /* mkdir -p for the one or two levels that may be missing */
+        char part[EVA_PATH_MAX];
+        size_t i;
+        snprintf(part, sizeof part, "%s", buf);
+        for (i = 1; part[i]; i++)
+            if (part[i] == '/') {
+                part[i] = '\0';
+                (void)mkdir(part, 0700);
+                part[i] = '/';
+            }
+        (void)mkdir(part, 0700);
+    }
+    return 0;
+}
+
+int ses_save_recovery(eva_session *s, char *where, size_t n, eva_diag *d)
+{
+    char dir[EVA_PATH_MAX], fallback[EVA_PATH_MAX + 16];
+    const char *base;
+    eva_diag first;
+    ses_recovery_path(s->path, where, n);
+    if (strlen(s->path) + 9 < n && ses_save(s, where, &first) == 0)
+        return 0;
+    /* beside the scenario failed (read-only directory, long name) */
+    base = strrchr(s->path, '/');
+    base = base ? base + 1 : s->path;
+    if (state_dir(dir, sizeof dir) != 0 ||
+        (size_t)snprintf(fallback, sizeof fallback, "%s/%.200s.recover", dir, base) >=
+            sizeof fallback || strlen(fallback) >= n) {
+        *d = first;
+        return -1;
+    }
+    snprintf(where, n, "%s", fallback);
+    return ses_save(s, where, d);
+}
+
 int ses_dirty(const eva_session *s)
 {
     return s->loaded && s->hpos != s->saved_pos;

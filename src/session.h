@@ -125,6 +125,12 @@ int ses_dirty(const eva_session *s);
  * explorer is ended by a signal: "PATH.recover". */
 void ses_recovery_path(const char *path, char *buf, size_t n);
 
+/* Keep unsaved edits when the explorer is ended by a signal: in the
+ * recovery file beside the scenario, else (read-only directory, long name)
+ * in $XDG_STATE_HOME/evadyn/NAME.recover (~/.local/state/evadyn/ without
+ * it). Returns 0 with the file in where, or -1 with diag. */
+int ses_save_recovery(eva_session *s, char *where, size_t n, eva_diag *d);
+
 /* Save the scenario (comment-preserving). path NULL or "" = the session's
  * own path (clears the dirty flag); another path writes a copy there and
  * the session keeps its own path. Returns 0 or -1 with diag. */

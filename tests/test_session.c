@@ -548,6 +548,44 @@ static void test_failure_command_status(void **state)
     ses_free(s);
 }
 
+/* Edits kept on a signal: beside the scenario, or when that cannot be
+ * written (here a name too long for the directory) under
+ * $XDG_STATE_HOME/evadyn/, a file that loads as the edited scenario. */
+static void test_recovery_fallback(void **state)
+{
+    char name[300], path[PATH_MAX], state_home[PATH_MAX], where[EVA_PATH_MAX + 16];
+    char cmd[2 * PATH_MAX];
+    eva_session *s, *back;
+    eva_diag d;
+    (void)state;
+    memset(name, 'n', 250);
+    strcpy(name + 250, ".eva"); /* 254 bytes: NAME.recover does not fit NAME_MAX */
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    snprintf(cmd, sizeof cmd, "sed 's|^file = astronaut.sd|file = %s/../presets/astronaut.sd|' %s > '%s'",
+             getcwd(state_home, sizeof state_home), FIXED, path);
+    assert_int_equal(system(cmd), 0);
+    tmp_path(state_home, sizeof state_home, "state");
+    setenv("XDG_STATE_HOME", state_home, 1);
+    s = loaded(path);
+    assert_int_equal(ses_set(s, "trajectory.radius", "0.07", &d), 0);
+    assert_int_equal(ses_save_recovery(s, where, sizeof where, &d), 0);
+    assert_true(strncmp(where, state_home, strlen(state_home)) == 0);
+    assert_non_null(strstr(where, "/evadyn/"));
+    back = loaded(where);
+    assert_true(back->scn.traj.radius == 0.07);
+    ses_free(back);
+    /* a short name goes beside the scenario */
+    tmp_path(path, sizeof path, "short.eva");
+    assert_int_equal(ses_save(s, path, &d), 0);
+    ses_free(s);
+    s = loaded(path);
+    assert_int_equal(ses_set(s, "trajectory.radius", "0.08", &d), 0);
+    assert_int_equal(ses_save_recovery(s, where, sizeof where, &d), 0);
+    assert_non_null(strstr(where, "short.eva.recover"));
+    ses_free(s);
+    unsetenv("XDG_STATE_HOME");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -562,6 +600,7 @@ int main(void)
         cmocka_unit_test(test_save_load_roundtrip),
         cmocka_unit_test(test_commands),
         cmocka_unit_test(test_failure_command_status),
+        cmocka_unit_test(test_recovery_fallback),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }
