@@ -26,6 +26,7 @@ void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
     vsnprintf(st->msg.text, sizeof st->msg.text, fmt, ap);
     va_end(ap);
     st->msg.role = role;
+    xlg_add(&st->log, (double)time(NULL), role, st->msg.text);
 }
 
 void xp_clamp_view(xp_state *st)
@@ -254,19 +255,20 @@ void xp_export_name(const xp_state *st, const char *ext, char *buf, size_t n)
 }
 
 /* A recovery file left by a session that was killed: say how to restore it. */
-static void note_recovery(xp_state *st)
+static int note_recovery(xp_state *st)
 {
     char rec[EVA_PATH_MAX + 16];
     struct stat rs, ss;
     ses_recovery_path(st->ses->path, rec, sizeof rec);
     if (stat(rec, &rs) != 0)
-        return;
+        return 0;
     if (stat(st->ses->path, &ss) == 0 && ss.st_mtime > rs.st_mtime)
-        return; /* saved since */
+        return 0; /* saved since */
     xp_msg(st, XR_WARN,
            "unsaved edits of an earlier session are in %s: restore with :load %s then "
            ":save %s",
            rec, rec, st->ses->path);
+    return 1;
 }
 
 xp_state *xp_state_new(const char *scenario_path, int utf8)
@@ -306,6 +308,7 @@ int explorer_main(const char *scenario_path, const char *argv0)
     xp_state *st;
     char path[EVA_PATH_MAX];
     const char *cs;
+    int recovered;
 
     if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
         fprintf(stderr, "evadyn: the explorer needs a terminal; use 'evadyn run' for headless "
@@ -337,12 +340,16 @@ int explorer_main(const char *scenario_path, const char *argv0)
             }
     }
 
-    note_recovery(st);
+    recovered = note_recovery(st);
     xt_install_signals();
     if (xt_init(st) != 0) {
         xp_state_free(st);
         return EVA_EXIT_INPUT;
     }
+    /* The restore notice is longer than a status line: open it word-wrapped
+     * in the `e` pager first (q returns to the main view). */
+    if (recovered)
+        xt_ungetkey('e');
     /* From now on a key press stops a run that takes long. */
     ses_set_stop(st->ses, stop_run, st);
     xv_run(st, &xm_view); /* until q (signals end the process on their own path) */

@@ -5,6 +5,7 @@
  * Panel / LineEditor / InfoScreen are the model); each file's public names
  * carry its prefix:
  *   explorer.c          xp_   entry point, state, edits and re-runs, messages, signals
+ *   explorer_log.c      xlg_  the message log (ring of the last messages, `e`)
  *   explorer_view.c     xv_   the one event loop, the view stack, key-table dispatch,
  *                             footers and the help text generated from the tables
  *   explorer_mainview.c xm_   the main view: its key table and handlers, mouse, playback
@@ -174,6 +175,19 @@ typedef struct {
     xp_role role;                    /* its role */
 } xp_message;
 
+#define XP_LOG_N 32                  /* messages the log keeps */
+typedef struct {
+    double t;                        /* s since the epoch (wall clock), when it was given */
+    xp_role role;                    /* its role */
+    char text[600];                  /* the message */
+} xp_log_entry;
+
+typedef struct {
+    xp_log_entry e[XP_LOG_N];        /* ring, next written at next */
+    int next;                        /* slot the next message goes to */
+    int n;                           /* messages held, 0..XP_LOG_N */
+} xp_log;
+
 typedef struct {
     int row;                         /* selected parameter row */
     int top;                         /* first parameter row shown (scrolling) */
@@ -264,6 +278,7 @@ struct xp_state {
     unsigned long seen_load;         /* session load_gen the view was set up for */
     int run_stopped;                 /* the last run was stopped by a key */
     xp_message msg;                  /* transient status message */
+    xp_log log;                      /* every message given, the last XP_LOG_N */
     xp_params_pane par;              /* parameter pane */
     xp_trace_pane trace;             /* trace pane */
     xp_figure_pane fig;              /* figure pane */
@@ -297,6 +312,15 @@ void xp_state_free(xp_state *st);
 /* Export file name in the current directory: the scenario file's name
  * with its extension replaced by ext (".gp", "-sweep.csv"). */
 void xp_export_name(const xp_state *st, const char *ext, char *buf, size_t n);
+
+/* ---- explorer_log.c ---- */
+/* Append a message given at wall-clock time t (s); the oldest is dropped. */
+void xlg_add(xp_log *lg, double t, xp_role role, const char *text);
+/* Message i, 0 the oldest held; NULL outside 0..n-1. */
+const xp_log_entry *xlg_get(const xp_log *lg, int i);
+/* The log as text, newest first, one "HH:MM:SS  message" line each (UTC);
+ * bytes written. */
+size_t xlg_format(const xp_log *lg, char *buf, size_t n);
 
 /* ---- explorer_mainview.c ---- */
 extern const xp_view xm_view;        /* the main view: panes, keys, playback */

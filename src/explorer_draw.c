@@ -122,8 +122,15 @@ static void draw_status(const xp_state *st)
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_DIM, buf);
     }
     if (st->msg.text[0] && x < r->x + r->w - 4) {
+        int room;
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_DIM, "  |  ");
-        xt_putc(r->y, x, r->w - (x - r->x), st->msg.role, st->msg.text);
+        room = r->w - (x - r->x);
+        if (xt_width(st->msg.text) > room && room > 12) { /* cut: say where it is whole */
+            x += xt_putc(r->y, x, room - 7, st->msg.role, st->msg.text);
+            xt_putc(r->y, x, r->w - (x - r->x), XR_KEY, st->utf8 ? " \xe2\x80\xa6 e " : " ... e");
+        } else {
+            xt_putc(r->y, x, room, st->msg.role, st->msg.text);
+        }
     }
 }
 

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* ---- handlers -------------------------------------------------------- */
 
@@ -237,6 +238,14 @@ static int h_export(xp_state *st, int key)
     eva_diag d;
     int rc, gp = key == 'g';
     xp_export_name(st, gp ? ".gp" : ".csv", path, sizeof path);
+    if (access(path, F_OK) == 0) { /* never overwrite a file unasked */
+        char q[EVA_PATH_MAX + 64];
+        snprintf(q, sizeof q, "./%s exists; overwrite it? (y/n)", path);
+        if (xe_ask(st, q, "yn") != 'y') {
+            xp_msg(st, XR_NORMAL, "not written: ./%s kept", path);
+            return XD_ALL;
+        }
+    }
     rc = ses_export(st->ses, gp ? EVA_REPORT_GNUPLOT : EVA_REPORT_CSV, path, &d);
     if (rc < 0) {
         char b[700];
@@ -273,7 +282,7 @@ static int h_command(xp_state *st, int key)
 static int h_message(xp_state *st, int key)
 {
     const eva_session *s = st->ses;
-    char text[4096], b[800];
+    char text[XP_LOG_N * 620 + 2048], b[800];
     size_t used = 0;
     (void)key;
     text[0] = '\0';
@@ -299,8 +308,11 @@ static int h_message(xp_state *st, int key)
                                                    : "all joints within limits",
                                  s->res.n, s->run_ms);
     }
-    if (st->msg.text[0] && used < sizeof text)
-        snprintf(text + used, sizeof text - used, "#Last message:\n%s\n", st->msg.text);
+    if (st->log.n > 0 && used + 40 < sizeof text) {
+        used += (size_t)snprintf(text + used, sizeof text - used,
+                                 "#Messages, newest first (UTC):\n");
+        xlg_format(&st->log, text + used, sizeof text - used);
+    }
     xpg_pager(st, "status in full", text, 1);
     return XD_ALL | XD_LAYOUT;
 }
@@ -465,7 +477,7 @@ static const xp_key keys[] = {
     { { 'c', 0 }, "c", "export CSV time series to ./NAME.csv", NULL, h_export, 0 },
     { { ':', 0 }, ":", "command line: any script command (:set KEY VALUE, :help)", NULL,
       h_command, 0 },
-    { { 'e', 0 }, "e", "show the status line (error, message) in full", NULL, h_message,
+    { { 'e', 0 }, "e", "show the status line in full and the message log", NULL, h_message,
       XKF_KEEPMSG },
     { { XK_CTRL('l'), 0 }, "C-l", "redraw the screen", NULL, h_redraw, XKF_ANYSIZE },
     { { 'q', 0 }, "q", "quit (asks when there are unsaved edits)", "q quit", h_quit,

@@ -212,6 +212,21 @@ check "export gnuplot: file" "[ -s '$tmp/sts63-fixed.gp' ]"
 T send-keys -t e2e c
 check "export csv: status" "wait_for 'wrote time series'"
 check "export csv: file" "head -n 1 '$tmp/sts63-fixed.csv' | grep -q '^t_s,'"
+# --- exporting again asks before overwriting; n keeps the file, y writes
+echo keep >"$tmp/sts63-fixed.gp"
+T send-keys -t e2e g
+check "export again: g asks before overwriting" "wait_for 'sts63-fixed.gp exists; overwrite'"
+T send-keys -t e2e n
+check "export again: n keeps the file" "wait_for 'not written' && [ \"\$(cat '$tmp/sts63-fixed.gp')\" = keep ]"
+T send-keys -t e2e c
+check "export again: c asks before overwriting" "wait_for 'sts63-fixed.csv exists; overwrite'"
+T send-keys -t e2e y
+check "export again: y writes" "wait_for 'wrote time series'"
+# --- e lists the messages given so far, newest first, with times
+T send-keys -t e2e e
+check "e: message log" "wait_for 'Messages, newest first' && grep -q '[0-9][0-9]:[0-9][0-9]:[0-9][0-9]  wrote time series' '$tmp/screen' && grep -q 'not written' '$tmp/screen' && grep -q 'saved to' '$tmp/screen'"
+T send-keys -t e2e q
+wait_gone 'Messages, newest first' >/dev/null
 
 # --- a few more keys: panes, joint selection, trace quantity, cursor, play
 T send-keys -t e2e Tab Up t t Right Right L
@@ -275,6 +290,9 @@ check "SIGTERM unsaved: scenario untouched" "! grep -q '^radius = 0.11' '$scn'"
 check "SIGTERM unsaved: terminal sane" "tty_sane"
 launch
 check "next start: tells how to restore" "wait_for 'earlier session'"
+check "next start: the notice is whole (wrapped in the pager)" "tr -d '\n ' <'$tmp/screen' | grep -q 'then:save.*sts63-fixed.eva'"
+T send-keys -t e2e q
+wait_for 'Limits' >/dev/null
 T send-keys -t e2e : "load $scn.recover" Enter
 check "restore: recovered radius loaded" "wait_for 'radius  *0.11 m'"
 T send-keys -t e2e q
