@@ -331,7 +331,7 @@ static void table_margins(const eva_report_in *in, const table_cols *tc, FILE *o
     int nq = njoints(in), i;
     fprintf(out, "margins (least distance inside each limit over the samples summarised, "
                  "and %% of the limit range; negative: past it):\n"
-                 "  %-*s  %-26s  %s\n",
+                 "  %-*s  %-32s  %s\n",
             tc->nw, "joint", "angle", "torque");
     for (i = 0; i < nq; i++) {
         const eva_joint_summary *js = &in->sum->joint[i];
@@ -340,7 +340,7 @@ static void table_margins(const eva_report_in *in, const table_cols *tc, FILE *o
                    js->angle_at_limit);
         margin_str(t, sizeof t, js->torque_margin, js->torque_margin_pct, "N*m",
                    js->torque_at_limit);
-        fprintf(out, "  %-*s  %-26s  %s\n", tc->nw, jname(in, i), a, t);
+        fprintf(out, "  %-*s  %-32s  %s\n", tc->nw, jname(in, i), a, t);
     }
 }
 
