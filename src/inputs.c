@@ -54,17 +54,46 @@ void inputs_payload(const eva_model *m, const eva_scenario *s, char *buf, size_t
                  p.grip[0], p.grip[1], m->body[k].name);
 }
 
+/* shape = path: "3 segments, 25 s: line 1 0 m turn 0 deg 20 s minjerk; hold 5 s; ..." */
+static void segments_text(const eva_scenario *s, char *buf, size_t n)
+{
+    size_t used;
+    double T = 0.0;
+    int i;
+    for (i = 0; i < s->nseg; i++)
+        T += s->seg[i].duration;
+    used = (size_t)snprintf(buf, n, "%d segment%s, %g s:", s->nseg, s->nseg == 1 ? "" : "s", T);
+    for (i = 0; i < s->nseg && used + 1 < n; i++) {
+        const eva_segment_cfg *g = &s->seg[i];
+        const char *sep = i ? ";" : "";
+        switch (g->kind) {
+        case PATH_LINE:
+            used += (size_t)snprintf(buf + used, n - used, "%s line %g %g m turn %g deg", sep,
+                                     g->to[0], g->to[1], g->turn);
+            break;
+        case PATH_ROTATE:
+            used += (size_t)snprintf(buf + used, n - used, "%s rotate %g deg", sep, g->turn);
+            break;
+        case PATH_ARC:
+            used += (size_t)snprintf(buf + used, n - used, "%s arc r %g m centre %g deg sweep %g deg",
+                                     sep, g->radius, g->center_angle, g->sweep);
+            break;
+        default:
+            used += (size_t)snprintf(buf + used, n - used, "%s hold", sep);
+            break;
+        }
+        if (used + 1 < n)
+            used += (size_t)snprintf(buf + used, n - used, " %g s%s%s", g->duration,
+                                     g->kind == PATH_HOLD ? "" : " ",
+                                     g->kind == PATH_HOLD ? "" : path_profile_name(g->profile));
+    }
+}
+
 static void path_text(const eva_scenario *s, char *buf, size_t n)
 {
     const eva_trajectory_cfg *t = &s->traj;
     if (t->shape == EVA_SHAPE_PATH) {
-        /* "path of 3 segments: line 2 s, hold 1 s, arc 4 s" */
-        size_t used;
-        int i;
-        snprintf(buf, n, "path of %d segment%s:", s->nseg, s->nseg == 1 ? "" : "s");
-        for (i = 0; i < s->nseg && (used = strlen(buf)) + 1 < n; i++)
-            snprintf(buf + used, n - used, "%s %s %g s", i ? "," : "",
-                     path_kind_name((path_kind)s->seg[i].kind), s->seg[i].duration);
+        segments_text(s, buf, n);
         return;
     }
     snprintf(buf, n, "circle r %g m, period %g s, %g rev %s, centre at %g deg, ramp %g s",
@@ -98,6 +127,8 @@ void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
     }
     if (inputs_warning(m, buf, sizeof buf))
         fprintf(out, "warning   %s\n", buf);
+    if (s && scn_path_warning(s, buf, sizeof buf))
+        fprintf(out, "warning   %s\n", buf);
     fprintf(out, "evadyn    %s\n", EVA_VERSION);
 }
 
@@ -114,12 +145,50 @@ static void json_num(FILE *out, double v)
         fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
 }
 
+/* shape = path: {"shape": "path", "segments": [{"kind": "line", ...}, ...]} */
+static void json_segments(FILE *out, const eva_scenario *s)
+{
+    int i;
+    fputs("{\"shape\": \"path\", \"segments\": [", out);
+    for (i = 0; i < s->nseg; i++) {
+        const eva_segment_cfg *g = &s->seg[i];
+        fprintf(out, "%s{\"kind\": \"%s\", \"profile\": \"%s\", \"duration_s\": ", i ? ", " : "",
+                path_kind_name((path_kind)g->kind), path_profile_name((path_profile)g->profile));
+        json_num(out, g->duration);
+        if (g->kind == PATH_LINE) {
+            fputs(", \"to_m\": [", out);
+            json_num(out, g->to[0]);
+            fputs(", ", out);
+            json_num(out, g->to[1]);
+            fputc(']', out);
+        }
+        if (g->kind == PATH_ARC) {
+            fputs(", \"radius_m\": ", out);
+            json_num(out, g->radius);
+            fputs(", \"center_angle_deg\": ", out);
+            json_num(out, g->center_angle);
+            fputs(", \"sweep_deg\": ", out);
+            json_num(out, g->sweep);
+        }
+        if (g->kind != PATH_HOLD) {
+            fputs(", \"turn_deg\": ", out);
+            json_num(out, g->turn);
+        }
+        if (g->profile == PATH_SMOOTH) {
+            fputs(", \"ramp_s\": ", out);
+            json_num(out, g->ramp);
+        }
+        fputc('}', out);
+    }
+    fputs("]}", out);
+}
+
 void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *out)
 {
     int in = indent + 2;
     crew_payload p;
     char buf[512];
-    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+    int k = crew_payload_of(m, endpoint_of(m, s), &p), nwarn = 0;
 
     fputc('{', out);
     json_key(out, in, "scenario_file", 1);
@@ -170,16 +239,8 @@ void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *ou
         fputs("null", out);
     }
     if (s && s->traj.shape == EVA_SHAPE_PATH) {
-        int i;
         json_key(out, in, "path", 0);
-        fputs("{\"shape\": \"path\", \"segments\": [", out);
-        for (i = 0; i < s->nseg; i++) {
-            fprintf(out, "%s{\"kind\": \"%s\", \"duration_s\": ", i ? ", " : "",
-                    path_kind_name((path_kind)s->seg[i].kind));
-            json_num(out, s->seg[i].duration);
-            fputc('}', out);
-        }
-        fputs("]}", out);
+        json_segments(out, s);
     } else if (s) {
         json_key(out, in, "path", 0);
         fputs("{\"shape\": \"circle\", \"radius_m\": ", out);
@@ -196,13 +257,16 @@ void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *ou
         fputc('}', out);
     }
     json_key(out, in, "warnings", 0);
+    fputc('[', out);
     if (inputs_warning(m, buf, sizeof buf)) {
-        fputc('[', out);
         report_json_string(out, buf);
-        fputc(']', out);
-    } else {
-        fputs("[]", out);
+        nwarn++;
     }
+    if (s && scn_path_warning(s, buf, sizeof buf)) {
+        fputs(nwarn ? ", " : "", out);
+        report_json_string(out, buf);
+    }
+    fputc(']', out);
     json_key(out, in, "evadyn", 0);
     report_json_string(out, EVA_VERSION);
     fprintf(out, "\n%*s}", indent, "");

@@ -1041,7 +1041,32 @@ static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
     fprintf(out, "EOD\n\n");
 }
 
-static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
+/* shape = path: the whole planned path ($plan, every segment, also past a
+ * failure) and its joins ($joins: x, y, segment number starting there),
+ * laid out from the prescribed start pose. Returns 1 when written. */
+static int gp_path_data(const eva_report_in *in, FILE *out)
+{
+    const eva_result *r = in->res;
+    path_plan p;
+    int i, k;
+    if (!in->scn || r->n <= 0 || scn_path_layout(in->scn, r->target, &p) != 0)
+        return 0;
+    fprintf(out, "# the planned path, 100 points a segment, and the segment joins\n$plan << EOD\n");
+    for (i = 0; i < p.n; i++)
+        for (k = i ? 1 : 0; k <= 100; k++) {
+            double x[3];
+            path_eval(&p, p.t0[i] + (p.t0[i + 1] - p.t0[i]) * k / 100.0, x, NULL, NULL);
+            fprintf(out, "%.9g %.9g\n", x[0], x[1]);
+        }
+    fprintf(out, "EOD\n$joins << EOD\n");
+    for (i = 0; i <= p.n; i++)
+        fprintf(out, "%.9g %.9g \"%s%d (%.4g s)\"\n", p.p0[i][0], p.p0[i][1],
+                i < p.n ? "" : "end ", i < p.n ? i + 1 : p.n, p.t0[i]);
+    fprintf(out, "EOD\n\n");
+    return 1;
+}
+
+static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst, int path)
 {
     const eva_result *r = in->res;
     int ex = 2 + 4 * njoints(in), ey = ex + 1;
@@ -1084,6 +1109,11 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
                      "         $box using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
     if (crew_head(in->model, hc, &hr) >= 0)
         fprintf(out, "         $head using 1:2:3 with lines lw 2 lc palette notitle, \\\n");
+    if (path)
+        fprintf(out, "         $plan using 1:2 with lines dt 3 lw 1.5 lc rgb \"#2ca02c\" "
+                     "title \"planned path (every segment)\", \\\n"
+                     "         $joins using 1:2:3 with labels point pt 6 ps 1.6 lc rgb "
+                     "\"#2ca02c\" offset 1.2,0.8 font \",10\" title \"segment joins\", \\\n");
     fprintf(out, "         $joints using 1:2:3 with points pt 7 ps 1.1 lc palette notitle, \\\n"
                  "         $data using %d:%d with lines dt 2 lw 1.5 lc rgb \"#909090\" "
                  "title \"prescribed hand path\", \\\n"
@@ -1097,7 +1127,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst)
 void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
 {
     const eva_result *r = in->res;
-    int nq = njoints(in), k, ninst = 0;
+    int nq = njoints(in), k, ninst = 0, path = 0;
     int rows = nq > 0 ? nq : 1;
     int width = 1600, height = 80 + 240 * rows;
     if (height < 900)
@@ -1112,8 +1142,10 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
     for (k = 0; k < r->n; k++)
         csv_row(in, out, k, ' ', 1);
     fprintf(out, "EOD\n\n");
-    if (in->model)
+    if (in->model) {
         gp_posture_data(in, out, &ninst);
+        path = gp_path_data(in, out);
+    }
 
     gp_destinations(out);
 
@@ -1128,7 +1160,7 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
         fprintf(out, "# figure 2: stick figures along the run, payload and hand path\n"
                      "do for [dest in dests] {\n");
         gp_terminal(out, "-posture", 1);
-        gp_posture_plot(in, out, ninst);
+        gp_posture_plot(in, out, ninst, path);
         fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
     }
 }

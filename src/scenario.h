@@ -299,10 +299,13 @@ char *scn_format(const eva_scenario *s, const char *orig_text);
 /* Index of the joint named `name` in s->joint[], -1 if none. */
 int scn_find_joint(const eva_scenario *s, const char *name);
 
-/* The [segment.N] sections of a path scenario in SI units (path.h's
- * path_segment; declared void to keep that header out of this one): out
- * must hold s->nseg of them. Returns s->nseg. */
-int scn_path_segments(const eva_scenario *s, void *out);
+/* The [segment.N] sections of a path scenario in SI units: out must hold
+ * s->nseg of them. Returns s->nseg. */
+int scn_path_segments(const eva_scenario *s, path_segment *out);
+
+/* The segments laid out from the start pose (x m, y m, angle rad).
+ * Returns 0, or -1 when shape is not path or a segment is invalid. */
+int scn_path_layout(const eva_scenario *s, const double start[3], path_plan *p);
 
 /* Check the segments of a path scenario: at least one, each one runnable
  * (path_segment_invalid). Returns 0, or -1 with diag at the segment's
@@ -312,6 +315,11 @@ int scn_path_check(const eva_scenario *s, eva_diag *d);
 /* 1 when the scenario builds its body from [crew] (stature, mass or a
  * female sex given) instead of reading model.file. */
 int scn_has_crew(const eva_scenario *s);
+
+/* What a planner should know about a valid path: where the endpoint's
+ * velocity jumps (a constant profile at a join, or starting a run at
+ * speed). Returns 1 with the text in buf, 0 when there is nothing to say. */
+int scn_path_warning(const eva_scenario *s, char *buf, size_t n);
 
 /* Text names of enum values. */
 const char *scn_mode_name(eva_mode m);
