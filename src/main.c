@@ -76,6 +76,10 @@ static const char usage_text[] =
     "\n"
     "exit status: 0 ok, 1 limit exceeded (--check), 2 usage or input error,\n"
     "3 the simulation could not be carried out.\n"
+    "paths: trajectory.shape = path follows [segment.N] sections (kind line | rotate |\n"
+    "hold | arc, duration, to, turn, radius, center_angle, sweep, profile minjerk |\n"
+    "constant | smooth, ramp), e.g. --set segment.1.to=\"0.5 0\" --vary segment.1.duration=5:30:6;\n"
+    "a path leaving the driven joints' reach stops the run there (exit 3).\n"
     "Scenario keys, model format, explorer keys: see evadyn(1).\n";
 
 int main(int argc, char **argv)

@@ -354,6 +354,8 @@ static int check_section(const eva_scenario *s, scn_sec_id sec, eva_diag *d)
             scnk_get(base, key, v, sizeof v);
             if (S->kind != SCN_PLAIN && key->kind == SCN_NAME && !v[0])
                 continue; /* an empty name in an element means the element's NAME */
+            if (key->needed && !key->needed(base) && !scnk_differs_default(base, key, nm))
+                continue; /* not used here and as it was: e.g. a line's arc radius */
             if (scnk_set(t, key, v, err, sizeof err, &epos)) {
                 scnk_full(key, nm, kb, sizeof kb);
                 rc = eva_diag_set(d, s->path, line, line ? 1 : 0, "key '%s': %s", kb, err);
@@ -370,7 +372,7 @@ static int check_values(const eva_scenario *s, eva_diag *d)
     for (sec = 0; sec < SCN_NSEC; sec++)
         if (check_section(s, (scn_sec_id)sec, d))
             return -1;
-    return 0;
+    return scn_path_check(s, d); /* what needs a whole segment (scenario_path.c) */
 }
 
 int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d)

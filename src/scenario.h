@@ -27,6 +27,7 @@ typedef struct {
     int kind;                 /* path_kind: line | rotate | hold | arc */
     int profile;              /* path_profile: minjerk | constant | smooth */
     double to[2];             /* m, displacement of the endpoint c.m. (x anterior, y superior) */
+    int has_to;               /* 0: `to =` empty, no displacement */
     double turn;              /* deg, change of the endpoint's orientation (line, rotate, arc) */
     double radius;            /* m, arc radius */
     double center_angle;      /* deg, direction segment start -> arc centre */
@@ -132,8 +133,8 @@ typedef struct {
 
 /* Sections, in the order the clean format writes them. */
 typedef enum {
-    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_OUTPUT, SCN_SEC_SOLVER,
-    SCN_SEC_CREW, SCN_SEC_PAYLOAD,
+    SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_SEGMENT, SCN_SEC_OUTPUT,
+    SCN_SEC_SOLVER, SCN_SEC_CREW, SCN_SEC_PAYLOAD,
     SCN_SEC_CHECK,
     SCN_SEC_JOINT,
     SCN_NSEC

@@ -34,6 +34,12 @@ const scn_section scn_sections[SCN_NSEC] = {
     [SCN_SEC_OUTPUT] = {.name = "output"},
     [SCN_SEC_SOLVER] = {.name = "solver", .comment = "compliant runs only"},
     [SCN_SEC_CHECK] = {.name = "check", .comment = "how limits are judged (SPEC 12)"},
+    [SCN_SEC_SEGMENT] = {.name = "segment", .kind = SCN_INDEXED, .example = "segment.1.duration",
+                         .comment = "shape = path: one piece of the endpoint's path",
+                         .array = offsetof(eva_scenario, seg),
+                         .elem_size = sizeof(eva_segment_cfg),
+                         .count = offsetof(eva_scenario, nseg), .max = EVA_MAX_SEGMENTS,
+                         .line_off = offsetof(eva_segment_cfg, line), .hidden_off = -1},
     [SCN_SEC_JOINT] = {.name = "joint", .kind = SCN_NAMED, .example = "joint.hip.stiffness",
                        .array = offsetof(eva_scenario, joint),
                        .elem_size = sizeof(eva_joint_cfg),
@@ -45,7 +51,9 @@ const scn_section scn_sections[SCN_NSEC] = {
 };
 
 static const char *const w_yesno[] = {"no", "yes", NULL};
-static const char *const w_shape[] = {"circle", NULL};
+static const char *const w_shape[] = {"circle", "path", NULL};
+static const char *const w_kind[] = {"line", "rotate", "hold", "arc", NULL};     /* path_kind */
+static const char *const w_profile[] = {"minjerk", "constant", "smooth", NULL}; /* path_profile */
 static const char *const w_direction[] = {"ccw", "cw", NULL};
 static const char *const w_mode[] = {"fixed", "compliant", "driven", NULL};
 static const char *const w_sex[] = {"male", "female", NULL}; /* eva_sex order */
@@ -70,6 +78,21 @@ static int needs_spring(const void *elem)
     return ((const eva_joint_cfg *)elem)->mode == EVA_MODE_COMPLIANT;
 }
 
+static int is_circle(const void *base)
+{
+    return ((const eva_scenario *)base)->traj.shape == EVA_SHAPE_CIRCLE;
+}
+
+static int is_arc(const void *elem)
+{
+    return ((const eva_segment_cfg *)elem)->kind == PATH_ARC;
+}
+
+static int is_smooth(const void *elem)
+{
+    return ((const eva_segment_cfg *)elem)->profile == PATH_SMOOTH;
+}
+
 /* Ranges of numbers. */
 #define R_ANY .lo = -HUGE_VAL, .hi = HUGE_VAL
 #define R_GE0 .lo = 0.0, .hi = HUGE_VAL
@@ -82,6 +105,8 @@ static int needs_spring(const void *elem)
 #define J_AT(f) .off = offsetof(eva_joint_cfg, f)
 #define J_TEXT(f) J_AT(f), .size = sizeof(((eva_joint_cfg *)0)->f)
 #define J_HAS(f) .has_off = offsetof(eva_joint_cfg, f)
+#define G_AT(f) .off = offsetof(eva_segment_cfg, f)
+#define R_TURN .lo = -3600.0, .hi = 3600.0
 
 #define EXPECT_BODY "a body name (1 to 31 characters without spaces, '#', '=', '[' or ']')"
 #define TOP SCN_F_ALWAYS
@@ -103,12 +128,12 @@ const scn_key scn_keys[] = {
      .comment = "yes: report torques and limits per side"},
 
     {SCN_SEC_TRAJECTORY, "shape", SCN_ENUM, .flags = TOP, S_AT(traj.shape), .words = w_shape,
-     .def = "circle", .label = "shape", .expect = "circle (the only shape so far)",
-     .comment = "the only shape so far"},
-    {SCN_SEC_TRAJECTORY, "radius", SCN_NUM, .flags = TOP | SCN_F_REQUIRED, S_AT(traj.radius),
+     .def = "circle", .label = "shape", .expect = "circle or path",
+     .comment = "circle | path (the [segment.N] sections)"},
+    {SCN_SEC_TRAJECTORY, "radius", SCN_NUM, .flags = TOP, .needed = is_circle, S_AT(traj.radius),
      R_GE0, .unit = "m", .def = "0.15", .label = "radius", .nudge = {0.005, 0.05},
      .expect = "a length in metres >= 0", .comment = "m"},
-    {SCN_SEC_TRAJECTORY, "period", SCN_NUM, .flags = TOP | SCN_F_REQUIRED, S_AT(traj.period),
+    {SCN_SEC_TRAJECTORY, "period", SCN_NUM, .flags = TOP, .needed = is_circle, S_AT(traj.period),
      R_GT0, .unit = "s", .def = "10", .label = "period", .nudge = {0.5, 5},
      .expect = "a time in seconds > 0", .comment = "s per revolution"},
     {SCN_SEC_TRAJECTORY, "revolutions", SCN_NUM, .flags = TOP, S_AT(traj.revolutions), R_GT0,
@@ -181,6 +206,41 @@ const scn_key scn_keys[] = {
      .unit = "s", .def = "0.1", .label = "fail window", .nudge = {0.05, 0.5},
      .expect = "a time in seconds >= 0",
      .comment = "s: samples this close before a failure are flagged, not summarised"},
+    {SCN_SEC_SEGMENT, "kind", SCN_ENUM, .flags = SCN_F_REQUIRED | SCN_F_ALWAYS, G_AT(kind),
+     .words = w_kind, .def = "line", .label = "kind", .expect = "line, rotate, hold or arc",
+     .comment = "line | rotate | hold | arc"},
+    {SCN_SEC_SEGMENT, "to", SCN_VEC2, G_AT(to), .has_off = offsetof(eva_segment_cfg, has_to),
+     .lo = -100.0, .hi = 100.0, .unit = "m",
+     .def = "0 0", .label = "to",
+     .expect = "a displacement 'x y' in metres, each from -100 to 100 (nothing: 0 0)",
+     .comment = "m, displacement of the endpoint c.m. (x anterior, y superior)"},
+    {SCN_SEC_SEGMENT, "turn", SCN_NUM, G_AT(turn), R_TURN, .unit = "deg", .label = "turn",
+     .nudge = {1, 10}, .expect = "an angle in degrees from -3600 to 3600",
+     .comment = "deg, change of the endpoint's orientation (line, rotate, arc)"},
+    {SCN_SEC_SEGMENT, "radius", SCN_NUM, G_AT(radius), R_GT0, .unit = "m", .needed = is_arc,
+     .def = "0.1",
+     .label = "radius", .nudge = {0.005, 0.05}, .expect = "a length in metres > 0",
+     .comment = "m, arc radius",
+     .missing = ": an arc needs its radius (m, > 0)"},
+    {SCN_SEC_SEGMENT, "center_angle", SCN_NUM, G_AT(center_angle), R_ANGLE, .unit = "deg",
+     .label = "centre angle", .nudge = {5, 45},
+     .expect = "an angle in degrees from -360 to 360",
+     .comment = "deg, direction segment start -> arc centre, 0 = +x"},
+    {SCN_SEC_SEGMENT, "sweep", SCN_NUM, G_AT(sweep), R_TURN, .unit = "deg", .label = "sweep",
+     .nudge = {5, 45}, .expect = "an angle in degrees from -3600 to 3600",
+     .comment = "deg along the arc, positive ccw"},
+    {SCN_SEC_SEGMENT, "duration", SCN_NUM, .flags = SCN_F_REQUIRED | SCN_F_ALWAYS,
+     G_AT(duration), R_GT0, .unit = "s", .def = "1", .label = "duration", .nudge = {0.5, 5},
+     .expect = "a time in seconds > 0", .comment = "s",
+     .missing = ": every segment needs its duration (s, > 0), a turn or a hold too"},
+    {SCN_SEC_SEGMENT, "profile", SCN_ENUM, G_AT(profile), .words = w_profile, .def = "minjerk",
+     .label = "profile", .expect = "minjerk, constant or smooth",
+     .comment = "minjerk (Flash & Hogan 1985) | constant | smooth"},
+    {SCN_SEC_SEGMENT, "ramp", SCN_NUM, G_AT(ramp), R_GT0, .unit = "s", .needed = is_smooth,
+     .def = "1",
+     .label = "ramp", .nudge = {0.5, 5}, .expect = "a time in seconds > 0",
+     .comment = "s, each ramp of a smooth profile (<= duration/2)",
+     .missing = ": a smooth profile needs its ramp (s, > 0, at most duration/2)"},
 
     {SCN_SEC_JOINT, "body", SCN_NAME, .flags = SCN_F_REQUIRED | SCN_F_JOINTS, J_TEXT(body),
      .label = "body", .expect = EXPECT_BODY, .comment = "the pin joint of this body",
@@ -212,6 +272,9 @@ const scn_key scn_keys[] = {
      J_HAS(has_torque_limits), R_ANY, .unit = "N*m", .label = "torque", .nudge = {1, 10},
      .expect = "two torques in N*m 'min max' with min <= max, or nothing for no data",
      .comment = "N*m min max (per side if bilateral); empty = no data"},
+    {SCN_SEC_JOINT, "weight", SCN_NUM, J_AT(weight), R_GT0, .def = "1", .label = "weight",
+     .nudge = {0.1, 1}, .expect = "a weight > 0",
+     .comment = "driven joints beyond three: weight in the minimum-norm rates"},
 };
 
 const int scn_nkeys = (int)(sizeof scn_keys / sizeof scn_keys[0]);

@@ -16,8 +16,8 @@ static void to_si(const eva_segment_cfg *c, path_segment *p)
 {
     p->kind = (path_kind)c->kind;
     p->profile = (path_profile)c->profile;
-    p->to[0] = c->to[0];
-    p->to[1] = c->to[1];
+    p->to[0] = c->has_to ? c->to[0] : 0.0;
+    p->to[1] = c->has_to ? c->to[1] : 0.0;
     p->turn = c->turn * DEG;
     p->radius = c->radius;
     p->center_angle = c->center_angle * DEG;

@@ -323,6 +323,7 @@ static eva_segment_cfg *add_seg(eva_scenario *s, int kind, int profile, double T
     g->kind = kind;
     g->profile = profile;
     g->duration = T;
+    g->has_to = 1;
     return g;
 }
 
