@@ -298,6 +298,7 @@ void xp_state_free(xp_state *st)
 {
     xc_free(&st->trace.cv);
     xc_free(&st->fig.cv);
+    xb_clear(&st->base);
     xs_free(st);
     ses_free(st->ses);
     free(st);

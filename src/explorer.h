@@ -6,6 +6,8 @@
  * carry its prefix:
  *   explorer.c          xp_   entry point, state, edits and re-runs, messages, signals
  *   explorer_log.c      xlg_  the message log (ring of the last messages, `e`)
+ *   explorer_baseline.c xb_   the pinned baseline run (`b`) and differences against it
+ *   explorer_spark.c    xsp_  the limit table's sparklines (every joint over the run)
  *   explorer_view.c     xv_   the one event loop, the view stack, key-table dispatch,
  *                             footers and the help text generated from the tables
  *   explorer_mainview.c xm_   the main view: its key table and handlers, mouse, playback
@@ -97,6 +99,7 @@ typedef struct {
     int nq;                          /* joints it was computed for */
     int too_small;                   /* below XP_MIN_COLS x XP_MIN_LINES */
     xp_rect header, params, table, trace, figure, status; /* cells */
+    int spark_w;                     /* cells, the limit table's sparkline column; 0 none */
 } xp_layout;
 
 /* A dot canvas: braille cells (2x4 dots) when UTF-8, else one dot a cell. */
@@ -262,6 +265,30 @@ typedef struct {
     int answer;                      /* key pressed, 0 cancelled */
 } xp_ask_view;
 
+#define XB_MAX_JOINTS 64              /* joints a baseline keeps names of */
+#define XB_MAX_KEYS 96                /* parameter values a baseline remembers */
+typedef struct {
+    int have;                        /* a baseline is pinned */
+    int n, nq;                       /* samples, coordinates */
+    double *t;                       /* [n] s (malloc'd at the pin) */
+    double *q, *qd, *qdd;            /* [n*nq] rad, rad/s, rad/s^2 */
+    double *tau;                     /* [n*nq] N*m, reported torque */
+    eva_summary sum;                 /* its summary */
+    int njoint;                      /* joints named */
+    char name[XB_MAX_JOINTS][EVA_NAME_MAX]; /* joint names, by coordinate */
+    int nkeys;                       /* parameter values remembered */
+    char key[XB_MAX_KEYS][64];       /* full keys ("trajectory.radius") */
+    char val[XB_MAX_KEYS][48];       /* their values as scn_get gives them */
+} xp_baseline;
+
+/* Differences of one joint, current minus baseline. */
+typedef struct {
+    double peak_torque;              /* N*m, of max |tau| */
+    double angle_min, angle_max;     /* deg, of the angle range's ends */
+    double angle;                    /* deg, the larger of the two in size, signed */
+    double angle_margin;             /* deg, of the angle margin; NaN when either has none */
+} xb_diff;
+
 struct xp_state {
     eva_session *ses;                /* the session (owns scenario, model, result) */
     char argv0[EVA_PATH_MAX];        /* for messages */
@@ -279,6 +306,7 @@ struct xp_state {
     int run_stopped;                 /* the last run was stopped by a key */
     xp_message msg;                  /* transient status message */
     xp_log log;                      /* every message given, the last XP_LOG_N */
+    xp_baseline base;                /* pinned baseline run (`b`), read-only copy */
     xp_params_pane par;              /* parameter pane */
     xp_trace_pane trace;             /* trace pane */
     xp_figure_pane fig;              /* figure pane */
@@ -321,6 +349,29 @@ const xp_log_entry *xlg_get(const xp_log *lg, int i);
 /* The log as text, newest first, one "HH:MM:SS  message" line each (UTC);
  * bytes written. */
 size_t xlg_format(const xp_log *lg, char *buf, size_t n);
+
+/* ---- explorer_baseline.c ---- */
+/* Pin the shown result as the baseline (replacing one); 0, -1 none/no memory. */
+int xb_pin(xp_baseline *b, const xp_state *st);
+void xb_clear(xp_baseline *b);
+/* Baseline coordinate of the joint named name, -1 none. */
+int xb_joint(const xp_baseline *b, const char *name);
+double xb_peak_torque(const eva_joint_summary *js); /* N*m, max |tau| */
+void xb_delta(const eva_joint_summary *base, const eva_joint_summary *cur, xb_diff *d);
+/* "base: NAME=OLD, now NEW" (NAME: the key's last part) for the first
+ * remembered parameter that differs in now ("+more" when others do too);
+ * returns how many differ. */
+int xb_describe(const xp_baseline *b, const eva_scenario *now, char *buf, size_t n);
+
+/* ---- explorer_spark.c ---- */
+/* Sample n values (v[i*stride], |v| when absval) into cells buckets, each
+ * the largest value of its bucket as a level 0..levels-1 between lo and hi
+ * (clamped). Returns cells, 0 when there is nothing to sample. */
+int xsp_sample(const double *v, size_t stride, int n, int cells, int absval, double lo, double hi,
+               int levels, int *out);
+/* The sparkline cell of joint j: a space and lay.spark_w - 1 glyphs of the
+ * trace's quantity over the run (torque: |tau| from 0 to its strength limit). */
+void xsp_cell(const xp_state *st, int j, char *buf, size_t n);
 
 /* ---- explorer_mainview.c ---- */
 extern const xp_view xm_view;        /* the main view: panes, keys, playback */

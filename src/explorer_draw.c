@@ -76,10 +76,15 @@ static void draw_header(const xp_state *st)
     const eva_session *s = st->ses;
     const xp_rect *r = &st->lay.header;
     const char *base = strrchr(s->path, '/');
-    char left[EVA_PATH_MAX + 700], right[120], foot[100], who[300];
+    char left[EVA_PATH_MAX + 1200], right[120], foot[100], who[300], pin[400] = "";
     /* which crew and payload the figures show (SPEC §10) */
     inputs_short(&s->model, &s->scn, who, sizeof who);
-    snprintf(left, sizeof left, " evadyn  %s%s  %s  |  %s", base ? base + 1 : s->path,
+    if (st->base.have) { /* what the pinned baseline was, first: it must fit at 80 columns */
+        pin[0] = '[';
+        xb_describe(&st->base, &s->res_scn, pin + 1, sizeof pin - 4);
+        strcat(pin, "]  ");
+    }
+    snprintf(left, sizeof left, " evadyn  %s%s%s  %s  |  %s", pin, base ? base + 1 : s->path,
              ses_dirty(s) ? " [modified]" : "", s->scn.name, who);
     xv_footer(&xm_view, foot, sizeof foot); /* the table's foot labels: "? help  q quit" */
     snprintf(right, sizeof right, "%s%s ", st->play.playing ? "playing  " : "", foot + 1);
@@ -208,14 +213,22 @@ static void draw_params(xp_state *st)
 
 /* ---- limit table ------------------------------------------------------ */
 
-enum { C_NAME, C_MODE, C_AMIN, C_AMAX, C_ALIM, C_TMIN, C_TMAX, C_TLIM, C_STATUS, NCOL };
+enum { C_NAME, C_MODE, C_AMIN, C_AMAX, C_ALIM, C_TMIN, C_TMAX, C_TLIM, C_STATUS,
+       C_DTAU, C_DANG, C_SPARK, NCOL };
 
-static const int col_w[NCOL] = { 10, 10, 7, 7, 12, 7, 7, 12, 13 };
+/* C_DTAU, C_DANG: differences against a pinned baseline (only then);
+ * C_SPARK: the sparkline, as wide as the layout gives it (0: none) */
+static const int col_w[NCOL] = { 10, 10, 7, 7, 12, 7, 7, 12, 13, 8, 8, 0 };
 /* columns in order of importance; pairs go together */
 static const int col_prio[][2] = {
-    { C_NAME, -1 }, { C_STATUS, -1 }, { C_AMIN, C_AMAX }, { C_TMIN, C_TMAX },
-    { C_TLIM, -1 }, { C_ALIM, -1 },   { C_MODE, -1 },
+    { C_NAME, -1 }, { C_STATUS, -1 }, { C_DTAU, C_DANG }, { C_AMIN, C_AMAX },
+    { C_TMIN, C_TMAX }, { C_TLIM, -1 }, { C_ALIM, -1 }, { C_MODE, -1 }, { C_SPARK, -1 },
 };
+
+static int col_width(const xp_state *st, int c)
+{
+    return c == C_SPARK ? st->lay.spark_w : col_w[c];
+}
 
 int xd_table_joint_at(const xp_state *st, int y)
 {
@@ -238,14 +251,15 @@ static void pair_text(char *buf, size_t n, int has, const double v[2])
 }
 
 /* Which columns fit in w cells, in order of importance. */
-static void table_columns(int w, int show[NCOL])
+static void table_columns(const xp_state *st, int w, int show[NCOL])
 {
     int i, used = 0;
     for (i = 0; i < NCOL; i++)
         show[i] = 0;
     for (i = 0; i < (int)(sizeof col_prio / sizeof col_prio[0]); i++) {
-        int need = col_w[col_prio[i][0]] + (col_prio[i][1] >= 0 ? col_w[col_prio[i][1]] : 0);
-        if (used + need > w)
+        int c0 = col_prio[i][0], c1 = col_prio[i][1];
+        int need = col_width(st, c0) + (c1 >= 0 ? col_width(st, c1) : 0);
+        if (used + need > w || need == 0 || (c0 == C_DTAU && !st->base.have))
             continue;
         used += need;
         show[col_prio[i][0]] = 1;
@@ -258,9 +272,11 @@ static void table_columns(int w, int show[NCOL])
 static void table_head(const xp_state *st, const int show[NCOL])
 {
     static const char *const head_u[NCOL] = { "joint", "mode", "θ min", "θ max", "θ limits",
-                                              "τ min", "τ max", "τ limits", "status" };
+                                              "τ min", "τ max", "τ limits", "status",
+                                              "Δτ pk", "Δθ", "run" };
     static const char *const head_a[NCOL] = { "joint", "mode", "a.min", "a.max", "a.limits",
-                                              "t.min", "t.max", "t.limits", "status" };
+                                              "t.min", "t.max", "t.limits", "status",
+                                              "d.t pk", "d.a", "run" };
     const char *const *head = st->utf8 ? head_u : head_a;
     const xp_rect *r = &st->lay.table;
     const eva_session *s = st->ses;
@@ -284,13 +300,14 @@ static void table_head(const xp_state *st, const int show[NCOL])
     for (c = 0; c < NCOL; c++) {
         if (!show[c])
             continue;
+        int w = col_width(st, c);
         if (c == C_NAME)
-            xt_putf(r->y + 1, x, col_w[c], XR_KEY, "%s", head[c]);
-        else if (c == C_MODE || c == C_STATUS)
-            xt_putf(r->y + 1, x, col_w[c], XR_KEY, " %s", head[c]);
-        else
-            xt_putf(r->y + 1, x, col_w[c], XR_KEY, "%*s", col_w[c], head[c]);
-        x += col_w[c];
+            xt_putf(r->y + 1, x, w, XR_KEY, "%s", head[c]);
+        else if (c == C_MODE || c == C_STATUS || c == C_SPARK)
+            xt_putf(r->y + 1, x, w, XR_KEY, " %s", head[c]);
+        else /* right-aligned by display width (θ, τ, Δ are one column, several bytes) */
+            xt_putf(r->y + 1, x, w, XR_KEY, "%*s%s", w - xt_width(head[c]), "", head[c]);
+        x += w;
     }
 }
 
@@ -324,6 +341,20 @@ static xp_role status_cell(const eva_joint_cfg *jc, const eva_joint_summary *js,
     }
     snprintf(buf, n, " ok");
     return XR_OK;
+}
+
+/* A difference right-aligned in w columns with its sign; "0" when it
+ * rounds to nothing at the shown precision. */
+static void delta_text(char *buf, size_t n, int w, double d)
+{
+    char t[32];
+    if (isnan(d))
+        snprintf(t, sizeof t, "-");
+    else if (fabs(d) < 0.05)
+        snprintf(t, sizeof t, "0");
+    else
+        snprintf(t, sizeof t, fabs(d) < 1000 ? "%+.1f" : "%+.3g", d);
+    snprintf(buf, n, "%*s", w, t);
 }
 
 /* Text of cell c of joint row j and its role (base: the row's). */
@@ -367,6 +398,24 @@ static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role bas
             role = st_role;
         break;
     }
+    case C_DTAU: case C_DANG: {
+        int bj = xb_joint(&st->base, jc->name);
+        xb_diff d;
+        if (!ok_data || bj < 0 || bj >= st->base.sum.nq) {
+            snprintf(buf, n, "%*s", col_w[c], "-");
+            break;
+        }
+        xb_delta(&st->base.sum.joint[bj], js, &d);
+        delta_text(buf, n, col_w[c], c == C_DTAU ? d.peak_torque : d.angle);
+        if (!sel && strchr(buf, '+') == NULL && strchr(buf, '-') == NULL)
+            role = XR_DIM; /* no change */
+        break;
+    }
+    case C_SPARK:
+        xsp_cell(st, j, buf, n);
+        if (!sel)
+            role = XR_DATA;
+        break;
     default:
         buf[0] = '\0';
     }
@@ -379,7 +428,7 @@ static void draw_table(const xp_state *st)
     const eva_session *s = st->ses;
     const eva_scenario *sc = s->have_result ? &s->res_scn : &s->scn;
     int show[NCOL], c, j, focused = st->focus == XP_PANE_TABLE;
-    table_columns(r->w, show);
+    table_columns(st, r->w, show);
     xd_clear_rect(r);
     table_head(st, show);
     for (j = 0; j < sc->njoint && 2 + j < r->h; j++) {
@@ -387,13 +436,13 @@ static void draw_table(const xp_state *st)
         xp_role base = sel ? (focused ? XR_SELECTED : XR_TITLE) : XR_NORMAL;
         xt_fill(y, r->x, r->w, sel ? base : XR_NORMAL);
         for (c = 0; c < NCOL; c++) {
-            char buf[64];
+            char buf[128];
             xp_role role;
             if (!show[c])
                 continue;
             role = table_cell(st, j, c, sel, base, buf, sizeof buf);
-            xt_put(y, x, col_w[c], role, buf);
-            x += col_w[c];
+            xt_put(y, x, col_width(st, c), role, buf);
+            x += col_width(st, c);
         }
     }
 }

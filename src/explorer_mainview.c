@@ -260,6 +260,22 @@ static int h_export(xp_state *st, int key)
     return XD_STATUS;
 }
 
+/* Pin the shown run as the baseline, or clear the pinned one. */
+static int h_baseline(xp_state *st, int key)
+{
+    (void)key;
+    if (st->base.have) {
+        xb_clear(&st->base);
+        xp_msg(st, XR_NORMAL, "baseline cleared");
+    } else if (xb_pin(&st->base, st) != 0) {
+        xp_msg(st, XR_ERROR, "no result to pin as a baseline");
+    } else {
+        xp_msg(st, XR_OK, "baseline pinned: the trace overlays it, the table shows differences "
+                          "(b clears it)");
+    }
+    return XD_ALL;
+}
+
 static void cmd_where(const xp_state *st, int *y, int *x, int *w, void *arg)
 {
     (void)st;
@@ -477,6 +493,8 @@ static const xp_key keys[] = {
     { { 'c', 0 }, "c", "export CSV time series to ./NAME.csv", NULL, h_export, 0 },
     { { ':', 0 }, ":", "command line: any script command (:set KEY VALUE, :help)", NULL,
       h_command, 0 },
+    { { 'b', 0 }, "b", "pin the shown run as a baseline (again: clear it)", "b base",
+      h_baseline, 0 },
     { { 'e', 0 }, "e", "show the status line in full and the message log", NULL, h_message,
       XKF_KEEPMSG },
     { { XK_CTRL('l'), 0 }, "C-l", "redraw the screen", NULL, h_redraw, XKF_ANYSIZE },

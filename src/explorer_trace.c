@@ -102,8 +102,8 @@ static void trace_title(const xp_state *st, const eva_result *res, int ks)
     int j = st->joint, q = st->trace.qty;
     char title[200], right[120];
     double v = qty_value(res, q, ks, j);
-    snprintf(title, sizeof title, " %s %s %s", st->ses->res_scn.joint[j].name, qty_name(q),
-             qty_unit(q));
+    snprintf(title, sizeof title, " %s %s %s%s", st->ses->res_scn.joint[j].name, qty_name(q),
+             qty_unit(q), st->base.have ? (st->utf8 ? "  ┄ baseline" : "  .. baseline") : "");
     if (fabs(v) < 1e-9 * (fabs(hi_all(res, q, j)) + 1e-300))
         v = 0;
     snprintf(right, sizeof right, "t=%.2f s  %s=%.4g", res->t[ks], qty_name(q), v);
@@ -164,6 +164,31 @@ static int vy(const xp_canvas *c, const trace_scale *sc, double v)
     return (int)lround((sc->hi - v) / (sc->hi - sc->lo) * (c->dh - 1));
 }
 
+/* The pinned baseline's curve of the same joint (matched by name) and
+ * quantity, dim, beneath the data; on the current run's scales. */
+static void trace_baseline(xp_state *st, const trace_scale *sc)
+{
+    const xp_baseline *b = &st->base;
+    xp_canvas *c = &st->trace.cv;
+    int bj = xb_joint(b, st->ses->res_scn.joint[st->joint].name), k, px = 0, py = 0;
+    if (bj < 0 || bj >= b->nq)
+        return;
+    for (k = 0; k < b->n; k++) {
+        size_t i = (size_t)k * (size_t)b->nq + (size_t)bj;
+        double v = st->trace.qty == XQ_TORQUE  ? b->tau[i]
+                   : st->trace.qty == XQ_ANGLE ? b->q[i] * RAD2DEG
+                   : st->trace.qty == XQ_VELOCITY ? b->qd[i] * RAD2DEG
+                                                  : b->qdd[i] * RAD2DEG;
+        int x = tx(c, sc, b->t[k]), y = vy(c, sc, v);
+        if (b->t[k] > sc->t1)
+            break;
+        if (k > 0)
+            xc_line(c, px, py, x, y, XR_DIM);
+        px = x;
+        py = y;
+    }
+}
+
 /* Zero line, limit lines and the data, red where beyond a limit. */
 static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *sc)
 {
@@ -178,6 +203,7 @@ static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *s
             int y = vy(c, sc, sc->lim[i]);
             xc_line(c, 0, y, c->dw - 1, y, XR_LIMIT);
         }
+    trace_baseline(st, sc);
     for (k = 0; k < res->n; k++) {
         double v = qty_value(res, q, k, j);
         int x = tx(c, sc, res->t[k]), y = vy(c, sc, v);

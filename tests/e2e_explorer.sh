@@ -228,6 +228,21 @@ check "e: message log" "wait_for 'Messages, newest first' && grep -q '[0-9][0-9]
 T send-keys -t e2e q
 wait_gone 'Messages, newest first' >/dev/null
 
+# --- b pins a baseline; after an edit the table shows the differences, the
+# trace overlays it with a legend, the header says what differs; re-runs
+# keep it; undo and b again clear it
+T send-keys -t e2e b
+check "baseline: pinned" "wait_for 'baseline pinned' && grep -q 'base: same parameters' '$tmp/screen'"
+T send-keys -t e2e : 'set trajectory.radius 0.1' Enter
+check "baseline: header names the edit" "wait_for 'base: radius=0.08, now 0.1'"
+check "baseline: delta column" "grep -q 'Δτ pk' '$tmp/screen' && grep '6 wrist' '$tmp/screen' | grep -q '[+-][0-9][0-9.]* *[+-0][0-9.]* *$'"
+check "baseline: trace legend" "grep -q '┄ baseline' '$tmp/screen'"
+T send-keys -t e2e : 'set trajectory.radius 0.09' Enter
+check "baseline: survives a re-run" "wait_for 'base: radius=0.08, now 0.09'"
+T send-keys -t e2e u u b
+check "baseline: b clears it" "wait_for 'baseline cleared' && wait_gone 'Δτ pk' && ! grep -q 'base:' '$tmp/screen'"
+check "baseline: undone to the saved radius" "wait_for 'radius  *0.08 m' && wait_gone '\[modified\]'"
+
 # --- a few more keys: panes, joint selection, trace quantity, cursor, play
 T send-keys -t e2e Tab Up t t Right Right L
 check "keys: trace shows velocity" "wait_for 'velocity deg/s'"
