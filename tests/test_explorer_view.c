@@ -200,7 +200,7 @@ static void test_quit_and_redraw_work_when_small(void **state)
     {
         char foot[100];
         xv_footer(&xm_view, foot, sizeof foot);
-        assert_string_equal(foot, " ? help  q quit");
+        assert_string_equal(foot, " ? help  b base  q quit");
     }
 }
 
