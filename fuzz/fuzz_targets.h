@@ -270,7 +270,7 @@ static inline void ft_check_reports(const eva_report_in *in)
     char *buf = NULL, *line;
     size_t len = 0;
     FILE *mem = open_memstream(&buf, &len);
-    int want = 1 + 4 * in->model->nq + 3;
+    int want = 1 + 4 * in->model->nq + 3 + 3 * in->model->nq; /* SPEC §5 + §11 */
     if (!mem)
         abort();
     report_csv(in, mem);

@@ -14,6 +14,7 @@
 #include "inputs.h"
 #include "load.h"
 #include "model.h"
+#include "muscle.h"
 #include "report.h"
 #include "scenario.h"
 #include "sim.h"
@@ -180,6 +181,7 @@ int cli_run(int argc, char **argv)
         if (inputs_warning(&w->model, warn, sizeof warn))
             fprintf(stderr, "evadyn: warning: %s: %s\n", w->scn.path, warn);
     }
+    musc_warnings(&w->scn, stderr); /* keys the joint's mode or the suit ignores */
 
     /* Stage 3: run; a numerical failure still reports what was computed. */
     sim_result_init(&w->res);

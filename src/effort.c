@@ -50,19 +50,20 @@ static double fraction(double muscle, double strength)
     return a / strength;
 }
 
-void effort_compute(const double *t, int n, const double *qd, const double *muscle,
-                    const double *strength, int stride, const effort_et *et,
+void effort_compute(const double *t, int n, const double *qd, const double *muscle, int stride,
+                    const double *lo, const double *hi, int sstride, const effort_et *et,
                     effort_joint *out)
 {
     double sq = 0.0, duration, peak = 0.0;
     double p0 = 0, a0 = 0, s0 = 0, h0 = 0, r0 = 0;
-    int i, have = strength != NULL && n > 0;
+    int i, have = lo != NULL && hi != NULL && n > 0;
 
     memset(out, 0, sizeof *out);
     for (i = 0; i < n; i++) {
         double m = muscle[(long)i * stride];
         double p = m * qd[(long)i * stride];
-        double f = strength ? fraction(m, strength[(long)i * stride]) : NAN;
+        double st = !have ? NAN : m >= 0.0 ? hi[(long)i * sstride] : -lo[(long)i * sstride];
+        double f = fraction(m, st);
         double h = f > 0.5 ? 1.0 : 0.0;     /* above half of strength */
         double r = f > 0.0 ? 1.0 / effort_endurance_time(et, f) : 0.0;
         if (isnan(f))

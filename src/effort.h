@@ -44,11 +44,13 @@ typedef struct {
 } effort_joint;
 
 /* Measures over n samples at times t[0..n-1] (s). For sample i the joint's
- * rate is qd[i*stride] (rad/s), its muscle torque muscle[i*stride] (N*m) and
- * strength[i*stride] the strength in the muscle torque's direction (N*m,
- * > 0; NaN where there is none; strength may be NULL: no data). */
-void effort_compute(const double *t, int n, const double *qd, const double *muscle,
-                    const double *strength, int stride, const effort_et *et,
+ * rate is qd[i*stride] (rad/s), its muscle torque muscle[i*stride] (N*m),
+ * and its strength lo[i*sstride] <= 0 for negative torque, hi[i*sstride]
+ * >= 0 for positive (N*m; NaN where there is none; sstride 0 for constant
+ * limits; lo and hi may be NULL: no data). The strength in the muscle
+ * torque's direction is what counts. */
+void effort_compute(const double *t, int n, const double *qd, const double *muscle, int stride,
+                    const double *lo, const double *hi, int sstride, const effort_et *et,
                     effort_joint *out);
 
 #endif

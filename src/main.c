@@ -80,6 +80,12 @@ static const char usage_text[] =
     "hold | arc, duration, to, turn, radius, center_angle, sweep, profile minjerk |\n"
     "constant | smooth, ramp), e.g. --set segment.1.to=\"0.5 0\" --vary segment.1.duration=5:30:6;\n"
     "a path leaving the driven joints' reach stops the run there (exit 3).\n"
+    "\n"
+    "suit and strength (SPEC 11): --set suit.model=emu adds the suit's torque; its emu\n"
+    "values are UNCALIBRATED placeholders (bounded by the pressurised-cylinder torque\n"
+    "p*pi*D^3/8 with assumed diameters, not measured EMU data). joint.NAME.strength=\n"
+    "anderson2007 gives hip, knee and ankle strength by angle and rate. Limits are\n"
+    "checked on the muscle torque (torque - suit); load measures are estimates.\n"
     "Scenario keys, model format, explorer keys: see evadyn(1).\n";
 
 int main(int argc, char **argv)

@@ -19,6 +19,7 @@
 #include "gnuplot.h"
 #include "inputs.h"
 #include "kinematics.h"
+#include "report_load.h"
 #include "text.h"
 
 
@@ -138,6 +139,23 @@ static void limit_str(char *buf, size_t n, int has, const double lim[2])
         snprintf(buf, n, "%.4g..%.4g", lim[0], lim[1]);
 }
 
+/* The strength a joint's torque is checked against: its torque_limits
+ * (times strength_factor), or "anderson2007" (varies with the sample). */
+static void strength_str(char *buf, size_t n, const eva_joint_cfg *c)
+{
+    double f = c && c->has_strength_factor ? c->strength_factor : 1.0;
+    double lim[2];
+    if (c && c->strength == EVA_STRENGTH_ANDERSON2007) {
+        snprintf(buf, n, "anderson2007");
+        return;
+    }
+    if (c) {
+        lim[0] = f * c->torque_limits[0];
+        lim[1] = f * c->torque_limits[1];
+    }
+    limit_str(buf, n, c && c->has_torque_limits, c ? lim : NULL);
+}
+
 /* Centre `s` in a field of width w. */
 static void put_centered(FILE *out, const char *s, int w)
 {
@@ -178,7 +196,7 @@ static void table_widths(const eva_report_in *in, table_cols *tc)
         limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
         if ((int)strlen(buf) > tc->alw)
             tc->alw = (int)strlen(buf);
-        limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        strength_str(buf, sizeof buf, c);
         if ((int)strlen(buf) > tc->tlw)
             tc->tlw = (int)strlen(buf);
         l = (int)strlen(sum_joint_status(&in->sum->joint[i]));
@@ -277,7 +295,7 @@ static void table_rows(const eva_report_in *in, const table_cols *tc, FILE *out)
         }
         limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
         fprintf(out, "%*s%-*s", gap, "", tc->alw, buf);
-        limit_str(buf, sizeof buf, c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        strength_str(buf, sizeof buf, c);
         fprintf(out, "%*s%-*s%*s%s\n", gap, "", tc->tlw, buf, gap, "", sum_joint_status(js));
     }
     put_rule(out, tc->width);
@@ -306,10 +324,11 @@ static void table_violations(const eva_report_in *in, const table_cols *tc, FILE
                     js->angle_first_s, worst, buf);
         }
         if (js->torque_exceeded) {
-            limit_str(buf, sizeof buf, 1, c->torque_limits);
+            strength_str(buf, sizeof buf, c);
             snprintf(worst, sizeof worst, "%.3g N*m", js->torque_worst);
-            fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s N*m\n", nw, jname(in, i), "torque",
-                    js->torque_first_s, worst, buf);
+            fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s%s\n", nw, jname(in, i), "torque",
+                    js->torque_first_s, worst, buf,
+                    c->strength == EVA_STRENGTH_ANDERSON2007 ? "" : " N*m");
         }
     }
 }
@@ -352,6 +371,7 @@ void report_table(const eva_report_in *in, FILE *out)
     table_rows(in, &tc, out);
     table_violations(in, &tc, out);
     table_margins(in, &tc, out);
+    rload_table(in, out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -380,6 +400,7 @@ static void csv_header(const eva_report_in *in, FILE *out, char sep, int with_ta
     fprintf(out, "%cendpoint_x_m%cendpoint_y_m%cendpoint_angle_deg", sep, sep, sep);
     if (with_target)
         fprintf(out, "%ctarget_x_m%ctarget_y_m", sep, sep);
+    rload_csv_header(in, out, sep);
     fputc('\n', out);
 }
 
@@ -401,6 +422,7 @@ static void csv_row(const eva_report_in *in, FILE *out, int k, char sep, int wit
         else
             fprintf(out, "%cnan%cnan", sep, sep);
     }
+    rload_csv_row(in, out, k, sep);
     fputc('\n', out);
 }
 
@@ -625,6 +647,7 @@ void report_json(const eva_report_in *in, FILE *out)
         fputs("}", out);
     }
     fputs(nq ? "\n  ],\n" : "],\n", out);
+    rload_json(in, out);
     fputs("  \"failure\": ", out);
     if (r->failed) {
         fputs("{\"t_s\": ", out);
@@ -643,6 +666,22 @@ void report_json(const eva_report_in *in, FILE *out)
     fprintf(out, ",\n  \"solver\": {\"compliant\": %s, \"steps\": %ld, \"rhs_evals\": %ld, "
                  "\"ik_iterations\": %ld}\n}\n",
             r->compliant ? "true" : "false", r->steps, r->rhs_evals, r->ik_iterations);
+}
+
+/* Shared with report_load.c. */
+const char *report_joint_name(const eva_report_in *in, int i)
+{
+    return jname(in, i);
+}
+
+void report_csv_name(FILE *out, char sep, const char *name, const char *suffix)
+{
+    csv_name(out, sep, name, suffix);
+}
+
+void report_json_num(FILE *out, double v)
+{
+    json_num(out, v);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -771,13 +810,17 @@ static void gp_title_inputs(const eva_report_in *in, FILE *out, const char *titl
 static void gp_header(const eva_report_in *in, const char *target, FILE *out, int width,
                       int height)
 {
-    static const char *const suffix[2] = {"", "-posture"};
-    static const char *const what[2] = {
-        "a row per joint: angle and torque against time, each with its limits",
-        "stick figures, payload and hand path"};
+    const char *suffix[3] = {"", "-posture", "-load"};
+    const char *what[3] = {"a row per joint: angle and torque against time, each with its limits",
+                           "stick figures, payload and hand path",
+                           "one panel per joint: muscle torque in % of strength"};
     char title[400];
+    if (!in->model) {
+        suffix[1] = suffix[2];
+        what[1] = what[2];
+    }
     snprintf(title, sizeof title, "the run of scenario \"%s\"", scn_title(in));
-    gp_preamble(out, target, title, "every sample", suffix, what, in->model ? 2 : 1, width,
+    gp_preamble(out, target, title, "every sample", suffix, what, in->model ? 3 : 2, width,
                 height);
 }
 
@@ -1163,6 +1206,12 @@ void report_gnuplot(const eva_report_in *in, const char *target, FILE *out)
         gp_posture_plot(in, out, ninst, path);
         fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
     }
+    fprintf(out, "\n# figure %d: one panel per joint, muscle torque (torque - suit) in %% of "
+                 "strength\ndo for [dest in dests] {\n", in->model ? 3 : 2);
+    gp_terminal(out, "-load", in->model ? 2 : 1);
+    rload_gnuplot_panels(in, out, 1 + 4 * nq + 3 + 2 + 1, (nq + 1) / 2 > 0 ? (nq + 1) / 2 : 1,
+                         nq > 1 ? 2 : 1);
+    fprintf(out, "    if (dest eq \"file\") { set output }\n}\n");
 }
 
 /* ---------------------------------------------------------------------- */

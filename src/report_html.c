@@ -86,11 +86,13 @@ static void put_inputs(const eva_report_in *in, FILE *out)
 
 int report_html(const eva_report_in *in, FILE *out, eva_diag *d)
 {
-    static const char *const suffix[2] = {"", "-posture"};
-    static const char *const caption[2] = {
+    const char *suffix[3] = {"", "-posture", "-load"};
+    const char *caption[3] = {
         "Figure 1. Joint angles (left axis) and torques (right axis) with their limits; "
         "points mark samples past a limit.",
-        "Figure 2. Stick figures along the run with the payload and the hand path."};
+        "Figure 2. Stick figures along the run with the payload and the hand path.",
+        "Figure 3. Muscle torque (torque minus the suit's) in per cent of strength; dashed: "
+        "50 % and 100 %."};
     const char *title = in->scn && in->scn->name[0] ? in->scn->name : "evadyn run";
     char *table;
 
@@ -113,7 +115,12 @@ int report_html(const eva_report_in *in, FILE *out, eva_diag *d)
 
     /* The figures, from the same script --gnuplot writes. */
     fputs("<h2>Figures</h2>\n", out);
-    if (html_gnuplot_figures(out, write_run_script, in, suffix, caption, in->model ? 2 : 1,
+    if (!in->model) {
+        suffix[1] = suffix[2]; /* no stick figures without a model */
+        caption[1] = "Figure 2. Muscle torque (torque minus the suit's) in per cent of "
+                     "strength; dashed: 50 % and 100 %.";
+    }
+    if (html_gnuplot_figures(out, write_run_script, in, suffix, caption, in->model ? 3 : 2,
                              d) != 0)
         return -1;
     html_page_end(out);

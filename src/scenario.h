@@ -42,6 +42,17 @@ typedef enum {
     EVA_DIR_CW = 1
 } eva_direction;
 
+typedef enum {
+    EVA_SUIT_NONE = 0,      /* no suit: the study's unsuited astronaut */
+    EVA_SUIT_EMU = 1,       /* EMU placeholder values (suit.h), uncalibrated */
+    EVA_SUIT_CUSTOM = 2     /* only the joints' own suit_* keys */
+} eva_suit_model;
+
+typedef enum {
+    EVA_STRENGTH_TABLE = 0,       /* torque_limits, constant */
+    EVA_STRENGTH_ANDERSON2007 = 1 /* Anderson et al. 2007 by angle and rate (strength.h) */
+} eva_strength_kind;
+
 typedef struct {
     char name[EVA_NAME_MAX];  /* NAME of the [joint.NAME] section */
     char body[EVA_NAME_MAX];  /* body whose pin joint this is */
@@ -58,6 +69,15 @@ typedef struct {
     double torque_limits[2];  /* N*m per side, min max (strength) */
     double weight;            /* dimensionless > 0, driven joints: weight in the
                                * minimum-norm rates of a redundant arm (default 1) */
+    int has_suit_stiffness;   /* 0: the suit model's value */
+    double suit_stiffness;    /* N*m/rad per side, about suit_neutral */
+    int has_suit_neutral;     /* 0: the suit model's value */
+    double suit_neutral;      /* deg, where the suit holds the joint by itself */
+    int has_suit_hysteresis;  /* 0: the suit model's value */
+    double suit_hysteresis;   /* N*m per side, tau_h of -tau_h*tanh(qdot/omega0) */
+    eva_strength_kind strength; /* where strength comes from (table by default) */
+    int has_strength_factor;  /* 0: factor 1 */
+    double strength_factor;   /* multiplies strength (suit or glove reduction) */
     int line;                 /* line of the section header, 0 if none */
     int implicit;             /* 1: added by scn_resolve() for a pin without a
                                * section (fixed at 0 deg); never saved. A
@@ -119,6 +139,8 @@ typedef struct {
         double torque_tolerance;   /* N*m (per side when bilateral): the same for torque */
         double failure_window;     /* s: samples this close before a failure are flagged */
     } check;                       /* [check] (SPEC §12) */
+    eva_suit_model suit_model;     /* [suit] model */
+    double suit_pressure;          /* kPa, [suit] pressure (scales emu values) */
     int njoint;                    /* joint sections */
     eva_joint_cfg joint[EVA_MAX_BODIES];
     int nseg;                      /* [segment.N] sections, N = 1..nseg */
@@ -135,7 +157,7 @@ typedef struct {
 typedef enum {
     SCN_SEC_SCENARIO, SCN_SEC_MODEL, SCN_SEC_TRAJECTORY, SCN_SEC_SEGMENT, SCN_SEC_OUTPUT,
     SCN_SEC_SOLVER, SCN_SEC_CREW, SCN_SEC_PAYLOAD,
-    SCN_SEC_CHECK,
+    SCN_SEC_CHECK, SCN_SEC_SUIT,
     SCN_SEC_JOINT,
     SCN_NSEC
 } scn_sec_id;

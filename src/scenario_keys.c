@@ -40,6 +40,7 @@ const scn_section scn_sections[SCN_NSEC] = {
                          .elem_size = sizeof(eva_segment_cfg),
                          .count = offsetof(eva_scenario, nseg), .max = EVA_MAX_SEGMENTS,
                          .line_off = offsetof(eva_segment_cfg, line), .hidden_off = -1},
+    [SCN_SEC_SUIT] = {.name = "suit", .comment = "the space suit's torque on every joint"},
     [SCN_SEC_JOINT] = {.name = "joint", .kind = SCN_NAMED, .example = "joint.hip.stiffness",
                        .array = offsetof(eva_scenario, joint),
                        .elem_size = sizeof(eva_joint_cfg),
@@ -72,6 +73,8 @@ static int needs_model_file(const void *base)
 {
     return !scn_has_crew(base);
 }
+static const char *const w_suit[] = {"none", "emu", "custom", NULL};
+static const char *const w_strength[] = {"table", "anderson2007", NULL};
 
 static int needs_spring(const void *elem)
 {
@@ -241,6 +244,12 @@ const scn_key scn_keys[] = {
      .label = "ramp", .nudge = {0.5, 5}, .expect = "a time in seconds > 0",
      .comment = "s, each ramp of a smooth profile (<= duration/2)",
      .missing = ": a smooth profile needs its ramp (s, > 0, at most duration/2)"},
+    {SCN_SEC_SUIT, "model", SCN_ENUM, S_AT(suit_model), .words = w_suit, .def = "none",
+     .label = "suit", .expect = "none, emu or custom",
+     .comment = "none | emu (uncalibrated placeholder values) | custom (joint keys only)"},
+    {SCN_SEC_SUIT, "pressure", SCN_NUM, S_AT(suit_pressure), R_GT0, .unit = "kPa",
+     .def = "29.6", .label = "suit pressure", .nudge = {1, 5},
+     .expect = "a pressure in kPa > 0", .comment = "kPa (EMU: 29.6 = 4.3 psi); scales emu values"},
 
     {SCN_SEC_JOINT, "body", SCN_NAME, .flags = SCN_F_REQUIRED | SCN_F_JOINTS, J_TEXT(body),
      .label = "body", .expect = EXPECT_BODY, .comment = "the pin joint of this body",
@@ -275,13 +284,33 @@ const scn_key scn_keys[] = {
     {SCN_SEC_JOINT, "weight", SCN_NUM, J_AT(weight), R_GT0, .def = "1", .label = "weight",
      .nudge = {0.1, 1}, .expect = "a weight > 0",
      .comment = "driven joints beyond three: weight in the minimum-norm rates"},
+    {SCN_SEC_JOINT, "suit_stiffness", SCN_OPTNUM, J_AT(suit_stiffness),
+     J_HAS(has_suit_stiffness), R_GE0, .unit = "N*m/rad", .label = "suit stiffness",
+     .nudge = {1, 10}, .expect = "a stiffness in N*m/rad >= 0, or nothing (the suit model's)",
+     .comment = "N*m/rad (per side if bilateral) about suit_neutral; empty = suit model's"},
+    {SCN_SEC_JOINT, "suit_neutral", SCN_OPTNUM, J_AT(suit_neutral), J_HAS(has_suit_neutral),
+     R_ANGLE, .unit = "deg", .label = "suit neutral", .nudge = {1, 10},
+     .expect = "an angle in degrees from -360 to 360, or nothing (the suit model's)",
+     .comment = "deg, where the suit holds the joint by itself; empty = suit model's"},
+    {SCN_SEC_JOINT, "suit_hysteresis", SCN_OPTNUM, J_AT(suit_hysteresis),
+     J_HAS(has_suit_hysteresis), R_GE0, .unit = "N*m", .label = "suit hysteresis",
+     .nudge = {0.5, 5}, .expect = "a torque in N*m >= 0, or nothing (the suit model's)",
+     .comment = "N*m (per side if bilateral), tau_h*tanh(qdot/0.05 rad/s); empty = suit model's"},
+    {SCN_SEC_JOINT, "strength", SCN_ENUM, J_AT(strength), .words = w_strength, .def = "table",
+     .label = "strength", .expect = "table or anderson2007",
+     .comment = "table (torque_limits) | anderson2007 (hip, knee, ankle)"},
+    {SCN_SEC_JOINT, "strength_factor", SCN_OPTNUM, J_AT(strength_factor),
+     J_HAS(has_strength_factor), R_GE0, .label = "strength factor", .nudge = {0.05, 0.25},
+     .expect = "a factor >= 0, or nothing (1)",
+     .comment = "multiplies strength (suit or glove reduction); empty = 1"},
 };
 
 const int scn_nkeys = (int)(sizeof scn_keys / sizeof scn_keys[0]);
 
 /* The codec stores enums through an int. */
 _Static_assert(sizeof(eva_mode) == sizeof(int) && sizeof(eva_direction) == sizeof(int) &&
-                   sizeof(eva_shape) == sizeof(int),
+                   sizeof(eva_shape) == sizeof(int) && sizeof(eva_suit_model) == sizeof(int) &&
+                   sizeof(eva_strength_kind) == sizeof(int),
                "enum keys are stored as int");
 
 /* ------------------------------------------------------------------ */

@@ -32,6 +32,7 @@
 #include "kinematics.h"
 #include "path.h"
 #include "reach.h"
+#include "muscle.h"
 #include "trajectory.h"
 #include "text.h"
 
@@ -53,6 +54,7 @@ typedef struct {
     double rest[EVA_MAX_BODIES]; /* rad, spring rest angles */
     double kk[EVA_MAX_BODIES];   /* N*m/rad, spring stiffness on the model (lumped) */
     double cc[EVA_MAX_BODIES];   /* N*m*s/rad, damping on the model (lumped) */
+    suit_joint suit[EVA_MAX_BODIES]; /* the suit on the model (lumped; muscle.h) */
     double scale;                /* reported torque / model torque */
     ik_problem ik;               /* endpoint inverse kinematics */
     traj_motion tr;              /* the path: circle or segments */
@@ -133,7 +135,7 @@ static void *block_alloc(size_t bytes)
 /* Allocate the result for n samples of nq joints (one block). */
 static int result_alloc(eva_result *r, int nq, long n)
 {
-    size_t per = (size_t)(1 + 4 * nq + 6);
+    size_t per = (size_t)(1 + 8 * nq + 6);
     if (r->t && r->cap >= n && r->nq == nq) {
         r->n = 0;
         return 0;
@@ -152,6 +154,10 @@ static int result_alloc(eva_result *r, int nq, long n)
     r->tau = r->qdd + (size_t)n * nq;
     r->pose = r->tau + (size_t)n * nq;
     r->target = r->pose + (size_t)n * 3;
+    r->suit = r->target + (size_t)n * 3;
+    r->muscle = r->suit + (size_t)n * nq;
+    r->strength_lo = r->muscle + (size_t)n * nq;
+    r->strength_hi = r->strength_lo + (size_t)n * nq;
     r->n = 0;
     return 0;
 }
@@ -248,6 +254,8 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
     char names[512];
     int i;
     memset(w, 0, sizeof *w);
+    if (musc_check(s, d) != 0) /* strength data the joint has */
+        return -1;
     w->m = m;
     w->s = s;
     w->nq = m->nq;
@@ -295,6 +303,13 @@ static int prepare(sim_ws *w, eva_diag *d)
         w->rest[i] = j->rest;
         w->kk[i] = j->stiffness;
         w->cc[i] = j->damping;
+        /* the suit on the model: per side values times the sides */
+        if (j->scn_joint >= 0)
+            musc_suit_joint(w->s, j->scn_joint, &w->suit[i]);
+        else
+            memset(&w->suit[i], 0, sizeof w->suit[i]);
+        w->suit[i].stiffness /= t->torque_scale;
+        w->suit[i].hysteresis /= t->torque_scale;
         w->q[i] = w->q0[i];
         w->qd[i] = w->qdd[i] = 0.0;
     }
@@ -500,7 +515,8 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     for (i = 0; i < nc; i++) {
         int r = w->cmp[i];
         const double *Mr = &w->M[r * nq];
-        z[i] = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r];
+        z[i] = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
+               suit_torque(&w->suit[r], w->q[r], w->qd[r]);
         for (k = 0; k < 3; k++)
             z[i] -= Mr[w->drv[k]] * g[k];
         for (j = 0; j < nc; j++) {
@@ -1070,5 +1086,8 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
                      w->reach_reason, w->fail_reason);
         }
     }
+
+    /* Stage 4: suit, muscle and strength of every sample kept. */
+    musc_fill(m, s, r);
     return r->failed ? 1 : 0;
 }

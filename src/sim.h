@@ -32,6 +32,10 @@ typedef struct {
     double *tau;         /* [n*nq] N*m, reported torque (per side when bilateral) */
     double *pose;        /* [n*3] endpoint c.m. x (m), y (m), angle (rad) */
     double *target;      /* [n*3] prescribed endpoint pose, same units */
+    double *suit;        /* [n*nq] N*m, suit torque on the joint (muscle.h), same scale as tau */
+    double *muscle;      /* [n*nq] N*m, tau - suit: what the astronaut supplies */
+    double *strength_lo; /* [n*nq] N*m (<= 0), strength for negative torque; NaN: no data */
+    double *strength_hi; /* [n*nq] N*m (>= 0), strength for positive torque; NaN: no data */
     double torque_scale; /* reported torque = model torque * torque_scale (0.5 bilateral) */
     int compliant;       /* 1 when compliant joints are present */
     int integrated;      /* 1 when CVODE integrated it (compliant or redundant arm) */

@@ -122,6 +122,52 @@ static int valid_samples(const eva_result *r, double window)
     return n;
 }
 
+/* Strength band of sample ix: what the run stored (muscle.h), else the
+ * constant torque_limits (results built without musc_fill). */
+static int strength_at(const eva_joint_cfg *jc, const eva_result *r, size_t ix, int torque_lim,
+                       double lim[2])
+{
+    if (r->strength_lo && r->strength_hi) {
+        lim[0] = r->strength_lo[ix];
+        lim[1] = r->strength_hi[ix];
+        return !isnan(lim[0]) && !isnan(lim[1]);
+    }
+    if (!torque_lim)
+        return 0;
+    lim[0] = jc->torque_limits[0];
+    lim[1] = jc->torque_limits[1];
+    return 1;
+}
+
+/* Per cent of the strength in the muscle torque's direction. */
+static double strength_pct(double mu, const double lim[2])
+{
+    double st = mu >= 0.0 ? lim[1] : -lim[0];
+    if (mu == 0.0)
+        return 0.0;
+    return st > 0.0 ? 100.0 * fabs(mu) / st : HUGE_VAL;
+}
+
+/* Load measures of joint i over the first n samples (effort.h). */
+static void joint_load(const eva_joint_cfg *jc, const eva_result *r, int i, int n,
+                       effort_joint *out)
+{
+    const double *mu = r->muscle ? r->muscle : r->tau;
+    const double *lo = r->strength_lo, *hi = r->strength_hi;
+    double tl[2];
+    int nq = r->nq;
+    if (!lo && jc && jc->has_torque_limits) {
+        /* no stored strength: constant limits, one value read with stride 0 */
+        tl[0] = jc->torque_limits[0];
+        tl[1] = jc->torque_limits[1];
+        effort_compute(r->t, n, r->qd + i, mu + i, nq, &tl[0], &tl[1], 0,
+                       effort_et_for(jc->name), out);
+        return;
+    }
+    effort_compute(r->t, n, r->qd + i, mu + i, nq, lo ? lo + i : NULL, hi ? hi + i : NULL, nq,
+                   effort_et_for(jc ? jc->name : ""), out);
+}
+
 void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
 {
     int i, k, nq = r->nq, n;
@@ -146,22 +192,34 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
         const eva_joint_cfg *jc = (s && i < s->njoint) ? &s->joint[i] : NULL;
         limit_check ca, ct;
         check_init(&ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL, out->angle_tol);
-        check_init(&ct, jc && jc->has_torque_limits, jc ? jc->torque_limits : NULL,
-                   out->torque_tol);
+        check_init(&ct, 0, NULL, out->torque_tol); /* on with the first strength band */
         range_reset(&js->angle);
         range_reset(&js->velocity);
         range_reset(&js->acceleration);
         range_reset(&js->torque);
+        range_reset(&js->suit);
+        range_reset(&js->muscle);
+        range_reset(&js->strength_pct);
         for (k = 0; k < n; k++) {
             size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
             double a = r->q[ix] * TXT_RAD2DEG;
-            double tq = r->tau[ix];
+            double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
+            double lim[2];
             range_add(&js->angle, a);
             range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
             range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
-            range_add(&js->torque, tq);
+            range_add(&js->torque, r->tau[ix]);
+            range_add(&js->suit, r->suit ? r->suit[ix] : 0.0);
+            range_add(&js->muscle, mu);
             check_add(&ca, a, r->t[k]);
-            check_add(&ct, tq, r->t[k]);
+            if (strength_at(jc, r, ix, jc && jc->has_torque_limits, lim)) {
+                /* strength may vary from sample to sample (anderson2007) */
+                ct.on = 1;
+                ct.lim[0] = lim[0];
+                ct.lim[1] = lim[1];
+                check_add(&ct, mu, r->t[k]);
+                range_add(&js->strength_pct, strength_pct(mu, lim));
+            }
         }
         range_finish(&js->angle, n);
         range_finish(&js->velocity, n);
@@ -171,6 +229,11 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
                      &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
         check_finish(&ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
                      &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
+        range_finish(&js->suit, n);
+        range_finish(&js->muscle, n);
+        if (js->strength_pct.min > js->strength_pct.max)
+            range_finish(&js->strength_pct, 0);
+        joint_load(jc, r, i, n, &js->load);
         if (js->angle_exceeded || js->torque_exceeded)
             out->exceeded = 1;
         else if (js->angle_at_limit || js->torque_at_limit)

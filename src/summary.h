@@ -19,6 +19,7 @@
 #include "model.h"
 #include "scenario.h"
 #include "sim.h"
+#include "effort.h"
 
 typedef struct {
     double min, max;
@@ -29,10 +30,15 @@ typedef struct {
     eva_range velocity;       /* deg/s */
     eva_range acceleration;   /* deg/s^2 */
     eva_range torque;         /* N*m per side (as reported) */
+    eva_range suit;           /* N*m per side, the suit's torque (muscle.h) */
+    eva_range muscle;         /* N*m per side, torque - suit; limits check this */
+    eva_range strength_pct;   /* % of strength the muscle uses (NaN: no strength data) */
+    effort_joint load;        /* load measures of the muscle torque (effort.h) */
     int angle_exceeded;       /* 1 when any sample is outside angle_limits */
     double angle_first_s;     /* s, first sample outside */
     double angle_worst;       /* deg, largest distance outside the limits */
-    int torque_exceeded;      /* 1 when any sample is outside torque_limits */
+    int torque_exceeded;      /* 1 when any sample's muscle torque is outside strength
+                               * (torque_limits, or Anderson 2007 at the sample) */
     double torque_first_s;    /* s */
     double torque_worst;      /* N*m, largest distance outside */
     int angle_at_limit;       /* 1: within the tolerance of an angle limit, either side */

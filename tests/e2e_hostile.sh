@@ -361,11 +361,11 @@ rm -rf "$out" && mkdir "$out"
 check "hostile names: the run goes through" "[ \$? -eq 0 ] && [ -s '$out/n.gp' ]"
 check "hostile names: every backquote in a gnuplot command is escaped" \
     "! grep -v '^ *#' '$out/n.gp' | grep -q '[^\\\\]\`'"
-check "hostile names: CSV header has 28 fields" \
-    "head -n 1 '$out/n.csv' | awk -F'\"' '{ for (i = 1; i <= NF; i += 2) n += gsub(/,/, \",\", \$i) } END { exit !(n == 27) }'"
+check "hostile names: CSV header has 46 fields" \
+    "head -n 1 '$out/n.csv' | awk -F'\"' '{ for (i = 1; i <= NF; i += 2) n += gsub(/,/, \",\", \$i) } END { exit !(n == 45) }'"
 if command -v python3 >/dev/null 2>&1; then
     check "hostile names: CSV reads back with the joint name" \
-        "python3 -c 'import csv,sys; h=next(csv.reader(open(sys.argv[1]))); sys.exit(not (len(h) == 28 and h[9] == \"hip,\\\"\`touch_pwned4\`\\\"_angle_deg\"))' '$out/n.csv'"
+        "python3 -c 'import csv,sys; h=next(csv.reader(open(sys.argv[1]))); sys.exit(not (len(h) == 46 and h[9] == \"hip,\\\"\`touch_pwned4\`\\\"_angle_deg\"))' '$out/n.csv'"
     check "hostile names: JSON parses and keeps the name" \
         "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(not d[\"scenario\"].startswith(\"x\\\"; system(\"))' '$out/n.json'"
 fi

@@ -52,7 +52,7 @@ check "fixed: nothing loaded from outside the page" \
     "! grep -Eo '(src|href)=\"[^\"]{0,20}' '$tmp/fixed.html' | grep -vq 'src=\"data:image/svg'"
 mkdir "$tmp/svg"
 nsvg=$(extract_svgs "$tmp/fixed.html" "$tmp/svg")
-check "fixed: two figures" "[ '$nsvg' -eq 2 ]"
+check "fixed: three figures (joints, postures, % of strength)" "[ '$nsvg' -eq 3 ]"
 for f in "$tmp"/svg/fig-*.svg; do
     n=$(basename "$f" .svg)
     check "fixed: $n parses as SVG" "xmllint --noout '$f' && grep -q '<svg' '$f'"

@@ -28,10 +28,13 @@ for j in ankle knee hip shoulder elbow wrist; do
     hdr="$hdr,${j}_angle_deg,${j}_velocity_degps,${j}_acceleration_degps2,${j}_torque_Nm"
 done
 hdr="$hdr,endpoint_x_m,endpoint_y_m,endpoint_angle_deg"
+for j in ankle knee hip shoulder elbow wrist; do
+    hdr="$hdr,${j}_suit_Nm,${j}_muscle_Nm,${j}_strength_pct"
+done
 check "csv: exact header" "[ \"\$(head -n 1 '$tmp/f.csv')\" = '$hdr' ]"
 check "csv: 1001 samples + header" "[ \$(wc -l < '$tmp/f.csv') -eq 1002 ]"
 check "csv: no table when only --csv" "[ ! -s '$tmp/out' ]"
-check "csv: 28 fields per row" "awk -F, 'NF != 28 { bad = 1 } END { exit bad }' '$tmp/f.csv'"
+check "csv: 46 fields per row" "awk -F, 'NF != 46 { bad = 1 } END { exit bad }' '$tmp/f.csv'"
 check "csv: first row at t = 0" "sed -n 2p '$tmp/f.csv' | grep -q '^0,'"
 check "csv: last row at t = 10" "tail -n 1 '$tmp/f.csv' | awk -F, '{ exit !(\$1 == 10) }'"
 check "csv: step 0.01" "sed -n 3p '$tmp/f.csv' | awk -F, '{ exit !(\$1 == 0.01) }'"

@@ -5,7 +5,7 @@
 
 #define N 20001
 
-static double t[N], qd[N], mu[N], st[N];
+static double t[N], qd[N], mu[N], st[N], stn[N];
 
 /* A constant load f over T seconds: D = T / ET(f) exactly. */
 static void test_constant_load(void **state)
@@ -20,8 +20,9 @@ static void test_constant_load(void **state)
         qd[i] = 0;
         mu[i] = -f * S;
         st[i] = S;
+        stn[i] = -S;
     }
-    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    effort_compute(t, N, qd, mu, 1, stn, st, 1, e, &out);
     assert_true(out.has_strength);
     assert_close(out.endurance, T / (19.38 * pow(f, -1.88)), 1e-12);
     assert_close(out.peak_pct, 40, 1e-12);
@@ -33,7 +34,7 @@ static void test_constant_load(void **state)
     /* at 0.9 of strength for 30 s the knee is past its endurance time */
     for (i = 0; i < N; i++)
         mu[i] = 0.9 * S;
-    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    effort_compute(t, N, qd, mu, 1, stn, st, 1, e, &out);
     assert_close(out.endurance, T / effort_endurance_time(e, 0.9), 1e-12);
     assert_true(out.endurance >= 1 && out.endurance_flag);
     assert_close(out.above_half_s, T, 1e-9);
@@ -54,8 +55,9 @@ static void test_sinusoid(void **state)
         mu[i] = M * sin(w * t[i]);
         qd[i] = W * cos(w * t[i]);
         st[i] = S;
+        stn[i] = -S;
     }
-    effort_compute(t, N, qd, mu, st, 1, e, &out);
+    effort_compute(t, N, qd, mu, 1, stn, st, 1, e, &out);
     assert_close(out.work_pos, M * W / w, 1e-5);
     assert_close(out.work_neg, -M * W / w, 1e-5);
     assert_close(out.impulse, 4 * M / w, 1e-5);
@@ -81,7 +83,7 @@ static void test_stride_and_no_strength(void **state)
         b[i * 3 + 1] = 3.0;     /* muscle of joint 1 */
         a[i * 3] = b[i * 3] = 99; /* other joints: must not be read */
     }
-    effort_compute(tt, 5, a + 1, b + 1, NULL, 3, e, &out);
+    effort_compute(tt, 5, a + 1, b + 1, 3, NULL, NULL, 3, e, &out);
     assert_close(out.work_pos, 3.0 * 2.0 * 2.0, 1e-12);
     assert_false(out.has_strength);
     assert_true(isnan(out.endurance));

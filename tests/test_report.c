@@ -292,7 +292,14 @@ static void test_csv_header_exact(void **state)
         "shoulder_torque_Nm,"
         "elbow_angle_deg,elbow_velocity_degps,elbow_acceleration_degps2,elbow_torque_Nm,"
         "wrist_angle_deg,wrist_velocity_degps,wrist_acceleration_degps2,wrist_torque_Nm,"
-        "endpoint_x_m,endpoint_y_m,endpoint_angle_deg";
+        "endpoint_x_m,endpoint_y_m,endpoint_angle_deg,"
+        /* SPEC §11: suit, muscle and strength per joint after the endpoint */
+        "ankle_suit_Nm,ankle_muscle_Nm,ankle_strength_pct,"
+        "knee_suit_Nm,knee_muscle_Nm,knee_strength_pct,"
+        "hip_suit_Nm,hip_muscle_Nm,hip_strength_pct,"
+        "shoulder_suit_Nm,shoulder_muscle_Nm,shoulder_strength_pct,"
+        "elbow_suit_Nm,elbow_muscle_Nm,elbow_strength_pct,"
+        "wrist_suit_Nm,wrist_muscle_Nm,wrist_strength_pct";
     line = next_line(&cur);
     assert_non_null(line);
     assert_string_equal(line, want);
@@ -308,7 +315,7 @@ static void test_csv_rows_round_trip(void **state)
     next_line(&cur);
     while ((line = next_line(&cur)) != NULL) {
         int k = rows, nf = split(line, ',', fld, 64);
-        assert_int_equal(nf, 1 + 4 * NQ + 3);
+        assert_int_equal(nf, 1 + 4 * NQ + 3 + 3 * NQ);
         assert_true(k < f->r.n);
         assert_close_rel(strtod(fld[0], NULL), f->r.t[k], 1e-8);
         for (i = 0; i < NQ; i++) {
@@ -321,6 +328,12 @@ static void test_csv_rows_round_trip(void **state)
         assert_close_rel(strtod(fld[1 + 4 * NQ], NULL), f->r.pose[3 * k], 1e-8);
         assert_close_rel(strtod(fld[2 + 4 * NQ], NULL), f->r.pose[3 * k + 1], 1e-8);
         assert_close_rel(strtod(fld[3 + 4 * NQ], NULL), f->r.pose[3 * k + 2] * R2D, 1e-8);
+        /* no suit in this result: suit 0, muscle = torque */
+        for (i = 0; i < NQ; i++) {
+            size_t ix = (size_t)k * NQ + i;
+            assert_close(strtod(fld[4 + 4 * NQ + 3 * i], NULL), 0.0, 0.0);
+            assert_close_rel(strtod(fld[5 + 4 * NQ + 3 * i], NULL), f->r.tau[ix], 1e-8);
+        }
         rows++;
     }
     assert_int_equal(rows, f->r.n);

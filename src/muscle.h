@@ -1,0 +1,71 @@
+/* muscle.h — what the astronaut's muscles supply once the suit is counted
+ * (SPEC §11): the glue between a scenario's [suit] and strength keys and
+ * the pure suit.h / strength.h / effort.h modules.
+ *
+ * For every sample and joint (per side, like the torques):
+ *   suit     = -k*(q - neutral) - tau_h*tanh(qdot/omega0)   (suit.h)
+ *   muscle   = torque - suit
+ *   strength = the strength the joint has at that angle and rate, in each
+ *              direction: torque_limits (strength = table) or Anderson et
+ *              al. 2007 (strength = anderson2007), times strength_factor.
+ * On a compliant joint the reported torque already holds the suit (it acts
+ * in the dynamics with the spring-damper), so its muscle torque is the
+ * spring-damper's: the legs' passive stiffness stands for the astronaut.
+ */
+#ifndef EVA_MUSCLE_H
+#define EVA_MUSCLE_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "model.h"
+#include "scenario.h"
+#include "sim.h"
+#include "strength.h"
+#include "suit.h"
+
+/* Where a joint's suit values come from. */
+typedef enum {
+    MUSC_SUIT_OFF = 0,        /* no suit torque */
+    MUSC_SUIT_EMU = 1,        /* every value from the emu table (uncalibrated) */
+    MUSC_SUIT_MIXED = 2,      /* emu table with some keys set by the scenario */
+    MUSC_SUIT_USER = 3        /* all values from the scenario's keys */
+} musc_suit_source;
+
+/* Per-side suit values of joint i (rad, N*m) as the scenario resolves them:
+ * [suit] model = none gives none; emu the table at [suit] pressure with each
+ * joint's suit_* keys overriding; custom the keys alone (0 when unset). */
+musc_suit_source musc_suit_joint(const eva_scenario *s, int i, suit_joint *out);
+
+/* 1 when any joint's suit torque uses uncalibrated emu values: every output
+ * then prints SUIT_UNCALIBRATED_NOTE. */
+int musc_uncalibrated(const eva_scenario *s);
+
+/* Mass (kg), stature (m) and sex Anderson's strength is scaled with: the
+ * model's crew when [crew] built it, else crew_default() (the 1.78 m, 80 kg
+ * male the shipped astronaut.sd was built for). */
+void musc_crew(const eva_model *m, double *mass, double *stature, strength_sex *sex);
+
+/* Strength of joint i at angle q (rad) and rate qd (rad/s), N*m per side:
+ * *lo <= 0 for negative torque, *hi >= 0 for positive; returns 0 and NaNs
+ * where the joint has no strength data (either direction missing). */
+int musc_strength(const eva_model *m, const eva_scenario *s, int i, double q, double qd,
+                  double *lo, double *hi);
+
+/* Fill r->suit, r->muscle, r->strength_lo and r->strength_hi for every
+ * stored sample (sim_run calls it once, at the end of a run). */
+void musc_fill(const eva_model *m, const eva_scenario *s, eva_result *r);
+
+/* Per cent of strength the muscle torque uses at sample k of joint i; NaN
+ * when there is no strength data. */
+double musc_strength_pct(const eva_result *r, int k, int i);
+
+/* Check what only the combination of keys can tell: strength = anderson2007
+ * on a joint Anderson has no data for. Returns 0 or -1 with diag. */
+int musc_check(const eva_scenario *s, eva_diag *d);
+
+/* Warnings, one a line, "evadyn: warning: FILE: joint.NAME.KEY ...": keys
+ * that the joint's mode or the suit model ignores (stiffness on a driven
+ * joint, suit_* keys with [suit] model = none). Returns how many. */
+int musc_warnings(const eva_scenario *s, FILE *out);
+
+#endif
