@@ -22,7 +22,8 @@ check "1 m: partial samples kept" "[ \$(wc -l < '$tmp/1m.csv') -gt 100 ]"
 check "15 cm: exit 0 under --check" "[ $? -eq 0 ]"
 # hand c.m. moved 0.15 m forward, 0 up, between the first and last rows
 check "15 cm: hand ends 0.15 m forward of its start" \
-    "awk -F, 'NR == 2 { x0 = \$(NF-2); y0 = \$(NF-1) } END { dx = \$(NF-2) - x0; dy = \$(NF-1) - y0
+    "awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if (\$i == \"endpoint_x_m\") cx = i; if (\$i == \"endpoint_y_m\") cy = i } }
+        NR == 2 { x0 = \$cx; y0 = \$cy } END { dx = \$cx - x0; dy = \$cy - y0
         exit !(dx > 0.15 - 1e-6 && dx < 0.15 + 1e-6 && dy > -1e-6 && dy < 1e-6) }' '$tmp/15.csv'"
 check "15 cm: 25 s of samples" "tail -n 1 '$tmp/15.csv' | awk -F, '{ exit !(\$1 == 25) }'"
 
