@@ -177,6 +177,42 @@ static void put_rule(FILE *out, int w)
     fputc('\n', out);
 }
 
+/* Margin (which 0 angle, 1 torque) of joint k on a side; NaN when absent. */
+static double margin(const eva_compare *c, int side, int k, int which)
+{
+    int q = c->joint[k].q[side];
+    const eva_joint_summary *js;
+    if (q < 0)
+        return NAN;
+    js = &c->side[side]->sum.joint[q];
+    return which ? js->torque_margin : js->angle_margin;
+}
+
+/* The margins block: each limit's least distance inside (negative: past),
+ * as in the single-run table, on both sides and B - A. */
+static void cmp_margins(const eva_compare *c, int nw, FILE *out)
+{
+    int k, q;
+    fprintf(out, "margins (least distance inside each limit; negative: past it):\n"
+                 "%-*s  %-23s  %s\n%-*s",
+            nw, "", "angle (deg)", "torque (N*m)", nw, "joint");
+    for (q = 0; q < 2; q++)
+        fprintf(out, "  %7s %7s %7s", "A", "B", "B-A");
+    fputc('\n', out);
+    for (k = 0; k < c->nj; k++) {
+        fprintf(out, "%-*s", nw, c->joint[k].name);
+        for (q = 0; q < 2; q++) {
+            char a[32], b[32], dd[32];
+            double va = margin(c, 0, k, q), vb = margin(c, 1, k, q);
+            num(a, sizeof a, va, 0);
+            num(b, sizeof b, vb, 0);
+            num(dd, sizeof dd, vb - va, 1);
+            fprintf(out, "  %7s %7s %7s", a, b, dd);
+        }
+        fputc('\n', out);
+    }
+}
+
 void cmp_table(const eva_compare *c, FILE *out)
 {
     static const char *const head[4] = {"angle min (deg)", "angle max (deg)",
@@ -222,6 +258,7 @@ void cmp_table(const eva_compare *c, FILE *out)
         fprintf(out, "  %-12s %s\n", side_status(c, 0, k), side_status(c, 1, k));
     }
     put_rule(out, width);
+    cmp_margins(c, nw, out);
 
     /* Where a side stopped early. */
     for (side = 0; side < 2; side++) {
@@ -266,7 +303,11 @@ void cmp_json(const eva_compare *c, FILE *out)
             json_num(out, quantity(c, 1, k, g) - quantity(c, 0, k, g));
             fputs(g % 2 == 0 ? ", " : "}", out);
         }
-        fputs("}", out);
+        fputs(", \"margins\": {\"angle\": ", out);
+        json_num(out, margin(c, 1, k, 0) - margin(c, 0, k, 0));
+        fputs(", \"torque\": ", out);
+        json_num(out, margin(c, 1, k, 1) - margin(c, 0, k, 1));
+        fputs("}}", out);
     }
     fputs("\n]}\n}\n", out);
 }

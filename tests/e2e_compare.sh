@@ -30,11 +30,15 @@ diff_extremes() { sed -n '/"differences"/,$p' "$1" | extremes; }
 "$EVADYN" compare "$fixed" "$fixed" >"$tmp/self" 2>"$tmp/err"
 rc=$?
 check "self: exit 0" "[ $rc -eq 0 ]"
-check "self: a row per joint" "[ \$(grep -cE '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self') -eq 6 ]"
+sed '/^margins/,$d' "$tmp/self" >"$tmp/self.peaks"
+sed -n '/^margins/,$p' "$tmp/self" >"$tmp/self.margins"
+check "self: a row per joint" "[ \$(grep -cE '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self.peaks') -eq 6 ]"
 check "self: every difference 0.0" \
-    "grep -E '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self' | awk '{ for (i = 4; i <= 13; i += 3) if (\$i != \"0.0\") bad = 1 } END { exit bad }'"
+    "grep -E '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self.peaks' | awk '{ for (i = 4; i <= 13; i += 3) if (\$i != \"0.0\") bad = 1 } END { exit bad }'"
 check "self: same status on both sides" \
-    "grep -E '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self' | awk '\$14 != \$15 { bad = 1 } END { exit bad }'"
+    "grep -E '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self.peaks' | awk '\$14 != \$15 { bad = 1 } END { exit bad }'"
+check "self: every margin difference 0.0 or - (no limit)" \
+    "grep -E '^(ankle|knee|hip|shoulder|elbow|wrist) ' '$tmp/self.margins' | awk '{ if ((\$4 != \"0.0\" && \$4 != \"-\") || (\$7 != \"0.0\" && \$7 != \"-\")) bad = 1 } END { exit bad || NR != 6 }'"
 "$EVADYN" compare "$fixed" "$fixed" --json "$tmp/self.json" >/dev/null 2>&1
 check "self: JSON differences all exactly 0" \
     "diff_extremes '$tmp/self.json' | awk '\$3 != 0 || \$4 != 0 { bad = 1 } END { exit bad || NR != 12 }'"
@@ -57,6 +61,28 @@ check "radii: differences = run B - run A" \
             tol = 1e-7 * (1 + (\$i < 0 ? -\$i : \$i) + (\$(i + 4) < 0 ? -\$(i + 4) : \$(i + 4)))
             if ((want - got) > tol || (got - want) > tol) bad = 1 }
         if (\$1 != \$9 || \$2 != \$10) bad = 1 } END { exit bad }'"
+# margin differences: B's margin - A's margin, from the two single runs
+margins_of() {
+    awk '/"name": "/ { match($0, /"name": "[^"]*"/); n = substr($0, RSTART + 9, RLENGTH - 10) }
+         /"margins": \{"angle": / { a = "null"; t = "null"
+            if (match($0, /"angle": \{"value": [^,]*/)) a = substr($0, RSTART + 19, RLENGTH - 19)
+            if (match($0, /"torque": \{"value": [^,]*/)) t = substr($0, RSTART + 20, RLENGTH - 20)
+            print n, a, t }' "$1"
+}
+margins_of "$tmp/a.json" >"$tmp/a.m"
+margins_of "$tmp/b.json" >"$tmp/b.m"
+sed -n '/"differences"/,$p' "$tmp/ab.json" | awk '/"name": "/ {
+    match($0, /"name": "[^"]*"/); n = substr($0, RSTART + 9, RLENGTH - 10)
+    m = substr($0, index($0, "\"margins\": {") + 12)
+    match(m, /"angle": [^,]*/); a = substr(m, RSTART + 9, RLENGTH - 9)
+    match(m, /"torque": [^}]*/); t = substr(m, RSTART + 10, RLENGTH - 10)
+    print n, a, t }' >"$tmp/ab.m"
+check "radii: margin differences = run B - run A" \
+    "paste -d' ' '$tmp/a.m' '$tmp/b.m' '$tmp/ab.m' | awk '{
+        for (i = 2; i <= 3; i++) { if (\$i == \"null\") { if (\$(i + 6) != \"null\") bad = 1; continue }
+            want = \$(i + 3) - \$i; got = \$(i + 6); d = want - got; if (d < 0) d = -d
+            if (d > 1e-6 * (1 + (\$i < 0 ? -\$i : \$i))) bad = 1 }
+        if (\$1 != \$7) bad = 1 } END { exit bad || NR != 6 }'"
 check "radii: each side's summary is the single run's" \
     "grep -q '\"a\": {' '$tmp/ab.json' && grep -q '\"b\": {' '$tmp/ab.json'"
 check "radii: the overlay script renders" \
