@@ -1,0 +1,255 @@
+/* report_json.c — the run as one JSON document (SPEC §5): inputs, summary,
+ * margins and the samples.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "inputs.h"
+
+#include "report_impl.h"
+#include "report_load.h"
+
+/* ---------------------------------------------------------------------- */
+/* JSON                                                                    */
+
+/* Bytes of the well-formed UTF-8 sequence at p (RFC 3629: no overlongs, no
+ * surrogates, at most U+10FFFF), 0 when it is not one. */
+static int utf8_seq(const unsigned char *p)
+{
+    unsigned char lo = 0x80, hi = 0xBF;
+    int n, i;
+    if (p[0] < 0x80)
+        return 1;
+    if (p[0] >= 0xC2 && p[0] <= 0xDF)
+        n = 2;
+    else if (p[0] >= 0xE0 && p[0] <= 0xEF)
+        n = 3;
+    else if (p[0] >= 0xF0 && p[0] <= 0xF4)
+        n = 4;
+    else
+        return 0;
+    if (p[0] == 0xE0)
+        lo = 0xA0;
+    else if (p[0] == 0xED)
+        hi = 0x9F;
+    else if (p[0] == 0xF0)
+        lo = 0x90;
+    else if (p[0] == 0xF4)
+        hi = 0x8F;
+    if (p[1] < lo || p[1] > hi)
+        return 0;
+    for (i = 2; i < n; i++)
+        if (p[i] < 0x80 || p[i] > 0xBF)
+            return 0;
+    return n;
+}
+
+void report_json_string(FILE *out, const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    fputc('"', out);
+    for (; *p; p++) {
+        int n = utf8_seq(p);
+        if (n == 0) {
+            fputs("\\ufffd", out); /* not UTF-8: the replacement character */
+            continue;
+        }
+        if (n > 1) {
+            fwrite(p, 1, (size_t)n, out);
+            p += n - 1;
+            continue;
+        }
+        switch (*p) {
+        case '"': fputs("\\\"", out); break;
+        case '\\': fputs("\\\\", out); break;
+        case '\b': fputs("\\b", out); break;
+        case '\f': fputs("\\f", out); break;
+        case '\n': fputs("\\n", out); break;
+        case '\r': fputs("\\r", out); break;
+        case '\t': fputs("\\t", out); break;
+        default:
+            if (*p < 0x20 || *p == 0x7f)
+                fprintf(out, "\\u%04x", *p);
+            else
+                fputc(*p, out);
+        }
+    }
+    fputc('"', out);
+}
+
+/* A JSON number; NaN and infinities (no samples) as null. */
+static void json_num(FILE *out, double v)
+{
+    if (!isfinite(v))
+        fputs("null", out);
+    else
+        fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
+}
+
+static void json_range(FILE *out, const char *key, const eva_range *r)
+{
+    fprintf(out, "\"%s\": {\"min\": ", key);
+    json_num(out, r->min);
+    fputs(", \"max\": ", out);
+    json_num(out, r->max);
+    fputc('}', out);
+}
+
+static void json_limits(FILE *out, const char *key, int has, const double lim[2])
+{
+    fprintf(out, "\"%s\": ", key);
+    if (!has) {
+        fputs("null", out);
+        return;
+    }
+    fputc('[', out);
+    json_num(out, lim[0]);
+    fputs(", ", out);
+    json_num(out, lim[1]);
+    fputc(']', out);
+}
+
+/* Which samples the summary covers and the tolerances it used (SPEC §12). */
+static void json_summary_scope(const eva_summary *sm, FILE *out)
+{
+    fprintf(out, ",\n  \"summary\": {\"samples\": %d, \"flagged\": %d, \"valid_until_s\": ",
+            sm->samples, sm->flagged);
+    json_num(out, sm->valid_end_s);
+    fputs(", \"flagged_window_s\": ", out);
+    json_num(out, sm->failure_window);
+    fputs("},\n  \"check\": {\"angle_tolerance_deg\": ", out);
+    json_num(out, sm->angle_tol);
+    fputs(", \"torque_tolerance_Nm\": ", out);
+    json_num(out, sm->torque_tol);
+    fputc('}', out);
+}
+
+/* "margins": how far inside each limit the joint stayed (negative: past). */
+static void json_margins(const eva_joint_summary *js, const eva_joint_cfg *c, FILE *out)
+{
+    int q;
+    fputs("\"margins\": {", out);
+    for (q = 0; q < 2; q++) {
+        int has = c && (q ? c->has_torque_limits : c->has_angle_limits);
+        double m = q ? js->torque_margin : js->angle_margin;
+        double pct = q ? js->torque_margin_pct : js->angle_margin_pct;
+        fprintf(out, "%s\"%s\": ", q ? ", " : "", q ? "torque" : "angle");
+        if (!has || !isfinite(m)) {
+            fputs("null", out);
+            continue;
+        }
+        fputs("{\"value\": ", out);
+        json_num(out, m);
+        fputs(", \"pct\": ", out);
+        json_num(out, pct);
+        fprintf(out, ", \"at_limit\": %s}",
+                (q ? js->torque_at_limit : js->angle_at_limit) ? "true" : "false");
+    }
+    fputc('}', out);
+}
+
+void report_json(const eva_report_in *in, FILE *out)
+{
+    const eva_result *r = in->res;
+    const eva_summary *sm = in->sum;
+    int nq = njoints(in), i;
+
+    fputs("{\n  \"scenario\": ", out);
+    report_json_string(out, scn_title(in));
+    if (in->model) {
+        fputs(",\n  \"inputs\": ", out);
+        inputs_json(in->model, in->scn, 2, out);
+    }
+    fputs(",\n  \"status\": ", out);
+    report_json_string(out, sum_status(sm));
+    fputs(",\n  \"duration_s\": ", out);
+    json_num(out, r->duration);
+    fprintf(out, ",\n  \"samples\": %d", r->n > 0 ? r->n : 0);
+    fputs(",\n  \"end_s\": ", out);
+    if (r->n > 0)
+        json_num(out, r->t[r->n - 1]);
+    else
+        fputs("null", out);
+    json_summary_scope(sm, out);
+    fprintf(out, ",\n  \"bilateral\": %s", per_side(in) ? "true" : "false");
+    fprintf(out, ",\n  \"units\": {\"angle\": \"deg\", \"velocity\": \"deg/s\", "
+                 "\"acceleration\": \"deg/s^2\", \"torque\": \"%s\", \"time\": \"s\"}",
+            per_side(in) ? "N*m per side" : "N*m");
+    fputs(",\n  \"joints\": [", out);
+    for (i = 0; i < nq; i++) {
+        const eva_joint_summary *js = &sm->joint[i];
+        const eva_joint_cfg *c = jcfg(in, i);
+        int first = 1;
+        fputs(i ? ",\n    {" : "\n    {", out);
+        fputs("\"name\": ", out);
+        report_json_string(out, jname(in, i));
+        fputs(", \"mode\": ", out);
+        report_json_string(out, jmode(in, i));
+        fputs(", \"status\": ", out);
+        report_json_string(out, sum_joint_status(js));
+        fputs(",\n     ", out);
+        json_range(out, "angle", &js->angle);
+        fputs(", ", out);
+        json_range(out, "velocity", &js->velocity);
+        fputs(",\n     ", out);
+        json_range(out, "acceleration", &js->acceleration);
+        fputs(", ", out);
+        json_range(out, "torque", &js->torque);
+        fputs(",\n     ", out);
+        json_limits(out, "angle_limits", c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        fputs(", ", out);
+        json_limits(out, "torque_limits", c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        fputs(",\n     \"violations\": [", out);
+        if (js->angle_exceeded) {
+            fputs("{\"quantity\": \"angle\", \"first_s\": ", out);
+            json_num(out, js->angle_first_s);
+            fputs(", \"worst\": ", out);
+            json_num(out, js->angle_worst);
+            fputc('}', out);
+            first = 0;
+        }
+        if (js->torque_exceeded) {
+            if (!first)
+                fputs(", ", out);
+            fputs("{\"quantity\": \"torque\", \"first_s\": ", out);
+            json_num(out, js->torque_first_s);
+            fputs(", \"worst\": ", out);
+            json_num(out, js->torque_worst);
+            fputc('}', out);
+        }
+        fputs("],\n     ", out);
+        json_margins(js, c, out);
+        fputs("}", out);
+    }
+    fputs(nq ? "\n  ],\n" : "],\n", out);
+    rload_json(in, out);
+    fputs("  \"failure\": ", out);
+    if (r->failed) {
+        fputs("{\"t_s\": ", out);
+        json_num(out, r->fail_t);
+        fputs(", \"joint\": ", out);
+        if (r->fail_joint >= 0 && r->fail_joint < nq)
+            report_json_string(out, jname(in, r->fail_joint));
+        else
+            fputs("null", out);
+        fputs(", \"reason\": ", out);
+        report_json_string(out, r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        fputc('}', out);
+    } else {
+        fputs("null", out);
+    }
+    fprintf(out, ",\n  \"solver\": {\"compliant\": %s, \"steps\": %ld, \"rhs_evals\": %ld, "
+                 "\"ik_iterations\": %ld}\n}\n",
+            r->compliant ? "true" : "false", r->steps, r->rhs_evals, r->ik_iterations);
+}
+
+/* Shared with report_load.c (report_csv_name is in report_csv.c). */
+const char *report_joint_name(const eva_report_in *in, int i)
+{
+    return jname(in, i);
+}
+
+void report_json_num(FILE *out, double v)
+{
+    json_num(out, v);
+}
