@@ -676,7 +676,7 @@ static inline int ft_run_allowed(const eva_session *s, const char *cmd, int *run
     int i;
     if (!s->loaded)
         return 1; /* fails at once: nothing loaded */
-    if (strcmp(cmd, "run") != 0 && s->run_state != SES_RUN_NONE && s->run_gen == s->gen)
+    if (strcmp(cmd, "run") != 0 && s->run_state != EVA_OUTCOME_NONE && s->run_gen == s->gen)
         return 1; /* the last result (or failure) is reused */
     eva_diag_clear(&d);
     n = sim_sample_count(&s->scn, NULL, &d);

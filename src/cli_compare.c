@@ -137,8 +137,15 @@ int cmp_main(int argc, char **argv)
     failed = c->outcome[0] > 0 || c->outcome[1] > 0;
     for (i = 0; i < 2; i++)
         if (c->outcome[i] > 0)
-            fprintf(stderr, "evadyn: %c stopped at t = %.4g s: %s\n", 'A' + i,
-                    c->side[i]->res.fail_t, c->side[i]->res.fail_reason);
+        {
+            char why[400], lead[] = "A stopped";
+            const eva_result *r = &c->side[i]->res;
+            sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, lead, 4, r->fail_t, 0.0, NULL,
+                              r->fail_kind, r->fail_reason};
+            lead[0] = (char)('A' + i);
+            sim_fail_text(why, sizeof why, &f);
+            fprintf(stderr, "evadyn: %s\n", why);
+        }
     if (rc == EVA_EXIT_OK && failed)
         rc = EVA_EXIT_SIM;
     cmp_close(c);

@@ -135,9 +135,12 @@ static void abort_outputs(eva_atomic *a, int n)
 static void say_failure(const eva_scenario *s, const eva_result *res)
 {
     int j = res->fail_joint;
-    fprintf(stderr, "evadyn: run stopped at t = %.4g s: %s%s%s%s\n", res->fail_t,
-            res->fail_reason, j >= 0 ? " (joint " : "", j >= 0 ? s->joint[j].name : "",
-            j >= 0 ? ")" : "");
+    char buf[400];
+    sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "run stopped", 4, res->fail_t, 0.0,
+                      j >= 0 && j < s->njoint ? s->joint[j].name : NULL, res->fail_kind,
+                      res->fail_reason};
+    sim_fail_text(buf, sizeof buf, &f);
+    fprintf(stderr, "evadyn: %s\n", buf);
 }
 
 typedef struct {
@@ -185,7 +188,7 @@ int cli_run(int argc, char **argv)
 
     /* Stage 3: run; a numerical failure still reports what was computed. */
     sim_result_init(&w->res);
-    if (sim_run(&w->model, &w->scn, &w->res, &d) < 0) {
+    if (sim_run(&w->model, &w->scn, &w->res, &d) == EVA_OUTCOME_INVALID) {
         eva_diag_print(&d, stderr);
         abort_outputs(w->out, o.nout);
         sim_result_free(&w->res);

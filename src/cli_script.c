@@ -91,7 +91,7 @@ int cli_script(const char *path, FILE *out, FILE *err)
         fprintf(err, ": read error\n");
         status = EVA_EXIT_INPUT;
     }
-    if (status == EVA_EXIT_OK && s->run_state == SES_RUN_FAILED)
+    if (status == EVA_EXIT_OK && s->run_state == EVA_OUTCOME_FAILED)
         status = EVA_EXIT_SIM;
     if (fp != stdin)
         fclose(fp);

@@ -263,9 +263,14 @@ void cmp_table(const eva_compare *c, FILE *out)
     /* Where a side stopped early. */
     for (side = 0; side < 2; side++) {
         const eva_result *r = &c->side[side]->res;
-        if (r->failed)
-            fprintf(out, "%c stopped at t = %g s: %s\n", 'A' + side, r->fail_t,
-                    r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        char buf[400], lead[] = "A stopped";
+        sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, lead, 6, r->fail_t, 0.0, NULL, r->fail_kind,
+                          r->fail_reason};
+        if (!r->failed)
+            continue;
+        lead[0] = (char)('A' + side);
+        sim_fail_text(buf, sizeof buf, &f);
+        fprintf(out, "%s\n", buf);
     }
 }
 

@@ -127,7 +127,7 @@ int xp_after_session_change(xp_state *st)
         st->play.playing = 0;
         flags |= XD_LAYOUT; /* the joint count may differ */
     }
-    if (s->loaded && (s->run_state == SES_RUN_NONE || s->run_gen != s->gen))
+    if (s->loaded && (s->run_state == EVA_OUTCOME_NONE || s->run_gen != s->gen))
         flags |= xp_rerun(st);
     xp_clamp_view(st);
     return flags;
@@ -394,7 +394,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
         xp_redraw(st, flags);
         clock_gettime(CLOCK_MONOTONIC, &t1);
         ms[i] = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-6;
-        if (st->ses->run_state == SES_RUN_INPUT)
+        if (st->ses->run_state == EVA_OUTCOME_INVALID)
             rc = -1;
     }
     xt_restore();

@@ -100,7 +100,7 @@ static void draw_status(const xp_state *st)
     char buf[900], part[700];
     int x = r->x;
     xt_fill(r->y, r->x, r->w, XR_NORMAL);
-    if (s->run_state == SES_RUN_INPUT) {
+    if (s->run_state == EVA_OUTCOME_INVALID) {
         if (strcmp(s->run_err.file, s->scn.path) == 0)
             snprintf(part, sizeof part, "%s", s->run_err.msg);
         else
@@ -108,18 +108,19 @@ static void draw_status(const xp_state *st)
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_ERROR, " cannot run ");
         snprintf(buf, sizeof buf, " %s", part);
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_WARN, buf);
-    } else if (s->run_state == SES_RUN_FAILED) {
+    } else if (s->run_state == EVA_OUTCOME_FAILED) {
         const eva_result *res = &s->res;
-        if (res->fail_joint >= 0 && res->fail_joint < s->res_scn.njoint)
-            snprintf(buf, sizeof buf, " FAILED at t=%.3g s (%s): %s ", res->fail_t,
-                     s->res_scn.joint[res->fail_joint].name, res->fail_reason);
-        else
-            snprintf(buf, sizeof buf, " FAILED at t=%.3g s: %s ", res->fail_t,
-                     res->fail_reason);
+        sim_fail_msg f = {SIM_FAIL_TEXT_PAREN, " FAILED", 3, res->fail_t, 0.0,
+                          res->fail_joint >= 0 && res->fail_joint < s->res_scn.njoint
+                              ? s->res_scn.joint[res->fail_joint].name : NULL,
+                          res->fail_kind, res->fail_reason};
+        size_t k = (size_t)sim_fail_text(buf, sizeof buf - 1, &f);
+        if (k < sizeof buf - 1)
+            memcpy(buf + k, " ", 2); /* the label's closing margin */
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_ERROR, buf);
         snprintf(buf, sizeof buf, " %.0f ms", s->run_ms);
         x += xt_putc(r->y, x, r->w - (x - r->x), XR_DIM, buf);
-    } else if (s->run_state == SES_RUN_OK) {
+    } else if (s->run_state == EVA_OUTCOME_OK) {
         int exc = s->sum.exceeded, at = s->sum.at_limit;
         snprintf(buf, sizeof buf, " %s ", exc ? "EXCEEDED" : at ? "AT LIMIT" : "ok");
         x += xt_putc(r->y, x, r->w - (x - r->x), exc ? XR_EXCEEDED : at ? XR_WARN : XR_OK, buf);
@@ -287,7 +288,7 @@ static void table_head(const xp_state *st, const int show[NCOL])
     snprintf(title, sizeof title, " Limits  %s, %s%s", st->utf8 ? "θ deg" : "angle deg",
              st->utf8 ? "τ Nm" : "torque Nm", sc->bilateral ? " per side" : "");
     right[0] = '\0';
-    if (have && s->run_state == SES_RUN_INPUT)
+    if (have && s->run_state == EVA_OUTCOME_INVALID)
         snprintf(right, sizeof right, "last good result (%s)",
                  s->res.failed ? "failed" : sum_status(sm));
     else if (have)

@@ -302,21 +302,23 @@ static int h_message(xp_state *st, int key)
     size_t used = 0;
     (void)key;
     text[0] = '\0';
-    if (s->run_state == SES_RUN_INPUT) {
+    if (s->run_state == EVA_OUTCOME_INVALID) {
         eva_diag_format(&s->run_err, b, sizeof b);
         used += (size_t)snprintf(text + used, sizeof text - used,
                                  "#The scenario cannot run:\n%s\n\nThe screen shows the last "
                                  "result that could be computed.\n\n", b);
-    } else if (s->run_state == SES_RUN_FAILED) {
+    } else if (s->run_state == EVA_OUTCOME_FAILED) {
         const eva_result *r = &s->res;
+        char why[400];
+        sim_fail_msg f = {SIM_FAIL_TEXT_OF, NULL, 6, r->fail_t, r->duration,
+                          r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint
+                              ? s->res_scn.joint[r->fail_joint].name : NULL,
+                          r->fail_kind, r->fail_reason};
+        sim_fail_text(why, sizeof why, &f);
         used += (size_t)snprintf(text + used, sizeof text - used,
-                                 "#The simulation stopped early:\nat t = %g s of %g s%s%s: %s\n"
-                                 "\nThe samples up to then are shown.\n\n", r->fail_t,
-                                 r->duration, r->fail_joint >= 0 ? ", joint " : "",
-                                 r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint
-                                     ? s->res_scn.joint[r->fail_joint].name : "",
-                                 r->fail_reason);
-    } else if (s->run_state == SES_RUN_OK) {
+                                 "#The simulation stopped early:\n%s\n"
+                                 "\nThe samples up to then are shown.\n\n", why);
+    } else if (s->run_state == EVA_OUTCOME_OK) {
         used += (size_t)snprintf(text + used, sizeof text - used,
                                  "#Last run: %s, %d samples, %.1f ms\n\n",
                                  s->sum.exceeded   ? "limits exceeded"

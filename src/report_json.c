@@ -233,7 +233,13 @@ void report_json(const eva_report_in *in, FILE *out)
         else
             fputs("null", out);
         fputs(", \"reason\": ", out);
-        report_json_string(out, r->fail_reason[0] ? r->fail_reason : "simulation failed");
+        {
+            char buf[400];
+            sim_fail_msg f = {SIM_FAIL_TEXT_REASON, NULL, 6, r->fail_t, 0.0, NULL,
+                              r->fail_kind, r->fail_reason};
+            sim_fail_text(buf, sizeof buf, &f);
+            report_json_string(out, buf);
+        }
         fputc('}', out);
     } else {
         fputs("null", out);

@@ -145,11 +145,13 @@ static void table_header(const eva_report_in *in, FILE *out)
     fprintf(out, "units     angle deg, velocity deg/s, acceleration deg/s^2, torque N*m%s\n",
             per_side(in) ? " per side (limits too)" : "");
     if (r->failed) {
-        fprintf(out, "run stopped at t = %g s: %s", r->fail_t,
-                r->fail_reason[0] ? r->fail_reason : "simulation failed");
-        if (r->fail_joint >= 0 && r->fail_joint < nq)
-            fprintf(out, " (joint %s)", jname(in, r->fail_joint));
-        fputc('\n', out);
+        char buf[400];
+        sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "run stopped", 6, r->fail_t, 0.0,
+                          r->fail_joint >= 0 && r->fail_joint < nq ? jname(in, r->fail_joint)
+                                                                   : NULL,
+                          r->fail_kind, r->fail_reason};
+        sim_fail_text(buf, sizeof buf, &f);
+        fprintf(out, "%s\n", buf);
     }
     if (sm->flagged > 0)
         fprintf(out, "summary   of the %d samples t = %g .. %g s: the last %d, within %g s of "

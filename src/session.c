@@ -53,6 +53,7 @@ eva_session *ses_new(void)
         return NULL;
     }
     sim_result_init(&s->res);
+    s->run_state = EVA_OUTCOME_NONE;
     sim_result_init(&s->work);
     scn_defaults(&s->scn);
     s->saved_pos = -1;
@@ -117,7 +118,7 @@ int ses_load(eva_session *s, const char *path, eva_diag *d)
     s->saved_pos = 0;
     s->have_result = 0;
     s->res_gen = 0;
-    s->run_state = SES_RUN_NONE;
+    s->run_state = EVA_OUTCOME_NONE;
     s->run_gen = 0;
     s->run_ms = 0;
     eva_diag_clear(&s->run_err);
@@ -187,26 +188,27 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
 static void fail_diag(const eva_session *s, eva_diag *d)
 {
     const eva_result *r = &s->res;
-    if (r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint)
-        eva_diag_set(d, NULL, 0, 0, "simulation failed at t=%.4g s (%s): %s", r->fail_t,
-                     s->res_scn.joint[r->fail_joint].name, r->fail_reason);
-    else
-        eva_diag_set(d, NULL, 0, 0, "simulation failed at t=%.4g s: %s", r->fail_t,
-                     r->fail_reason);
+    char buf[400];
+    sim_fail_msg f = {SIM_FAIL_TEXT_PAREN, "simulation failed", 4, r->fail_t, 0.0,
+                      r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint
+                          ? s->res_scn.joint[r->fail_joint].name : NULL,
+                      r->fail_kind, r->fail_reason};
+    sim_fail_text(buf, sizeof buf, &f);
+    eva_diag_set(d, NULL, 0, 0, "%s", buf);
 }
 
 int ses_run(eva_session *s, eva_diag *d)
 {
     double t0;
-    int rc;
+    eva_outcome rc;
     if (need_loaded(s, d))
         return -1;
     t0 = ses_now_ms();
     rc = sim_run_data(s->sd, &s->model, &s->scn, &s->work, d, s->stop, s->stop_user);
     s->run_ms = ses_now_ms() - t0;
     s->run_gen = s->gen;
-    if (rc < 0) {
-        s->run_state = SES_RUN_INPUT;
+    if (rc == EVA_OUTCOME_INVALID) {
+        s->run_state = EVA_OUTCOME_INVALID;
         s->run_err = *d;
         s->err = *d;
         return -1;
@@ -223,13 +225,13 @@ int ses_run(eva_session *s, eva_diag *d)
     s->res_serial++;
     sum_compute(&s->res_scn, &s->res, &s->sum);
     eva_diag_clear(&s->run_err);
-    if (rc > 0 || s->res.failed) {
-        s->run_state = SES_RUN_FAILED;
+    if (rc == EVA_OUTCOME_FAILED || s->res.failed) {
+        s->run_state = EVA_OUTCOME_FAILED;
         fail_diag(s, d);
         s->err = *d;
         return 1;
     }
-    s->run_state = SES_RUN_OK;
+    s->run_state = EVA_OUTCOME_OK;
     return 0;
 }
 
@@ -243,13 +245,13 @@ int ses_ensure_run(eva_session *s, eva_diag *d)
 {
     if (need_loaded(s, d))
         return -1;
-    if (s->run_state == SES_RUN_NONE || s->run_gen != s->gen)
+    if (s->run_state == EVA_OUTCOME_NONE || s->run_gen != s->gen)
         return ses_run(s, d);
     switch (s->run_state) {
-    case SES_RUN_INPUT:
+    case EVA_OUTCOME_INVALID:
         *d = s->run_err;
         return -1;
-    case SES_RUN_FAILED:
+    case EVA_OUTCOME_FAILED:
         fail_diag(s, d);
         return 1;
     default:
@@ -523,7 +525,7 @@ static char *unquote(char *p)
 
 static const char *status_word(const eva_session *s)
 {
-    return s->run_state == SES_RUN_FAILED ? "failed" : sum_status(&s->sum);
+    return s->run_state == EVA_OUTCOME_FAILED ? "failed" : sum_status(&s->sum);
 }
 
 static int print_run(eva_session *s, int rc, FILE *out)

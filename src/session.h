@@ -34,12 +34,6 @@
 
 #define SES_HISTORY 200            /* scenario states kept for undo/redo */
 
-typedef enum {
-    SES_RUN_NONE = 0,    /* no run attempted since the scenario was loaded */
-    SES_RUN_OK = 1,      /* last run completed */
-    SES_RUN_FAILED = 2,  /* last run stopped early (numerical trouble); partial result kept */
-    SES_RUN_INPUT = 3    /* last run could not start (bad input); run_err says why */
-} ses_run_state;
 
 typedef struct {
     int loaded;                  /* 1 once a scenario is loaded */
@@ -69,10 +63,11 @@ typedef struct {
     eva_result work;             /* scratch result the next run writes */
     sim_data *sd;                /* run data reused by every run (sim_run_data) */
 
-    ses_run_state run_state;     /* outcome of the last run attempt */
+    eva_outcome run_state;       /* outcome of the last run attempt: NONE, OK, FAILED
+                                  * (partial result kept) or INVALID (run_err says why) */
     unsigned long run_gen;       /* gen the last run attempt was for */
     double run_ms;               /* ms, wall-clock time of the last run attempt */
-    eva_diag run_err;            /* why the last run could not start (SES_RUN_INPUT) */
+    eva_diag run_err;            /* why the last run could not start (EVA_OUTCOME_INVALID) */
     eva_diag err;                /* last error of any operation */
     sim_stop_fn stop;            /* asked during runs whether to stop (NULL: never) */
     void *stop_user;             /* its argument */

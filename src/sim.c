@@ -78,10 +78,12 @@ typedef struct {
     /* the first failure */
     int fail_joint;              /* coordinate, -1 none */
     double fail_t;               /* s */
+    sim_fail_kind fail_kind;     /* cause, SIM_FAIL_NONE none */
     char fail_reason[160];       /* text */
     /* the last failed right-hand-side evaluation (CVODE may recover) */
     int rhs_fail_joint;          /* coordinate, -1 none */
     double rhs_fail_t;           /* s */
+    sim_fail_kind rhs_fail_kind; /* cause */
     char rhs_fail_reason[160];   /* text, "" none */
     char cvode_msg[160];         /* CVODE's last error message, "" none */
     /* stopping from outside (sim_run_stoppable) */
@@ -353,19 +355,31 @@ static void check_reach(sim_ws *w)
              rr.segment + 1, names, rr.t, rr.worst);
 }
 
-static void set_failure(sim_ws *w, double t, int joint, const char *reason)
+static void set_failure(sim_ws *w, sim_fail_kind kind, double t, int joint, const char *reason)
 {
     if (w->fail_reason[0])
         return; /* keep the first */
     w->fail_t = t;
     w->fail_joint = joint;
+    w->fail_kind = kind;
     snprintf(w->fail_reason, sizeof w->fail_reason, "%s", reason);
+}
+
+/* The failure kind of an inverse-kinematics status other than IK_OK. */
+static sim_fail_kind ik_fail_kind(ik_status st)
+{
+    switch (st) {
+    case IK_OUT_OF_REACH: return SIM_FAIL_OUT_OF_REACH;
+    case IK_SINGULAR: return SIM_FAIL_SINGULAR;
+    default: return SIM_FAIL_NO_CONVERGENCE;
+    }
 }
 
 /* The arm is singular at t: record it against the joint responsible. */
 static void fail_singular(sim_ws *w, double t)
 {
-    set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(IK_SINGULAR));
+    set_failure(w, SIM_FAIL_SINGULAR, t, ik_singular_joint(w->m, &w->ik, w->q),
+                ik_status_text(IK_SINGULAR));
 }
 
 /* Solve the driven joints for the target at t (others as in w->q) and
@@ -379,7 +393,8 @@ static int solve_driven(sim_ws *w, double t, const double v[3], double *J)
     ik_status st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
     w->ik_iters += its;
     if (st != IK_OK) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q), ik_status_text(st));
+        set_failure(w, ik_fail_kind(st), t, ik_singular_joint(w->m, &w->ik, w->q),
+                    ik_status_text(st));
         return -1;
     }
     kin_body_pose(&w->kp, w->endpoint, w->pose);
@@ -573,7 +588,7 @@ static int store(sim_ws *w, eva_result *r, double t)
     int i, nq = w->nq;
     long k = r->n;
     if (t >= w->reach_t) { /* the path leaves the reach here (check_reach) */
-        set_failure(w, w->reach_t, -1, w->reach_reason);
+        set_failure(w, SIM_FAIL_OUT_OF_REACH, w->reach_t, -1, w->reach_reason);
         return -1;
     }
     /* Overflow (e.g. an absurdly fast path) is numerical trouble, not a
@@ -581,12 +596,12 @@ static int store(sim_ws *w, eva_result *r, double t)
     for (i = 0; i < nq; i++)
         if (!isfinite(w->q[i]) || !isfinite(w->qd[i]) || !isfinite(w->qdd[i]) ||
             !isfinite(w->tau[i] * w->scale)) {
-            set_failure(w, t, i, "joint values overflow (the motion is too fast or too "
+            set_failure(w, SIM_FAIL_OVERFLOW, t, i, "joint values overflow (the motion is too fast or too "
                                  "large for double precision)");
             return -1;
         }
     if (!isfinite(w->pose[0]) || !isfinite(w->pose[1]) || !isfinite(w->pose[2])) {
-        set_failure(w, t, -1, "endpoint pose overflows (the path is too large for double "
+        set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is too large for double "
                               "precision)");
         return -1;
     }
@@ -612,6 +627,7 @@ static int defer_failure(sim_ws *w)
 {
     w->rhs_fail_t = w->fail_t;
     w->rhs_fail_joint = w->fail_joint;
+    w->rhs_fail_kind = w->fail_kind;
     memcpy(w->rhs_fail_reason, w->fail_reason, sizeof w->fail_reason);
     w->fail_reason[0] = '\0';
     return 1;
@@ -659,7 +675,7 @@ static int resolved_rate_eval(sim_ws *w, double t, const double *qdrv, int want_
     for (r = 0; r < 3; r++)
         e[r] = r == 2 ? kin_wrap(w->target[2] - w->pose[2]) : w->target[r] - w->pose[r];
     if (fabs(e[0]) + fabs(e[1]) > 1e-3 * w->ik.len + 1e-6 || fabs(e[2]) > 1e-3) {
-        set_failure(w, t, ik_singular_joint(w->m, &w->ik, w->q),
+        set_failure(w, SIM_FAIL_DRIFT, t, ik_singular_joint(w->m, &w->ik, w->q),
                     "the redundant arm drifted off the path (target out of reach?)");
         return -1;
     }
@@ -764,7 +780,7 @@ static int stop_requested(sim_ws *w, double t)
     w->next_poll = now + SIM_POLL_S;
     if (!w->stop(w->stop_user))
         return 0;
-    set_failure(w, t, -1, "stopped before the end (interrupted)");
+    set_failure(w, SIM_FAIL_STOPPED, t, -1, "stopped before the end (interrupted)");
     return 1;
 }
 
@@ -839,7 +855,7 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
 {
     if (!sd->ctx && SUNContext_Create(NULL, &sd->ctx) != 0) {
         sd->ctx = NULL;
-        set_failure(&sd->w, 0.0, -1, "cannot create the SUNDIALS context");
+        set_failure(&sd->w, SIM_FAIL_SETUP, 0.0, -1, "cannot create the SUNDIALS context");
         return NULL;
     }
     if (sd->y && sd->ny == ny)
@@ -847,7 +863,7 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
     cvode_release(sd);
     sd->y = N_VNew_Serial(ny, sd->ctx);
     if (!sd->y)
-        set_failure(&sd->w, 0.0, -1, "out of memory");
+        set_failure(&sd->w, SIM_FAIL_SETUP, 0.0, -1, "out of memory");
     return sd->y;
 }
 
@@ -862,7 +878,7 @@ static int cvode_start(sim_data *sd, double t0, double tend)
     int ny = (int)N_VGetLength(sd->y);
     if (sd->cv && sd->ny == ny) {
         if (CVodeReInit(sd->cv, t0, sd->y) != CV_SUCCESS) {
-            set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+            set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE integrator");
             return -1;
         }
     } else {
@@ -876,21 +892,21 @@ static int cvode_start(sim_data *sd, double t0, double tend)
         if (!sd->cv || CVodeInit(sd->cv, any_rhs, t0, sd->y) != CV_SUCCESS ||
             CVodeSetUserData(sd->cv, w) != CV_SUCCESS ||
             CVodeSetErrHandlerFn(sd->cv, cvode_error, w) != CV_SUCCESS) {
-            set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+            set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE integrator");
             return -1;
         }
         sd->A = SUNDenseMatrix(ny, ny, sd->ctx);
         sd->ls = sd->A ? SUNLinSol_Dense(sd->y, sd->A, sd->ctx) : NULL;
         if (!sd->ls || CVodeSetLinearSolver(sd->cv, sd->ls, sd->A) != CV_SUCCESS ||
             CVodeSetJacFn(sd->cv, fd_jacobian) != CV_SUCCESS) {
-            set_failure(w, 0.0, -1, "cannot set up the CVODE linear solver");
+            set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE linear solver");
             return -1;
         }
         sd->ny = ny;
     }
     if (CVodeSStolerances(sd->cv, w->task.rtol, w->task.atol) != CV_SUCCESS ||
         CVodeSetStopTime(sd->cv, tend) != CV_SUCCESS) {
-        set_failure(w, 0.0, -1, "cannot set up the CVODE integrator");
+        set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE integrator");
         return -1;
     }
     return 0;
@@ -937,7 +953,7 @@ static void run_integrated(sim_data *sd, eva_result *r, long n)
         flag = CVode(cv, t, y, &tret, CV_NORMAL);
         if (flag == CV_TOO_MUCH_WORK && CVodeGetNumSteps(cv, &used) == CV_SUCCESS &&
             used >= SIM_MAX_STEPS && !w->rhs_fail_reason[0]) {
-            set_failure(w, tret, -1,
+            set_failure(w, SIM_FAIL_STEPS, tret, -1,
                         "integrator failure: more than " SIM_MAX_STEPS_TEXT " steps (a very "
                         "long run or stiff joints: shorten the run, lower stiffness or "
                         "damping, or raise solver.rtol)");
@@ -947,12 +963,13 @@ static void run_integrated(sim_data *sd, eva_result *r, long n)
             char why[160];
             if (w->rhs_fail_reason[0]) {
                 /* CVODE gave up because the constraint could not be met. */
-                set_failure(w, w->rhs_fail_t, w->rhs_fail_joint, w->rhs_fail_reason);
+                set_failure(w, w->rhs_fail_kind, w->rhs_fail_t, w->rhs_fail_joint,
+                            w->rhs_fail_reason);
             } else if (w->nc > 0 && w->cond < MIXED_PREDICT_COND) {
                 /* The integrator gave up where the arm is close to singular:
                  * the accelerations it needs to hold the path grow without
                  * bound there (the legs take them up), which is the cause. */
-                set_failure(w, tret, ik_singular_joint(w->m, &w->ik, w->q),
+                set_failure(w, SIM_FAIL_SINGULAR, tret, ik_singular_joint(w->m, &w->ik, w->q),
                             "the arm nears a singular posture: the accelerations that hold "
                             "the path grow without bound");
             } else {
@@ -961,7 +978,7 @@ static void run_integrated(sim_data *sd, eva_result *r, long n)
                          flagname ? flagname : "?", w->cvode_msg[0] ? ": " : "",
                          w->cvode_msg);
                 free(flagname);
-                set_failure(w, tret, -1, why);
+                set_failure(w, SIM_FAIL_INTEGRATOR, tret, -1, why);
             }
             break;
         }
@@ -1016,24 +1033,26 @@ void sim_data_free(sim_data *sd)
     free(sd);
 }
 
-int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
+eva_outcome sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
 {
     return sim_run_stoppable(m, s, r, d, NULL, NULL);
 }
 
-int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
+eva_outcome sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
                       sim_stop_fn stop, void *user)
 {
     sim_data *sd = sim_data_new();
-    int rc;
-    if (!sd)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    eva_outcome rc;
+    if (!sd) {
+        eva_diag_set(d, NULL, 0, 0, "out of memory");
+        return EVA_OUTCOME_INVALID;
+    }
     rc = sim_run_data(sd, m, s, r, d, stop, user);
     sim_data_free(sd);
     return rc;
 }
 
-int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
+eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
                  eva_diag *d, sim_stop_fn stop, void *user)
 {
     sim_ws *w = &sd->w;
@@ -1044,12 +1063,14 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
      * (re)allocated only when they are too small. */
     n = sim_sample_count(s, &T, d);
     if (n < 0)
-        return -1;
+        return EVA_OUTCOME_INVALID;
     if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)
-        return -1;
+        return EVA_OUTCOME_INVALID;
     check_reach(w);
-    if (result_alloc(r, m->nq, n) != 0)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
+    if (result_alloc(r, m->nq, n) != 0) {
+        eva_diag_set(d, NULL, 0, 0, "out of memory for %ld samples", n);
+        return EVA_OUTCOME_INVALID;
+    }
     w->stop = stop;
     w->stop_user = user;
     w->next_poll = stop ? txt_clock_s() + SIM_POLL_S : 0.0;
@@ -1061,6 +1082,7 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
     r->failed = 0;
     r->fail_t = 0.0;
     r->fail_joint = -1;
+    r->fail_kind = SIM_FAIL_NONE;
     r->fail_reason[0] = '\0';
 
     /* Stage 2: the run itself. */
@@ -1075,13 +1097,16 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
         r->failed = 1;
         r->fail_t = w->fail_t;
         r->fail_joint = w->fail_joint;
+        r->fail_kind = w->fail_reason[0] ? w->fail_kind : SIM_FAIL_EARLY;
         snprintf(r->fail_reason, sizeof r->fail_reason, "%s",
                  w->fail_reason[0] ? w->fail_reason : "run stopped early");
         if (w->reach_reason[0] && w->fail_t >= w->reach_t) { /* at the edge: the reach */
             r->fail_t = w->reach_t;
             r->fail_joint = -1;
+            r->fail_kind = SIM_FAIL_OUT_OF_REACH;
             snprintf(r->fail_reason, sizeof r->fail_reason, "%s", w->reach_reason);
         } else if (w->reach_reason[0]) { /* stopped before the edge, the arm near straight */
+            r->fail_kind = SIM_FAIL_OUT_OF_REACH; /* the cause; the detail names both */
             snprintf(r->fail_reason, sizeof r->fail_reason, "%.100s; before that: %.44s",
                      w->reach_reason, w->fail_reason);
         }
@@ -1089,5 +1114,5 @@ int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_re
 
     /* Stage 4: suit, muscle and strength of every sample kept. */
     musc_fill(m, s, r);
-    return r->failed ? 1 : 0;
+    return r->failed ? EVA_OUTCOME_FAILED : EVA_OUTCOME_OK;
 }

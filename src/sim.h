@@ -5,12 +5,12 @@
  * acceleration and torque, and the endpoint pose. Nothing else writes run
  * data; reports and the explorer only read it.
  *
- * Three outcomes:
- *   0   the run completed;
- *   1   numerical trouble (target out of reach, singular arm, integrator
- *       failure): result->failed is set with the time, joint and reason, and
- *       the samples computed up to then are kept;
- *  -1   the scenario cannot be run on this model (bad input: e.g. fewer than
+ * Three outcomes (eva_outcome, sim_fail.h):
+ *   EVA_OUTCOME_OK (0)        the run completed;
+ *   EVA_OUTCOME_FAILED (1)    numerical trouble (target out of reach, singular arm, integrator
+ *       failure): result->failed is set with the time, joint, kind and
+ *       reason, and the samples computed up to then are kept;
+ *  EVA_OUTCOME_INVALID (-1)  the scenario cannot be run on this model (bad input: e.g. fewer than
  *       three driven joints); diag names the joints.
  */
 #ifndef EVA_SIM_H
@@ -19,6 +19,7 @@
 #include "diag.h"
 #include "model.h"
 #include "scenario.h"
+#include "sim_fail.h"
 
 typedef struct {
     int nq;              /* joints (model coordinates) per sample */
@@ -45,7 +46,8 @@ typedef struct {
     int failed;          /* 1 when the run stopped early */
     double fail_t;       /* s, time of the failure */
     int fail_joint;      /* coordinate concerned, -1 if none */
-    char fail_reason[160]; /* e.g. "target out of reach" */
+    sim_fail_kind fail_kind; /* cause of the failure, SIM_FAIL_NONE when none */
+    char fail_reason[160]; /* detail text, e.g. "target out of reach" */
 } eva_result;
 
 /* Zero-initialised result (no allocation). */
@@ -60,7 +62,7 @@ int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d);
 
 /* Run the whole scenario (see the outcomes above). The result's arrays are
  * (re)allocated once per run; r may be reused across runs. */
-int sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
+eva_outcome sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
 
 /* Run data ("mjData"): the workspace of a run and the CVODE memory (its
  * context, state vector, dense matrix and linear solver), allocated on
@@ -83,11 +85,11 @@ typedef int (*sim_stop_fn)(void *user);
 /* sim_run that `stop` (may be NULL) can end early: the run then stops as
  * failed, "stopped before the end (interrupted)", at the last sample, with
  * the samples so far kept (outcome 1). */
-int sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
+eva_outcome sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
                       sim_stop_fn stop, void *user);
 
 /* sim_run_stoppable on run data kept by the caller (see sim_data). */
-int sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
+eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
                  eva_diag *d, sim_stop_fn stop, void *user);
 
 /* Number of samples and end time the scenario asks for; -1 with diag when

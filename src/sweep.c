@@ -250,19 +250,19 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
 
     /* Stage 2: the run. */
     rc = sim_run_data(w->sd, m, s, &w->res, &d, NULL, NULL);
-    if (rc < 0) {
+    if (rc == EVA_OUTCOME_INVALID) {
         cell_invalid(c, &d);
         return;
     }
     sum_compute(s, &w->res, w->sum);
     if (w->res.failed) {
         int fj = w->res.fail_joint;
+        sim_fail_msg f = {SIM_FAIL_TEXT_REASON, NULL, 4, w->res.fail_t, 0.0,
+                          fj >= 0 && fj < s->njoint ? s->joint[fj].name : NULL,
+                          w->res.fail_kind, w->res.fail_reason};
         c->status = SWEEP_FAILED;
         c->fail_t = w->res.fail_t;
-        snprintf(c->reason, sizeof c->reason, "%s%s%s%s", w->res.fail_reason,
-                 fj >= 0 && fj < s->njoint ? " (joint " : "",
-                 fj >= 0 && fj < s->njoint ? s->joint[fj].name : "",
-                 fj >= 0 && fj < s->njoint ? ")" : "");
+        sim_fail_text(c->reason, sizeof c->reason, &f);
     } else {
         c->status = w->sum->exceeded   ? SWEEP_EXCEEDED
                     : w->sum->at_limit ? SWEEP_AT_LIMIT

@@ -32,6 +32,7 @@
 #include "diag.h"
 #include "model.h"
 #include "scenario.h"
+#include "sim_fail.h"
 
 #define SWEEP_MAX_AXES 2         /* varied keys */
 #define SWEEP_MAX_N 100000       /* values of one key */

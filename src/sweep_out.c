@@ -142,7 +142,11 @@ void sweep_cell_text(const sweep_result *r, const sweep_cell *c, char *buf, size
     if (c->status == SWEEP_INVALID)
         snprintf(buf, n, "invalid: %s", c->reason);
     else if (c->status == SWEEP_FAILED)
-        snprintf(buf, n, "failed at t = %.4g s: %s", c->fail_t, c->reason);
+    {
+        sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "failed", 4, c->fail_t, 0.0, NULL,
+                          SIM_FAIL_NONE, c->reason};
+        sim_fail_text(buf, n, &f);
+    }
     else if (c->limiting_joint < 0)
         snprintf(buf, n, "%s, no limits to compare", sweep_status_name(c->status));
     else if (c->worst < 1.0)
@@ -454,8 +458,13 @@ static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out
             fprintf(out, " %s=%s", sp->ax[ax].key, a);
         }
         if (k == SWEEP_FAILED)
-            fprintf(out, "): stopped at t = %.4g s: %s\n", first_bad[k]->fail_t,
-                    first_bad[k]->reason);
+        {
+            char why[400];
+            sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "stopped", 4, first_bad[k]->fail_t, 0.0,
+                              NULL, SIM_FAIL_NONE, first_bad[k]->reason};
+            sim_fail_text(why, sizeof why, &f);
+            fprintf(out, "): %s\n", why);
+        }
         else
             fprintf(out, "): %s\n", first_bad[k]->reason);
     }

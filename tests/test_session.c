@@ -237,7 +237,7 @@ static void test_run_and_radius(void **state)
     int k, i;
     (void)state;
     assert_int_equal(ses_run(s, &d), 0);
-    assert_int_equal(s->run_state, SES_RUN_OK);
+    assert_int_equal(s->run_state, EVA_OUTCOME_OK);
     assert_true(ses_result_current(s));
     assert_true(s->res.n > 10);
     assert_true(s->run_ms >= 0);
@@ -265,7 +265,7 @@ static void test_run_failure_keeps_partial(void **state)
     /* a 2 m circle is far beyond an arm's reach */
     assert_int_equal(ses_set(s, "trajectory.radius", "1", &d), 0);
     assert_int_equal(ses_run(s, &d), 1);
-    assert_int_equal(s->run_state, SES_RUN_FAILED);
+    assert_int_equal(s->run_state, EVA_OUTCOME_FAILED);
     assert_true(s->res.failed);
     assert_true(s->have_result);
     assert_true(ses_result_current(s));
@@ -294,7 +294,7 @@ static void test_bad_input_keeps_last_good(void **state)
     assert_int_equal(ses_set(s, "joint.wrist.mode", "fixed", &d), 0);
     assert_int_equal(ses_set(s, "trajectory.radius", "0.1", &d), 0);
     assert_int_equal(ses_run(s, &d), -1);
-    assert_int_equal(s->run_state, SES_RUN_INPUT);
+    assert_int_equal(s->run_state, EVA_OUTCOME_INVALID);
     assert_true(s->run_err.msg[0] != '\0');
     assert_true(s->have_result);
     assert_int_equal(s->res_serial, serial);

@@ -258,6 +258,7 @@ static void test_out_of_reach(void **state)
     assert_true(r.fail_t > 0 && r.fail_t < 10);
     assert_close(r.fail_t, r.t[r.n - 1] + 0.01, 1e-9);
     assert_non_null(strstr(r.fail_reason, "reach"));
+    assert_int_equal(r.fail_kind, SIM_FAIL_OUT_OF_REACH);
     assert_true(r.fail_joint >= SHOULDER && r.fail_joint <= WRIST);
     sim_result_free(&r);
 }
@@ -275,6 +276,7 @@ static void test_singular_start(void **state)
     assert_int_equal(r.n, 0);
     assert_int_equal(r.fail_joint, ELBOW);
     assert_non_null(strstr(r.fail_reason, "singular"));
+    assert_int_equal(r.fail_kind, SIM_FAIL_SINGULAR);
     sim_result_free(&r);
 }
 
@@ -588,6 +590,7 @@ static void test_stoppable(void **state)
     assert_true(calls == 1);
     assert_true(part.failed);
     assert_non_null(strstr(part.fail_reason, "stopped before the end"));
+    assert_int_equal(part.fail_kind, SIM_FAIL_STOPPED);
     assert_true(part.n > 0);
     rc = sim_run(&astro, &s, &full, &d);
     assert_int_equal(rc, full.failed ? 1 : 0);
@@ -619,6 +622,7 @@ static void test_near_singular_compliant(void **state)
     s.joint[ANKLE].damping = 0;
     assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
     assert_non_null(strstr(r.fail_reason, "nears a singular posture"));
+    assert_int_equal(r.fail_kind, SIM_FAIL_SINGULAR);
     assert_int_equal(r.fail_joint, ELBOW);
     s.step = 0.0001; /* fine samples up to the blow-up, which is abrupt */
     assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
