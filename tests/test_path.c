@@ -620,6 +620,7 @@ static void test_run_out_of_reach(void **state)
     assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
     assert_true(r.failed);
     assert_non_null(strstr(r.fail_reason, "segment 1 leaves the reach of upperarm, forearm, hand at t = 7.8"));
+    assert_int_equal(r.fail_kind, SIM_FAIL_OUT_OF_REACH);
     assert_true(r.n > 10);
     assert_true(r.fail_t > 0 && r.fail_t < 20);
     for (i = 0; i < r.n; i++)
