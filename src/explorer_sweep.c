@@ -187,7 +187,7 @@ static xp_role status_role(sweep_status s)
     case SWEEP_EXCEEDED: return XR_EXCEEDED;
     case SWEEP_FAILED: return XR_WARN;
     case SWEEP_AT_LIMIT: return XR_WARN;
-    case SWEEP_INVALID: case SWEEP_NSTATUS: break;
+    case SWEEP_INVALID: case EVA_OUTCOME_NONE: break;
     }
     return XR_DIM;
 }

@@ -11,6 +11,7 @@
  */
 #include "sweep.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -36,15 +37,36 @@ const char *sweep_status_name(sweep_status s)
     case SWEEP_FAILED: return "failed";
     case SWEEP_INVALID: return "invalid";
     case SWEEP_AT_LIMIT: return "at_limit";
-    case SWEEP_NSTATUS: break;
+    case EVA_OUTCOME_NONE: break;
     }
     return "?";
 }
 
+/* The cell outcomes in the order of their positions (the order of the old
+ * sweep_status numbers). */
+static const sweep_status status_order[SWEEP_NSTATUS] = {SWEEP_OK, SWEEP_EXCEEDED, SWEEP_FAILED,
+                                                         SWEEP_INVALID, SWEEP_AT_LIMIT};
+
+int sweep_status_index(sweep_status s)
+{
+    int i;
+    for (i = 0; i < SWEEP_NSTATUS; i++)
+        if (status_order[i] == s)
+            return i;
+    assert(!"not a cell outcome");
+    return 0;
+}
+
+sweep_status sweep_status_at(int i)
+{
+    assert(i >= 0 && i < SWEEP_NSTATUS);
+    return status_order[i];
+}
+
 char sweep_status_char(sweep_status s)
 {
-    static const char ch[] = {'.', 'X', 'F', '?', '~'};
-    return (unsigned)s < sizeof ch ? ch[s] : '?';
+    static const char ch[SWEEP_NSTATUS] = {'.', 'X', 'F', '?', '~'};
+    return s == EVA_OUTCOME_NONE ? '?' : ch[sweep_status_index(s)];
 }
 
 int sweep_status_within(sweep_status s)

@@ -45,14 +45,21 @@ typedef struct {
     int n;             /* values, >= 1; n == 1 means `from` alone */
 } sweep_axis;
 
-typedef enum {
-    SWEEP_OK = 0,       /* ran to the end, every joint within its limits */
-    SWEEP_EXCEEDED = 1, /* ran to the end, some limit exceeded */
-    SWEEP_FAILED = 2,   /* stopped early (numerical trouble); ratios from the samples kept */
-    SWEEP_INVALID = 3,  /* could not run: bad value for the key, or the scenario cannot run */
-    SWEEP_AT_LIMIT = 4, /* ran to the end within limits, some joint at one within tolerance */
-    SWEEP_NSTATUS = 5
-} sweep_status;
+/* A cell's outcome is the run's eva_outcome (sim_fail.h), judged against
+ * the limits when the run reached the end. */
+typedef eva_outcome sweep_status;
+#define SWEEP_OK EVA_OUTCOME_OK             /* ran to the end, every joint within its limits */
+#define SWEEP_EXCEEDED EVA_OUTCOME_EXCEEDED /* ran to the end, some limit exceeded */
+#define SWEEP_FAILED EVA_OUTCOME_FAILED     /* stopped early; ratios from the samples kept */
+#define SWEEP_INVALID EVA_OUTCOME_INVALID   /* could not run: bad value, or cannot run */
+#define SWEEP_AT_LIMIT EVA_OUTCOME_AT_LIMIT /* ran to the end within limits, some joint at one */
+#define SWEEP_NSTATUS 5                     /* outcomes a cell can have (all but NONE) */
+
+/* Position 0..SWEEP_NSTATUS-1 of a cell outcome, for counts and tables. */
+int sweep_status_index(sweep_status s);
+
+/* The cell outcome at position i (0..SWEEP_NSTATUS-1), sweep_status_index's inverse. */
+sweep_status sweep_status_at(int i);
 
 /* 1 for the outcomes that pass --check: ok and at limit. */
 int sweep_status_within(sweep_status s);

@@ -223,14 +223,14 @@ static int read_cell(sweep_merged *m, shard_file *f, eva_diag *d)
         return file_error(f, d, "expected '# cell INDEX ...' for a row of this file");
     p = end + 1;
     for (s = 0; s < SWEEP_NSTATUS; s++) {
-        size_t l = strlen(sweep_status_name((sweep_status)s));
-        if (strncmp(p, sweep_status_name((sweep_status)s), l) == 0 && p[l] == ' ')
+        size_t l = strlen(sweep_status_name(sweep_status_at(s)));
+        if (strncmp(p, sweep_status_name(sweep_status_at(s)), l) == 0 && p[l] == ' ')
             break;
     }
     if (s >= SWEEP_NSTATUS)
         return file_error(f, d, "expected a status word (ok, at_limit, exceeded, failed, "
                                 "invalid)");
-    c.status = (sweep_status)s;
+    c.status = sweep_status_at(s);
     p += strlen(sweep_status_name(c.status)) + 1;
     if (parse_long(p, &end, &lj) != 0 || lj < -1 || lj >= m->res.nj ||
         parse_long(end, &end, &lq) != 0 || lq < -1 || lq > 1)

@@ -434,7 +434,7 @@ static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out
     char a[64];
 
     for (k = 0; k < r->count; k++) {
-        sweep_status s = r->cell[k].status;
+        int s = sweep_status_index(r->cell[k].status);
         count[s]++;
         if (!first_bad[s]) {
             first_bad[s] = &r->cell[k];
@@ -442,14 +442,15 @@ static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out
         }
     }
     fprintf(out, "\n%ld ok, %ld at limit, %ld exceeded, %ld failed, %ld invalid\n",
-            count[SWEEP_OK], count[SWEEP_AT_LIMIT], count[SWEEP_EXCEEDED], count[SWEEP_FAILED],
-            count[SWEEP_INVALID]);
-    for (k = SWEEP_FAILED; k <= SWEEP_INVALID; k++) {
+            count[sweep_status_index(SWEEP_OK)], count[sweep_status_index(SWEEP_AT_LIMIT)],
+            count[sweep_status_index(SWEEP_EXCEEDED)], count[sweep_status_index(SWEEP_FAILED)],
+            count[sweep_status_index(SWEEP_INVALID)]);
+    for (k = sweep_status_index(SWEEP_FAILED); k <= sweep_status_index(SWEEP_INVALID); k++) {
         long rest;
         int ax;
         if (!first_bad[k])
             continue;
-        fprintf(out, "first %s cell (index %ld,", sweep_status_name((sweep_status)k),
+        fprintf(out, "first %s cell (index %ld,", sweep_status_name(sweep_status_at((int)k)),
                 first_bad_ix[k]);
         rest = first_bad_ix[k];
         for (ax = 0; ax < sp->nax; ax++) {
@@ -457,7 +458,7 @@ static void report_counts(const sweep_spec *sp, const sweep_result *r, FILE *out
             rest /= sp->ax[ax].n;
             fprintf(out, " %s=%s", sp->ax[ax].key, a);
         }
-        if (k == SWEEP_FAILED)
+        if (k == sweep_status_index(SWEEP_FAILED))
         {
             char why[400];
             sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "stopped", 4, first_bad[k]->fail_t, 0.0,

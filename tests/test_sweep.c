@@ -330,20 +330,20 @@ static void test_cells_equal_single_runs_fixed(void **state)
     sweep_spec sp = spec2(&l, "trajectory.radius=0.05:0.3:4", "trajectory.period=5:20:3", 2);
     sweep_result r;
     eva_diag d;
-    long k, seen[4] = {0, 0, 0, 0};
+    long k, seen[SWEEP_NSTATUS] = {0};
     (void)state;
     assert_int_equal(sweep_run(&sp, &r, &d), 0);
     assert_int_equal(r.count, 12);
     assert_int_equal(r.nj, 6);
     for (k = 0; k < r.count; k++) {
         check_cell_by_hand(&l, &sp, &r, k);
-        seen[r.cell[k].status]++;
+        seen[sweep_status_index(r.cell[k].status)]++;
     }
     /* the grid spans the interesting outcomes: within limits, past them,
      * and out of reach */
-    assert_true(seen[SWEEP_OK] > 0);
-    assert_true(seen[SWEEP_EXCEEDED] > 0);
-    assert_true(seen[SWEEP_FAILED] > 0);
+    assert_true(seen[sweep_status_index(SWEEP_OK)] > 0);
+    assert_true(seen[sweep_status_index(SWEEP_EXCEEDED)] > 0);
+    assert_true(seen[sweep_status_index(SWEEP_FAILED)] > 0);
     sweep_result_free(&r);
     unload(&l);
 }
