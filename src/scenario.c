@@ -6,6 +6,7 @@
 #include "scenario_impl.h"
 
 #include <assert.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -366,12 +367,62 @@ static int check_section(const eva_scenario *s, scn_sec_id sec, eva_diag *d)
     return rc;
 }
 
+/* Largest spring a compliant joint can have for a meaningful torque. CVODE
+ * keeps each step's angle error near atol + rtol*|q| (q the joint angle in
+ * rad, near its rest or start), so a spring's torque is only known to
+ * k * (atol + rtol*|q|) and a damper's to c * atol (a held joint's rate is
+ * near 0). SCN_SPRING_TORQUE_ERR bounds that error; measured on
+ * sts63-compliant (hip, rtol 1e-8, atol 1e-10: bound 1.06e8 N*m/rad) the
+ * torques stay within 0.003 N*m of mode = fixed at 1e8 and CVODE fails from
+ * 1e9, while damping 1e12 is 1.6 N*m off. */
+#define SCN_SPRING_TORQUE_ERR 1.0 /* N*m per side */
+#define SCN_DEG 0.017453292519943295 /* rad per deg */
+
+void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *kmax,
+                       double *cmax)
+{
+    double rest = j->has_rest ? j->rest : j->start;
+    double q = SCN_DEG * (fabs(rest) > fabs(j->start) ? fabs(rest) : fabs(j->start));
+    *kmax = SCN_SPRING_TORQUE_ERR / (s->atol + s->rtol * q);
+    *cmax = SCN_SPRING_TORQUE_ERR / s->atol;
+}
+
+static int check_springs(const eva_scenario *s, eva_diag *d)
+{
+    int i;
+    for (i = 0; i < s->njoint; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        double kmax, cmax;
+        if (j->mode != EVA_MODE_COMPLIANT)
+            continue;
+        scn_spring_bounds(s, j, &kmax, &cmax);
+        if (j->stiffness > kmax)
+            return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
+                                "key 'joint.%s.stiffness': %.3g N*m/rad is too stiff for "
+                                "the solver: its torque would be off by more than %g N*m; "
+                                "the largest meaningful value is %.3g (%g N*m / (solver.atol "
+                                "+ solver.rtol * |angle|)); use mode = fixed for a rigid "
+                                "joint", j->name, j->stiffness, SCN_SPRING_TORQUE_ERR, kmax,
+                                SCN_SPRING_TORQUE_ERR);
+        if (j->damping > cmax)
+            return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
+                                "key 'joint.%s.damping': %.3g N*m*s/rad is too high for the "
+                                "solver: its torque would be off by more than %g N*m; the "
+                                "largest meaningful value is %.3g (%g N*m / solver.atol); "
+                                "use mode = fixed for a rigid joint", j->name, j->damping,
+                                SCN_SPRING_TORQUE_ERR, cmax, SCN_SPRING_TORQUE_ERR);
+    }
+    return 0;
+}
+
 static int check_values(const eva_scenario *s, eva_diag *d)
 {
     int sec;
     for (sec = 0; sec < SCN_NSEC; sec++)
         if (check_section(s, (scn_sec_id)sec, d))
             return -1;
+    if (check_springs(s, d))
+        return -1;
     return scn_path_check(s, d); /* what needs a whole segment (scenario_path.c) */
 }
 

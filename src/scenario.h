@@ -301,6 +301,12 @@ int scn_set_assign(eva_scenario *s, const char *assign, eva_diag *d);
  * or -1 if the key does not exist. */
 int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n);
 
+/* Largest stiffness (N*m/rad) and damping (N*m*s/rad) of compliant joint j
+ * whose torque the solver's tolerances (solver.rtol, solver.atol) still give
+ * to within 1 N*m; scn_resolve() refuses larger values. */
+void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *kmax,
+                       double *cmax);
+
 /* Check the scenario against a model: every joint names a pin body, the
  * endpoint exists, values in range; then put joints in coordinate order,
  * adding a fixed joint at 0 deg (named after its body) for every pin that

@@ -1,0 +1,56 @@
+#!/bin/sh
+# End-to-end: a compliant joint's stiffness and damping are bounded by what
+# the solver's tolerances can represent (issue #16, absurd physics). The
+# bound is 1 N*m / (atol + rtol*|q|) for stiffness and 1 N*m / atol for
+# damping; sts63-compliant's hip (start -53.5 deg, rtol 1e-8, atol 1e-10)
+# gives 1.06e8 N*m/rad. Just below it the spring behaves like mode = fixed.
+set -u
+EVADYN=${EVADYN:-../evadyn}
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $1"; }
+bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+cp "$here/../presets/astronaut.sd" "$here/../presets/sts63-compliant.eva" "$tmp/"
+cd "$tmp" || exit 1
+C=sts63-compliant.eva
+# the bound computed here from the stated formula, not copied from a run
+kmax=$(awk 'BEGIN { printf "%.3g", 1 / (1e-10 + 1e-8 * 53.5 * atan2(0, -1) / 180) }')
+
+# just below the bound: runs, and every joint's torque is within the
+# stated 1 N*m of the same scenario with the hip fixed (after the first
+# second: the spring starts relaxed, so it rings while it takes up the load)
+"$EVADYN" run "$C" --set joint.hip.mode=fixed --csv fixed.csv >/dev/null
+"$EVADYN" run "$C" --set joint.hip.stiffness=1e8 --csv stiff.csv >/dev/null 2>err.txt
+check "stiffness 1e8 (below $kmax): exit 0" "[ \$? -eq 0 ]"
+maxdiff=$(awk -F, 'NR == FNR { if (FNR > 1) for (i = 1; i <= NF; i++) f[FNR, i] = $i; next }
+    FNR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /_torque_Nm$/) tc[i] = 1; next }
+    $1 >= 1 { for (i in tc) { d = $i - f[FNR, i]; if (d < 0) d = -d; if (d > m) m = d } }
+    END { printf "%.6g", m + 0 }' fixed.csv stiff.csv)
+check "stiffness 1e8: torques within 1 N*m of mode = fixed (max $maxdiff)" \
+    "awk 'BEGIN { exit !($maxdiff < 1) }'"
+check "stiffness 1e8: as many samples as mode = fixed" \
+    "[ \$(wc -l <stiff.csv) -eq \$(wc -l <fixed.csv) ]"
+
+# above the bound, and the values issue #16 found: refused before running
+for k in 1.1e8 1e13 1e50 1e300; do
+    "$EVADYN" run "$C" --set joint.hip.stiffness=$k --csv out.csv >/dev/null 2>err.txt
+    check "stiffness $k: exit 2" "[ \$? -eq 2 ]"
+    check "stiffness $k: message names the key, the bound and mode = fixed" \
+        "grep -q \"^evadyn: $C:[0-9]*:[0-9]*: key 'joint.hip.stiffness'.*largest meaningful value is $kmax.*mode = fixed\" err.txt"
+    check "stiffness $k: nothing written" "[ ! -e out.csv ]"
+done
+"$EVADYN" run "$C" --set joint.hip.damping=1e11 >/dev/null 2>err.txt
+check "damping 1e11 (above 1 N*m / atol = 1e10): exit 2" "[ \$? -eq 2 ]"
+check "damping 1e11: message with the bound" \
+    "grep -q \"key 'joint.hip.damping'.*largest meaningful value is 1e+10.*mode = fixed\" err.txt"
+
+# the bound follows the tolerances: rtol 1e-6 lowers it a hundredfold
+k6=$(awk 'BEGIN { printf "%.3g", 1 / (1e-10 + 1e-6 * 53.5 * atan2(0, -1) / 180) }')
+"$EVADYN" run "$C" --set solver.rtol=1e-6 --set joint.hip.stiffness=1e7 >/dev/null 2>err.txt
+check "rtol 1e-6, stiffness 1e7: exit 2" "[ \$? -eq 2 ]"
+check "rtol 1e-6: the bound is $k6" "grep -q \"largest meaningful value is $k6\" err.txt"
+
+[ "$fails" -eq 0 ]
