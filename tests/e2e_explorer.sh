@@ -168,15 +168,18 @@ T send-keys -t e2e u u
 check "sweep: undone" "wait_for 'radius  *0.08 m'"
 T send-keys -t e2e k
 
-# --- a slow run (a very stiff compliant ankle: seconds of integrator steps)
-# stops at a key press, with the samples so far; undo runs the edit away
+# --- a slow run (a very stiff compliant ankle under a tight rtol: seconds of
+# integrator steps; the stiffness stays below the bound the tolerances allow)
+# stops at a key press, with the samples so far; undo runs the edits away
+T send-keys -t e2e : 'set solver.rtol 1e-12' Enter
+wait_for 'done: set solver.rtol' >/dev/null
 T send-keys -t e2e : 'set joint.ankle.mode compliant' Enter
 wait_for 'done: set joint.ankle.mode' >/dev/null
-T send-keys -t e2e : 'set joint.ankle.stiffness 1e12' Enter
+T send-keys -t e2e : 'set joint.ankle.stiffness 9e9' Enter
 wait_for 'running' 20 >/dev/null
 T send-keys -t e2e x
 check "stop: a key stops a slow run" "wait_for 'stopped before the end' 15"
-T send-keys -t e2e u u
+T send-keys -t e2e u u u
 check "stop: undo runs again" "wait_for '1 ankle  *fixed' && wait_for 'EXCEEDED run\\|ok run' && wait_gone 'stopped before the end'"
 
 # --- a tiny terminal and back

@@ -303,7 +303,8 @@ if [ "${EVADYN_SANITIZE:-}" = 1 ]; then
     skip "stiff joint stops within the step budget (slow under sanitizers)"
 else
     start=$(date +%s)
-    fail3 "stiff joint stops within the step budget" sts63-compliant.eva --set joint.hip.stiffness=1e12
+    fail3 "stiff joint stops within the step budget" sts63-compliant.eva \
+        --set joint.hip.stiffness=1e8 --set trajectory.revolutions=4
     check "stiff joint: failure says why" "grep -q 'more than .* steps' '$tmp/stderr'"
     check "stiff joint: within 60 s" "[ \$((\$(date +%s) - start)) -lt 60 ]"
 fi
