@@ -44,8 +44,11 @@
  *   - A weld joint may not have a `pin =` statement.
  *   - Columns count bytes from 1 (a tab is one column).
  *   - On error the model is left partly filled and must not be used.
+ *
+ * The lexer (tokens, keywords, numbers) is sdfile_lex.c.
  */
 #include "sdfile.h"
+#include "sdfile_impl.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -56,203 +59,8 @@
 #include "fileio.h"
 #include "text.h"
 
-/* ---- small ASCII helpers (locale independent) ------------------------- */
 
-static int is_space(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-static int is_digit(char c)
-{
-    return c >= '0' && c <= '9';
-}
-
-static int is_alpha(char c)
-{
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-
-static char to_lower(char c)
-{
-    return (c >= 'A' && c <= 'Z') ? (char)(c - 'A' + 'a') : c;
-}
-
-/* Case-insensitive: does s[0..n) equal the NUL-terminated word w? */
-static int word_eq(const char *s, size_t n, const char *w)
-{
-    size_t i;
-    for (i = 0; i < n; i++)
-        if (w[i] == '\0' || to_lower(s[i]) != to_lower(w[i]))
-            return 0;
-    return w[n] == '\0';
-}
-
-/* ---- lexer ------------------------------------------------------------- */
-
-typedef enum { T_END, T_WORD, T_EQ } tok_kind;
-
-typedef struct {
-    tok_kind kind;
-    const char *s; /* start of the token in the text */
-    size_t len;    /* bytes */
-    int line;      /* 1-based */
-    int col;       /* 1-based byte column */
-} tok;
-
-typedef struct {
-    const char *p;          /* next unread character */
-    const char *line_start; /* first character of the current line */
-    int line;               /* 1-based current line */
-    int line_ok;            /* the current line's length has been checked */
-} lexer;
-
-typedef struct {
-    const char *fname; /* for diagnostics, never NULL */
-    eva_diag *d;
-    lexer lx;
-} ctx;
-
-/* A printable, bounded copy of a token for messages. */
-static const char *show(const char *s, size_t n, char buf[64])
-{
-    size_t i, k = 0;
-    for (i = 0; i < n && k < 40; i++) {
-        unsigned char c = (unsigned char)s[i];
-        buf[k++] = (c < 0x20 || c >= 0x7f) ? '?' : (char)c;
-    }
-    if (i < n) {
-        buf[k++] = '.';
-        buf[k++] = '.';
-        buf[k++] = '.';
-    }
-    buf[k] = '\0';
-    return buf;
-}
-
-static const char *show_tok(const tok *t, char buf[64])
-{
-    if (t->kind == T_END)
-        return "end of file";
-    return show(t->s, t->len, buf);
-}
-
-static int check_line(ctx *c)
-{
-    lexer *lx = &c->lx;
-    size_t n = strcspn(lx->line_start, "\n");
-    if (n > 0 && lx->line_start[n - 1] == '\r')
-        n--;
-    lx->line_ok = 1;
-    if (n > EVA_LINE_MAX)
-        return eva_diag_set(c->d, c->fname, lx->line, EVA_LINE_MAX + 1,
-                            "line is longer than the limit of %d characters", EVA_LINE_MAX);
-    return 0;
-}
-
-/* Next token into *t. Returns 0, or -1 with diag (line too long). */
-static int lex_next(ctx *c, tok *t)
-{
-    lexer *lx = &c->lx;
-    const char *p;
-    if (!lx->line_ok && check_line(c) < 0)
-        return -1;
-    for (;;) {
-        p = lx->p;
-        while (is_space(*p))
-            p++;
-        if (*p == '#')
-            while (*p && *p != '\n')
-                p++;
-        if (*p == '\n') {
-            lx->p = p + 1;
-            lx->line_start = lx->p;
-            lx->line++;
-            if (check_line(c) < 0)
-                return -1;
-            continue;
-        }
-        break;
-    }
-    t->s = p;
-    t->line = lx->line;
-    t->col = (int)(p - lx->line_start) + 1;
-    if (*p == '\0') {
-        t->kind = T_END;
-        t->len = 0;
-    } else if (*p == '=') {
-        t->kind = T_EQ;
-        t->len = 1;
-        p++;
-    } else {
-        t->kind = T_WORD;
-        while (*p && !is_space(*p) && *p != '\n' && *p != '=' && *p != '#')
-            p++;
-        t->len = (size_t)(p - t->s);
-    }
-    lx->p = p;
-    return 0;
-}
-
-/* Look at the next token without consuming it. */
-static int lex_peek(ctx *c, tok *t)
-{
-    lexer save = c->lx;
-    int r = lex_next(c, t);
-    c->lx = save;
-    return r;
-}
-
-/* ---- keywords ---------------------------------------------------------- */
-
-typedef enum {
-    KW_NONE = 0,
-    KW_GRAVITY,
-    KW_LANGUAGE,
-    KW_PREFIX,
-    KW_BODY,
-    KW_INB,
-    KW_JOINT,
-    KW_MASS,
-    KW_INERTIA,
-    KW_BTJ,
-    KW_ITJ,
-    KW_PIN,
-    KW_PRESCRIBED,
-    KW_LOOP,       /* rejected */
-    KW_CONSTRAINT, /* rejected */
-    KW_STAB,       /* rejected */
-    KW_COUNT
-} kw_id;
-
-static const struct {
-    const char *word;
-    kw_id id;
-} keywords[] = {
-    {"gravity", KW_GRAVITY},       {"language", KW_LANGUAGE},
-    {"prefix", KW_PREFIX},         {"body", KW_BODY},
-    {"inb", KW_INB},               {"inboard", KW_INB},
-    {"joint", KW_JOINT},           {"mass", KW_MASS},
-    {"inertia", KW_INERTIA},       {"bodytojoint", KW_BTJ},
-    {"btj", KW_BTJ},               {"inbtojoint", KW_ITJ},
-    {"itj", KW_ITJ},               {"pin", KW_PIN},
-    {"prescribed", KW_PRESCRIBED}, {"loop", KW_LOOP},
-    {"loops", KW_LOOP},            {"loopjoint", KW_LOOP},
-    {"constraint", KW_CONSTRAINT}, {"constraints", KW_CONSTRAINT},
-    {"stabvel", KW_STAB},          {"stabpos", KW_STAB},
-};
-
-static kw_id keyword_of(const tok *t)
-{
-    size_t i;
-    if (t->kind != T_WORD)
-        return KW_NONE;
-    for (i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
-        if (word_eq(t->s, t->len, keywords[i].word))
-            return keywords[i].id;
-    return KW_NONE;
-}
-
+/* What the planar subset supports, for messages. */
 #define SUBSET_BODIES \
     "the planar subset supports a tree of bodies, each joined to its inboard " \
     "body by one pin (about z) or weld"
@@ -261,126 +69,6 @@ static kw_id keyword_of(const tok *t)
     "mass, inertia, bodytojoint, inbtojoint, pin and prescribed"
 #define SUBSET_JOINTS "the planar subset supports pin (about z) and weld"
 #define SUBSET_PLANE "the planar subset supports vectors in the x-y plane only"
-
-/* ---- numbers ----------------------------------------------------------- */
-
-typedef struct {
-    double v;  /* value (0 when bare) */
-    int bare;  /* the token was a lone '?' */
-    int line;  /* where the token is */
-    int col;
-} num;
-
-#define NUM_CAP 10 /* one more than the largest count any statement takes */
-#define SD_VALUE_MAX 1e12 /* largest magnitude of any number (SI units) */
-
-static int looks_numeric(const tok *t)
-{
-    char ch;
-    size_t i = 0;
-    if (t->kind != T_WORD)
-        return 0;
-    ch = t->s[0];
-    if (is_digit(ch) || ch == '+' || ch == '-' || ch == '.' || ch == '?')
-        return 1;
-    /* nan / inf / infinity, so that they get a "not finite" message */
-    while (i < t->len && is_alpha(t->s[i]))
-        i++;
-    return word_eq(t->s, i, "nan") || word_eq(t->s, i, "inf") ||
-           word_eq(t->s, i, "infinity");
-}
-
-static int parse_number(ctx *c, const tok *t, int allow_bare, num *out)
-{
-    const char *s = t->s;
-    size_t n = t->len, i = 0, j, digits = 0, stop;
-    char buf[64];
-    double v = 0.0;
-    txt_num r;
-    out->line = t->line;
-    out->col = t->col;
-    out->bare = 0;
-    out->v = 0.0;
-    if (n > 0 && s[n - 1] == '?')
-        n--;
-    if (n == 0) {
-        if (allow_bare) {
-            out->bare = 1;
-            return 0;
-        }
-        return eva_diag_set(c->d, c->fname, t->line, t->col,
-                            "a bare '?' (a value left to run time) is not supported here: "
-                            "evadyn needs a value, e.g. 1.5?");
-    }
-    j = (s[0] == '+' || s[0] == '-') ? 1 : 0;
-    if (word_eq(s + j, n - j, "nan") || word_eq(s + j, n - j, "inf") ||
-        word_eq(s + j, n - j, "infinity"))
-        return eva_diag_set(c->d, c->fname, t->line, t->col,
-                            "'%s' is not a finite number: every value must be finite",
-                            show(s, t->len, buf));
-    /* [+-] (digits [. digits] | . digits) [(e|E) [+-] digits] */
-    i = j;
-    while (i < n && is_digit(s[i]))
-        i++, digits++;
-    if (i < n && s[i] == '.') {
-        i++;
-        while (i < n && is_digit(s[i]))
-            i++, digits++;
-    }
-    if (digits > 0 && i < n && (s[i] == 'e' || s[i] == 'E')) {
-        size_t k = i + 1, ed = 0;
-        if (k < n && (s[k] == '+' || s[k] == '-'))
-            k++;
-        while (k < n && is_digit(s[k]))
-            k++, ed++;
-        if (ed > 0)
-            i = k;
-    }
-    if (digits == 0)
-        return eva_diag_set(c->d, c->fname, t->line, t->col,
-                            "expected a number, found '%s': write a decimal number such as "
-                            "1.5, -2e-3 or 0.8?", show(s, t->len, buf));
-    if (i != n) {
-        char cb[64];
-        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)i,
-                            "unexpected '%s' after the number in '%s': expected a decimal "
-                            "number such as 1.5, -2e-3 or 0.8?", show(s + i, 1, cb),
-                            show(s, t->len, buf));
-    }
-    r = txt_parse_number(s, n, &v, &stop);
-    if (r == TXT_NUM_JUNK)
-        return eva_diag_set(c->d, c->fname, t->line, t->col + (int)stop,
-                            "cannot read the number '%s'", show(s, t->len, buf));
-    if (r != TXT_NUM_OK)
-        return eva_diag_set(c->d, c->fname, t->line, t->col,
-                            "number '%s' is out of range: every value must be a finite double",
-                            show(s, t->len, buf));
-    if (fabs(v) > SD_VALUE_MAX)
-        return eva_diag_set(c->d, c->fname, t->line, t->col,
-                            "number '%s' is out of range: evadyn takes values up to %g in "
-                            "magnitude (SI units)", show(s, t->len, buf), SD_VALUE_MAX);
-    out->v = v;
-    return 0;
-}
-
-/* After `kw =`: read the numbers that follow, up to NUM_CAP of them (the
- * statement then checks the count). */
-static int read_numbers(ctx *c, int allow_bare, num *out, int *count)
-{
-    tok t;
-    *count = 0;
-    while (*count < NUM_CAP) {
-        if (lex_peek(c, &t) < 0)
-            return -1;
-        if (!looks_numeric(&t))
-            break;
-        (void)lex_next(c, &t);
-        if (parse_number(c, &t, allow_bare, &out[*count]) < 0)
-            return -1;
-        (*count)++;
-    }
-    return 0;
-}
 
 /* ---- the parser -------------------------------------------------------- */
 
@@ -409,16 +97,16 @@ static int expect_eq(parser *ps, const tok *kw)
 {
     tok t;
     char b1[64], b2[64];
-    if (lex_next(&ps->c, &t) < 0)
+    if (sd_lex_next(&ps->c, &t) < 0)
         return -1;
     if (t.kind == T_EQ)
         return 0;
     if (t.kind == T_END)
         return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col + (int)kw->len,
-                            "expected '=' after '%s'", show_tok(kw, b1));
+                            "expected '=' after '%s'", sd_show_tok(kw, b1));
     return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
-                        "expected '=' after '%s', found '%s'", show_tok(kw, b1),
-                        show_tok(&t, b2));
+                        "expected '=' after '%s', found '%s'", sd_show_tok(kw, b1),
+                        sd_show_tok(&t, b2));
 }
 
 /* Position just after the '=' that was consumed last: for "missing value"
@@ -442,17 +130,17 @@ static int expect_eq_word(parser *ps, const tok *kw, const char *what, tok *t)
     if (expect_eq(ps, kw) < 0)
         return -1;
     eq_end = after_last(ps);
-    if (lex_next(&ps->c, t) < 0)
+    if (sd_lex_next(&ps->c, t) < 0)
         return -1;
     if (t->kind == T_WORD)
         return 0;
     if (t->kind == T_END)
         return eva_diag_set(ps->c.d, ps->c.fname, eq_end.line, eq_end.col,
                             "expected %s after '%s =', found end of file", what,
-                            show_tok(kw, b1));
+                            sd_show_tok(kw, b1));
     return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
-                        "expected %s after '%s =', found '%s'", what, show_tok(kw, b1),
-                        show_tok(t, b2));
+                        "expected %s after '%s =', found '%s'", what, sd_show_tok(kw, b1),
+                        sd_show_tok(t, b2));
 }
 
 static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
@@ -461,9 +149,9 @@ static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
     char b[64];
     if (n > want)
         return eva_diag_set(ps->c.d, ps->c.fname, v[want].line, v[want].col,
-                            "too many numbers for '%s': it takes %s", show_tok(kw, b), what);
+                            "too many numbers for '%s': it takes %s", sd_show_tok(kw, b), what);
     return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
-                        "'%s' takes %s, found %d", show_tok(kw, b), what, n);
+                        "'%s' takes %s, found %d", sd_show_tok(kw, b), what, n);
 }
 
 /* Exactly 3 numbers, the z component 0. */
@@ -472,13 +160,13 @@ static int read_plane_vector(parser *ps, const tok *kw, double out[2])
     num v[NUM_CAP];
     int n;
     char b[64];
-    if (read_numbers(&ps->c, 0, v, &n) < 0)
+    if (sd_read_numbers(&ps->c, 0, v, &n) < 0)
         return -1;
     if (n != 3)
         return count_error(ps, kw, v, n, 3, "3 numbers (x y z)");
     if (v[2].v != 0.0)
         return eva_diag_set(ps->c.d, ps->c.fname, v[2].line, v[2].col,
-                            "z component of '%s' must be 0: " SUBSET_PLANE, show_tok(kw, b));
+                            "z component of '%s' must be 0: " SUBSET_PLANE, sd_show_tok(kw, b));
     out[0] = v[0].v;
     out[1] = v[1].v;
     return 0;
@@ -488,21 +176,21 @@ static int valid_name(parser *ps, const tok *t)
 {
     char b[64];
     size_t i;
-    int ok = is_alpha(t->s[0]) || t->s[0] == '_';
+    int ok = sd_is_alpha(t->s[0]) || t->s[0] == '_';
     for (i = 1; ok && i < t->len; i++)
-        ok = is_alpha(t->s[i]) || is_digit(t->s[i]) || t->s[i] == '_';
+        ok = sd_is_alpha(t->s[i]) || sd_is_digit(t->s[i]) || t->s[i] == '_';
     if (!ok)
         return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
                             "body name '%s' is not valid: use letters, digits and '_', "
-                            "starting with a letter or '_'", show_tok(t, b));
+                            "starting with a letter or '_'", sd_show_tok(t, b));
     if (t->len >= EVA_NAME_MAX)
         return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
-                            "body name '%s' is longer than %d characters", show_tok(t, b),
+                            "body name '%s' is longer than %d characters", sd_show_tok(t, b),
                             EVA_NAME_MAX - 1);
-    if (keyword_of(t) != KW_NONE)
+    if (sd_keyword_of(t) != KW_NONE)
         return eva_diag_set(ps->c.d, ps->c.fname, t->line, t->col,
                             "'%s' is a keyword, not a body name: expected a name after "
-                            "'body ='", show_tok(t, b));
+                            "'body ='", sd_show_tok(t, b));
     return 0;
 }
 
@@ -511,7 +199,7 @@ static int find_body_nocase(const eva_model *m, const tok *t)
 {
     int k;
     for (k = 0; k < m->nbody; k++)
-        if (word_eq(t->s, t->len, m->body[k].name))
+        if (sd_word_eq(t->s, t->len, m->body[k].name))
             return k;
     return -1;
 }
@@ -563,7 +251,7 @@ static int stmt_body(parser *ps, const tok *kw)
         return -1;
     if (commit_body(ps) < 0)
         return -1;
-    if (word_eq(name.s, name.len, "$ground"))
+    if (sd_word_eq(name.s, name.len, "$ground"))
         return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
                             "'$ground' is reserved for the ground, not a body name");
     if (valid_name(ps, &name) < 0)
@@ -573,7 +261,7 @@ static int stmt_body(parser *ps, const tok *kw)
         return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
                             "duplicate body name '%s' (body '%s' is on line %d): every body "
                             "needs its own name (names differing only in case count as the "
-                            "same)", show_tok(&name, bn), ps->m->body[k].name,
+                            "same)", sd_show_tok(&name, bn), ps->m->body[k].name,
                             ps->m->body[k].line);
     if (ps->m->nbody >= EVA_MAX_BODIES)
         return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
@@ -595,7 +283,7 @@ static int stmt_inb(parser *ps, const tok *kw)
     int k;
     if (expect_eq_word(ps, kw, "an inboard body name", &name) < 0)
         return -1;
-    if (word_eq(name.s, name.len, "$ground")) {
+    if (sd_word_eq(name.s, name.len, "$ground")) {
         ps->b.parent = -1;
         return 0;
     }
@@ -614,10 +302,10 @@ static int stmt_inb(parser *ps, const tok *kw)
     if (k >= 0)
         return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
                             "unknown inboard body '%s' (names are case-sensitive: did you "
-                            "mean '%s'?)", show_tok(&name, b1), ps->m->body[k].name);
+                            "mean '%s'?)", sd_show_tok(&name, b1), ps->m->body[k].name);
     return eva_diag_set(ps->c.d, ps->c.fname, name.line, name.col,
                         "unknown inboard body '%s': expected $ground or a body defined "
-                        "earlier in the file", show_tok(&name, b1));
+                        "earlier in the file", sd_show_tok(&name, b1));
 }
 
 static int stmt_joint(parser *ps, const tok *kw)
@@ -633,28 +321,28 @@ static int stmt_joint(parser *ps, const tok *kw)
     size_t i;
     if (expect_eq_word(ps, kw, "a joint type (pin or weld)", &t) < 0)
         return -1;
-    if (word_eq(t.s, t.len, "pin")) {
+    if (sd_word_eq(t.s, t.len, "pin")) {
         ps->b.joint = EVA_JOINT_PIN;
         return 0;
     }
-    if (word_eq(t.s, t.len, "weld")) {
+    if (sd_word_eq(t.s, t.len, "weld")) {
         ps->b.joint = EVA_JOINT_WELD;
         return 0;
     }
     for (i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++)
-        if (word_eq(t.s, t.len, unsupported[i]))
+        if (sd_word_eq(t.s, t.len, unsupported[i]))
             return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
                                 "joint type '%s' is not supported: " SUBSET_JOINTS,
-                                show_tok(&t, b1));
+                                sd_show_tok(&t, b1));
     return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
-                        "unknown joint type '%s': " SUBSET_JOINTS, show_tok(&t, b1));
+                        "unknown joint type '%s': " SUBSET_JOINTS, sd_show_tok(&t, b1));
 }
 
 static int stmt_mass(parser *ps, const tok *kw)
 {
     num v[NUM_CAP];
     int n;
-    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 0, v, &n) < 0)
+    if (expect_eq(ps, kw) < 0 || sd_read_numbers(&ps->c, 0, v, &n) < 0)
         return -1;
     if (n != 1)
         return count_error(ps, kw, v, n, 1, "1 number (kg)");
@@ -672,7 +360,7 @@ static int stmt_inertia(parser *ps, const tok *kw)
     num v[NUM_CAP];
     double a[9];
     int n, i, r, col;
-    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 1, v, &n) < 0)
+    if (expect_eq(ps, kw) < 0 || sd_read_numbers(&ps->c, 1, v, &n) < 0)
         return -1;
     if (n > 9)
         return count_error(ps, kw, v, n, 9, "3 numbers (Ixx Iyy Izz) or 9 (the matrix by rows)");
@@ -740,7 +428,7 @@ static int stmt_pin(parser *ps, const tok *kw)
 {
     num v[NUM_CAP];
     int n, i;
-    if (expect_eq(ps, kw) < 0 || read_numbers(&ps->c, 0, v, &n) < 0)
+    if (expect_eq(ps, kw) < 0 || sd_read_numbers(&ps->c, 0, v, &n) < 0)
         return -1;
     if (n != 3)
         return count_error(ps, kw, v, n, 3, "3 numbers (the axis, 0 0 1)");
@@ -776,10 +464,10 @@ static int stmt_ignored_word(parser *ps, const tok *kw)
     if (expect_eq(ps, kw) < 0)
         return -1;
     eq = after_last(ps);
-    if (lex_peek(&ps->c, &t) < 0)
+    if (sd_lex_peek(&ps->c, &t) < 0)
         return -1;
-    if (t.kind == T_WORD && t.line == eq.line && keyword_of(&t) == KW_NONE)
-        (void)lex_next(&ps->c, &t);
+    if (t.kind == T_WORD && t.line == eq.line && sd_keyword_of(&t) == KW_NONE)
+        (void)sd_lex_next(&ps->c, &t);
     return 0;
 }
 
@@ -790,35 +478,35 @@ static int stmt_prescribed(parser *ps, const tok *kw)
     num v[NUM_CAP];
     int n;
     char b[64];
-    if (lex_peek(&ps->c, &t) < 0)
+    if (sd_lex_peek(&ps->c, &t) < 0)
         return -1;
     if (t.kind != T_EQ)
         return 0;
-    (void)lex_next(&ps->c, &t);
-    if (read_numbers(&ps->c, 1, v, &n) < 0)
+    (void)sd_lex_next(&ps->c, &t);
+    if (sd_read_numbers(&ps->c, 1, v, &n) < 0)
         return -1;
     if (n == 0)
         return count_error(ps, kw, v, n, 1, "flags (0, 1 or ?) after '='");
     if (n >= NUM_CAP)
         return eva_diag_set(ps->c.d, ps->c.fname, v[n - 1].line, v[n - 1].col,
-                            "too many numbers for '%s'", show_tok(kw, b));
+                            "too many numbers for '%s'", sd_show_tok(kw, b));
     return 0;
 }
 
 static int statement(parser *ps, const tok *kw)
 {
-    kw_id id = keyword_of(kw);
+    kw_id id = sd_keyword_of(kw);
     eva_diag *d = ps->c.d;
     const char *f = ps->c.fname;
     char b[64];
     switch (id) {
     case KW_NONE:
-        if (looks_numeric(kw))
+        if (sd_looks_numeric(kw))
             return eva_diag_set(d, f, kw->line, kw->col,
                                 "unexpected number '%s': numbers belong after a keyword "
-                                "and '='", show_tok(kw, b));
+                                "and '='", sd_show_tok(kw, b));
         return eva_diag_set(d, f, kw->line, kw->col, "unknown keyword '%s': " SUBSET_KEYWORDS,
-                            show_tok(kw, b));
+                            sd_show_tok(kw, b));
     case KW_LOOP:
         return eva_diag_set(d, f, kw->line, kw->col,
                             "loop joints are not supported: " SUBSET_BODIES);
@@ -828,7 +516,7 @@ static int statement(parser *ps, const tok *kw)
     case KW_STAB:
         return eva_diag_set(d, f, kw->line, kw->col,
                             "'%s' is not supported: it tunes loop and constraint "
-                            "stabilisation, and " SUBSET_BODIES, show_tok(kw, b));
+                            "stabilisation, and " SUBSET_BODIES, sd_show_tok(kw, b));
     case KW_LANGUAGE:
     case KW_PREFIX:
         return stmt_ignored_word(ps, kw);
@@ -847,12 +535,12 @@ static int statement(parser *ps, const tok *kw)
     if (!ps->b.active)
         return eva_diag_set(d, f, kw->line, kw->col,
                             "'%s' must follow a 'body = NAME' statement: each body's data "
-                            "come after its name", show_tok(kw, b));
+                            "come after its name", sd_show_tok(kw, b));
     if (id != KW_PRESCRIBED) {
         if (ps->b.seen[id])
             return eva_diag_set(d, f, kw->line, kw->col,
                                 "'%s' is given twice for body '%s' (first on line %d)",
-                                show_tok(kw, b), ps->b.name, ps->b.seen[id]);
+                                sd_show_tok(kw, b), ps->b.name, ps->b.seen[id]);
         ps->b.seen[id] = kw->line;
         ps->b.seen_tok[id] = *kw;
     }
@@ -887,7 +575,7 @@ static int parse_all(parser *ps)
 {
     tok t;
     for (;;) {
-        if (lex_next(&ps->c, &t) < 0)
+        if (sd_lex_next(&ps->c, &t) < 0)
             return -1;
         if (t.kind == T_END)
             break;
@@ -949,3 +637,4 @@ int sdfile_read(const char *path, eva_model *m, eva_diag *d)
     free(text);
     return r;
 }
+
