@@ -36,14 +36,6 @@ typedef struct {
     int check;                             /* 1: --check, exit 1 past a limit */
 } run_opts;
 
-static const struct {
-    const char *opt;
-    eva_report_kind kind;
-} out_kinds[] = {
-    {"--csv", EVA_REPORT_CSV},   {"--json", EVA_REPORT_JSON}, {"--gnuplot", EVA_REPORT_GNUPLOT},
-    {"--mot", EVA_REPORT_MOT},   {"--sto", EVA_REPORT_STO},   {"--report", EVA_REPORT_HTML},
-};
-
 /* The command line into o. Returns 0 or the exit status of a usage error. */
 static int parse(int argc, char **argv, run_opts *o)
 {
@@ -51,11 +43,7 @@ static int parse(int argc, char **argv, run_opts *o)
     memset(o, 0, sizeof *o);
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
-        size_t k;
-        if (strcmp(a, "--table") == 0) {
-            o->table = 1;
-            continue;
-        }
+        int k;
         if (strcmp(a, "--check") == 0) {
             o->check = 1;
             continue;
@@ -64,15 +52,24 @@ static int parse(int argc, char **argv, run_opts *o)
             return -r;
         if (r)
             continue;
-        for (k = 0, r = 0; k < sizeof out_kinds / sizeof out_kinds[0] && !r; k++) {
-            if ((r = cli_take_file(argc, argv, &i, out_kinds[k].opt, 1, &v)) < 0)
+        for (k = 0, r = 0; k < report_nformats && !r; k++) {
+            const eva_report_format *f = &report_formats[k];
+            if (!f->takes_file) {
+                if ((r = strcmp(a, f->opt) == 0))
+                    o->table = 1;
+                continue;
+            }
+            if ((r = cli_take_file(argc, argv, &i, f->opt, f->dash_ok, &v)) < 0)
                 return -r;
+            if (r && !f->dash_ok && strcmp(v, "-") == 0)
+                return cli_usage_error("%s needs a file name (its picture is written beside it)",
+                                       f->opt);
             if (r && o->nout >= RUN_MAX_OUTPUTS)
                 return cli_usage_error("too many outputs (limit %s)", "16");
             if (r) {
-                o->out[o->nout].kind = out_kinds[k].kind;
+                o->out[o->nout].kind = f->kind;
                 o->out[o->nout].path = v;
-                o->out[o->nout].opt = out_kinds[k].opt;
+                o->out[o->nout].opt = f->opt;
                 o->nout++;
             }
         }

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "report.h"
 #include "cli_sweep.h"
 #include "cliopt.h"
 #include "evadyn.h"
@@ -21,6 +22,7 @@
 #include "load.h"
 #include "sweep.h"
 
+/* Up to the run output formats. */
 static const char usage_text[] =
     "usage: evadyn [SCENARIO]                 interactive explorer (default: sts63-compliant)\n"
     "       evadyn run SCENARIO [options]     headless run\n"
@@ -36,13 +38,10 @@ static const char usage_text[] =
     "run options:\n"
     "  --set KEY=VALUE   override a scenario key (repeatable), e.g.\n"
     "                    --set trajectory.radius=0.1 --set joint.hip.stiffness=200\n"
-    "  --table           print the summary table (default when no other output)\n"
-    "  --csv FILE|-      time series as CSV\n"
-    "  --json FILE|-     summary as JSON\n"
-    "  --gnuplot FILE    self-contained gnuplot script (gnuplot FILE renders a PNG)\n"
-    "  --mot FILE        joint angles as an OpenSim motion file\n"
-    "  --sto FILE        joint torques as an OpenSim storage file\n"
-    "  --report FILE     self-contained HTML page for a review (figures need gnuplot)\n"
+    ;
+
+/* After the run output formats, which report_formats[] lists. */
+static const char usage_tail[] =
     "  --check           exit 1 when any limit is exceeded\n"
     "\n"
     "sweep options:\n"
@@ -88,6 +87,22 @@ static const char usage_text[] =
     "checked on the muscle torque (torque - suit); load measures are estimates.\n"
     "Scenario keys, model format, explorer keys: see evadyn(1).\n";
 
+/* The usage: the run options' formats come from report_formats[], the
+ * one table the run command line and the script read too. */
+static void print_usage(FILE *out)
+{
+    int k;
+    fputs(usage_text, out);
+    for (k = 0; k < report_nformats; k++) {
+        const eva_report_format *f = &report_formats[k];
+        char label[32];
+        snprintf(label, sizeof label, "%s%s", f->opt,
+                 !f->takes_file ? "" : f->dash_ok ? " FILE|-" : " FILE");
+        fprintf(out, "  %-17s %s\n", label, f->help);
+    }
+    fputs(usage_tail, out);
+}
+
 int main(int argc, char **argv)
 {
     const char *cmd = argc > 1 ? argv[1] : NULL;
@@ -95,7 +110,7 @@ int main(int argc, char **argv)
 
     if (cmd && (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 ||
                 strcmp(cmd, "help") == 0)) {
-        fputs(usage_text, stdout);
+        print_usage(stdout);
         return cli_finish_stdout(EVA_EXIT_OK);
     }
     /* `evadyn run --help` and friends: the usage, which covers every
@@ -107,7 +122,7 @@ int main(int argc, char **argv)
         int i;
         for (i = 2; i < argc; i++)
             if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-                fputs(usage_text, stdout);
+                print_usage(stdout);
                 return cli_finish_stdout(EVA_EXIT_OK);
             }
     }

@@ -11,6 +11,23 @@
 #include "fileio.h"
 
 /* ---------------------------------------------------------------------- */
+/* Names                                                                   */
+
+const eva_report_format report_formats[] = {
+    {EVA_REPORT_TABLE, "--table", "table", "", 0, 1,
+     "print the summary table (default when no other output)"},
+    {EVA_REPORT_CSV, "--csv", "csv", ".csv", 1, 1, "time series as CSV"},
+    {EVA_REPORT_JSON, "--json", "json", ".json", 1, 1, "summary as JSON"},
+    {EVA_REPORT_GNUPLOT, "--gnuplot", "gnuplot", ".gp", 1, 0,
+     "self-contained gnuplot script (gnuplot FILE renders a PNG)"},
+    {EVA_REPORT_MOT, "--mot", "mot", ".mot", 1, 1, "joint angles as an OpenSim motion file"},
+    {EVA_REPORT_STO, "--sto", "sto", ".sto", 1, 1, "joint torques as an OpenSim storage file"},
+    {EVA_REPORT_HTML, "--report", "report", ".html", 1, 1,
+     "self-contained HTML page for a review (figures need gnuplot)"},
+};
+const int report_nformats = (int)(sizeof report_formats / sizeof report_formats[0]);
+
+/* ---------------------------------------------------------------------- */
 /* Files                                                                   */
 
 int report_write(const eva_report_in *in, eva_report_kind kind, const char *target, FILE *out,

@@ -24,6 +24,21 @@ typedef enum {
     EVA_REPORT_HTML    /* self-contained review page, figures as inline SVG (report_html.c) */
 } eva_report_kind;
 
+/* One output format: how the run command line, the script and --help name
+ * it. report_formats[] holds every kind once, in eva_report_kind order. */
+typedef struct {
+    eva_report_kind kind;   /* the format */
+    const char *opt;        /* run option, e.g. "--csv" */
+    const char *cmd;        /* script command, e.g. "csv" */
+    const char *ext;        /* usual file name ending, "" for the table */
+    int takes_file;         /* 0: no FILE argument (the table goes to standard output) */
+    int dash_ok;            /* 1: "-" writes it to standard output */
+    const char *help;       /* one line for --help */
+} eva_report_format;
+
+extern const eva_report_format report_formats[];
+extern const int report_nformats;
+
 /* Everything a report reads; all const. */
 typedef struct {
     const eva_model *model;

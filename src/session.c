@@ -537,19 +537,6 @@ static int print_run(eva_session *s, int rc, FILE *out)
     return rc;
 }
 
-static const struct {
-    const char *name;
-    eva_report_kind kind;
-    int dash_ok;
-} export_cmds[] = {
-    { "csv", EVA_REPORT_CSV, 1 },
-    { "json", EVA_REPORT_JSON, 1 },
-    { "gnuplot", EVA_REPORT_GNUPLOT, 0 },
-    { "mot", EVA_REPORT_MOT, 1 },
-    { "sto", EVA_REPORT_STO, 1 },
-    { "report", EVA_REPORT_HTML, 1 },
-};
-
 static int command(eva_session *s, const char *line, FILE *out, eva_diag *d);
 
 int ses_command(eva_session *s, const char *line, FILE *out, eva_diag *d)
@@ -604,7 +591,7 @@ static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
     char buf[EVA_LINE_MAX + 1];
     const char *cmd, *arg;
     ses_tokens t;
-    size_t i;
+    int i;
     eva_diag_clear(d);
     if (strlen(line) > EVA_LINE_MAX)
         return eva_diag_set(d, NULL, 0, 0, "line is longer than %d characters", EVA_LINE_MAX);
@@ -642,24 +629,25 @@ static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
             return eva_diag_set(d, NULL, 0, 0, "run takes no argument");
         return print_run(s, ses_run(s, d), out);
     }
-    if (strcmp(cmd, "table") == 0) {
-        if (*arg)
-            return eva_diag_set(d, NULL, 0, 0, "table takes no argument");
-        return ses_export_stream(s, EVA_REPORT_TABLE, "-", out, d);
-    }
-    for (i = 0; i < sizeof export_cmds / sizeof export_cmds[0]; i++) {
-        if (strcmp(cmd, export_cmds[i].name) != 0)
+    for (i = 0; i < report_nformats; i++) {
+        const eva_report_format *f = &report_formats[i];
+        if (strcmp(cmd, f->cmd) != 0)
             continue;
+        if (!f->takes_file) {
+            if (*arg)
+                return eva_diag_set(d, NULL, 0, 0, "%s takes no argument", cmd);
+            return ses_export_stream(s, f->kind, "-", out, d);
+        }
         if (!*arg)
             return eva_diag_set(d, NULL, 0, 0, "%s needs a FILE%s", cmd,
-                                export_cmds[i].dash_ok ? " (or - for standard output)" : "");
+                                f->dash_ok ? " (or - for standard output)" : "");
         if (strcmp(arg, "-") == 0) {
-            if (!export_cmds[i].dash_ok)
+            if (!f->dash_ok)
                 return eva_diag_set(d, NULL, 0, 0,
                                     "%s needs a FILE (its picture is written beside it)", cmd);
-            return ses_export_stream(s, export_cmds[i].kind, "-", out, d);
+            return ses_export_stream(s, f->kind, "-", out, d);
         }
-        return ses_export(s, export_cmds[i].kind, arg, d);
+        return ses_export(s, f->kind, arg, d);
     }
     if (strcmp(cmd, "save") == 0)
         return ses_save(s, *arg ? arg : NULL, d);

@@ -1234,6 +1234,32 @@ static void test_write_file_fails_midway(void **state)
     assert_int_equal(count_entries(f->dir), 1);
 }
 
+/* The one name -> kind table: every kind once, in enum order, with a run
+ * option and a script command; no option, command or ending twice. */
+static void test_format_table(void **state)
+{
+    int i, j;
+    (void)state;
+    assert_int_equal(report_nformats, EVA_REPORT_HTML + 1);
+    for (i = 0; i < report_nformats; i++) {
+        const eva_report_format *f = &report_formats[i];
+        assert_int_equal(f->kind, i);
+        assert_non_null(f->opt);
+        assert_non_null(f->cmd);
+        assert_non_null(f->help);
+        /* the run option is the script command with "--" before it */
+        assert_true(strncmp(f->opt, "--", 2) == 0 && strcmp(f->opt + 2, f->cmd) == 0);
+        assert_true(f->takes_file || f->ext[0] == '\0');
+        for (j = 0; j < i; j++) {
+            const eva_report_format *g = &report_formats[j];
+            assert_string_not_equal(f->opt, g->opt);
+            assert_string_not_equal(f->cmd, g->cmd);
+            if (f->ext[0])
+                assert_string_not_equal(f->ext, g->ext);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1251,6 +1277,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_gnuplot_renders, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_formats_and_failure, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gnuplot_no_samples, setup, teardown),
+        cmocka_unit_test(test_format_table),
         cmocka_unit_test_setup_teardown(test_write_file_kinds, setup, teardown),
         cmocka_unit_test_setup_teardown(test_write_file_missing_dir, setup, teardown),
         cmocka_unit_test_setup_teardown(test_write_file_fails_midway, setup, teardown),
