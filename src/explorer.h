@@ -88,7 +88,7 @@ enum {
 enum { XP_PANE_PARAMS, XP_PANE_TABLE, XP_PANE_TRACE, XP_NPANES };
 
 /* Trace quantities, in `t` order. */
-enum { XQ_TORQUE, XQ_ANGLE, XQ_VELOCITY, XQ_ACCEL, XQ_N };
+enum { XQ_TORQUE, XQ_ANGLE, XQ_VELOCITY, XQ_ACCEL, XQ_STRENGTH, XQ_N };
 
 typedef struct {
     int y, x, h, w;                  /* cells; h or w 0 when hidden */
@@ -430,7 +430,18 @@ void xc_line(xp_canvas *c, int x0, int y0, int x1, int y1, int role);
 /* Put the canvas on the screen at (y, x), runs of one role at a time. */
 void xc_blit(const xp_canvas *c, int y, int x);
 
+/* Load cell of the limit table, right-aligned in w columns: the endurance
+ * index D (an estimate, effort.h) when the joint had strength data, else
+ * its positive work in J ("-" when unknown). Returns 2 when D >= 1, 1 for
+ * a D below 1, 0 for work or "-". Pure. */
+int xd_load_text(const effort_joint *ld, int w, char *buf, size_t n);
+
 /* ---- explorer_trace.c ---- */
+
+/* Samples (of the first n) where joint j's muscle torque has strength data,
+ * and the largest per cent of strength among them in *peak (0 when none).
+ * Pure: reads r->muscle, r->strength_lo/hi via musc_strength_pct. */
+int xtr_strength_samples(const eva_result *r, int j, int n, double *peak);
 void xtr_draw(xp_state *st);
 /* Time for a click at screen column x of the trace; 0, or -1 off the plot. */
 int xtr_time_at(const xp_state *st, int x, double *t);

@@ -215,15 +215,17 @@ static void draw_params(xp_state *st)
 /* ---- limit table ------------------------------------------------------ */
 
 enum { C_NAME, C_MODE, C_AMIN, C_AMAX, C_ALIM, C_TMIN, C_TMAX, C_TLIM, C_STATUS,
-       C_DTAU, C_DANG, C_SPARK, NCOL };
+       C_LOAD, C_DTAU, C_DANG, C_SPARK, NCOL };
 
-/* C_DTAU, C_DANG: differences against a pinned baseline (only then);
+/* C_LOAD: endurance index D (an estimate), or positive work without strength
+ * data (xd_load_text); C_DTAU, C_DANG: differences against a pinned baseline (only then);
  * C_SPARK: the sparkline, as wide as the layout gives it (0: none) */
-static const int col_w[NCOL] = { 10, 10, 7, 7, 12, 7, 7, 12, 13, 8, 8, 0 };
+static const int col_w[NCOL] = { 10, 10, 7, 7, 12, 7, 7, 12, 13, 8, 8, 8, 0 };
 /* columns in order of importance; pairs go together */
 static const int col_prio[][2] = {
     { C_NAME, -1 }, { C_STATUS, -1 }, { C_DTAU, C_DANG }, { C_AMIN, C_AMAX },
-    { C_TMIN, C_TMAX }, { C_TLIM, -1 }, { C_ALIM, -1 }, { C_MODE, -1 }, { C_SPARK, -1 },
+    { C_TMIN, C_TMAX }, { C_TLIM, -1 }, { C_ALIM, -1 }, { C_MODE, -1 }, { C_LOAD, -1 },
+    { C_SPARK, -1 },
 };
 
 static int col_width(const xp_state *st, int c)
@@ -274,10 +276,10 @@ static void table_head(const xp_state *st, const int show[NCOL])
 {
     static const char *const head_u[NCOL] = { "joint", "mode", "θ min", "θ max", "θ limits",
                                               "τ min", "τ max", "τ limits", "status",
-                                              "Δτ pk", "Δθ", "run" };
+                                              "D est", "Δτ pk", "Δθ", "run" };
     static const char *const head_a[NCOL] = { "joint", "mode", "a.min", "a.max", "a.limits",
                                               "t.min", "t.max", "t.limits", "status",
-                                              "d.t pk", "d.a", "run" };
+                                              "D est", "d.t pk", "d.a", "run" };
     const char *const *head = st->utf8 ? head_u : head_a;
     const xp_rect *r = &st->lay.table;
     const eva_session *s = st->ses;
@@ -344,6 +346,24 @@ static xp_role status_cell(const eva_joint_cfg *jc, const eva_joint_summary *js,
     return XR_OK;
 }
 
+int xd_load_text(const effort_joint *ld, int w, char *buf, size_t n)
+{
+    char t[32];
+    int kind;
+    if (ld->has_strength && !isnan(ld->endurance)) {
+        snprintf(t, sizeof t, ld->endurance < 0.0005 ? "0" : "%.3g", ld->endurance);
+        kind = ld->endurance_flag ? 2 : 1;
+    } else if (isnan(ld->work_pos)) {
+        snprintf(t, sizeof t, "-");
+        kind = 0;
+    } else {
+        snprintf(t, sizeof t, "%.3gJ", ld->work_pos);
+        kind = 0;
+    }
+    snprintf(buf, n, "%*s", w, t);
+    return kind;
+}
+
 /* A difference right-aligned in w columns with its sign; "0" when it
  * rounds to nothing at the shown precision. */
 static void delta_text(char *buf, size_t n, int w, double d)
@@ -397,6 +417,17 @@ static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role bas
         xp_role st_role = status_cell(jc, js, ok_data, buf, n);
         if (!sel && ok_data)
             role = st_role;
+        break;
+    }
+    case C_LOAD: {
+        int kind;
+        if (!ok_data) {
+            snprintf(buf, n, "%*s", col_w[c], "-");
+            break;
+        }
+        kind = xd_load_text(&js->load, col_w[c], buf, n);
+        if (!sel)
+            role = kind == 2 ? XR_EXCEEDED : kind == 0 ? XR_DIM : role;
         break;
     }
     case C_DTAU: case C_DANG: {

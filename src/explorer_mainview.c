@@ -481,7 +481,7 @@ static const xp_key keys[] = {
     { { '4', '5', '6', 0 }, NULL, NULL, NULL, h_digit, 0 },
     { { '7', '8', '9', 0 }, NULL, NULL, NULL, h_digit, 0 },
     { { 'm', 0 }, "m", "cycle the joint's mode (fixed, compliant, driven)", NULL, h_mode, 0 },
-    { { 't', 0 }, "t", "trace: torque, angle, velocity, acceleration", NULL, h_qty, 0 },
+    { { 't', 0 }, "t", "trace: torque, angle, velocity, acceleration, strength %", NULL, h_qty, 0 },
     { { ' ', 0 }, "Space", "play / pause the figure", NULL, h_play, 0 },
     { { '[', ']', 0 }, "[ ]", "slower / faster playback", NULL, h_speed, 0 },
     { { 'u', 0 }, "u", "undo", NULL, h_undo, 0 },

@@ -43,7 +43,7 @@ void xsp_cell(const xp_state *st, int j, char *buf, size_t n)
     static const char ascii[] = "_.-=^";
     const eva_session *s = st->ses;
     const eva_result *r = &s->res;
-    int cells = st->lay.spark_w - 1, q = st->trace.qty, lv[32], ns, k;
+    int cells = st->lay.spark_w - 1, q = st->trace.qty == XQ_STRENGTH ? XQ_TORQUE : st->trace.qty, lv[32], ns, k;
     const double *v;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     size_t used = 0;

@@ -1,9 +1,10 @@
 /* explorer_trace.c — the trace pane: one quantity (torque, angle, velocity,
- * acceleration) of the selected joint over the run, its limits as lines
+ * acceleration, muscle torque in % of strength) of the selected joint over the run, its limits as lines
  * (or arrows when far off scale), the time cursor, and the failure time. */
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
+#include "muscle.h"
 
 #include <curses.h>
 #include <math.h>
@@ -24,13 +25,14 @@ typedef struct {
 
 static const char *qty_name(int q)
 {
-    static const char *const names[XQ_N] = { "torque", "angle", "velocity", "acceleration" };
+    static const char *const names[XQ_N] = { "torque", "angle", "velocity", "acceleration",
+                                               "strength" };
     return names[q];
 }
 
 static const char *qty_unit(int q)
 {
-    static const char *const units[XQ_N] = { "Nm", "deg", "deg/s", "deg/s2" };
+    static const char *const units[XQ_N] = { "Nm", "deg", "deg/s", "deg/s2", "%" };
     return units[q];
 }
 
@@ -41,6 +43,8 @@ static double qty_value(const eva_result *r, int q, int k, int j)
     case XQ_TORQUE: return r->tau[i];
     case XQ_ANGLE: return r->q[i] * RAD2DEG;
     case XQ_VELOCITY: return r->qd[i] * RAD2DEG;
+    case XQ_STRENGTH: /* NaN where the joint has no strength data */
+        return r->muscle && r->strength_lo && r->strength_hi ? musc_strength_pct(r, k, j) : NAN;
     default: return r->qdd[i] * RAD2DEG;
     }
 }
@@ -54,12 +58,34 @@ static int qty_limits(const xp_state *st, int q, int j, double lim[2])
         lim[1] = jc->torque_limits[1];
         return 1;
     }
+    if (q == XQ_STRENGTH) { /* |muscle| / strength: one limit, 100 % */
+        lim[0] = -HUGE_VAL;
+        lim[1] = 100.0;
+        return 1;
+    }
     if (q == XQ_ANGLE && jc->has_angle_limits) {
         lim[0] = jc->angle_limits[0];
         lim[1] = jc->angle_limits[1];
         return 1;
     }
     return 0;
+}
+
+int xtr_strength_samples(const eva_result *r, int j, int n, double *peak)
+{
+    int k, m = 0;
+    *peak = 0;
+    if (!r->muscle || !r->strength_lo || !r->strength_hi || j < 0 || j >= r->nq)
+        return 0;
+    for (k = 0; k < n && k < r->n; k++) {
+        double p = musc_strength_pct(r, k, j);
+        if (isnan(p))
+            continue;
+        m++;
+        if (p > *peak)
+            *peak = p;
+    }
+    return m;
 }
 
 static double trace_t1(const eva_result *r)
@@ -89,7 +115,7 @@ static double hi_all(const eva_result *r, int q, int j)
     int k;
     for (k = 0; k < r->n; k++) {
         double v = fabs(qty_value(r, q, k, j));
-        if (v > m)
+        if (v > m && isfinite(v))
             m = v;
     }
     return m;
@@ -123,10 +149,16 @@ static void trace_scale_of(const xp_state *st, const eva_result *res, trace_scal
     sc->lim_in[0] = sc->lim_in[1] = 1;
     for (k = 0; k < res->n; k++) {
         double v = qty_value(res, q, k, j);
+        if (!isfinite(v))
+            continue;
         if (v < lo)
             lo = v;
         if (v > hi)
             hi = v;
+    }
+    if (q == XQ_STRENGTH) { /* from 0 and always up to the 100 % line */
+        lo = 0;
+        hi = hi > 100.0 ? hi : 100.0;
     }
     /* a limit far outside the data (more than twice the data's span away)
      * would squash the trace flat: it is then marked off scale instead */
@@ -134,7 +166,7 @@ static void trace_scale_of(const xp_state *st, const eva_result *res, trace_scal
         double span = hi - lo > 0 ? hi - lo : (fabs(hi) > 0 ? fabs(hi) * 0.2 : 1);
         int i;
         for (i = 0; i < 2; i++)
-            sc->lim_in[i] = sc->lim[i] >= lo - 2 * span && sc->lim[i] <= hi + 2 * span;
+            sc->lim_in[i] = isfinite(sc->lim[i]) && sc->lim[i] >= lo - 2 * span && sc->lim[i] <= hi + 2 * span;
         if (sc->lim_in[0] && sc->lim[0] < lo)
             lo = sc->lim[0];
         if (sc->lim_in[1] && sc->lim[1] > hi)
@@ -171,7 +203,7 @@ static void trace_baseline(xp_state *st, const trace_scale *sc)
     const xp_baseline *b = &st->base;
     xp_canvas *c = &st->trace.cv;
     int bj = xb_joint(b, st->ses->res_scn.joint[st->joint].name), k, px = 0, py = 0;
-    if (bj < 0 || bj >= b->nq)
+    if (bj < 0 || bj >= b->nq || st->trace.qty == XQ_STRENGTH) /* no muscle pinned */
         return;
     for (k = 0; k < b->n; k++) {
         size_t i = (size_t)k * (size_t)b->nq + (size_t)bj;
@@ -193,7 +225,7 @@ static void trace_baseline(xp_state *st, const trace_scale *sc)
 static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *sc)
 {
     xp_canvas *c = &st->trace.cv;
-    int j = st->joint, q = st->trace.qty, k, i, px = 0, py = 0, pout = 0;
+    int j = st->joint, q = st->trace.qty, k, i, px = 0, py = 0, pout = 0, havep = 0;
     xc_clear(c);
     if (sc->lo < 0 && sc->hi > 0)
         for (k = 0; k < c->dw; k += 4)
@@ -206,15 +238,24 @@ static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *s
     trace_baseline(st, sc);
     for (k = 0; k < res->n; k++) {
         double v = qty_value(res, q, k, j);
-        int x = tx(c, sc, res->t[k]), y = vy(c, sc, v);
-        int out = sc->has_lim && (v < sc->lim[0] || v > sc->lim[1]);
-        if (k == 0)
+        int x, y, out;
+        if (isnan(v)) { /* no strength data at this sample: a gap */
+            havep = 0;
+            continue;
+        }
+        if (isinf(v))
+            v = sc->hi; /* zero strength against a load: pinned to the top */
+        x = tx(c, sc, res->t[k]);
+        y = vy(c, sc, v);
+        out = sc->has_lim && (v < sc->lim[0] || v > sc->lim[1]);
+        if (!havep)
             xc_dot(c, x, y, out ? XR_EXCEEDED : XR_DATA);
         else
             xc_line(c, px, py, x, y, (out || pout) ? XR_EXCEEDED : XR_DATA);
         px = x;
         py = y;
         pout = out;
+        havep = 1;
     }
 }
 
@@ -259,6 +300,8 @@ static void trace_labels(const xp_state *st, const trace_scale *sc)
     rows_used[n++] = c->ch - 1;
     for (i = 0; sc->has_lim && i < 2; i++) {
         int row;
+        if (isinf(sc->lim[i]))
+            continue; /* a one-sided limit (strength %) */
         if (!sc->lim_in[i]) {
             /* off scale: an arrow and the value next to the edge */
             row = i == 1 ? 1 : c->ch - 2;
@@ -311,6 +354,7 @@ void xtr_draw(xp_state *st)
     const eva_result *res = xp_result(st);
     const xp_canvas *c = &st->trace.cv;
     trace_scale sc;
+    double peak;
     int ks;
     xd_clear_rect(r);
     if (!res || res->n <= 0 || st->joint < 0 || st->joint >= res->nq || c->cw < 2 || c->ch < 2) {
@@ -320,6 +364,11 @@ void xtr_draw(xp_state *st)
         return;
     }
     ks = xp_cursor_sample(st);
+    if (st->trace.qty == XQ_STRENGTH && !xtr_strength_samples(res, st->joint, res->n, &peak)) {
+        trace_title(st, res, ks);
+        xt_put(r->y + 2, r->x + 2, r->w - 4, XR_DIM, "no strength data for this joint");
+        return;
+    }
     trace_title(st, res, ks);
     trace_scale_of(st, res, &sc);
     trace_plot(st, res, &sc);

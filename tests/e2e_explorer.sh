@@ -254,6 +254,18 @@ T send-keys -t e2e ' '
 check "play: playing" "wait_for 'playing'"
 T send-keys -t e2e ' '
 check "pause: stopped" "wait_gone 'playing'"
+# the %-of-strength trace (t cycles on from velocity) with its 100 % line,
+# and the load column, which needs a wider terminal
+T send-keys -t e2e t t
+check "keys: trace shows strength %" "wait_for 'strength %'"
+check "strength trace: 100 % line labelled" "grep -q '^[^│]*│ *100 ' '$tmp/screen' || grep -q '|    100 ' '$tmp/screen'"
+T send-keys -t e2e t
+check "keys: trace back to torque" "wait_for 'torque Nm'"
+T resize-window -t e2e -x 140 -y 40
+check "140 columns: load column D est" "wait_for 'D est'"
+T resize-window -t e2e -x 120 -y 40
+sleep 1 # the repaint at 120 columns before the next keys
+check "120 columns: load column dropped" "wait_gone 'D est' && wait_for '6 wrist'"
 # wrist fixed leaves two driven joints: the run cannot start, the last good
 # result stays beside the error; undo makes it runnable again
 T send-keys -t e2e BTab BTab 6 m
