@@ -224,8 +224,8 @@ static const int col_w[NCOL] = { 10, 10, 7, 7, 12, 7, 7, 12, 13, 8, 8, 8, 0 };
 /* columns in order of importance; pairs go together */
 static const int col_prio[][2] = {
     { C_NAME, -1 }, { C_STATUS, -1 }, { C_DTAU, C_DANG }, { C_AMIN, C_AMAX },
-    { C_TMIN, C_TMAX }, { C_TLIM, -1 }, { C_ALIM, -1 }, { C_MODE, -1 }, { C_LOAD, -1 },
-    { C_SPARK, -1 },
+    { C_TMIN, C_TMAX }, { C_TLIM, -1 }, { C_ALIM, -1 }, { C_MODE, -1 }, { C_SPARK, -1 },
+    { C_LOAD, -1 },
 };
 
 static int col_width(const xp_state *st, int c)

@@ -30,9 +30,10 @@ void xl_compute(int lines, int cols, int nq, xp_layout *L)
     if (th > (H - 2) / 2)
         th = (H - 2) / 2;
     L->table = (xp_rect){ 1, rx, th, rw };
-    /* the sparklines take what the table's other columns (93 cells, the
-     * load column included) leave, a few cells at least, 16 at most */
-    L->spark_w = rw - 93 >= 6 ? (rw - 93 < 16 ? rw - 93 : 16) : 0;
+    /* the sparklines take what the table's other columns (85 cells) leave,
+     * a few cells at least, 16 at most; the load column comes after them
+     * (it shows where 8 more cells are left) */
+    L->spark_w = rw - 85 >= 6 ? (rw - 85 < 16 ? rw - 85 : 16) : 0;
     by = 1 + th;
     bh = H - 2 - th;
     /* the figure wants a square-ish scene: a cell is about twice as tall
