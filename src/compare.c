@@ -164,6 +164,16 @@ static void num(char *buf, size_t n, double v, int sign)
         snprintf(buf, n, "%.0e", v);
 }
 
+/* "  A B B-A" of one quantity, A and B in fields of width w. */
+static void put_triple(FILE *out, double va, double vb, int w)
+{
+    char a[32], b[32], dd[32];
+    num(a, sizeof a, va, 0);
+    num(b, sizeof b, vb, 0);
+    num(dd, sizeof dd, vb - va, 1);
+    fprintf(out, "  %*s %*s %7s", w, a, w, b, dd);
+}
+
 static const char *side_status(const eva_compare *c, int side, int k)
 {
     int q = c->joint[k].q[side];
@@ -201,14 +211,8 @@ static void cmp_margins(const eva_compare *c, int nw, FILE *out)
     fputc('\n', out);
     for (k = 0; k < c->nj; k++) {
         fprintf(out, "%-*s", nw, c->joint[k].name);
-        for (q = 0; q < 2; q++) {
-            char a[32], b[32], dd[32];
-            double va = margin(c, 0, k, q), vb = margin(c, 1, k, q);
-            num(a, sizeof a, va, 0);
-            num(b, sizeof b, vb, 0);
-            num(dd, sizeof dd, vb - va, 1);
-            fprintf(out, "  %7s %7s %7s", a, b, dd);
-        }
+        for (q = 0; q < 2; q++)
+            put_triple(out, margin(c, 0, k, q), margin(c, 1, k, q), 7);
         fputc('\n', out);
     }
 }
@@ -247,14 +251,8 @@ void cmp_table(const eva_compare *c, FILE *out)
     /* One row per joint. */
     for (k = 0; k < c->nj; k++) {
         fprintf(out, "%-*s", nw, c->joint[k].name);
-        for (g = 0; g < 4; g++) {
-            char a[32], b[32], dd[32];
-            double va = quantity(c, 0, k, g), vb = quantity(c, 1, k, g);
-            num(a, sizeof a, va, 0);
-            num(b, sizeof b, vb, 0);
-            num(dd, sizeof dd, vb - va, 1);
-            fprintf(out, "  %6s %6s %7s", a, b, dd);
-        }
+        for (g = 0; g < 4; g++)
+            put_triple(out, quantity(c, 0, k, g), quantity(c, 1, k, g), 6);
         fprintf(out, "  %-12s %s\n", side_status(c, 0, k), side_status(c, 1, k));
     }
     put_rule(out, width);

@@ -179,11 +179,7 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows)
     const eva_result *r = in->res;
     int nq = njoints(in), i;
     char title[512];
-    double tend = r->duration;
-    if (r->n > 0 && r->t[r->n - 1] > tend)
-        tend = r->t[r->n - 1];
-    if (!(tend > 0.0))
-        tend = 1.0;
+    double tend = rpt_end_time(r);
 
     fprintf(out, "    reset\n"
                  "    set encoding utf8\n"

@@ -101,4 +101,14 @@ static inline int count_exceeded(const eva_report_in *in)
 void rpt_csv_header(const eva_report_in *in, FILE *out, char sep, int with_target);
 void rpt_csv_row(const eva_report_in *in, FILE *out, int k, char sep, int with_target);
 
+/* The figures' time axis: to the planned duration, or the last sample if
+ * later; 1 s when there is neither. */
+static inline double rpt_end_time(const eva_result *r)
+{
+    double tend = r->duration;
+    if (r->n > 0 && r->t[r->n - 1] > tend)
+        tend = r->t[r->n - 1];
+    return tend > 0.0 ? tend : 1.0;
+}
+
 #endif

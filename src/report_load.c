@@ -9,6 +9,7 @@
 #include "effort.h"
 #include "gnuplot.h"
 #include "muscle.h"
+#include "report_impl.h"
 #include "suit.h"
 
 #define ENDURANCE_NOTE                                                                  \
@@ -267,11 +268,7 @@ void rload_gnuplot_panels(const eva_report_in *in, FILE *out, int col0, int rows
 {
     const eva_result *r = in->res;
     int i;
-    double tend = r->duration;
-    if (r->n > 0 && r->t[r->n - 1] > tend)
-        tend = r->t[r->n - 1];
-    if (!(tend > 0.0))
-        tend = 1.0;
+    double tend = rpt_end_time(r);
     fprintf(out, "    reset\n"
                  "    set encoding utf8\n"
                  "    set grid xtics ytics lc rgb \"#e0e0e0\" lw 1 dt 1\n"
