@@ -306,9 +306,12 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
                                    const eva_result *r, long want_n)
 {
     eva_summary *sum = malloc(sizeof *sum);
+    eva_task *task = malloc(sizeof *task);
+    eva_inputs *ins = malloc(sizeof *ins);
     eva_report_in in;
+    eva_diag d;
     int i;
-    if (!sum)
+    if (!sum || !task || !ins)
         abort();
     FT_REQUIRE(r->n >= 0 && r->n <= r->cap && r->nq == m->nq, "n %d cap %d", r->n, r->cap);
     if (!r->failed)
@@ -318,9 +321,12 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
                    "failure record");
     for (i = 1; i < r->n; i++)
         FT_REQUIRE(r->t[i] > r->t[i - 1], "sample times not increasing at %d", i);
-    sum_compute(s, r, sum);
+    FT_REQUIRE(scn_compile(s, m, task, &d) == 0, "a scenario that ran does not compile");
+    inputs_of(s, ins);
+    sum_compute(task, r, sum);
     in.model = m;
-    in.scn = s;
+    in.task = task;
+    in.inputs = ins;
     in.res = r;
     in.sum = sum;
     report_table(&in, ft.devnull);
@@ -329,6 +335,8 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
     report_sto(&in, ft.devnull);
     ft_check_reports(&in);
     free(sum);
+    free(task);
+    free(ins);
 }
 
 /* A short run when the scenario is cheap: kinematic (exactly three driven

@@ -129,12 +129,12 @@ static void abort_outputs(eva_atomic *a, int n)
 }
 
 /* "run stopped at t = T s: REASON (joint NAME)" on stderr. */
-static void say_failure(const eva_scenario *s, const eva_result *res)
+static void say_failure(const eva_task *t, const eva_result *res)
 {
     int j = res->fail_joint;
     char buf[400];
     sim_fail_msg f = {SIM_FAIL_TEXT_TRAILING, "run stopped", 4, res->fail_t, 0.0,
-                      j >= 0 && j < s->njoint ? s->joint[j].name : NULL, res->fail_kind,
+                      j >= 0 && j < t->nq ? t->joint[j].name : NULL, res->fail_kind,
                       res->fail_reason};
     sim_fail_text(buf, sizeof buf, &f);
     fprintf(stderr, "evadyn: %s\n", buf);
@@ -143,6 +143,8 @@ static void say_failure(const eva_scenario *s, const eva_result *res)
 typedef struct {
     eva_scenario scn;                      /* the scenario, overrides applied */
     eva_model model;                       /* its model */
+    eva_task task;                         /* the scenario compiled against it */
+    eva_inputs inputs;                     /* what the outputs echo of the scenario */
     eva_result res;                        /* the run */
     eva_summary sum;                       /* its summary */
     eva_atomic out[RUN_MAX_OUTPUTS];       /* outputs, open before the run */
@@ -169,7 +171,9 @@ int cli_run(int argc, char **argv)
      * nothing is computed for a file that cannot be written. */
     eva_diag_clear(&d);
     if (eva_load(o.scn_path, o.sets, o.nset, &w->scn, NULL, &w->model, &d) != 0 ||
-        sim_check(&w->model, &w->scn, &d) != 0 || open_outputs(&o, &w->scn, w->out, &d) != 0) {
+        sim_check(&w->model, &w->scn, &d) != 0 ||
+        scn_compile(&w->scn, &w->model, &w->task, &d) != 0 ||
+        open_outputs(&o, &w->scn, w->out, &d) != 0) {
         eva_diag_print(&d, stderr);
         free(w);
         return EVA_EXIT_INPUT;
@@ -192,9 +196,11 @@ int cli_run(int argc, char **argv)
         free(w);
         return EVA_EXIT_INPUT;
     }
-    sum_compute(&w->scn, &w->res, &w->sum);
+    sum_compute(&w->task, &w->res, &w->sum);
+    inputs_of(&w->scn, &w->inputs);
     in.model = &w->model;
-    in.scn = &w->scn;
+    in.task = &w->task;
+    in.inputs = &w->inputs;
     in.res = &w->res;
     in.sum = &w->sum;
 
@@ -207,7 +213,7 @@ int cli_run(int argc, char **argv)
             write_failed = 1;
         }
     if (w->res.failed)
-        say_failure(&w->scn, &w->res);
+        say_failure(&w->task, &w->res);
 
     if (write_failed)
         rc = EVA_EXIT_INPUT;

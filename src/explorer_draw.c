@@ -78,7 +78,7 @@ static void draw_header(const xp_state *st)
     const char *base = strrchr(s->path, '/');
     char left[EVA_PATH_MAX + 1200], right[120], foot[100], who[300], pin[400] = "";
     /* which crew and payload the figures show (SPEC §10) */
-    inputs_short(&s->model, &s->scn, who, sizeof who);
+    inputs_short(&s->model, s->scn.endpoint, who, sizeof who);
     if (st->base.have) { /* what the pinned baseline was, first: it must fit at 80 columns */
         pin[0] = '[';
         xb_describe(&st->base, &s->res_scn, pin + 1, sizeof pin - 4);

@@ -10,9 +10,25 @@
 #include "path.h"
 #include "report.h"
 
-static const char *scenario_path(const eva_scenario *s)
+void inputs_of(const eva_scenario *s, eva_inputs *out)
 {
-    return s && s->path[0] ? s->path : "(not from a file)";
+    int i;
+    memset(out, 0, sizeof *out);
+    snprintf(out->file, sizeof out->file, "%s", s->path);
+    snprintf(out->name, sizeof out->name, "%s", s->name);
+    scn_model_path(s, out->model_file, sizeof out->model_file);
+    snprintf(out->endpoint, sizeof out->endpoint, "%s", s->endpoint);
+    out->traj = s->traj;
+    out->nseg = s->nseg;
+    for (i = 0; i < s->nseg && i < EVA_MAX_SEGMENTS; i++)
+        out->seg[i] = s->seg[i];
+    if (!scn_path_warning(s, out->path_warning, sizeof out->path_warning))
+        out->path_warning[0] = '\0';
+}
+
+static const char *scenario_path(const eva_inputs *s)
+{
+    return s && s->file[0] ? s->file : "(not from a file)";
 }
 
 /* "presets/astronaut.sd" or "[crew] (de Leva 1996)". */
@@ -23,9 +39,9 @@ static const char *model_source(const eva_model *m)
     return m->path[0] ? m->path : "(built in)";
 }
 
-static int endpoint_of(const eva_model *m, const eva_scenario *s)
+static int endpoint_of(const eva_model *m, const char *endpoint)
 {
-    return s ? eva_model_find_body(m, s->endpoint) : -1;
+    return endpoint ? eva_model_find_body(m, endpoint) : -1;
 }
 
 void inputs_crew(const eva_model *m, char *buf, size_t n)
@@ -38,10 +54,10 @@ void inputs_crew(const eva_model *m, char *buf, size_t n)
 }
 
 /* "1201 kg, izz 290 kg*m^2, grip 0.65 0 m[, size 1.2 x 1 m]" or "none". */
-void inputs_payload(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+void inputs_payload(const eva_model *m, const char *endpoint, char *buf, size_t n)
 {
     crew_payload p;
-    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+    int k = crew_payload_of(m, endpoint_of(m, endpoint), &p);
     if (k < 0) {
         snprintf(buf, n, "none welded to the endpoint");
         return;
@@ -55,7 +71,7 @@ void inputs_payload(const eva_model *m, const eva_scenario *s, char *buf, size_t
 }
 
 /* shape = path: "3 segments, 25 s: line 1 0 m turn 0 deg 20 s minjerk; hold 5 s; ..." */
-static void segments_text(const eva_scenario *s, char *buf, size_t n)
+static void segments_text(const eva_inputs *s, char *buf, size_t n)
 {
     size_t used;
     double T = 0.0;
@@ -89,7 +105,7 @@ static void segments_text(const eva_scenario *s, char *buf, size_t n)
     }
 }
 
-static void path_text(const eva_scenario *s, char *buf, size_t n)
+static void path_text(const eva_inputs *s, char *buf, size_t n)
 {
     const eva_trajectory_cfg *t = &s->traj;
     if (t->shape == EVA_SHAPE_PATH) {
@@ -111,7 +127,7 @@ int inputs_warning(const eva_model *m, char *buf, size_t n)
     return crew_check(&m->crew, buf, n, &d) == 1;
 }
 
-void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
+void inputs_table(const eva_model *m, const eva_inputs *s, FILE *out)
 {
     char buf[512];
     fprintf(out, "file      %s\n", scenario_path(s));
@@ -119,7 +135,7 @@ void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
             m->source_sha256[0] ? m->source_sha256 : "(unknown)");
     inputs_crew(m, buf, sizeof buf);
     fprintf(out, "crew      %s\n", buf);
-    inputs_payload(m, s, buf, sizeof buf);
+    inputs_payload(m, s ? s->endpoint : NULL, buf, sizeof buf);
     fprintf(out, "payload   %s\n", buf);
     if (s) {
         path_text(s, buf, sizeof buf);
@@ -127,8 +143,8 @@ void inputs_table(const eva_model *m, const eva_scenario *s, FILE *out)
     }
     if (inputs_warning(m, buf, sizeof buf))
         fprintf(out, "warning   %s\n", buf);
-    if (s && scn_path_warning(s, buf, sizeof buf))
-        fprintf(out, "warning   %s\n", buf);
+    if (s && s->path_warning[0])
+        fprintf(out, "warning   %s\n", s->path_warning);
     fprintf(out, "evadyn    %s\n", EVA_VERSION);
 }
 
@@ -146,7 +162,7 @@ static void json_num(FILE *out, double v)
 }
 
 /* shape = path: {"shape": "path", "segments": [{"kind": "line", ...}, ...]} */
-static void json_segments(FILE *out, const eva_scenario *s)
+static void json_segments(FILE *out, const eva_inputs *s)
 {
     int i;
     fputs("{\"shape\": \"path\", \"segments\": [", out);
@@ -183,16 +199,16 @@ static void json_segments(FILE *out, const eva_scenario *s)
     fputs("]}", out);
 }
 
-void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *out)
+void inputs_json(const eva_model *m, const eva_inputs *s, int indent, FILE *out)
 {
     int in = indent + 2;
     crew_payload p;
     char buf[512];
-    int k = crew_payload_of(m, endpoint_of(m, s), &p), nwarn = 0;
+    int k = crew_payload_of(m, endpoint_of(m, s ? s->endpoint : NULL), &p), nwarn = 0;
 
     fputc('{', out);
     json_key(out, in, "scenario_file", 1);
-    report_json_string(out, s && s->path[0] ? s->path : "");
+    report_json_string(out, s ? s->file : "");
     json_key(out, in, "model", 0);
     fputs("{\"source\": ", out);
     report_json_string(out, m->crew.known ? "crew" : "file");
@@ -262,9 +278,9 @@ void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *ou
         report_json_string(out, buf);
         nwarn++;
     }
-    if (s && scn_path_warning(s, buf, sizeof buf)) {
+    if (s && s->path_warning[0]) {
         fputs(nwarn ? ", " : "", out);
-        report_json_string(out, buf);
+        report_json_string(out, s->path_warning);
     }
     fputc(']', out);
     json_key(out, in, "evadyn", 0);
@@ -272,11 +288,11 @@ void inputs_json(const eva_model *m, const eva_scenario *s, int indent, FILE *ou
     fprintf(out, "\n%*s}", indent, "");
 }
 
-void inputs_short(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+void inputs_short(const eva_model *m, const char *endpoint, char *buf, size_t n)
 {
     crew_payload p;
     char crew[128], pay[128];
-    int k = crew_payload_of(m, endpoint_of(m, s), &p);
+    int k = crew_payload_of(m, endpoint_of(m, endpoint), &p);
     if (m->crew.known)
         snprintf(crew, sizeof crew, "crew %g m %g kg %s", m->crew.stature, m->crew.mass,
                  crew_sex_name(m->crew.sex));
@@ -293,10 +309,10 @@ void inputs_short(const eva_model *m, const eva_scenario *s, char *buf, size_t n
     snprintf(buf, n, "%s; %s", crew, pay);
 }
 
-void inputs_oneline(const eva_model *m, const eva_scenario *s, char *buf, size_t n)
+void inputs_oneline(const eva_model *m, const eva_inputs *s, char *buf, size_t n)
 {
     char shrt[300], path[256];
-    inputs_short(m, s, shrt, sizeof shrt);
+    inputs_short(m, s ? s->endpoint : NULL, shrt, sizeof shrt);
     if (s)
         path_text(s, path, sizeof path);
     else

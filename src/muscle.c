@@ -6,38 +6,12 @@
 
 #include "crew.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
-
-musc_suit_source musc_suit_joint(const eva_scenario *s, int i, suit_joint *out)
-{
-    const eva_joint_cfg *j = &s->joint[i];
-    int emu = 0, user = 0;
-    memset(out, 0, sizeof *out);
-    if (s->suit_model == EVA_SUIT_NONE)
-        return MUSC_SUIT_OFF;
-    if (s->suit_model == EVA_SUIT_EMU && suit_emu(j->name, s->suit_pressure, out) >= 0)
-        emu = 1;
-    if (j->has_suit_stiffness)
-        out->stiffness = j->suit_stiffness;
-    if (j->has_suit_neutral)
-        out->neutral = j->suit_neutral * DEG;
-    if (j->has_suit_hysteresis)
-        out->hysteresis = j->suit_hysteresis;
-    user = j->has_suit_stiffness + j->has_suit_neutral + j->has_suit_hysteresis;
-    if (emu)
-        return user == 3 ? MUSC_SUIT_USER : user ? MUSC_SUIT_MIXED : MUSC_SUIT_EMU;
-    return user ? MUSC_SUIT_USER : MUSC_SUIT_OFF;
-}
-
-int musc_uncalibrated(const eva_scenario *s)
+int musc_uncalibrated(const eva_task *t)
 {
     int i;
-    for (i = 0; i < s->njoint; i++) {
-        suit_joint sj;
-        musc_suit_source src = musc_suit_joint(s, i, &sj);
-        if (src == MUSC_SUIT_EMU || src == MUSC_SUIT_MIXED)
+    for (i = 0; i < t->nq; i++)
+        if (t->joint[i].has_suit && t->joint[i].suit_uncalibrated)
             return 1;
-    }
     return 0;
 }
 
@@ -53,15 +27,10 @@ void musc_crew(const eva_model *m, double *mass, double *stature, strength_sex *
     *sex = c.sex == EVA_SEX_FEMALE ? STRENGTH_FEMALE : STRENGTH_MALE;
 }
 
-static double factor_of(const eva_joint_cfg *j)
-{
-    return j->has_strength_factor ? j->strength_factor : 1.0;
-}
-
-int musc_strength(const eva_model *m, const eva_scenario *s, int i, double q, double qd,
+int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double qd,
                   double *lo, double *hi)
 {
-    const eva_joint_cfg *j = &s->joint[i];
+    const eva_task_joint *j = &t->joint[i];
     *lo = *hi = NAN;
     if (j->strength == EVA_STRENGTH_ANDERSON2007) {
         int a = strength_find(j->name);
@@ -70,30 +39,40 @@ int musc_strength(const eva_model *m, const eva_scenario *s, int i, double q, do
         if (a < 0)
             return 0;
         musc_crew(m, &mass, &h, &sex);
-        strength_limits((strength_joint)a, sex, mass, h, factor_of(j), q, qd, lo, hi);
+        strength_limits((strength_joint)a, sex, mass, h, j->strength_factor, q, qd, lo, hi);
         return 1;
     }
     if (!j->has_torque_limits)
         return 0;
-    *lo = factor_of(j) * j->torque_limits[0];
-    *hi = factor_of(j) * j->torque_limits[1];
+    /* per side, like the torques (the scale is a power of two: exact) */
+    *lo = j->strength_factor * (j->torque_limits[0] * t->torque_scale);
+    *hi = j->strength_factor * (j->torque_limits[1] * t->torque_scale);
     return 1;
 }
 
-void musc_fill(const eva_model *m, const eva_scenario *s, eva_result *r)
+void musc_suit_side(const eva_task *t, int i, suit_joint *out)
+{
+    *out = t->joint[i].suit;
+    out->stiffness *= t->torque_scale;
+    out->hysteresis *= t->torque_scale;
+}
+
+void musc_fill(const eva_model *m, const eva_task *t, eva_result *r)
 {
     int i, k, nq = r->nq;
     for (i = 0; i < nq; i++) {
         suit_joint sj;
-        int has_suit = i < s->njoint && musc_suit_joint(s, i, &sj) != MUSC_SUIT_OFF;
+        int in_task = i < t->nq, has_suit = in_task && t->joint[i].has_suit;
+        if (has_suit)
+            musc_suit_side(t, i, &sj);
         for (k = 0; k < r->n; k++) {
             size_t ix = (size_t)k * (size_t)nq + (size_t)i;
             double q = r->q[ix], qd = r->qd[ix];
             double st = has_suit ? suit_torque(&sj, q, qd) : 0.0;
             r->suit[ix] = st;
             r->muscle[ix] = r->tau[ix] - st;
-            if (i < s->njoint)
-                musc_strength(m, s, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
+            if (in_task)
+                musc_strength(m, t, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
             else
                 r->strength_lo[ix] = r->strength_hi[ix] = NAN;
         }

@@ -1,6 +1,7 @@
 /* muscle.h — what the astronaut's muscles supply once the suit is counted
- * (SPEC §11): the glue between a scenario's [suit] and strength keys and
- * the pure suit.h / strength.h / effort.h modules.
+ * (SPEC §11): the glue between the compiled task's suit and strength
+ * (task.h, from the [suit] and joint keys) and the pure suit.h /
+ * strength.h / effort.h modules.
  *
  * For every sample and joint (per side, like the torques):
  *   suit     = -k*(q - neutral) - tau_h*tanh(qdot/omega0)   (suit.h)
@@ -23,37 +24,28 @@
 #include "strength.h"
 #include "suit.h"
 
-/* Where a joint's suit values come from. */
-typedef enum {
-    MUSC_SUIT_OFF = 0,        /* no suit torque */
-    MUSC_SUIT_EMU = 1,        /* every value from the emu table (uncalibrated) */
-    MUSC_SUIT_MIXED = 2,      /* emu table with some keys set by the scenario */
-    MUSC_SUIT_USER = 3        /* all values from the scenario's keys */
-} musc_suit_source;
-
-/* Per-side suit values of joint i (rad, N*m) as the scenario resolves them:
- * [suit] model = none gives none; emu the table at [suit] pressure with each
- * joint's suit_* keys overriding; custom the keys alone (0 when unset). */
-musc_suit_source musc_suit_joint(const eva_scenario *s, int i, suit_joint *out);
-
 /* 1 when any joint's suit torque uses uncalibrated emu values: every output
  * then prints SUIT_UNCALIBRATED_NOTE. */
-int musc_uncalibrated(const eva_scenario *s);
+int musc_uncalibrated(const eva_task *t);
+
+/* The suit on coordinate i per side (N*m/rad, rad, N*m), as outputs show it
+ * (the task holds it on the model). */
+void musc_suit_side(const eva_task *t, int i, suit_joint *out);
 
 /* Mass (kg), stature (m) and sex Anderson's strength is scaled with: the
  * model's crew when [crew] built it, else crew_default() (the 1.78 m, 80 kg
  * male the shipped astronaut.sd was built for). */
 void musc_crew(const eva_model *m, double *mass, double *stature, strength_sex *sex);
 
-/* Strength of joint i at angle q (rad) and rate qd (rad/s), N*m per side:
- * *lo <= 0 for negative torque, *hi >= 0 for positive; returns 0 and NaNs
- * where the joint has no strength data (either direction missing). */
-int musc_strength(const eva_model *m, const eva_scenario *s, int i, double q, double qd,
+/* Strength of coordinate i at angle q (rad) and rate qd (rad/s), N*m per
+ * side: *lo <= 0 for negative torque, *hi >= 0 for positive; returns 0 and
+ * NaNs where the joint has no strength data (either direction missing). */
+int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double qd,
                   double *lo, double *hi);
 
 /* Fill r->suit, r->muscle, r->strength_lo and r->strength_hi for every
  * stored sample (sim_run calls it once, at the end of a run). */
-void musc_fill(const eva_model *m, const eva_scenario *s, eva_result *r);
+void musc_fill(const eva_model *m, const eva_task *t, eva_result *r);
 
 /* Per cent of strength the muscle torque uses at sample k of joint i; NaN
  * when there is no strength data. */

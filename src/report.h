@@ -9,10 +9,11 @@
 #include <stdio.h>
 #include "diag.h"
 #include "fileio.h"
+#include "inputs.h"
 #include "model.h"
-#include "scenario.h"
 #include "sim.h"
 #include "summary.h"
+#include "task.h"
 
 typedef enum {
     EVA_REPORT_TABLE,
@@ -41,10 +42,14 @@ extern const int report_nformats;
 
 /* Everything a report reads; all const. */
 typedef struct {
-    const eva_model *model;
-    const eva_scenario *scn;    /* resolved: joint[i] is coordinate i */
-    const eva_result *res;
-    const eva_summary *sum;
+    const eva_model *model;     /* the model the run used */
+    const eva_task *task;       /* the compiled scenario: joint i is coordinate i (names,
+                                 * modes, limits in model units, suit, strength, path);
+                                 * NULL: a result without one (no limits) */
+    const eva_inputs *inputs;   /* the scenario's text, only to echo it (file, name,
+                                 * path keys as written); NULL: none */
+    const eva_result *res;      /* the run */
+    const eva_summary *sum;     /* its summary (sum_compute on task) */
 } eva_report_in;
 
 void report_table(const eva_report_in *in, FILE *out);

@@ -76,7 +76,7 @@ static void gp_title_inputs(const eva_report_in *in, FILE *out, const char *titl
     gp_str(out, title);
     if (!in->model)
         return;
-    inputs_short(in->model, in->scn, sub, sizeof sub);
+    inputs_short(in->model, in->inputs ? in->inputs->endpoint : NULL, sub, sizeof sub);
     fputs(".\"\\n\".", out);
     gp_str(out, sub);
 }
@@ -125,10 +125,9 @@ static int gp_limit_plots(FILE *out, int nplot, const char *what, const double l
 static void gp_quantity_panel(const eva_report_in *in, FILE *out, int i, int torque)
 {
     const eva_joint_summary *js = &in->sum->joint[i];
-    const eva_joint_cfg *c = jcfg(in, i);
+    double lim[2];
     int col = torque ? 5 + 4 * i : 2 + 4 * i;
-    int has = torque ? has_tlim(in, i) : has_alim(in, i);
-    const double *lim = !c ? NULL : torque ? c->torque_limits : c->angle_limits;
+    int has = torque ? torque_lim_side(in, i, lim) : angle_lim_deg(in, i, lim);
     const eva_range *rg = torque ? &js->torque : &js->angle;
     int exceeded = torque ? js->torque_exceeded : js->angle_exceeded;
     const char *rgb = torque ? GP_TORQUE_RGB : GP_ANGLE_RGB;
@@ -197,7 +196,7 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows)
     if (in->model) {
         /* the crew and payload under the figure (SPEC §10) */
         char sub[400];
-        inputs_short(in->model, in->scn, sub, sizeof sub);
+        inputs_short(in->model, in->inputs ? in->inputs->endpoint : NULL, sub, sizeof sub);
         fprintf(out, "    set label 106 ");
         gp_str(out, sub);
         fprintf(out, " at screen 0.5, screen 0.012 center font \",10\"\n");
@@ -362,7 +361,8 @@ static int gp_path_data(const eva_report_in *in, FILE *out)
     const eva_result *r = in->res;
     path_plan p;
     int i, k;
-    if (!in->scn || r->n <= 0 || scn_path_layout(in->scn, r->target, &p) != 0)
+    if (!in->task || !in->task->is_path || in->task->nseg < 1 || r->n <= 0 ||
+        path_init(&p, in->task->seg, in->task->nseg, r->target) != 0)
         return 0;
     fprintf(out, "# the planned path, 100 points a segment, and the segment joins\n$plan << EOD\n");
     for (i = 0; i < p.n; i++)

@@ -9,6 +9,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include "report.h"
+#include "report_impl.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -56,17 +57,15 @@ static void put_input(FILE *out, const char *what, const char *value)
 
 static void put_inputs(const eva_report_in *in, FILE *out)
 {
-    char model[EVA_PATH_MAX];
+    const eva_inputs *ins = in->inputs;
     fputs("<h2>Inputs</h2>\n<table>\n", out);
-    if (in->scn) {
-        put_input(out, "scenario file", in->scn->path[0] ? in->scn->path : "(not from a file)");
-        if (in->model && in->model->crew.known) {
+    if (ins) {
+        put_input(out, "scenario file", ins->file[0] ? ins->file : "(not from a file)");
+        if (in->model && in->model->crew.known)
             put_input(out, "model", "[crew] (de Leva 1996 segments)");
-        } else {
-            scn_model_path(in->scn, model, sizeof model);
-            put_input(out, "model file", model);
-        }
-        put_input(out, "endpoint", in->scn->endpoint);
+        else
+            put_input(out, "model file", ins->model_file);
+        put_input(out, "endpoint", ins->endpoint);
     }
     if (in->model) {
         /* who and what (SPEC §10) */
@@ -75,7 +74,7 @@ static void put_inputs(const eva_report_in *in, FILE *out)
                   in->model->source_sha256[0] ? in->model->source_sha256 : "(unknown)");
         inputs_crew(in->model, buf, sizeof buf);
         put_input(out, "crew", buf);
-        inputs_payload(in->model, in->scn, buf, sizeof buf);
+        inputs_payload(in->model, ins ? ins->endpoint : NULL, buf, sizeof buf);
         put_input(out, "payload", buf);
         if (inputs_warning(in->model, buf, sizeof buf))
             put_input(out, "warning", buf);
@@ -93,7 +92,7 @@ int report_html(const eva_report_in *in, FILE *out, eva_diag *d)
         "Figure 2. Stick figures along the run with the payload and the hand path.",
         "Figure 3. Muscle torque (torque minus the suit's) in per cent of strength; dashed: "
         "50 % and 100 %."};
-    const char *title = in->scn && in->scn->name[0] ? in->scn->name : "evadyn run";
+    const char *title = scn_title(in);
     char *table;
 
     /* Title and status first: what a reviewer reads before anything else. */

@@ -12,11 +12,20 @@
 #include "evadyn.h"
 #include "text.h"
 
+/* Coordinate i of the task, NULL without one. */
+static inline const eva_task_joint *jtask(const eva_report_in *in, int i)
+{
+    if (in->task && i >= 0 && i < in->task->nq)
+        return &in->task->joint[i];
+    return NULL;
+}
+
 /* Joint i's name: the scenario's section name, else the body's name. */
 static inline const char *jname(const eva_report_in *in, int i)
 {
-    if (in->scn && i < in->scn->njoint && in->scn->joint[i].name[0])
-        return in->scn->joint[i].name;
+    const eva_task_joint *j = jtask(in, i);
+    if (j && j->name[0])
+        return j->name;
     if (in->model && i < in->model->nq)
         return in->model->body[in->model->q_body[i]].name;
     return "?";
@@ -34,40 +43,54 @@ static inline const char *mode_word(eva_mode m)
 
 static inline const char *jmode(const eva_report_in *in, int i)
 {
-    if (in->scn && i < in->scn->njoint)
-        return mode_word(in->scn->joint[i].mode);
-    return "fixed";
-}
-
-static inline const eva_joint_cfg *jcfg(const eva_report_in *in, int i)
-{
-    if (in->scn && i < in->scn->njoint)
-        return &in->scn->joint[i];
-    return NULL;
+    const eva_task_joint *j = jtask(in, i);
+    return mode_word(j ? j->mode : EVA_MODE_FIXED);
 }
 
 static inline int has_alim(const eva_report_in *in, int i)
 {
-    const eva_joint_cfg *c = jcfg(in, i);
-    return c && c->has_angle_limits;
+    const eva_task_joint *j = jtask(in, i);
+    return j && j->has_angle_limits;
 }
 
 static inline int has_tlim(const eva_report_in *in, int i)
 {
-    const eva_joint_cfg *c = jcfg(in, i);
-    return c && c->has_torque_limits;
+    const eva_task_joint *j = jtask(in, i);
+    return j && j->has_torque_limits;
+}
+
+/* Joint i's limits as reported: angles in degrees, torques per side
+ * (converted here, at the print edge). 0 when the joint has none. */
+static inline int angle_lim_deg(const eva_report_in *in, int i, double lim[2])
+{
+    const eva_task_joint *j = jtask(in, i);
+    if (!j || !j->has_angle_limits)
+        return 0;
+    lim[0] = j->angle_limits[0] * TXT_RAD2DEG;
+    lim[1] = j->angle_limits[1] * TXT_RAD2DEG;
+    return 1;
+}
+
+static inline int torque_lim_side(const eva_report_in *in, int i, double lim[2])
+{
+    const eva_task_joint *j = jtask(in, i);
+    if (!j || !j->has_torque_limits)
+        return 0;
+    lim[0] = j->torque_limits[0] * in->task->torque_scale;
+    lim[1] = j->torque_limits[1] * in->task->torque_scale;
+    return 1;
 }
 
 static inline const char *scn_title(const eva_report_in *in)
 {
-    if (in->scn && in->scn->name[0])
-        return in->scn->name;
+    if (in->inputs && in->inputs->name[0])
+        return in->inputs->name;
     return "evadyn run";
 }
 
 static inline int per_side(const eva_report_in *in)
 {
-    return in->scn && in->scn->bilateral;
+    return in->task && in->task->bilateral;
 }
 
 /* Joints reported: the result's, bounded by what the summary holds. */

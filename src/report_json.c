@@ -125,7 +125,7 @@ static void json_summary_scope(const eva_summary *sm, FILE *out)
 }
 
 /* "margins": how far inside each limit the joint stayed (negative: past). */
-static void json_margins(const eva_joint_summary *js, const eva_joint_cfg *c, FILE *out)
+static void json_margins(const eva_joint_summary *js, const eva_task_joint *c, FILE *out)
 {
     int q;
     fputs("\"margins\": {", out);
@@ -158,7 +158,7 @@ void report_json(const eva_report_in *in, FILE *out)
     report_json_string(out, scn_title(in));
     if (in->model) {
         fputs(",\n  \"inputs\": ", out);
-        inputs_json(in->model, in->scn, 2, out);
+        inputs_json(in->model, in->inputs, 2, out);
     }
     fputs(",\n  \"status\": ", out);
     report_json_string(out, sum_status(sm));
@@ -178,7 +178,9 @@ void report_json(const eva_report_in *in, FILE *out)
     fputs(",\n  \"joints\": [", out);
     for (i = 0; i < nq; i++) {
         const eva_joint_summary *js = &sm->joint[i];
-        const eva_joint_cfg *c = jcfg(in, i);
+        const eva_task_joint *c = jtask(in, i);
+        double alim[2], tlim[2];
+        int has_a = angle_lim_deg(in, i, alim), has_t = torque_lim_side(in, i, tlim);
         int first = 1;
         fputs(i ? ",\n    {" : "\n    {", out);
         fputs("\"name\": ", out);
@@ -196,9 +198,9 @@ void report_json(const eva_report_in *in, FILE *out)
         fputs(", ", out);
         json_range(out, "torque", &js->torque);
         fputs(",\n     ", out);
-        json_limits(out, "angle_limits", c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        json_limits(out, "angle_limits", has_a, alim);
         fputs(", ", out);
-        json_limits(out, "torque_limits", c && c->has_torque_limits, c ? c->torque_limits : NULL);
+        json_limits(out, "torque_limits", has_t, tlim);
         fputs(",\n     \"violations\": [", out);
         if (js->angle_exceeded) {
             fputs("{\"quantity\": \"angle\", \"first_s\": ", out);

@@ -33,15 +33,10 @@ static int nj(const eva_report_in *in)
     return n > EVA_MAX_BODIES ? EVA_MAX_BODIES : n < 0 ? 0 : n;
 }
 
-static const eva_joint_cfg *cfg(const eva_report_in *in, int i)
-{
-    return in->scn && i < in->scn->njoint ? &in->scn->joint[i] : NULL;
-}
-
 /* "table", "anderson2007" or NULL (no strength data for the joint). */
 static const char *strength_word(const eva_report_in *in, int i)
 {
-    const eva_joint_cfg *c = cfg(in, i);
+    const eva_task_joint *c = jtask(in, i);
     if (!c)
         return NULL;
     if (c->strength == EVA_STRENGTH_ANDERSON2007)
@@ -53,7 +48,7 @@ static int any_anderson(const eva_report_in *in)
 {
     int i;
     for (i = 0; i < nj(in); i++) {
-        const eva_joint_cfg *c = cfg(in, i);
+        const eva_task_joint *c = jtask(in, i);
         if (c && c->strength == EVA_STRENGTH_ANDERSON2007)
             return 1;
     }
@@ -62,7 +57,7 @@ static int any_anderson(const eva_report_in *in)
 
 void rload_suit_line(const eva_report_in *in, char *buf, size_t n)
 {
-    const eva_scenario *s = in->scn;
+    const eva_task *s = in->task;
     if (!s || s->suit_model == EVA_SUIT_NONE) {
         snprintf(buf, n, "suit none (muscle torque = torque)");
         return;
@@ -118,9 +113,9 @@ void rload_table(const eva_report_in *in, FILE *out)
     }
     rload_suit_line(in, line, sizeof line);
     fprintf(out, "\nload (muscle torque = torque - suit, checked against strength; N*m, J, s%s)\n",
-            in->scn && in->scn->bilateral ? ", per side" : "");
+            per_side(in) ? ", per side" : "");
     put_wrapped(out, line);
-    if (in->scn && any_anderson(in)) {
+    if (in->task && any_anderson(in)) {
         musc_crew(in->model, &m, &h, &sex);
         fprintf(out, "  strength anderson2007: Anderson, Madigan & Nussbaum 2007 at each sample's "
                      "angle and rate, %g kg, %g m, %s\n",
@@ -197,7 +192,7 @@ static void json_range(FILE *out, const char *key, const eva_range *rg)
 
 void rload_json(const eva_report_in *in, FILE *out)
 {
-    const eva_scenario *s = in->scn;
+    const eva_task *s = in->task;
     int i;
     char line[512];
     if (!in->sum)
@@ -218,8 +213,8 @@ void rload_json(const eva_report_in *in, FILE *out)
         const eva_joint_summary *js = &in->sum->joint[i];
         const effort_joint *ld = &js->load;
         const char *sw = strength_word(in, i);
+        const eva_task_joint *tj = jtask(in, i);
         suit_joint sj;
-        musc_suit_source src = s && i < s->njoint ? musc_suit_joint(s, i, &sj) : MUSC_SUIT_OFF;
         fputs(i ? ",\n    {" : "\n    {", out);
         fputs("\"name\": ", out);
         report_json_string(out, report_joint_name(in, i));
@@ -229,9 +224,10 @@ void rload_json(const eva_report_in *in, FILE *out)
         else
             fputs("null", out);
         fputs(", \"suit_values\": ", out);
-        if (src == MUSC_SUIT_OFF) {
+        if (!tj || !tj->has_suit) {
             fputs("null", out);
         } else {
+            musc_suit_side(s, i, &sj); /* per side, like the torques */
             fputs("{\"stiffness_Nm_per_rad\": ", out);
             report_json_num(out, sj.stiffness);
             fputs(", \"neutral_deg\": ", out);
@@ -239,7 +235,7 @@ void rload_json(const eva_report_in *in, FILE *out)
             fputs(", \"hysteresis_Nm\": ", out);
             report_json_num(out, sj.hysteresis);
             fprintf(out, ", \"uncalibrated\": %s}",
-                    src == MUSC_SUIT_EMU || src == MUSC_SUIT_MIXED ? "true" : "false");
+                    tj->suit_uncalibrated ? "true" : "false");
         }
         fputs(",\n     ", out);
         json_range(out, "suit", &js->suit);
@@ -284,7 +280,7 @@ void rload_gnuplot_panels(const eva_report_in *in, FILE *out, int col0, int rows
         char title[1024], line[512];
         rload_suit_line(in, line, sizeof line);
         snprintf(title, sizeof title, "%s: muscle torque in %% of strength (%s)",
-                 in->scn && in->scn->name[0] ? in->scn->name : "evadyn run", line);
+                 scn_title(in), line);
         gp_str(out, title);
     }
     fprintf(out, " font \",12\"\n");

@@ -37,7 +37,7 @@ static void storage(const eva_report_in *in, FILE *out, int torques)
         fprintf(out, "evadyn %s: joint angles in degrees\n", EVA_VERSION);
     if (in->model) {
         char line[1024];
-        inputs_oneline(in->model, in->scn, line, sizeof line);
+        inputs_oneline(in->model, in->inputs, line, sizeof line);
         fputs("inputs: ", out);
         put_oneline(out, line);
         fputc('\n', out);

@@ -40,19 +40,20 @@ static void limit_str(char *buf, size_t n, int has, const double lim[2])
 
 /* The strength a joint's torque is checked against: its torque_limits
  * (times strength_factor), or "anderson2007" (varies with the sample). */
-static void strength_str(char *buf, size_t n, const eva_joint_cfg *c)
+static void strength_str(char *buf, size_t n, const eva_report_in *in, int i)
 {
-    double f = c && c->has_strength_factor ? c->strength_factor : 1.0;
+    const eva_task_joint *c = jtask(in, i);
     double lim[2];
+    int has = torque_lim_side(in, i, lim);
     if (c && c->strength == EVA_STRENGTH_ANDERSON2007) {
         snprintf(buf, n, "anderson2007");
         return;
     }
-    if (c) {
-        lim[0] = f * c->torque_limits[0];
-        lim[1] = f * c->torque_limits[1];
+    if (has) {
+        lim[0] *= c->strength_factor;
+        lim[1] *= c->strength_factor;
     }
-    limit_str(buf, n, c && c->has_torque_limits, c ? lim : NULL);
+    limit_str(buf, n, has, lim);
 }
 
 /* Centre `s` in a field of width w. */
@@ -88,14 +89,15 @@ static void table_widths(const eva_report_in *in, table_cols *tc)
     tc->tlw = 10;
     tc->sw = 6;
     for (i = 0; i < nq; i++) {
-        const eva_joint_cfg *c = jcfg(in, i);
+        double alim[2];
+        int has_a = angle_lim_deg(in, i, alim);
         int l = (int)strlen(jname(in, i));
         if (l > tc->nw)
             tc->nw = l;
-        limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        limit_str(buf, sizeof buf, has_a, alim);
         if ((int)strlen(buf) > tc->alw)
             tc->alw = (int)strlen(buf);
-        strength_str(buf, sizeof buf, c);
+        strength_str(buf, sizeof buf, in, i);
         if ((int)strlen(buf) > tc->tlw)
             tc->tlw = (int)strlen(buf);
         l = (int)strlen(sum_joint_status(&in->sum->joint[i]));
@@ -127,7 +129,7 @@ static void table_header(const eva_report_in *in, FILE *out)
     int nq = njoints(in), nbad = count_exceeded(in), nat = count_at_limit(in);
     fprintf(out, "scenario  %s\n", scn_title(in));
     if (in->model)
-        inputs_table(in->model, in->scn, out); /* what the run came from (SPEC §10) */
+        inputs_table(in->model, in->inputs, out); /* what the run came from (SPEC §10) */
     fprintf(out, "run       %g s planned, %d samples", r->duration, r->n > 0 ? r->n : 0);
     if (r->n > 0)
         fprintf(out, " (t = %g .. %g s)", r->t[0], r->t[r->n - 1]);
@@ -181,7 +183,8 @@ static void table_rows(const eva_report_in *in, const table_cols *tc, FILE *out)
     put_rule(out, tc->width);
     for (i = 0; i < nq; i++) {
         const eva_joint_summary *js = &in->sum->joint[i];
-        const eva_joint_cfg *c = jcfg(in, i);
+        double alim[2];
+        int has_a = angle_lim_deg(in, i, alim);
         const eva_range *rg[4];
         rg[0] = &js->angle;
         rg[1] = &js->velocity;
@@ -194,9 +197,9 @@ static void table_rows(const eva_report_in *in, const table_cols *tc, FILE *out)
             cell_num(b, sizeof b, rg[g]->max);
             fprintf(out, " %6s %6s", a, b);
         }
-        limit_str(buf, sizeof buf, c && c->has_angle_limits, c ? c->angle_limits : NULL);
+        limit_str(buf, sizeof buf, has_a, alim);
         fprintf(out, "%*s%-*s", gap, "", tc->alw, buf);
-        strength_str(buf, sizeof buf, c);
+        strength_str(buf, sizeof buf, in, i);
         fprintf(out, "%*s%-*s%*s%s\n", gap, "", tc->tlw, buf, gap, "", sum_joint_status(js));
     }
     put_rule(out, tc->width);
@@ -216,16 +219,17 @@ static void table_violations(const eva_report_in *in, const table_cols *tc, FILE
             "first past (s)", "worst excess", "limits");
     for (i = 0; i < nq; i++) {
         const eva_joint_summary *js = &in->sum->joint[i];
-        const eva_joint_cfg *c = jcfg(in, i);
+        const eva_task_joint *c = jtask(in, i);
+        double alim[2];
         char worst[32];
-        if (js->angle_exceeded) {
-            limit_str(buf, sizeof buf, 1, c->angle_limits);
+        if (js->angle_exceeded && angle_lim_deg(in, i, alim)) {
+            limit_str(buf, sizeof buf, 1, alim);
             snprintf(worst, sizeof worst, "%.3g deg", js->angle_worst);
             fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s deg\n", nw, jname(in, i), "angle",
                     js->angle_first_s, worst, buf);
         }
-        if (js->torque_exceeded) {
-            strength_str(buf, sizeof buf, c);
+        if (js->torque_exceeded && c) {
+            strength_str(buf, sizeof buf, in, i);
             snprintf(worst, sizeof worst, "%.3g N*m", js->torque_worst);
             fprintf(out, "  %-*s  %-6s  %14.3f  %12s  %s%s\n", nw, jname(in, i), "torque",
                     js->torque_first_s, worst, buf,

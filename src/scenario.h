@@ -42,17 +42,6 @@ typedef enum {
     EVA_DIR_CW = 1
 } eva_direction;
 
-typedef enum {
-    EVA_SUIT_NONE = 0,      /* no suit: the study's unsuited astronaut */
-    EVA_SUIT_EMU = 1,       /* EMU placeholder values (suit.h), uncalibrated */
-    EVA_SUIT_CUSTOM = 2     /* only the joints' own suit_* keys */
-} eva_suit_model;
-
-typedef enum {
-    EVA_STRENGTH_TABLE = 0,       /* torque_limits, constant */
-    EVA_STRENGTH_ANDERSON2007 = 1 /* Anderson et al. 2007 by angle and rate (strength.h) */
-} eva_strength_kind;
-
 typedef struct {
     char name[EVA_NAME_MAX];  /* NAME of the [joint.NAME] section */
     char body[EVA_NAME_MAX];  /* body whose pin joint this is */
@@ -273,6 +262,11 @@ int scn_differs(const eva_scenario *a, const eva_scenario *b, unsigned flags);
  * resolved: joints are matched to coordinates by body. Returns 0, or -1
  * with diag (unknown endpoint or body, a bad path). */
 int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
+
+/* The joints part of scn_compile alone (nq and joint[]): what a run's
+ * columns are when the rest (the path) may not compile. Returns 0, or -1
+ * with diag (a body without a pin). */
+int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
 
 /* The part of scn_compile that needs no model: the path (is_path, circle,
  * segments) into t. Returns 0, or -1 with diag. */

@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "strength.h"
+#include "suit.h"
 #include "text.h"
 
 /* Coordinate r as a pin without a section: fixed at 0, named after its body. */
@@ -19,9 +21,34 @@ static void implicit_joint(eva_task_joint *tj, const eva_model *m, int r)
     tj->weight = 1.0;
 }
 
-/* Joint j of the scenario as coordinate data; side: 2 when bilateral. */
-static void task_joint(eva_task_joint *tj, const eva_joint_cfg *j, int index, double side)
+/* The suit on joint j, per side as the keys give them: [suit] model = none
+ * gives none; emu the table at [suit] pressure with each joint's suit_* keys
+ * overriding; custom the keys alone (0 when unset). Sets has_suit and
+ * suit_uncalibrated. */
+static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint_cfg *j)
 {
+    suit_joint *out = &tj->suit;
+    int emu = 0, user;
+    memset(out, 0, sizeof *out);
+    if (s->suit_model == EVA_SUIT_NONE)
+        return;
+    if (s->suit_model == EVA_SUIT_EMU && suit_emu(j->name, s->suit_pressure, out) >= 0)
+        emu = 1;
+    if (j->has_suit_stiffness)
+        out->stiffness = j->suit_stiffness;
+    if (j->has_suit_neutral)
+        out->neutral = j->suit_neutral * TXT_DEG;
+    if (j->has_suit_hysteresis)
+        out->hysteresis = j->suit_hysteresis;
+    user = j->has_suit_stiffness + j->has_suit_neutral + j->has_suit_hysteresis;
+    tj->has_suit = emu || user;
+    tj->suit_uncalibrated = emu && user < 3;
+}
+
+/* Joint j of the scenario as coordinate data; side: 2 when bilateral. */
+static void task_joint(eva_task_joint *tj, const eva_scenario *s, int index, double side)
+{
+    const eva_joint_cfg *j = &s->joint[index];
     memset(tj, 0, sizeof *tj);
     snprintf(tj->name, sizeof tj->name, "%s", j->name);
     tj->scn_joint = index;
@@ -37,10 +64,16 @@ static void task_joint(eva_task_joint *tj, const eva_joint_cfg *j, int index, do
     tj->has_torque_limits = j->has_torque_limits;
     tj->torque_limits[0] = side * j->torque_limits[0];
     tj->torque_limits[1] = side * j->torque_limits[1];
+    tj->strength = j->strength;
+    tj->strength_factor = j->has_strength_factor ? j->strength_factor : 1.0;
+    task_suit(tj, s, j);
+    tj->suit.stiffness *= side; /* on the model, like the spring */
+    tj->suit.hysteresis *= side;
+    tj->line = j->line;
 }
 
 /* Stage: every coordinate's joint, matched by body. */
-static int compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
+int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
 {
     double side = s->bilateral ? 2.0 : 1.0;
     int r, i;
@@ -57,7 +90,7 @@ static int compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t
             return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
                                 "joint '%s': body '%s' has no pin joint in the model", j->name,
                                 body);
-        task_joint(&t->joint[m->body[k].q], j, i, side);
+        task_joint(&t->joint[m->body[k].q], s, i, side);
     }
     for (i = 0; i < s->njoint; i++) /* resolve's names of pins without a section */
         if (s->joint[i].implicit && s->joint[i].q >= 0 && s->joint[i].q < m->nq &&
@@ -93,11 +126,17 @@ int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag
     if (t->endpoint < 0)
         return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
                             s->endpoint);
-    if (compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
+    if (scn_compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
         return -1;
     t->torque_scale = 1.0 / (s->bilateral ? 2.0 : 1.0);
     t->step = s->step;
     t->rtol = s->rtol;
     t->atol = s->atol;
+    t->bilateral = s->bilateral;
+    t->suit_model = s->suit_model;
+    t->suit_pressure = s->suit_pressure;
+    t->angle_tol = s->check.angle_tolerance * TXT_DEG;
+    t->torque_tol = s->check.torque_tolerance / t->torque_scale;
+    t->failure_window = s->check.failure_window;
     return 0;
 }

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "session.h"
 
+#include <assert.h>
 #include <ctype.h>
 #include <limits.h>
 #include <errno.h>
@@ -190,8 +191,8 @@ static void fail_diag(const eva_session *s, eva_diag *d)
     const eva_result *r = &s->res;
     char buf[400];
     sim_fail_msg f = {SIM_FAIL_TEXT_PAREN, "simulation failed", 4, r->fail_t, 0.0,
-                      r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint
-                          ? s->res_scn.joint[r->fail_joint].name : NULL,
+                      r->fail_joint >= 0 && r->fail_joint < s->res_task.nq
+                          ? s->res_task.joint[r->fail_joint].name : NULL,
                       r->fail_kind, r->fail_reason};
     sim_fail_text(buf, sizeof buf, &f);
     eva_diag_set(d, NULL, 0, 0, "%s", buf);
@@ -220,10 +221,13 @@ int ses_run(eva_session *s, eva_diag *d)
     }
     s->res_scn = s->scn;
     s->res_model = s->model;
+    if (scn_compile(&s->res_scn, &s->res_model, &s->res_task, d) != 0)
+        assert(!"a scenario that ran compiles"); /* sim_run compiled it too */
+    inputs_of(&s->res_scn, &s->res_inputs);
     s->res_gen = s->gen;
     s->have_result = 1;
     s->res_serial++;
-    sum_compute(&s->res_scn, &s->res, &s->sum);
+    sum_compute(&s->res_task, &s->res, &s->sum);
     eva_diag_clear(&s->run_err);
     if (rc == EVA_OUTCOME_FAILED || s->res.failed) {
         s->run_state = EVA_OUTCOME_FAILED;
@@ -452,7 +456,8 @@ eva_report_in ses_report_in(const eva_session *s)
 {
     eva_report_in in;
     in.model = &s->res_model;
-    in.scn = &s->res_scn;
+    in.task = &s->res_task;
+    in.inputs = &s->res_inputs;
     in.res = &s->res;
     in.sum = &s->sum;
     return in;

@@ -58,6 +58,9 @@ typedef struct {
     eva_summary sum;             /* its summary */
     eva_scenario res_scn;        /* scenario of res */
     eva_model res_model;         /* model of res */
+    eva_task res_task;           /* res_scn compiled on res_model: what res is read with
+                                  * (names, modes, limits of coordinate i) */
+    eva_inputs res_inputs;       /* what res's outputs echo of res_scn */
     unsigned long res_gen;       /* gen of res_scn, 0 when none */
     unsigned long res_serial;    /* bumped every time a result is kept */
     eva_result work;             /* scratch result the next run writes */

@@ -228,13 +228,7 @@ static int prepare(sim_ws *w, eva_diag *d)
         w->rest[i] = j->rest;
         w->kk[i] = j->stiffness;
         w->cc[i] = j->damping;
-        /* the suit on the model: per side values times the sides */
-        if (j->scn_joint >= 0)
-            musc_suit_joint(w->s, j->scn_joint, &w->suit[i]);
-        else
-            memset(&w->suit[i], 0, sizeof w->suit[i]);
-        w->suit[i].stiffness /= t->torque_scale;
-        w->suit[i].hysteresis /= t->torque_scale;
+        w->suit[i] = j->suit; /* on the model (zero without a suit) */
         w->q[i] = w->q0[i];
         w->qd[i] = w->qdd[i] = 0.0;
     }
@@ -564,6 +558,6 @@ eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s
     }
 
     /* Stage 4: suit, muscle and strength of every sample kept. */
-    musc_fill(m, s, r);
+    musc_fill(m, &w->task, r);
     return r->failed ? EVA_OUTCOME_FAILED : EVA_OUTCOME_OK;
 }

@@ -123,19 +123,19 @@ static int valid_samples(const eva_result *r, double window)
 }
 
 /* Strength band of sample ix: what the run stored (muscle.h), else the
- * constant torque_limits (results built without musc_fill). */
-static int strength_at(const eva_joint_cfg *jc, const eva_result *r, size_t ix, int torque_lim,
-                       double lim[2])
+ * constant torque_limits per side (results built without musc_fill). */
+static int strength_at(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
+                       size_t ix, double lim[2])
 {
     if (r->strength_lo && r->strength_hi) {
         lim[0] = r->strength_lo[ix];
         lim[1] = r->strength_hi[ix];
         return !isnan(lim[0]) && !isnan(lim[1]);
     }
-    if (!torque_lim)
+    if (!jc || !jc->has_torque_limits)
         return 0;
-    lim[0] = jc->torque_limits[0];
-    lim[1] = jc->torque_limits[1];
+    lim[0] = jc->torque_limits[0] * t->torque_scale;
+    lim[1] = jc->torque_limits[1] * t->torque_scale;
     return 1;
 }
 
@@ -149,17 +149,17 @@ static double strength_pct(double mu, const double lim[2])
 }
 
 /* Load measures of joint i over the first n samples (effort.h). */
-static void joint_load(const eva_joint_cfg *jc, const eva_result *r, int i, int n,
-                       effort_joint *out)
+static void joint_load(const eva_task *t, const eva_task_joint *jc, const eva_result *r, int i,
+                       int n, effort_joint *out)
 {
     const double *mu = r->muscle ? r->muscle : r->tau;
     const double *lo = r->strength_lo, *hi = r->strength_hi;
     double tl[2];
     int nq = r->nq;
     if (!lo && jc && jc->has_torque_limits) {
-        /* no stored strength: constant limits, one value read with stride 0 */
-        tl[0] = jc->torque_limits[0];
-        tl[1] = jc->torque_limits[1];
+        /* no stored strength: constant limits per side, one value read with stride 0 */
+        tl[0] = jc->torque_limits[0] * t->torque_scale;
+        tl[1] = jc->torque_limits[1] * t->torque_scale;
         effort_compute(r->t, n, r->qd + i, mu + i, nq, &tl[0], &tl[1], 0,
                        effort_et_for(jc->name), out);
         return;
@@ -168,17 +168,18 @@ static void joint_load(const eva_joint_cfg *jc, const eva_result *r, int i, int 
                    effort_et_for(jc ? jc->name : ""), out);
 }
 
-void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
+void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out)
 {
     int i, k, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
         nq = EVA_MAX_BODIES;
 
-    /* Stage 1: the tolerances, and which samples count. */
-    out->angle_tol = s ? s->check.angle_tolerance : 0.0;
-    out->torque_tol = s ? s->check.torque_tolerance : 0.0;
-    out->failure_window = s ? s->check.failure_window : 0.0;
+    /* Stage 1: the tolerances (as reported: deg, N*m per side), and which
+     * samples count. */
+    out->angle_tol = t ? t->angle_tol * TXT_RAD2DEG : 0.0;
+    out->torque_tol = t ? t->torque_tol * t->torque_scale : 0.0;
+    out->failure_window = t ? t->failure_window : 0.0;
     n = valid_samples(r, out->failure_window);
     out->nq = nq;
     out->samples = n;
@@ -189,9 +190,11 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
     /* Stage 2: per joint, extremes and both limit checks in one pass. */
     for (i = 0; i < nq; i++) {
         eva_joint_summary *js = &out->joint[i];
-        const eva_joint_cfg *jc = (s && i < s->njoint) ? &s->joint[i] : NULL;
+        const eva_task_joint *jc = (t && i < t->nq) ? &t->joint[i] : NULL;
         limit_check ca, ct;
-        check_init(&ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL, out->angle_tol);
+        /* angles checked in the model's radians, reported in degrees */
+        check_init(&ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL,
+                   t ? t->angle_tol : 0.0);
         check_init(&ct, 0, NULL, out->torque_tol); /* on with the first strength band */
         range_reset(&js->angle);
         range_reset(&js->velocity);
@@ -211,8 +214,8 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
             range_add(&js->torque, r->tau[ix]);
             range_add(&js->suit, r->suit ? r->suit[ix] : 0.0);
             range_add(&js->muscle, mu);
-            check_add(&ca, a, r->t[k]);
-            if (strength_at(jc, r, ix, jc && jc->has_torque_limits, lim)) {
+            check_add(&ca, r->q[ix], r->t[k]);
+            if (strength_at(t, jc, r, ix, lim)) {
                 /* strength may vary from sample to sample (anderson2007) */
                 ct.on = 1;
                 ct.lim[0] = lim[0];
@@ -227,13 +230,15 @@ void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out)
         range_finish(&js->torque, n);
         check_finish(&ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
                      &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
+        js->angle_worst *= TXT_RAD2DEG;
+        js->angle_margin *= TXT_RAD2DEG;
         check_finish(&ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
                      &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
         range_finish(&js->suit, n);
         range_finish(&js->muscle, n);
         if (js->strength_pct.min > js->strength_pct.max)
             range_finish(&js->strength_pct, 0);
-        joint_load(jc, r, i, n, &js->load);
+        joint_load(t, jc, r, i, n, &js->load);
         if (js->angle_exceeded || js->torque_exceeded)
             out->exceeded = 1;
         else if (js->angle_at_limit || js->torque_at_limit)

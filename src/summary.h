@@ -17,8 +17,8 @@
 #define EVA_SUMMARY_H
 
 #include "model.h"
-#include "scenario.h"
 #include "sim.h"
+#include "task.h"
 #include "effort.h"
 
 typedef struct {
@@ -63,8 +63,9 @@ typedef struct {
     eva_joint_summary joint[EVA_MAX_BODIES];
 } eva_summary;
 
-/* Summarise a result against the scenario's limits. */
-void sum_compute(const eva_scenario *s, const eva_result *r, eva_summary *out);
+/* Summarise a result against the compiled task's limits and check
+ * tolerances (t NULL: no limits, zero tolerances). */
+void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out);
 
 /* Status word of one joint: "ok", "at limit", "ANGLE", "TORQUE" or
  * "ANGLE+TORQUE" (exceeded past the tolerance). */

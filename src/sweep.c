@@ -208,7 +208,8 @@ typedef struct {
 
 typedef struct {
     sweep_shared *sh;
-    eva_scenario *scn;          /* this worker's scenario copy */
+    eva_scenario *scn;          /* this worker's scenario copy (keys are set on it) */
+    eva_task *task;             /* the cell's scenario compiled: what its run is read with */
     eva_model *model;           /* own model (reload only), else NULL */
     eva_summary *sum;           /* summary scratch */
     eva_result res;             /* reused across the worker's cells */
@@ -221,13 +222,35 @@ static void cell_invalid(sweep_cell *c, const eva_diag *d)
     eva_diag_format(d, c->reason, sizeof c->reason);
 }
 
-/* Column j of the base scenario in the cell's scenario (same index unless
- * the cell's joints moved). */
-static int cell_joint(const eva_scenario *cs, const sweep_result *r, int j)
+/* Column j (a coordinate of the base task) in the cell's task: the same
+ * index unless the cell's joints moved; -1 when the cell lacks the joint. */
+static int cell_joint(const eva_task *ct, const sweep_result *r, int j)
 {
-    if (j < cs->njoint && strcmp(cs->joint[j].name, r->jname[j]) == 0)
+    int i;
+    if (j < ct->nq && strcmp(ct->joint[j].name, r->jname[j]) == 0)
         return j;
-    return scn_find_joint(cs, r->jname[j]);
+    for (i = 0; i < ct->nq; i++)
+        if (strcmp(ct->joint[i].name, r->jname[j]) == 0)
+            return i;
+    return -1;
+}
+
+/* The ratio of coordinate k's peaks to its limits (sweep.h), the task's
+ * radians converted to the summary's degrees. */
+static void joint_ratios(const eva_task *t, int k, const eva_joint_summary *js, double *ratio)
+{
+    const eva_task_joint *jc = &t->joint[k];
+    double lim[2];
+    if (jc->has_angle_limits) {
+        lim[0] = jc->angle_limits[0] * TXT_RAD2DEG;
+        lim[1] = jc->angle_limits[1] * TXT_RAD2DEG;
+        ratio[0] = sweep_band_ratio(lim, jc->start * TXT_RAD2DEG, js->angle.min, js->angle.max);
+    }
+    if (jc->has_torque_limits) {
+        lim[0] = jc->torque_limits[0] * t->torque_scale; /* per side, like the torques */
+        lim[1] = jc->torque_limits[1] * t->torque_scale;
+        ratio[1] = sweep_band_ratio(lim, 0.0, js->torque.min, js->torque.max);
+    }
 }
 
 static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
@@ -272,15 +295,15 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
 
     /* Stage 2: the run. */
     rc = sim_run_data(w->sd, m, s, &w->res, &d, NULL, NULL);
-    if (rc == EVA_OUTCOME_INVALID) {
+    if (rc == EVA_OUTCOME_INVALID || scn_compile(s, m, w->task, &d) != 0) {
         cell_invalid(c, &d);
         return;
     }
-    sum_compute(s, &w->res, w->sum);
+    sum_compute(w->task, &w->res, w->sum);
     if (w->res.failed) {
         int fj = w->res.fail_joint;
         sim_fail_msg f = {SIM_FAIL_TEXT_REASON, NULL, 4, w->res.fail_t, 0.0,
-                          fj >= 0 && fj < s->njoint ? s->joint[fj].name : NULL,
+                          fj >= 0 && fj < w->task->nq ? w->task->joint[fj].name : NULL,
                           w->res.fail_kind, w->res.fail_reason};
         c->status = SWEEP_FAILED;
         c->fail_t = w->res.fail_t;
@@ -293,19 +316,10 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
 
     /* Stage 3: ratios of every joint, and the worst. */
     for (j = 0; j < r->nj; j++) {
-        int k = cell_joint(s, r, j), q;
-        const eva_joint_cfg *jc;
-        const eva_joint_summary *js;
+        int k = cell_joint(w->task, r, j), q;
         if (k < 0 || w->sum->samples <= 0)
             continue;
-        jc = &s->joint[k];
-        js = &w->sum->joint[k];
-        if (jc->has_angle_limits)
-            ratio[2 * j] =
-                sweep_band_ratio(jc->angle_limits, jc->start, js->angle.min, js->angle.max);
-        if (jc->has_torque_limits)
-            ratio[2 * j + 1] =
-                sweep_band_ratio(jc->torque_limits, 0.0, js->torque.min, js->torque.max);
+        joint_ratios(w->task, k, &w->sum->joint[k], &ratio[2 * j]);
         for (q = 0; q < 2; q++) {
             double v = ratio[2 * j + q];
             if (!isnan(v) && (isnan(c->worst) || v > c->worst)) {
@@ -345,6 +359,7 @@ static void free_workers(sweep_worker *wk, int n)
     int i;
     for (i = 0; i < n; i++) {
         free(wk[i].scn);
+        free(wk[i].task);
         free(wk[i].model);
         free(wk[i].sum);
         sim_result_free(&wk[i].res);
@@ -468,11 +483,13 @@ static int run_batch(const sweep_spec *sp, const sweep_result *out, const sweep_
         wk[i].sh = &sh;
         sim_result_init(&wk[i].res);
         wk[i].scn = malloc(sizeof *wk[i].scn);
+        wk[i].task = malloc(sizeof *wk[i].task);
         wk[i].sum = malloc(sizeof *wk[i].sum);
         wk[i].sd = sim_data_new();
         if (sh.reload)
             wk[i].model = malloc(sizeof *wk[i].model);
-        if (!wk[i].scn || !wk[i].sum || !wk[i].sd || (sh.reload && !wk[i].model)) {
+        if (!wk[i].scn || !wk[i].task || !wk[i].sum || !wk[i].sd ||
+            (sh.reload && !wk[i].model)) {
             rc = eva_diag_set(d, NULL, 0, 0, "out of memory for %d sweep workers", jobs);
             goto out;
         }
@@ -511,17 +528,26 @@ static int result_alloc(const sweep_spec *sp, sweep_result *out, long cap, int i
 {
     int i;
     size_t n = (size_t)(cap > 0 ? cap : 1);
-    out->nj = sp->base->njoint;
+    eva_task *bt = malloc(sizeof *bt); /* the base compiled: the columns are its coordinates */
+    if (!bt)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    if (scn_compile_joints(sp->base, sp->model, bt, d) != 0) {
+        free(bt);
+        return -1;
+    }
+    out->nj = bt->nq;
     out->cell = calloc(n, sizeof *out->cell);
     out->ratio = calloc(n * 2 * (size_t)(out->nj + 1), sizeof *out->ratio);
     out->jname = calloc((size_t)out->nj + 1, sizeof *out->jname);
     out->index = indexed ? calloc(n, sizeof *out->index) : NULL;
     if (!out->cell || !out->ratio || !out->jname || (indexed && !out->index)) {
+        free(bt);
         sweep_result_free(out);
         return eva_diag_set(d, NULL, 0, 0, "out of memory for %ld sweep cells", cap);
     }
     for (i = 0; i < out->nj; i++)
-        snprintf(out->jname[i], sizeof out->jname[i], "%s", sp->base->joint[i].name);
+        snprintf(out->jname[i], sizeof out->jname[i], "%s", bt->joint[i].name);
+    free(bt);
     return 0;
 }
 

@@ -13,6 +13,7 @@
 
 #include "evadyn.h"
 #include "path.h"
+#include "suit.h"
 #include "trajectory.h"
 
 typedef enum {
@@ -20,6 +21,17 @@ typedef enum {
     EVA_MODE_COMPLIANT = 1, /* passive spring-damper about rest */
     EVA_MODE_DRIVEN = 2     /* actuated so the endpoint follows the trajectory */
 } eva_mode;
+
+typedef enum {
+    EVA_SUIT_NONE = 0,      /* no suit: the study's unsuited astronaut */
+    EVA_SUIT_EMU = 1,       /* EMU placeholder values (suit.h), uncalibrated */
+    EVA_SUIT_CUSTOM = 2     /* only the joints' own suit_* keys */
+} eva_suit_model;
+
+typedef enum {
+    EVA_STRENGTH_TABLE = 0,       /* torque_limits, constant */
+    EVA_STRENGTH_ANDERSON2007 = 1 /* Anderson et al. 2007 by angle and rate (strength.h) */
+} eva_strength_kind;
 
 /* One model coordinate as the run sees it. */
 typedef struct {
@@ -36,6 +48,13 @@ typedef struct {
     double angle_limits[2];   /* rad, min max */
     int has_torque_limits;    /* 0: no strength data */
     double torque_limits[2];  /* N*m on the model (both sides when bilateral), min max */
+    eva_strength_kind strength; /* where strength comes from: torque_limits or Anderson 2007 */
+    double strength_factor;   /* dimensionless, multiplies strength (1 when not given) */
+    int has_suit;             /* 0: no suit torque on this joint */
+    int suit_uncalibrated;    /* 1: some of suit's values are the emu placeholders */
+    suit_joint suit;          /* the suit on the model: stiffness N*m/rad and hysteresis
+                               * N*m both sides when bilateral, neutral rad */
+    int line;                 /* line of the [joint.NAME] header, 0: none (messages) */
 } eva_task_joint;
 
 /* The whole run. */
@@ -51,6 +70,14 @@ typedef struct {
     double step;                         /* s between output samples */
     double rtol;                         /* integrator relative tolerance */
     double atol;                         /* integrator absolute tolerance */
+    int bilateral;                       /* 1: one model joint stands for both sides;
+                                          * outputs report torques per side */
+    eva_suit_model suit_model;           /* [suit] model */
+    double suit_pressure;                /* kPa, [suit] pressure */
+    double angle_tol;                    /* rad: a violation up to this is "at limit" */
+    double torque_tol;                   /* N*m on the model (both sides when bilateral) */
+    double failure_window;               /* s: samples this close before a failure are
+                                          * flagged (summary.h) */
 } eva_task;
 
 #endif

@@ -8,13 +8,15 @@
 
 static eva_model ma, mb; /* large: keep them off the stack */
 static eva_scenario sc;
+static eva_inputs ins; /* sc as the outputs echo it */
 
 /* What a writer prints, as a malloc'd string. */
 static char *table_of(const eva_model *m)
 {
     FILE *f = tmpfile();
     assert_non_null(f);
-    inputs_table(m, &sc, f);
+    inputs_of(&sc, &ins);
+    inputs_table(m, &ins, f);
     return tu_slurp_stream(f);
 }
 
@@ -22,7 +24,8 @@ static char *json_of(const eva_model *m)
 {
     FILE *f = tmpfile();
     assert_non_null(f);
-    inputs_json(m, &sc, 2, f);
+    inputs_of(&sc, &ins);
+    inputs_json(m, &ins, 2, f);
     return tu_slurp_stream(f);
 }
 
@@ -50,8 +53,9 @@ static void test_payloads_differ(void **state)
     tb = table_of(&mb);
     ja = json_of(&ma);
     jb = json_of(&mb);
-    inputs_oneline(&ma, &sc, la, sizeof la);
-    inputs_oneline(&mb, &sc, lb, sizeof lb);
+    inputs_of(&sc, &ins);
+    inputs_oneline(&ma, &ins, la, sizeof la);
+    inputs_oneline(&mb, &ins, lb, sizeof lb);
     assert_string_not_equal(ta, tb);
     assert_string_not_equal(ja, jb);
     assert_string_not_equal(la, lb);

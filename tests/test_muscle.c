@@ -188,6 +188,15 @@ static void astro_scenario(eva_scenario *s, int compliant)
     s->suit_pressure = SUIT_EMU_PRESSURE;
 }
 
+/* The task of s on the astronaut (static: large). */
+static const eva_task *astro_task(const eva_scenario *s)
+{
+    static eva_task t;
+    eva_diag d;
+    assert_int_equal(scn_compile(s, &astro, &t, &d), 0);
+    return &t;
+}
+
 /* Power balance with the suit: the driven torques' work plus the work of
  * every compliant joint's spring, damper and suit (their closed forms)
  * equals the change of kinetic energy. */
@@ -205,8 +214,11 @@ static void test_power_balance_with_suit(void **state)
     s.step = 0.002;
     s.rtol = 1e-10;
     s.atol = 1e-12;
-    for (j = ANKLE; j <= HIP; j++)
-        assert_int_equal(musc_suit_joint(&s, j, &sj[j]), MUSC_SUIT_EMU);
+    for (j = ANKLE; j <= HIP; j++) { /* every value from the emu table */
+        const eva_task *t = astro_task(&s);
+        assert_true(t->joint[j].has_suit && t->joint[j].suit_uncalibrated);
+        musc_suit_side(t, j, &sj[j]);
+    }
     sim_result_init(&r);
     assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++)
@@ -239,6 +251,7 @@ static void test_power_balance_with_suit(void **state)
  * angle and rate (legs, with the shipped crew: 80 kg, 1.78 m, male). */
 static void test_fill_per_sample(void **state)
 {
+    const eva_task *t;
     eva_scenario s;
     eva_result r;
     eva_diag d;
@@ -256,11 +269,12 @@ static void test_fill_per_sample(void **state)
     assert_int_equal(musc_check(&s, &d), 0);
     sim_result_init(&r);
     assert_true(sim_run(&astro, &s, &r, &d) >= 0);
+    t = astro_task(&s);
     for (i = 0; i < r.n; i++)
         for (j = 0; j < 6; j++) {
             long ix = i * 6 + j;
             suit_joint sj;
-            musc_suit_joint(&s, j, &sj);
+            musc_suit_side(t, j, &sj);
             assert_close(r.suit[ix], suit_torque(&sj, r.q[ix], r.qd[ix]), 1e-12);
             assert_close(r.muscle[ix] + r.suit[ix], r.tau[ix], 1e-9);
             if (j <= HIP) {
@@ -277,9 +291,9 @@ static void test_fill_per_sample(void **state)
                 assert_true(isnan(r.strength_lo[ix]) && isnan(r.strength_hi[ix]));
             }
         }
-    assert_true(musc_uncalibrated(&s));
+    assert_true(musc_uncalibrated(astro_task(&s)));
     s.suit_model = EVA_SUIT_NONE;
-    assert_false(musc_uncalibrated(&s));
+    assert_false(musc_uncalibrated(astro_task(&s)));
     sim_result_free(&r);
 }
 

@@ -42,6 +42,8 @@
 typedef struct {
     eva_model m;
     eva_scenario s;
+    eva_task t;      /* s compiled on m: what the reports read */
+    eva_inputs ins;  /* s as the outputs echo it */
     eva_result r;
     eva_summary sum;
     eva_report_in in;
@@ -49,6 +51,7 @@ typedef struct {
 } fixture;
 
 static const char *const names[NQ] = {"ankle", "knee", "hip", "shoulder", "elbow", "wrist"};
+static const char *const bodies[NQ] = {"shank", "thigh", "trunk", "upperarm", "forearm", "hand"};
 
 static void add(eva_model *m, const char *name, int parent, eva_joint_type j, double mass,
                 double izz, double bx, double by, double ix, double iy)
@@ -79,6 +82,7 @@ static void set_joint(eva_scenario *s, int i, eva_mode mode, double start, int h
     eva_joint_cfg *j = &s->joint[i];
     memset(j, 0, sizeof *j);
     snprintf(j->name, sizeof j->name, "%s", names[i]);
+    snprintf(j->body, sizeof j->body, "%s", bodies[i]);
     j->q = i;
     j->start = start;
     j->mode = mode;
@@ -170,6 +174,20 @@ static void rm_rf(const char *dir)
     rmdir(dir);
 }
 
+/* The scenario (as a test left it) compiled, and the summary of the run. */
+static void summarise(fixture *f)
+{
+    eva_scenario *c = malloc(sizeof *c);
+    eva_diag d;
+    assert_non_null(c);
+    *c = f->s; /* the fixture names no endpoint: the compiler wants a body */
+    snprintf(c->endpoint, sizeof c->endpoint, "%s", f->m.body[f->m.nbody - 1].name);
+    assert_int_equal(scn_compile(c, &f->m, &f->t, &d), 0);
+    free(c);
+    inputs_of(&f->s, &f->ins);
+    sum_compute(&f->t, &f->r, &f->sum);
+}
+
 static int setup(void **state)
 {
     fixture *f = calloc(1, sizeof *f);
@@ -187,9 +205,10 @@ static int setup(void **state)
     set_joint(s, 5, EVA_MODE_DRIVEN, 0, 1, -28.3, 22.8, 1, -17.2, 13.1);
     alloc_result(&f->r, NQ, NS);
     fill_motion(&f->m, &f->r);
-    sum_compute(&f->s, &f->r, &f->sum);
+    summarise(f);
     f->in.model = &f->m;
-    f->in.scn = &f->s;
+    f->in.task = &f->t;
+    f->in.inputs = &f->ins;
     f->in.res = &f->r;
     f->in.sum = &f->sum;
     snprintf(f->dir, sizeof f->dir, "/tmp/evadyn-test-report-XXXXXX");
@@ -218,7 +237,7 @@ static void make_failed(fixture *f, int kept, int joint, const char *reason)
     f->r.fail_t = kept * STEP;
     f->r.fail_joint = joint;
     snprintf(f->r.fail_reason, sizeof f->r.fail_reason, "%s", reason);
-    sum_compute(&f->s, &f->r, &f->sum);
+    summarise(f);
 }
 
 /* Render one report into a malloc'd string. */
@@ -810,7 +829,7 @@ static void test_table_ok(void **state)
         f->s.joint[i].has_angle_limits = 0;
         f->s.joint[i].has_torque_limits = 0;
     }
-    sum_compute(&f->s, &f->r, &f->sum);
+    summarise(f);
     out = render(&f->in, report_table);
     assert_null(strstr(out, "ANGLE"));
     assert_null(strstr(out, "TORQUE"));
@@ -1117,6 +1136,7 @@ static void test_gnuplot_no_samples(void **state)
      * limits: the script still renders, silently. */
     make_failed(f, 0, -1, "target out of reach");
     f->s.joint[0].has_angle_limits = 0;
+    summarise(f);
     snprintf(path, sizeof path, "%s/empty.gp", f->dir);
     assert_int_equal(report_write_file(&f->in, EVA_REPORT_GNUPLOT, path, &d), 0);
     {

@@ -118,6 +118,31 @@ static int teardown(void **state)
     return 0;
 }
 
+/* The scenario compiled against a chain of three pins a, b, c (what
+ * scn_compile needs: bodies for the joints), then the summary on it. */
+static void summarise(const eva_scenario *s, const eva_result *r, eva_summary *sm)
+{
+    eva_model *m = malloc(sizeof *m);
+    eva_task *t = malloc(sizeof *t);
+    eva_scenario *c = malloc(sizeof *c);
+    eva_diag d;
+    assert_non_null(m);
+    assert_non_null(t);
+    assert_non_null(c);
+    eva_model_init(m);
+    tu_add_link(m, "a", -1, 0, 0, 1.0, 0.1, 0.2);
+    tu_add_link(m, "b", 0, 0.4, 0.2, 1.0, 0.1, 0.2);
+    tu_add_link(m, "c", 1, 0.4, 0.2, 1.0, 0.1, 0.2);
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+    *c = *s;
+    snprintf(c->endpoint, sizeof c->endpoint, "c");
+    assert_int_equal(scn_compile(c, m, t, &d), 0);
+    sum_compute(t, r, sm);
+    free(c);
+    free(t);
+    free(m);
+}
+
 /* First sample time strictly after t_cross. */
 static double first_sample_after(double t_cross)
 {
@@ -132,7 +157,7 @@ static void test_extremes(void **state)
     fixture *f = *state;
     eva_summary sm;
     double tol = 1e-9;
-    sum_compute(&f->s, &f->r, &sm);
+    summarise(&f->s, &f->r, &sm);
     assert_int_equal(sm.nq, 3);
     assert_int_equal(sm.samples, NS);
     assert_int_equal(sm.failed, 0);
@@ -159,7 +184,7 @@ static void test_violations(void **state)
     fixture *f = *state;
     eva_summary sm;
     double tol = 1e-9, t_cross;
-    sum_compute(&f->s, &f->r, &sm);
+    summarise(&f->s, &f->r, &sm);
     assert_int_equal(sm.exceeded, 1);
     assert_string_equal(sum_status(&sm), "exceeded");
 
@@ -200,7 +225,7 @@ static void test_ok_when_within(void **state)
     s.joint[0].torque_limits[0] = -T0;
     s.joint[0].torque_limits[1] = T0;
     s.joint[2].has_angle_limits = 0;
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.exceeded, 0);
     assert_int_equal(sm.joint[0].angle_exceeded, 0);
     assert_int_equal(sm.joint[0].torque_exceeded, 0);
@@ -218,7 +243,7 @@ static void test_failed_partial(void **state)
     r.fail_t = kept * H;
     r.fail_joint = 1;
     snprintf(r.fail_reason, sizeof r.fail_reason, "target out of reach");
-    sum_compute(&f->s, &r, &sm);
+    summarise(&f->s, &r, &sm);
     assert_int_equal(sm.samples, kept);
     assert_int_equal(sm.failed, 1);
     assert_string_equal(sum_status(&sm), "failed");
@@ -243,7 +268,7 @@ static void test_failed_without_samples(void **state)
     eva_summary sm;
     r.n = 0;
     r.failed = 1;
-    sum_compute(&f->s, &r, &sm);
+    summarise(&f->s, &r, &sm);
     assert_int_equal(sm.samples, 0);
     assert_int_equal(sm.exceeded, 0);
     assert_true(isnan(sm.joint[0].angle.min));
@@ -258,7 +283,7 @@ static void test_more_joints_than_sections(void **state)
     eva_summary sm;
     /* An unresolved scenario with fewer sections: the rest have no limits. */
     s.njoint = 1;
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.nq, 3);
     assert_int_equal(sm.joint[2].angle_exceeded, 0);
     assert_int_equal(sm.joint[0].angle_exceeded, 1);
@@ -277,7 +302,7 @@ static void test_tolerance_at_limit(void **state)
     s.joint[0].angle_limits[1] = C0 + A0 - 0.05;   /* 0.05 deg past at the peak */
     s.joint[0].torque_limits[0] = -2.0 * T0;       /* torque well inside */
     s.joint[2].has_angle_limits = 0;
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.joint[0].angle_exceeded, 0);
     assert_int_equal(sm.joint[0].angle_at_limit, 1);
     assert_int_equal(sm.exceeded, 0);
@@ -287,7 +312,7 @@ static void test_tolerance_at_limit(void **state)
     assert_true(fabs(sm.joint[0].angle_margin - -0.05) < 1e-9);
 
     s.joint[0].angle_limits[1] = C0 + A0 - 0.2;    /* 0.2 deg past: exceeded */
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.joint[0].angle_exceeded, 1);
     assert_int_equal(sm.joint[0].angle_at_limit, 0);
     assert_true(fabs(sm.joint[0].angle_worst - 0.2) < 1e-9);
@@ -295,7 +320,7 @@ static void test_tolerance_at_limit(void **state)
     assert_int_equal(sm.at_limit, 0);
 
     s.joint[0].angle_limits[1] = C0 + A0;          /* exactly on it: at limit */
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.joint[0].angle_exceeded, 0);
     assert_int_equal(sm.joint[0].angle_at_limit, 1);
     assert_true(fabs(sm.joint[0].angle_margin) < 1e-9);
@@ -311,7 +336,7 @@ static void test_margins(void **state)
     double width;
     s.joint[0].angle_limits[0] = C0 - A0 - 1.0;    /* 1 deg below the trough */
     s.joint[0].angle_limits[1] = C0 + A0 + 3.0;    /* 3 deg above the peak */
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     width = 2.0 * A0 + 4.0;
     assert_true(fabs(sm.joint[0].angle_margin - 1.0) < 1e-9);
     assert_true(fabs(sm.joint[0].angle_margin_pct - 100.0 / width) < 1e-9);
@@ -340,7 +365,7 @@ static void test_failure_window_flags_spike(void **state)
         for (i = 0; i < 3; i++)
             f->r.tau[(size_t)k * 3 + i] = 1e6;
     s.check.failure_window = 0.05;          /* samples after fail_t - 0.05 */
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.flagged, 4);        /* t > fail_t - 0.05: the last 4 */
     assert_int_equal(sm.samples, n - 4);
     assert_true(fabs(sm.valid_end_s - f->r.t[n - 5]) < 1e-12);
@@ -349,7 +374,7 @@ static void test_failure_window_flags_spike(void **state)
     assert_int_equal(sm.joint[0].torque_exceeded, 1);  /* the real violation stays */
     /* without the window the spike is what the summary sees */
     s.check.failure_window = 0.0;
-    sum_compute(&s, &f->r, &sm);
+    summarise(&s, &f->r, &sm);
     assert_int_equal(sm.flagged, 0);
     assert_true(sm.joint[1].torque.max == 1e6);
 }

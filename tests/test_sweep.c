@@ -258,7 +258,13 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
         assert_int_equal(c->status, SWEEP_INVALID);
         goto out;
     }
-    sum_compute(s, &res, &sum);
+    {
+        eva_task *t = malloc(sizeof *t);
+        assert_non_null(t);
+        assert_int_equal(scn_compile(s, l->m, t, &d), 0);
+        sum_compute(t, &res, &sum);
+        free(t);
+    }
     if (res.failed)
         assert_int_equal(c->status, SWEEP_FAILED);
     else
