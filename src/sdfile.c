@@ -143,6 +143,26 @@ static int expect_eq_word(parser *ps, const tok *kw, const char *what, tok *t)
                         sd_show_tok(t, b2));
 }
 
+/* Too few numbers after `kw =` (n of them read): point at what stopped the
+ * list. A word that is no keyword (mass = x) or a second '=' is the offending token;
+ * otherwise (the next statement, end of file) the place just after the
+ * last number or the '=', saying what came instead. */
+static int too_few_numbers(parser *ps, const tok *kw, int n, const char *what)
+{
+    char b[64], b2[64];
+    tok t, end = after_last(ps);
+    if (sd_lex_peek(&ps->c, &t) < 0)
+        return -1;
+    if (t.kind == T_EQ || (t.kind == T_WORD && sd_keyword_of(&t) == KW_NONE))
+        return eva_diag_set(ps->c.d, ps->c.fname, t.line, t.col,
+                            "'%s' takes %s: expected %s, found '%s'", sd_show_tok(kw, b), what,
+                            n ? "another number" : "a number", sd_show_tok(&t, b2));
+    return eva_diag_set(ps->c.d, ps->c.fname, end.line, end.col,
+                        "'%s' takes %s, found %d before %s%s%s", sd_show_tok(kw, b), what, n,
+                        t.kind == T_END ? "" : "'", sd_show_tok(&t, b2),
+                        t.kind == T_END ? "" : "'");
+}
+
 static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
                        const char *what)
 {
@@ -150,8 +170,7 @@ static int count_error(parser *ps, const tok *kw, const num *v, int n, int want,
     if (n > want)
         return eva_diag_set(ps->c.d, ps->c.fname, v[want].line, v[want].col,
                             "too many numbers for '%s': it takes %s", sd_show_tok(kw, b), what);
-    return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
-                        "'%s' takes %s, found %d", sd_show_tok(kw, b), what, n);
+    return too_few_numbers(ps, kw, n, what);
 }
 
 /* Exactly 3 numbers, the z component 0. */
@@ -365,9 +384,7 @@ static int stmt_inertia(parser *ps, const tok *kw)
     if (n > 9)
         return count_error(ps, kw, v, n, 9, "3 numbers (Ixx Iyy Izz) or 9 (the matrix by rows)");
     if (n != 3 && n != 9)
-        return eva_diag_set(ps->c.d, ps->c.fname, kw->line, kw->col,
-                            "'inertia' takes 3 numbers (Ixx Iyy Izz) or 9 (the matrix by "
-                            "rows), found %d", n);
+        return too_few_numbers(ps, kw, n, "3 numbers (Ixx Iyy Izz) or 9 (the matrix by rows)");
     if (n == 3) {
         for (i = 0; i < 3; i++) {
             if (v[i].bare)
