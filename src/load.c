@@ -13,6 +13,7 @@
 #include "fileio.h"
 #include "sdfile.h"
 #include "sdwrite.h"
+#include "text.h"
 
 #ifndef EVA_DATADIR
 #define EVA_DATADIR "/usr/local/share/evadyn"
@@ -147,6 +148,33 @@ out:
     return rc;
 }
 
+/* A diagnostic without a place in the file about key K ("key 'K': ...",
+ * as scn_resolve words them) where K came from a --set (the last one that
+ * set it): name that --set, as a --set that cannot be applied is named. */
+static void name_the_set(const char *const *sets, int nset, eva_diag *d)
+{
+    char msg[sizeof d->msg];
+    int i;
+    if (d->line > 0 || strncmp(d->msg, "key '", 5) != 0)
+        return;
+    for (i = nset - 1; i >= 0; i--) {
+        const char *k = sets[i], *eq = strchr(k, '=');
+        size_t n;
+        if (!eq)
+            continue;
+        while (txt_blank((unsigned char)*k))
+            k++;
+        n = (size_t)(eq - k);
+        while (n > 0 && txt_blank((unsigned char)k[n - 1]))
+            n--;
+        if (n > 0 && strncmp(d->msg + 5, k, n) == 0 && d->msg[5 + n] == '\'') {
+            snprintf(msg, sizeof msg, "%s", d->msg);
+            eva_diag_set(d, NULL, 0, 0, "--set %.200s: %s", sets[i], msg);
+            return;
+        }
+    }
+}
+
 int eva_load(const char *path, const char *const *sets, int nset, eva_scenario *s,
              char **text_out, eva_model *m, eva_diag *d)
 {
@@ -172,8 +200,10 @@ int eva_load(const char *path, const char *const *sets, int nset, eva_scenario *
             goto fail;
         }
     }
-    if (eva_reload_model(ns, m, d))
+    if (eva_reload_model(ns, m, d)) {
+        name_the_set(sets, nset, d);
         goto fail;
+    }
     *s = *ns;
     free(ns);
     if (text_out)

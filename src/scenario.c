@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "fileio.h"
+#include "suit.h"
 #include "text.h"
 
 /* ------------------------------------------------------------------ */
@@ -106,7 +107,7 @@ static int set_ref(eva_scenario *s, const char *key, const scn_ref *r, const cha
     if (S->kind == SCN_PLAIN) {
         if (scnk_set(s, k, val, err, sizeof err, &epos))
             return eva_diag_set(d, NULL, 0, 0, "key '%s': %s", kb, err);
-        if (scnp_key_pos(s, k, &at_line, &at_col))
+        if (scnp_key_pos(s, k, -1, &at_line, &at_col))
             *at_line = *at_col = 0; /* no longer the file's value */
         return 0;
     }
@@ -137,6 +138,8 @@ static int set_ref(eva_scenario *s, const char *key, const scn_ref *r, const cha
             i = scnk_add_elem(s, k->sec, r->elem, strlen(r->elem));
         base = scnk_base(s, k->sec, i);
         memcpy(base, elem, S->elem_size);
+        if (scnp_key_pos(s, k, i, &at_line, &at_col))
+            *at_line = *at_col = 0; /* no longer the file's value */
     }
     free(elem);
     if (rc)
@@ -387,30 +390,109 @@ void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *km
     *cmax = SCN_SPRING_TORQUE_ERR / s->atol;
 }
 
-static int check_springs(const eva_scenario *s, eva_diag *d)
+/* The suit's spring and hysteresis on joint j as a run adds them to the
+ * joint (musc_suit_joint does the same for the run): the joint's own suit_*
+ * keys over the emu placeholder values, nothing with [suit] model = none. */
+static void suit_of(const eva_scenario *s, const eva_joint_cfg *j, double *k, double *h)
+{
+    suit_joint sj;
+    memset(&sj, 0, sizeof sj);
+    *k = *h = 0.0;
+    if (s->suit_model == EVA_SUIT_NONE)
+        return;
+    if (s->suit_model == EVA_SUIT_EMU)
+        (void)suit_emu(j->name, s->suit_pressure, &sj); /* no row: zeros */
+    *k = j->has_suit_stiffness ? j->suit_stiffness : sj.stiffness;
+    *h = j->has_suit_hysteresis ? j->suit_hysteresis : sj.hysteresis;
+}
+
+/* One part of a compliant joint's spring (or damper) as the solver sees it:
+ * the joint's key or the suit's, with where it was given. */
+typedef struct {
+    double v;          /* N*m/rad (N*m*s/rad for the damper) */
+    char key[EVA_NAME_MAX + 40]; /* full key that gave it */
+    int line, col;     /* where, 0 when not from the file */
+} spring_part;
+
+/* The suit's part: the joint's suit key when it has one, else the emu
+ * value, blamed on suit.pressure (which scales it). */
+static void suit_part(const eva_scenario *s, const eva_joint_cfg *j, int damper, double v,
+                      spring_part *p)
+{
+    int own = damper ? j->has_suit_hysteresis : j->has_suit_stiffness;
+    p->v = v;
+    if (own) {
+        snprintf(p->key, sizeof p->key, "joint.%s.%s", j->name,
+                 damper ? "suit_hysteresis" : "suit_stiffness");
+        p->line = damper ? j->suit_hysteresis_line : j->suit_stiffness_line;
+        p->col = damper ? j->suit_hysteresis_col : j->suit_stiffness_col;
+    } else {
+        snprintf(p->key, sizeof p->key, "suit.pressure");
+        p->line = s->suit_pressure_line;
+        p->col = s->suit_pressure_col;
+    }
+}
+
+/* The message for a spring (damper) of joint j over its bound max: at the
+ * larger part's key (its line and column, or no line when --set or an edit
+ * gave it: the loader then names the --set). The damper's suit part is the
+ * hysteresis's slope at rest, suit_hysteresis / SUIT_OMEGA0. */
+static int spring_error(const eva_scenario *s, const eva_joint_cfg *j, int damper,
+                        const spring_part *own, const spring_part *suit, double max,
+                        eva_diag *d)
+{
+    const spring_part *at = suit->v > own->v ? suit : own;
+    const char *unit = damper ? "N*m*s/rad" : "N*m/rad";
+    char what[240], pre[64] = "";
+    if (at == suit && !strcmp(at->key, "suit.pressure"))
+        snprintf(pre, sizeof pre, "at %g kPa ", s->suit_pressure);
+    if (suit->v > 0.0 && damper)
+        snprintf(what, sizeof what,
+                 "the damper of joint '%s', %.3g + suit %.3g N*m / %g rad/s = %.3g %s, is",
+                 j->name, own->v, suit->v * SUIT_OMEGA0, SUIT_OMEGA0, own->v + suit->v, unit);
+    else if (suit->v > 0.0)
+        snprintf(what, sizeof what, "the spring of joint '%s', %.3g + %ssuit %.3g = %.3g %s, is",
+                 j->name, own->v, pre[0] ? "emu " : "", suit->v, own->v + suit->v, unit);
+    else
+        snprintf(what, sizeof what, "%.3g %s is", own->v, unit);
+    return eva_diag_set(d, s->path, at->line, at->col,
+                        "key '%s': %s%s too %s for the solver; the largest meaningful %s is "
+                        "%.3g (torque to %g N*m: %g N*m / %s); use mode = fixed for a rigid "
+                        "joint",
+                        at->key, pre, what, damper ? "high" : "stiff",
+                        suit->v > 0.0 ? "sum" : "value", max, SCN_SPRING_TORQUE_ERR,
+                        SCN_SPRING_TORQUE_ERR,
+                        damper ? "solver.atol" : "(solver.atol + solver.rtol*|angle|)");
+}
+
+/* Every compliant joint's spring and damper, the suit's included (it adds
+ * to the joint's in the equations the solver integrates), within
+ * scn_spring_bounds. */
+int scn_check_springs(const eva_scenario *s, eva_diag *d)
 {
     int i;
     for (i = 0; i < s->njoint; i++) {
         const eva_joint_cfg *j = &s->joint[i];
-        double kmax, cmax;
+        spring_part own, suit;
+        double kmax, cmax, ks, hs;
         if (j->mode != EVA_MODE_COMPLIANT)
             continue;
         scn_spring_bounds(s, j, &kmax, &cmax);
-        if (j->stiffness > kmax)
-            return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
-                                "key 'joint.%s.stiffness': %.3g N*m/rad is too stiff for "
-                                "the solver: its torque would be off by more than %g N*m; "
-                                "the largest meaningful value is %.3g (%g N*m / (solver.atol "
-                                "+ solver.rtol * |angle|)); use mode = fixed for a rigid "
-                                "joint", j->name, j->stiffness, SCN_SPRING_TORQUE_ERR, kmax,
-                                SCN_SPRING_TORQUE_ERR);
-        if (j->damping > cmax)
-            return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
-                                "key 'joint.%s.damping': %.3g N*m*s/rad is too high for the "
-                                "solver: its torque would be off by more than %g N*m; the "
-                                "largest meaningful value is %.3g (%g N*m / solver.atol); "
-                                "use mode = fixed for a rigid joint", j->name, j->damping,
-                                SCN_SPRING_TORQUE_ERR, cmax, SCN_SPRING_TORQUE_ERR);
+        suit_of(s, j, &ks, &hs);
+        own.v = j->stiffness;
+        snprintf(own.key, sizeof own.key, "joint.%s.stiffness", j->name);
+        own.line = j->stiffness_line;
+        own.col = j->stiffness_col;
+        suit_part(s, j, 0, ks, &suit);
+        if (!(own.v + suit.v <= kmax))
+            return spring_error(s, j, 0, &own, &suit, kmax, d);
+        own.v = j->damping;
+        snprintf(own.key, sizeof own.key, "joint.%s.damping", j->name);
+        own.line = j->damping_line;
+        own.col = j->damping_col;
+        suit_part(s, j, 1, hs / SUIT_OMEGA0, &suit);
+        if (!(own.v + suit.v <= cmax))
+            return spring_error(s, j, 1, &own, &suit, cmax, d);
     }
     return 0;
 }
@@ -421,7 +503,7 @@ static int check_values(const eva_scenario *s, eva_diag *d)
     for (sec = 0; sec < SCN_NSEC; sec++)
         if (check_section(s, (scn_sec_id)sec, d))
             return -1;
-    if (check_springs(s, d))
+    if (scn_check_springs(s, d))
         return -1;
     return scn_path_check(s, d); /* what needs a whole segment (scenario_path.c) */
 }

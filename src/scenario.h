@@ -68,6 +68,12 @@ typedef struct {
     int has_strength_factor;  /* 0: factor 1 */
     double strength_factor;   /* multiplies strength (suit or glove reduction) */
     int line;                 /* line of the section header, 0 if none */
+    /* where a file gave these values (line, column of the value), 0 when
+     * set otherwise (--set, an edit, a default): for messages about them */
+    int stiffness_line, stiffness_col;
+    int damping_line, damping_col;
+    int suit_stiffness_line, suit_stiffness_col;
+    int suit_hysteresis_line, suit_hysteresis_col;
     int implicit;             /* 1: added by scn_resolve() for a pin without a
                                * section (fixed at 0 deg); never saved. A
                                * scn_set() on the joint makes it explicit. */
@@ -116,6 +122,7 @@ typedef struct {
     int endpoint_line, endpoint_col;       /* where model.endpoint was read, as model_line */
     int revolutions_line, revolutions_col; /* where trajectory.revolutions was read, likewise */
     int step_line, step_col;               /* where output.step was read, likewise */
+    int suit_pressure_line, suit_pressure_col; /* where suit.pressure was read, likewise */
     int bilateral;                 /* [model] bilateral: torques/limits per side */
     eva_crew_cfg crew;             /* [crew], instead of model.file */
     eva_payload_cfg payload;       /* [payload] */
@@ -297,9 +304,17 @@ int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n);
 
 /* Largest stiffness (N*m/rad) and damping (N*m*s/rad) of compliant joint j
  * whose torque the solver's tolerances (solver.rtol, solver.atol) still give
- * to within 1 N*m; scn_resolve() refuses larger values. */
+ * to within 1 N*m, the suit's part included; scn_check_springs() refuses
+ * larger values. */
 void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *kmax,
                        double *cmax);
+
+/* Every compliant joint's spring and damper, the suit's part included,
+ * within scn_spring_bounds (scn_resolve checks it; sim checks it again for
+ * runs whose scenario was edited after resolving, such as a sweep's cells).
+ * Returns 0, or -1 with diag at the key's line and column (no line when the
+ * value came from --set or an edit). */
+int scn_check_springs(const eva_scenario *s, eva_diag *d);
 
 /* Check the scenario against a model: every joint names a pin body, the
  * endpoint exists, values in range; then put joints in coordinate order,

@@ -101,10 +101,12 @@ int scnp_next_line(const char *text, size_t *pos, const char **line, size_t *len
 size_t scnp_skip_bom(const char *text);
 
 /* The keys whose place in the file is kept for later messages (model.file,
- * model.endpoint, trajectory.revolutions, output.step: the model is read,
- * the endpoint resolved and the run's length checked after parsing): 1
- * with pointers to the scenario's line and column fields, 0 otherwise. */
-int scnp_key_pos(eva_scenario *s, const scn_key *k, int **line, int **col);
+ * model.endpoint, trajectory.revolutions, output.step, suit.pressure and a
+ * joint's stiffness, damping, suit_stiffness and suit_hysteresis: the
+ * model is read, the endpoint resolved, the run's length and the springs
+ * checked after parsing): 1 with pointers to the line and column fields
+ * (of joint elem for joint keys), 0 otherwise. */
+int scnp_key_pos(eva_scenario *s, const scn_key *k, int elem, int **line, int **col);
 
 /* Section header text -> section; for families *elem and *elen get the NAME
  * or N after the dot. Returns -1 for an unknown section. */

@@ -131,8 +131,32 @@ int scnp_next_line(const char *text, size_t *pos, const char **line, size_t *len
     return 1;
 }
 
-int scnp_key_pos(eva_scenario *s, const scn_key *k, int **line, int **col)
+int scnp_key_pos(eva_scenario *s, const scn_key *k, int elem, int **line, int **col)
 {
+    static const struct {
+        size_t key, line, col; /* offsets in eva_joint_cfg */
+    } joint_pos[] = {
+        {offsetof(eva_joint_cfg, stiffness), offsetof(eva_joint_cfg, stiffness_line),
+         offsetof(eva_joint_cfg, stiffness_col)},
+        {offsetof(eva_joint_cfg, damping), offsetof(eva_joint_cfg, damping_line),
+         offsetof(eva_joint_cfg, damping_col)},
+        {offsetof(eva_joint_cfg, suit_stiffness), offsetof(eva_joint_cfg, suit_stiffness_line),
+         offsetof(eva_joint_cfg, suit_stiffness_col)},
+        {offsetof(eva_joint_cfg, suit_hysteresis),
+         offsetof(eva_joint_cfg, suit_hysteresis_line),
+         offsetof(eva_joint_cfg, suit_hysteresis_col)},
+    };
+    size_t i;
+    if (k->sec == SCN_SEC_JOINT && elem >= 0 && elem < s->njoint) {
+        char *j = (char *)&s->joint[elem];
+        for (i = 0; i < sizeof joint_pos / sizeof joint_pos[0]; i++)
+            if (k->off == joint_pos[i].key) {
+                *line = (int *)(j + joint_pos[i].line);
+                *col = (int *)(j + joint_pos[i].col);
+                return 1;
+            }
+        return 0;
+    }
     if (scn_sections[k->sec].kind != SCN_PLAIN)
         return 0;
     if ((k->flags & SCN_F_MODEL) && k->kind == SCN_PATH) {
@@ -147,6 +171,9 @@ int scnp_key_pos(eva_scenario *s, const scn_key *k, int **line, int **col)
     } else if (k->off == offsetof(eva_scenario, step)) {
         *line = &s->step_line;
         *col = &s->step_col;
+    } else if (k->off == offsetof(eva_scenario, suit_pressure)) {
+        *line = &s->suit_pressure_line;
+        *col = &s->suit_pressure_col;
     } else {
         return 0;
     }
@@ -303,7 +330,7 @@ static int on_key(parse_state *ps, const char *p, const scnp_line *ls, char *val
     if (scnk_set(scnk_base(s, key->sec, ps->elem >= 0 ? ps->elem : 0), key, val, err,
                  sizeof err, &epos))
         return fail(ps, ls->val + epos + 1, "key '%s': %s", kb, err);
-    if (scnp_key_pos(s, key, &at_line, &at_col)) {
+    if (scnp_key_pos(s, key, ps->elem, &at_line, &at_col)) {
         *at_line = ps->lineno;
         *at_col = (int)ls->val + 1;
     }

@@ -189,7 +189,7 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
         return eva_diag_set(d, s->path, 0, 0,
                             "scenario has %d joints but the model has %d pins (not resolved?)",
                             s->njoint, m->nq);
-    if (scn_compile(s, m, &w->task, d) != 0)
+    if (scn_compile(s, m, &w->task, d) != 0 || scn_check_springs(s, d) != 0)
         return -1;
     w->endpoint = w->task.endpoint;
     for (i = 0; i < m->nq; i++) {

@@ -1151,6 +1151,57 @@ static void test_load_sequence(void **state)
     assert_int_equal(M.nq, 6);
 }
 
+/* Where a file gave a joint's spring keys and suit.pressure is kept (the
+ * value's line and column), an edit forgets it; the spring bound points
+ * there, and at the --set that gave the value otherwise. */
+static void test_spring_key_places(void **state)
+{
+    static const char *const text =
+        "[model]\nfile = a.sd\n[suit]\nmodel = custom\npressure = 10\n"
+        "[joint.hip]\nbody = trunk\nmode = compliant\nstiffness =   150\ndamping = 30\n"
+        "suit_stiffness = 2\nsuit_hysteresis = 1\n" TRAJ;
+    const char *sets[] = {"joint.hip.mode=compliant", "joint.hip.stiffness=150",
+                          "joint.hip.damping=1", "joint.hip.stiffness = 1e50"};
+    const eva_joint_cfg *j;
+    eva_diag d;
+    (void)state;
+    parse_ok(text, &S);
+    j = joint(&S, "hip");
+    assert_int_equal(j->stiffness_line, 9);
+    assert_int_equal(j->stiffness_col, 15);
+    assert_int_equal(j->damping_line, 10);
+    assert_int_equal(j->damping_col, 11);
+    assert_int_equal(j->suit_stiffness_line, 11);
+    assert_int_equal(j->suit_hysteresis_line, 12);
+    assert_int_equal(S.suit_pressure_line, 5);
+    assert_int_equal(S.suit_pressure_col, 12);
+    assert_int_equal(scn_check_springs(&S, &d), 0);
+    /* over the bound in the file: at the value */
+    S.joint[scn_find_joint(&S, "hip")].stiffness = 1e50;
+    assert_int_equal(scn_check_springs(&S, &d), -1);
+    assert_int_equal(d.line, 9);
+    assert_int_equal(d.col, 15);
+    assert_non_null(strstr(d.msg, "key 'joint.hip.stiffness': the spring of joint 'hip', "
+                                  "1e+50 + suit 2 = 1e+50 N*m/rad, is too stiff"));
+    /* an edit forgets the place */
+    set_ok(&S, "joint.hip.stiffness", "1e50");
+    set_ok(&S, "suit.pressure", "20");
+    j = joint(&S, "hip");
+    assert_int_equal(j->stiffness_line, 0);
+    assert_int_equal(j->stiffness_col, 0);
+    assert_int_equal(j->damping_line, 10);
+    assert_int_equal(S.suit_pressure_line, 0);
+    assert_int_equal(scn_check_springs(&S, &d), -1);
+    assert_int_equal(d.line, 0);
+    /* the loader names the (last) --set that gave the value */
+    assert_int_equal(eva_load(FIXED_PRESET, sets, 4, &S, NULL, &M, &d), -1);
+    assert_string_equal(d.file, "");
+    assert_non_null(strstr(d.msg, "--set joint.hip.stiffness = 1e50: key 'joint.hip.stiffness': "
+                                  "1e+50 N*m/rad is too stiff for the solver; the largest "
+                                  "meaningful value is "));
+    assert_non_null(strstr(d.msg, "mode = fixed"));
+}
+
 static void test_default_scenario(void **state)
 {
     char buf[EVA_PATH_MAX];
@@ -1253,6 +1304,7 @@ int main(void)
         cmocka_unit_test(test_resolve_errors),
         cmocka_unit_test(test_model_path),
         cmocka_unit_test(test_load_sequence),
+        cmocka_unit_test(test_spring_key_places),
         cmocka_unit_test(test_default_scenario),
         cmocka_unit_test(test_hostile),
     };

@@ -562,9 +562,9 @@ static void test_rest_start_tight_atol(void **state)
     sim_result_free(&r);
 }
 
-/* A stop function ends a long run (a very stiff ankle: seconds of
- * integrator steps) after its first poll; the samples kept are those of
- * the full run, bit for bit. */
+/* A stop function ends a long run (a very stiff ankle under a tight rtol,
+ * within the spring bound: many integrator steps) after its first poll;
+ * the samples kept are those of the full run, bit for bit. */
 static int stop_at_once(void *user)
 {
     int *calls = user;
@@ -583,7 +583,8 @@ static void test_stoppable(void **state)
     sim_result_init(&full);
     sim_result_init(&part);
     compliant_scenario(&s, 150, 30);
-    s.joint[ANKLE].stiffness = 1e12;
+    s.rtol = 1e-12;
+    s.joint[ANKLE].stiffness = 9e9; /* the bound: 1 / (1e-10 + 1e-12 * 21 deg) = 9.96e9 */
     s.joint[ANKLE].damping = 0;
     s.traj.period = 2; /* keep the unstopped reference short */
     assert_int_equal(sim_run_stoppable(&astro, &s, &part, &d, stop_at_once, &calls), 1);
