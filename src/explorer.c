@@ -125,6 +125,7 @@ int xp_after_session_change(xp_state *st)
         st->joint = 0;
         st->cursor_t = 0;
         st->play.playing = 0;
+        memset(&st->segv, 0, sizeof st->segv); /* another scenario's segments */
         flags |= XD_LAYOUT; /* the joint count may differ */
     }
     if (s->loaded && (s->run_state == EVA_OUTCOME_NONE || s->run_gen != s->gen))
@@ -288,7 +289,7 @@ xp_state *xp_state_new(const char *scenario_path, int utf8)
     }
     st->utf8 = utf8;
     st->play.speed = 1.0;
-    st->par.row = 1;
+    st->par.row = xpp_first_row(&st->ses->scn);
     st->seen_load = st->ses->load_gen;
     ses_run(st->ses, &d); /* outcome and error live in the session */
     return st;

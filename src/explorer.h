@@ -20,6 +20,8 @@
  *   explorer_pager.c    xpg_  the pager and the help screen (full-screen views)
  *   explorer_params.c   xpp_  the parameter rows (from the key table), nudges, step series
  *   explorer_sweep.c    xs_   the sweep view: map of the feasible region over marked keys
+ *   explorer_segments.c xsg_  the segment list of a shape = path scenario (p): edit, add,
+ *                             delete, reorder; the list operations on a scenario value
  *   explorer_term.c     xt_   terminal set-up/restore, colour roles, text output
  * HACKING.md ("Adding an explorer view / key") says how to extend it.
  */
@@ -48,6 +50,7 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
 #include <wchar.h>
 #include "session.h"
 #include "sweep.h"
+#include "trajectory.h"
 
 #define XP_MIN_COLS 80
 #define XP_MIN_LINES 24
@@ -203,8 +206,10 @@ typedef struct {
 
 typedef struct {
     xp_canvas cv;                    /* canvas, sized by the layout */
-    unsigned long serial;            /* result serial the bounds belong to */
-    double lo[2], hi[2];             /* m, scene bounds over the whole run */
+    unsigned long serial;            /* result serial the bounds and plan belong to */
+    double lo[2], hi[2];             /* m, scene bounds over the whole run and path */
+    int have_plan;                   /* plan holds the result's prescribed path */
+    traj_motion plan;                /* its circle or segments from the run's start pose */
 } xp_figure_pane;
 
 typedef struct {
@@ -229,6 +234,12 @@ typedef struct {
     unsigned long gen;               /* session gen the map was computed at */
     int x, y;                        /* cursor cell: key1 index, key2 index */
 } xp_sweep_view;
+
+typedef struct {
+    int row;                         /* selected row: 0..nseg-1 a segment, then its keys */
+    int seg;                         /* segment whose keys are listed (0-based) */
+    int top;                         /* first list line shown (scrolling) */
+} xp_segment_view;
 
 typedef struct {
     const char *title;               /* header line */
@@ -313,6 +324,7 @@ struct xp_state {
     xp_playback play;                /* animation of the figure and cursor */
     xp_history cmd;                  /* ':' history */
     xp_sweep_view sw;                /* sweep view */
+    xp_segment_view segv;            /* segment list view */
     xp_pager_view pager;             /* pager / help view */
     xp_edit_view edit;               /* line editor */
     xp_ask_view ask;                 /* y/n question */
@@ -452,8 +464,9 @@ void xf_draw(xp_state *st);
 /* ---- explorer_params.c ---- */
 /* Row kinds: a number nudged by steps, a number along the 1-2-5 series, a
  * choice of words, one side of a 'min max' pair, the joint selector, a
- * section heading. */
-enum { XPK_NUM, XPK_STEP, XPK_CHOICE, XPK_LIMIT, XPK_JOINT, XPK_HEADING };
+ * section heading, an indexed family (segments: Enter, + or - opens its
+ * list view). */
+enum { XPK_NUM, XPK_STEP, XPK_CHOICE, XPK_LIMIT, XPK_JOINT, XPK_HEADING, XPK_LIST };
 /* One row, derived from the scenario's key table (scn_keys). */
 typedef struct {
     const scn_key *k;                /* the key, NULL for a heading or the joint selector */
@@ -481,6 +494,9 @@ int xpp_nudge(xp_state *st, int i, int dir, int big);
  * an exact member moves that many places, a value between two moves to the
  * neighbour in that direction first. 0, or -1 off the series' ends. */
 int xpp_step_series(double cur, int dir, int places, double *next);
+/* The row the explorer starts on: the circle's first key (radius), or the
+ * segments row of a path scenario. */
+int xpp_first_row(const eva_scenario *s);
 /* First row of the joint block. */
 int xpp_joint_row(void);
 
@@ -493,6 +509,47 @@ int xs_toggle(xp_state *st);
 /* Open the sweep view: run the map when out of date, show it; redraw flags. */
 int xs_open(xp_state *st);
 void xs_free(xp_state *st);
+
+/* ---- explorer_segments.c ---- */
+extern const xp_view xsg_view;       /* the segment list (p) */
+/* Open the segment list over the parameter pane; redraw flags. */
+int xsg_open(xp_state *st, int key);
+/* The segment the list has selected while it is open (the figure marks
+ * it), -1 when the list is not open. */
+int xsg_selected(const xp_state *st);
+/* On a scenario value, no terminal; each keeps N = 1..nseg contiguous.
+ * Insert a segment at the key defaults after index `after` (-1: first);
+ * its index, or -1 with diag (the list is full). */
+int xsg_insert(eva_scenario *s, int after, eva_diag *d);
+/* Delete segment i (those after it move up): 0, or -1 with diag (no such
+ * segment; the last segment of a shape = path scenario). */
+int xsg_delete(eva_scenario *s, int i, eva_diag *d);
+/* Swap segment i with its neighbour (dir < 0: the one before): its new
+ * index, or -1 with diag at either end. */
+int xsg_move(eva_scenario *s, int i, int dir, eva_diag *d);
+/* Segment i's kind by word, dropping what that kind cannot have (`to` of
+ * a hold or rotate, a hold's turn): 0, or -1 with diag. */
+int xsg_set_kind(eva_scenario *s, int i, const char *word, eva_diag *d);
+/* shape = path; without segments adds segment.1: the circle as an arc
+ * when one can be it exactly (no ramp), else a line at the key defaults.
+ * What was added in what ("" when nothing); 0, or -1 (what says why). */
+int xsg_to_path(eva_scenario *s, char *what, size_t n);
+/* Times (s) of the joins between segments (the cumulative durations, the
+ * last segment's end left out) into t; how many (0 for a circle). */
+int xsg_join_times(const eva_scenario *s, double *t, int max);
+/* 1 when key k of [segment.N] means something for segment g's kind. */
+int xsg_key_used(const eva_segment_cfg *g, const scn_key *k);
+/* "line 0.15 0", "hold", "arc r0.1 +360°": what a segment does. */
+void xsg_describe(const eva_segment_cfg *g, int utf8, char *buf, size_t n);
+/* Session edits of the list view (one undo step each, then a re-run):
+ * trajectory.shape by word (to path: xsg_to_path), add after / delete /
+ * move the selected segment, the selected key typed or nudged. Flags. */
+int xsg_set_shape(xp_state *st, const char *word);
+int xsg_add(xp_state *st);
+int xsg_remove(xp_state *st);
+int xsg_reorder(xp_state *st, int dir);
+int xsg_apply_text(xp_state *st, const char *text);
+int xsg_nudge(xp_state *st, int dir, int big);
 
 /* ---- explorer_edit.c ---- */
 /* Line editor at where(...) (NULL: the status line) with a prompt; buf holds

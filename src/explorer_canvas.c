@@ -56,7 +56,7 @@ static int role_prio(int r)
 {
     switch (r) {
     case XR_DIM: case XR_PATH: case XR_LIMIT: return 1;
-    case XR_DATA: return 2;
+    case XR_DATA: case XR_KEY: case XR_WARN: return 2; /* figure: selected segment, joins */
     case XR_FIGURE: return 3;
     case XR_JOINT: return 4;
     case XR_PAYLOAD: return 5;
@@ -127,6 +127,8 @@ static wchar_t ascii_glyph(int role)
     case XR_JOINT: return L'o';
     case XR_PAYLOAD: return L'@';
     case XR_CURSOR: return L'|';
+    case XR_WARN: return L'+';
+    case XR_KEY: return L':';
     default: return L'*';
     }
 }

@@ -1,7 +1,9 @@
 /* explorer_figure.c — the stick figure pane: the model's posture at the
- * cursor time (forward kinematics of the result's model), the hand path
- * over the whole run, the foot restraint, the payload, and joints drawn
- * red while beyond a limit. Scene bounds are computed once per result. */
+ * cursor time (forward kinematics of the result's model), the whole
+ * prescribed hand path (the circle, or the segments with a mark at each
+ * join of two; the one the segment list has selected brighter), the foot
+ * restraint, the payload, and joints drawn red while beyond a limit. Scene
+ * bounds and the path are computed once per result. */
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
@@ -11,6 +13,7 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
@@ -41,7 +44,37 @@ static void grow(double lo[2], double hi[2], const double p[2])
     }
 }
 
-/* Scene bounds over the whole run, once per result. */
+/* The prescribed path of the result's scenario (its circle or its
+ * segments) from the run's start pose, over its whole planned time: a run
+ * that stopped early still shows where the hand was to go. */
+static void figure_plan(xp_state *st)
+{
+    const eva_session *s = st->ses;
+    const eva_result *r = &s->res;
+    eva_task *t = malloc(sizeof *t); /* the task is too large for the stack */
+    traj_motion *tm = &st->fig.plan;
+    eva_diag d;
+    st->fig.have_plan = 0;
+    if (t && r->n > 0 && scn_compile_path(&s->res_scn, t, &d) == 0) {
+        const double start[3] = { r->target[0], r->target[1], r->target[2] };
+        tm->is_path = t->is_path;
+        st->fig.have_plan = t->is_path ? path_init(&tm->path, t->seg, t->nseg, start) == 0
+                                       : traj_init(&tm->circle, &t->circle, start) == 0;
+    }
+    free(t);
+}
+
+/* Point k of n along the plan (the segments' share by their durations),
+ * its x, y in m. */
+static void plan_point(const traj_motion *tm, int k, int n, double p[3])
+{
+    double T = traj_motion_duration(tm);
+    traj_motion_eval(tm, T * k / n, p, NULL, NULL);
+}
+
+#define PLAN_POINTS 720 /* points the figure draws the planned path through */
+
+/* Scene bounds over the whole run and the planned path, once per result. */
 static void figure_bounds(xp_state *st)
 {
     const eva_session *s = st->ses;
@@ -54,6 +87,12 @@ static void figure_bounds(xp_state *st)
     st->fig.serial = s->res_serial;
     st->fig.lo[0] = st->fig.lo[1] = HUGE_VAL;
     st->fig.hi[0] = st->fig.hi[1] = -HUGE_VAL;
+    figure_plan(st);
+    for (k = 0; st->fig.have_plan && k <= PLAN_POINTS; k += 4) {
+        double p[3];
+        plan_point(&st->fig.plan, k, PLAN_POINTS, p);
+        grow(st->fig.lo, st->fig.hi, p);
+    }
     every = r->n > 400 ? r->n / 400 : 1;
     for (k = 0; k < r->n; k += every) {
         fk(m, &r->q[(size_t)k * (size_t)r->nq], P, C);
@@ -243,6 +282,42 @@ static void fig_head_and_payload(xp_canvas *c, const fig_proj *pj, const eva_mod
     }
 }
 
+/* A small cross at a join of two segments. */
+static void fig_join_mark(xp_canvas *c, const fig_proj *pj, const double p[2])
+{
+    int x = fx(pj, p[0]), y = fy(pj, p[1]), a = c->sx == 2 ? 2 : 0;
+    xc_line(c, x - a, y, x + a, y, XR_WARN);
+    xc_line(c, x, y - a, x, y + a, XR_WARN);
+}
+
+/* The planned path as lines, each segment through points in proportion to
+ * its duration (the one the segment list has selected brighter), and a
+ * mark at every join; without a plan, the run's targets as dots. */
+static void fig_path(xp_state *st, xp_canvas *c, const fig_proj *pj, const eva_result *res)
+{
+    const traj_motion *tm = &st->fig.plan;
+    int sel = tm->is_path ? xsg_selected(st) : -1, k, i, every;
+    double p[3], q[3];
+    if (!st->fig.have_plan) {
+        every = res->n > 2000 ? res->n / 2000 : 1;
+        for (k = 0; k < res->n; k += every)
+            xc_dot(c, fx(pj, res->target[(size_t)k * 3]),
+                   fy(pj, res->target[(size_t)k * 3 + 1]), XR_PATH);
+        return;
+    }
+    plan_point(tm, 0, PLAN_POINTS, p);
+    for (k = 1; k <= PLAN_POINTS; k++) {
+        double T = traj_motion_duration(tm), tk = T * (k - 0.5) / PLAN_POINTS;
+        int role = sel >= 0 && path_segment_at(&tm->path, tk) == sel ? XR_KEY : XR_PATH;
+        plan_point(tm, k, PLAN_POINTS, q);
+        fig_line(c, pj, p, q, role);
+        p[0] = q[0];
+        p[1] = q[1];
+    }
+    for (i = 1; tm->is_path && i < tm->path.n; i++)
+        fig_join_mark(c, pj, tm->path.p0[i]);
+}
+
 void xf_draw(xp_state *st)
 {
     const xp_rect *r = &st->lay.figure;
@@ -252,7 +327,7 @@ void xf_draw(xp_state *st)
     xp_canvas *c = &st->fig.cv;
     double P[EVA_MAX_BODIES][2], C[EVA_MAX_BODIES][2];
     fig_proj pj;
-    int ks, k, heavy, every;
+    int ks, heavy;
     char right[60];
     xd_clear_rect(r);
     if (!res || res->n <= 0 || c->cw < 4 || c->ch < 4) {
@@ -272,10 +347,7 @@ void xf_draw(xp_state *st)
     figure_bounds(st);
     fig_projection(st, c, &pj);
     xc_clear(c);
-    every = res->n > 2000 ? res->n / 2000 : 1;
-    for (k = 0; k < res->n; k += every)
-        xc_dot(c, fx(&pj, res->target[(size_t)k * 3]), fy(&pj, res->target[(size_t)k * 3 + 1]),
-               XR_PATH);
+    fig_path(st, c, &pj, res);
     fk(m, &res->q[(size_t)ks * (size_t)res->nq], P, C);
     heavy = heaviest(m);
     fig_body(c, &pj, m, P, C, heavy);

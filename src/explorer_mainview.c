@@ -108,6 +108,8 @@ static int h_enter(xp_state *st, int key)
     p = xpp_row(row);
     if (!p || p->kind == XPK_HEADING)
         return 0;
+    if (p->kind == XPK_LIST) /* the segments: their list view */
+        return xsg_open(st, key);
     xpp_key(st, row, key_name, sizeof key_name);
     xpp_edit_text(st, row, buf, sizeof buf);
     snprintf(prompt, sizeof prompt, "%s", "");
@@ -357,6 +359,11 @@ static int h_redraw(xp_state *st, int key)
 }
 
 
+static int h_path(xp_state *st, int key)
+{
+    return xsg_open(st, key);
+}
+
 static int h_vary(xp_state *st, int key)
 {
     (void)key;
@@ -487,6 +494,8 @@ static const xp_key keys[] = {
     { { 'u', 0 }, "u", "undo", NULL, h_undo, 0 },
     { { 'U', XK_CTRL('r'), 0 }, "U C-r", "redo", NULL, h_undo, 0 },
     { { 's', 0 }, "s", "save the scenario (asks before the first overwrite)", NULL, h_save, 0 },
+    { { 'p', 0 }, "p", "path: the segment list (edit, add, delete, reorder segments)", NULL,
+      h_path, 0 },
     { { 'v', 0 }, "v", "mark / unmark the parameter as a sweep key (two at most)", NULL, h_vary,
       0 },
     { { 'S', 0 }, "S", "sweep view: map of where the marked keys stay within limits", NULL,

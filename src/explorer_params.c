@@ -41,7 +41,7 @@ static int is_hidden(scn_sec_id sec)
     for (i = 0; i < sizeof hidden / sizeof hidden[0]; i++)
         if (hidden[i] == sec)
             return 1;
-    return scn_sections[sec].kind == SCN_INDEXED; /* lists have views of their own */
+    return 0;
 }
 
 /* XPK_* of a key's row, -1 when it has none (texts, paths, names, and
@@ -112,6 +112,13 @@ static void build_rows(void)
         int n = 0;
         if (is_hidden((scn_sec_id)sec))
             continue;
+        if (scn_sections[sec].kind == SCN_INDEXED) { /* a list: one row opens its view */
+            xp_param *p = add_row(XPK_LIST, scn_sections[sec].name);
+            snprintf(p->label, sizeof p->label, "%ss", scn_sections[sec].name);
+            snprintf(p->key, sizeof p->key, "%s", scn_sections[sec].name);
+            snprintf(p->unit, sizeof p->unit, "(p)");
+            continue;
+        }
         for (i = 0; i < scn_nkeys; i++)
             if (scn_keys[i].sec == (scn_sec_id)sec && row_kind(&scn_keys[i]) >= 0)
                 n++;
@@ -144,6 +151,19 @@ const xp_param *xpp_row(int i)
 int xpp_selectable(int i)
 {
     return i >= 0 && i < xpp_count() && rows[i].kind != XPK_HEADING;
+}
+
+int xpp_first_row(const eva_scenario *s)
+{
+    int i;
+    for (i = 0; i < xpp_count(); i++) {
+        const xp_param *p = &rows[i];
+        if (s->traj.shape == EVA_SHAPE_PATH ? p->kind == XPK_LIST
+                                           : p->k && p->k->sec == SCN_SEC_TRAJECTORY &&
+                                                 strcmp(p->k->name, "shape") != 0)
+            return i;
+    }
+    return 1;
 }
 
 int xpp_joint_row(void)
@@ -219,6 +239,12 @@ static int row_number(const xp_state *st, int i, double *v)
     return scn_get_number(&st->ses->scn, key, v) == 0; /* rest without a value: start */
 }
 
+/* The circle's keys of [trajectory] (all but shape): unused by a path. */
+static int is_circle_key(const xp_param *p)
+{
+    return p->k && p->k->sec == SCN_SEC_TRAJECTORY && strcmp(p->k->name, "shape") != 0;
+}
+
 static int is_spring_key(const xp_param *p)
 {
     size_t k;
@@ -246,6 +272,13 @@ void xpp_value(const xp_state *st, int i, char *buf, size_t n, int *dim)
     }
     if (p->per_joint && !j)
         return;
+    if (p->kind == XPK_LIST) { /* how many, and the key that lists them */
+        snprintf(buf, n, "%d", s->nseg);
+        *dim = s->traj.shape != EVA_SHAPE_PATH; /* a circle runs none of them */
+        return;
+    }
+    if (s->traj.shape == EVA_SHAPE_PATH && is_circle_key(p))
+        *dim = 1;
     if (p->kind == XPK_CHOICE) {
         row_text(st, i, buf, n);
         return;
@@ -339,7 +372,7 @@ int xpp_apply_text(xp_state *st, int i, const char *text)
 {
     const xp_param *p = xpp_row(i);
     char key[EVA_NAME_MAX + 48];
-    if (!p || p->kind == XPK_HEADING)
+    if (!p || p->kind == XPK_HEADING || p->kind == XPK_LIST)
         return 0;
     if (p->kind == XPK_JOINT)
         return pick_joint(st, text);
@@ -348,6 +381,8 @@ int xpp_apply_text(xp_state *st, int i, const char *text)
     xpp_key(st, i, key, sizeof key);
     if (p->kind == XPK_LIMIT)
         return apply_pair_side(st, i, key, text);
+    if (strcmp(key, "trajectory.shape") == 0) /* to path: a first segment when none */
+        return xsg_set_shape(st, text);
     return xp_apply_set(st, key, text);
 }
 
@@ -383,6 +418,8 @@ static int nudge_choice(xp_state *st, int i, const char *key, int dir)
             at = n;
         n++;
     }
+    if (strcmp(key, "trajectory.shape") == 0) /* to path: a first segment when none */
+        return xsg_set_shape(st, w[((at + dir) % n + n) % n]);
     return xp_apply_set(st, key, w[((at + dir) % n + n) % n]);
 }
 
@@ -412,6 +449,8 @@ int xpp_nudge(xp_state *st, int i, int dir, int big)
     double v;
     if (!p || p->kind == XPK_HEADING)
         return 0;
+    if (p->kind == XPK_LIST)
+        return xsg_open(st, 0);
     if (p->kind == XPK_JOINT) {
         if (s->njoint > 0)
             st->joint = (st->joint + dir + s->njoint) % s->njoint;

@@ -1,6 +1,7 @@
 /* explorer_trace.c — the trace pane: one quantity (torque, angle, velocity,
  * acceleration, muscle torque in % of strength) of the selected joint over the run, its limits as lines
- * (or arrows when far off scale), the time cursor, and the failure time. */
+ * (or arrows when far off scale), the time cursor, the failure time, and
+ * where a path's segments join (dotted lines, ticks on the time axis). */
 #define _XOPEN_SOURCE_EXTENDED 1
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
@@ -221,7 +222,21 @@ static void trace_baseline(xp_state *st, const trace_scale *sc)
     }
 }
 
-/* Zero line, limit lines and the data, red where beyond a limit. */
+/* Where the path's segments join (the result's scenario; none for a
+ * circle): a dotted vertical line each, beneath the data. */
+static void trace_joins(xp_state *st, const trace_scale *sc)
+{
+    xp_canvas *c = &st->trace.cv;
+    double t[EVA_MAX_SEGMENTS];
+    int n = xsg_join_times(&st->ses->res_scn, t, EVA_MAX_SEGMENTS), i, y;
+    for (i = 0; i < n; i++)
+        if (t[i] <= sc->t1)
+            for (y = 0; y < c->dh; y += 3)
+                xc_dot(c, tx(c, sc, t[i]), y, XR_DIM);
+}
+
+/* Zero line, limit lines, segment joins and the data, red where beyond a
+ * limit. */
 static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *sc)
 {
     xp_canvas *c = &st->trace.cv;
@@ -235,6 +250,7 @@ static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *s
             int y = vy(c, sc, sc->lim[i]);
             xc_line(c, 0, y, c->dw - 1, y, XR_LIMIT);
         }
+    trace_joins(st, sc);
     trace_baseline(st, sc);
     for (k = 0; k < res->n; k++) {
         double v = qty_value(res, q, k, j);
@@ -328,13 +344,19 @@ static void trace_labels(const xp_state *st, const trace_scale *sc)
     }
 }
 
-/* Time axis: 0, the middle, the end, and an x where the run failed. */
+/* Time axis: 0, the middle, the end, a tick at each join of two segments
+ * (the labels win where they meet), and an x where the run failed. */
 static void trace_time_axis(const xp_state *st, const eva_result *res, const trace_scale *sc)
 {
     const xp_rect *r = &st->lay.trace;
     const xp_canvas *c = &st->trace.cv;
     int y = r->y + 1 + c->ch, x0 = r->x + XP_LABEL_W;
     char lab[32];
+    double tj[EVA_MAX_SEGMENTS];
+    int nj = xsg_join_times(&st->ses->res_scn, tj, EVA_MAX_SEGMENTS), i;
+    for (i = 0; i < nj; i++) /* a tick under each join of two segments */
+        if (tj[i] <= sc->t1)
+            xt_put(y, x0 + tx(c, sc, tj[i]) / c->sx, 1, XR_WARN, st->utf8 ? "┴" : "^");
     xt_put(y, x0, 2, XR_DIM, "0");
     snprintf(lab, sizeof lab, "%.3g s", sc->t1);
     xt_put(y, x0 + c->cw - xt_width(lab), -1, XR_DIM, lab);

@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
-const xp_view *const xv_help_views[] = { &xm_view, &xs_view };
+const xp_view *const xv_help_views[] = { &xm_view, &xsg_view, &xs_view };
 const int xv_nhelp_views = (int)(sizeof xv_help_views / sizeof xv_help_views[0]);
 
 const xp_key *xv_lookup(const xp_view *v, int key)

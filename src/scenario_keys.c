@@ -131,7 +131,7 @@ const scn_key scn_keys[] = {
      .comment = "yes: report torques and limits per side"},
 
     {SCN_SEC_TRAJECTORY, "shape", SCN_ENUM, .flags = TOP, S_AT(traj.shape), .words = w_shape,
-     .def = "circle", .expect = "circle or path", /* no explorer row until it lists segments */
+     .def = "circle", .label = "shape", .expect = "circle or path",
      .comment = "circle | path (the [segment.N] sections)"},
     {SCN_SEC_TRAJECTORY, "radius", SCN_NUM, .flags = TOP, .needed = is_circle, S_AT(traj.radius),
      R_GE0, .unit = "m", .def = "0.15", .label = "radius", .nudge = {0.005, 0.05},

@@ -154,19 +154,13 @@ static void push_state(eva_session *s, const eva_scenario *next)
     s->hgen[s->hpos] = s->gen;
 }
 
-int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
+/* Make the edited copy c the current state: the model re-read when the
+ * edit changed the model file or the joints, else c resolved against the
+ * model; on error nothing changes (s->err says why). */
+static int commit(eva_session *s, eva_scenario *c, eva_diag *d)
 {
-    eva_scenario *c;
     int rc = 0;
-    if (need_loaded(s, d))
-        return -1;
-    c = malloc(sizeof *c);
-    if (!c)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    *c = s->scn;
-    if (scn_set(c, key, value, d) != 0) {
-        rc = -1;
-    } else if (model_changed(c, &s->scn)) {
+    if (model_changed(c, &s->scn)) {
         eva_model *m = malloc(sizeof *m);
         if (!m)
             rc = eva_diag_set(d, NULL, 0, 0, "out of memory");
@@ -182,6 +176,40 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
         push_state(s, c);
     else
         s->err = *d;
+    return rc;
+}
+
+int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
+{
+    eva_scenario *c;
+    int rc;
+    if (need_loaded(s, d))
+        return -1;
+    c = malloc(sizeof *c);
+    if (!c)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    *c = s->scn;
+    if (scn_set(c, key, value, d) != 0) {
+        s->err = *d;
+        rc = -1;
+    } else {
+        rc = commit(s, c, d);
+    }
+    free(c);
+    return rc;
+}
+
+int ses_replace(eva_session *s, const eva_scenario *next, eva_diag *d)
+{
+    eva_scenario *c;
+    int rc;
+    if (need_loaded(s, d))
+        return -1;
+    c = malloc(sizeof *c);
+    if (!c)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    *c = *next;
+    rc = commit(s, c, d);
     free(c);
     return rc;
 }

@@ -93,6 +93,12 @@ int ses_load(eva_session *s, const char *path, eva_diag *d);
  * -1 with diag. */
 int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d);
 
+/* Replace the scenario by `next` in one edit (several keys or sections at
+ * once: the explorer's segment list adds, deletes and reorders segments
+ * so). Checked like ses_set (model re-read when needed, resolved); on
+ * error nothing changes. One undo step. Does not run. 0 or -1 with diag. */
+int ses_replace(eva_session *s, const eva_scenario *next, eva_diag *d);
+
 /* Run the current scenario (sim_run + sum_compute). Returns 0 completed, 1
  * failed numerically (result kept, d holds "simulation failed at t=...: ..."),
  * -1 could not start (d set, last good result kept). */
