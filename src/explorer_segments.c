@@ -278,7 +278,7 @@ int xsg_set_shape(xp_state *st, const char *word)
         free(c);
         return XD_STATUS;
     }
-    snprintf(msg, sizeof msg, "trajectory.shape = path%s%s; p lists the segments",
+    snprintf(msg, sizeof msg, "shape = path%s%s; p lists the segments",
              what[0] ? ": " : "", what);
     flags = replace(st, c, msg, &ok);
     free(c);
@@ -644,8 +644,8 @@ static int wait_ms(const xp_state *st)
 
 static const xp_key keys[] = {
     { { XK(KEY_UP), 'k', 0 }, "Up k", "previous segment / key", NULL, h_move, 0 },
-    { { XK(KEY_DOWN), 'j', 0 }, "Down j", "next segment / key (the selected segment's keys "
-      "follow the list)", NULL, h_move, 0 },
+    { { XK(KEY_DOWN), 'j', 0 }, "Down j", "next segment / key (the segment's keys follow the "
+      "list)", NULL, h_move, 0 },
     { { '\r', '\n', XK(KEY_ENTER), 0 }, "Enter", "on a segment: go to its keys; on a key: "
       "edit it", "Enter edit", h_enter, 0 },
     { { '+', '=', '-', 0 }, "+ -", "nudge the key (kind and profile cycle)", "+ - nudge",
@@ -666,7 +666,7 @@ static const xp_key keys[] = {
     { { '?', XK(KEY_F(1)), 0 }, "? F1", "the help", NULL, xpg_help, 0 },
     { { 'q', 27, 'p', 0 }, "q Esc p", "close the list (back to the parameters)", "q back",
       h_close, XKF_ANYSIZE },
-    { { 0 }, "other keys", "as in the main view: Space play, h l time cursor, t, g, :, ...",
+    { { 0 }, "other keys", "as in the main view (Space, h l, t, b, g, c, :, e)",
       NULL, NULL, 0 },
 };
 
