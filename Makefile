@@ -37,6 +37,11 @@ LIBOBJS  = $(LIBSRCS:src/%.c=$(BUILD)/%.o)
 TESTSRCS = $(wildcard tests/test_*.c)
 TESTBINS = $(TESTSRCS:tests/%.c=$(BUILD)/tests/%)
 BENCHBIN = $(BUILD)/bench/bench
+# bench: the "before" of the speed figures (issues 11 and 17): the old
+# tree's binary, and its sources for bench_id (git history needed)
+OLD     ?= /work/baseline/evadyn-old
+OLDREV  ?= 4ca36e2
+OLD_ID_SRCS = sdfile fileio model kinematics dynamics diag
 
 .PHONY: all deps run test test-cluster bench clean install uninstall sanitize fuzz
 
@@ -63,6 +68,17 @@ $(BENCHBIN): bench/bench.c $(BUILD)/libevadyn.a | $(BUILD)
 	@mkdir -p $(BUILD)/bench
 	$(CC) $(CFLAGS) -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
 
+# bench_id.c built twice: on this tree, and on the sources of OLDREV
+$(BUILD)/bench/id-new: bench/bench_id.c $(BUILD)/libevadyn.a | $(BUILD)
+	@mkdir -p $(BUILD)/bench
+	$(CC) $(CFLAGS) -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
+
+$(BUILD)/bench/id-old: bench/bench_id.c | $(BUILD)
+	@rm -rf $(BUILD)/bench/old-src && mkdir -p $(BUILD)/bench/old-src
+	@git archive $(OLDREV) src | tar -x -C $(BUILD)/bench/old-src
+	$(CC) $(OPT) -std=c11 -D_DEFAULT_SOURCE -I$(BUILD)/bench/old-src/src -o $@ $< \
+	    $(OLD_ID_SRCS:%=$(BUILD)/bench/old-src/src/%.c) -lm
+
 $(BUILD):
 	@mkdir -p $(BUILD)
 
@@ -76,8 +92,11 @@ test-cluster: $(EVADYN)
 	@EVADYN_EXTRA_PKGS="slurm-wlm munge $(EVADYN_EXTRA_PKGS)" sh .ci/install-deps
 	@EVADYN=$(abspath $(EVADYN)) timeout -k 10 240 sh tests/cluster/e2e_slurm.sh
 
-bench: deps $(EVADYN) $(BENCHBIN)
-	@$(BENCHBIN)
+bench: deps $(EVADYN) $(BENCHBIN) $(BUILD)/bench/id-new
+	@$(MAKE) --no-print-directory $(BUILD)/bench/id-old 2>/dev/null || \
+	    echo "bench: the sources of $(OLDREV) are not in git here: no old dyn_inverse figure"
+	@$(BENCHBIN) --evadyn ./$(EVADYN) --old "$(OLD)" --id-new $(BUILD)/bench/id-new \
+	    --id-old $(BUILD)/bench/id-old
 
 clean:
 	rm -rf $(BUILD) build-* evadyn

@@ -6,6 +6,13 @@
  * Nothing here passes or fails on time: the figures depend on the machine,
  * so they are printed only. Run from the top of the tree (scenarios are read
  * from presets/).
+ *
+ * Before/after in one run (issues 11 and 17): `make bench` passes the old
+ * tree's binary (--old, /work/baseline/evadyn-old or OLD=...) and this
+ * tree's (--evadyn), timed on the same compliant sweep through the command
+ * line, and two builds of bench_id.c (--id-old from the sources of commit
+ * OLDREV, --id-new from this tree), timed alike; a missing one is skipped
+ * with a note.
  */
 #define _GNU_SOURCE /* sincos */
 #include <math.h>
@@ -13,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -23,6 +31,7 @@
 #include "kinematics.h"
 #include "load.h"
 #include "model.h"
+#include "report.h"
 #include "scenario.h"
 #include "sdfile.h"
 #include "explorer.h"
@@ -283,6 +292,173 @@ static timing scaled(timing t, double k)
     return t;
 }
 
+/* Wall time (s) of one run of a program with its output to /dev/null, or
+ * NAN when it cannot be started or fails. */
+static double time_command(char *const argv[])
+{
+    double t0;
+    int st;
+    pid_t pid;
+    fflush(stdout); /* the child must not print the parent's buffer again */
+    t0 = now_s();
+    pid = fork();
+    if (pid < 0)
+        return NAN;
+    if (pid == 0) {
+        if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
+            _exit(127);
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    if (waitpid(pid, &st, 0) < 0 || !WIFEXITED(st) || WEXITSTATUS(st) > 3)
+        return NAN; /* 0..3 are the sweep's outcomes (3: a cell failed) */
+    return now_s() - t0;
+}
+
+/* The old binary and this one on the same compliant sweep (the bench's
+ * 50 x 50 grid, `jobs` workers, CSV to /dev/null), alternated `reps`
+ * times: cells/s of each (median, best) and the ratio of the medians. */
+static void bench_cli_sweep(const char *old_bin, const char *new_bin, long cores)
+{
+    enum { REPS = 3 };
+    char jobs[24];
+    double t[2][REPS];
+    int k, rep, ok = 1;
+    timing v[2];
+    char note[160];
+    snprintf(jobs, sizeof jobs, "%ld", cores);
+    if (!old_bin || access(old_bin, X_OK) != 0) {
+        printf("  %-42s (skipped: no old binary%s%s; make bench OLD=PATH)\n",
+               "sweep 50x50 compliant, old vs new CLI", old_bin ? " at " : "",
+               old_bin ? old_bin : "");
+        return;
+    }
+    for (rep = 0; rep < REPS && ok; rep++)
+        for (k = 0; k < 2; k++) {
+            char *argv[] = {(char *)(k ? new_bin : old_bin), "sweep",
+                            "presets/sts63-compliant.eva", "--vary",
+                            "trajectory.radius=0.025:0.15:50", "--vary",
+                            "trajectory.period=10:40:50", "--jobs", jobs, "--csv", "/dev/null",
+                            NULL};
+            t[k][rep] = time_command(argv);
+            if (isnan(t[k][rep]))
+                ok = 0;
+        }
+    if (!ok) {
+        printf("  %-42s (skipped: a sweep did not run)\n", "sweep 50x50 compliant, old vs new CLI");
+        return;
+    }
+    for (k = 0; k < 2; k++) {
+        v[k] = summarise(t[k], REPS, 1.0);
+        v[k].med = 2500.0 / v[k].med;
+        v[k].best = 2500.0 / v[k].best;
+    }
+    snprintf(note, sizeof note, "%s, %s jobs, wall time of the command, alternated x%d", old_bin,
+             jobs, REPS);
+    row("sweep 50x50 compliant, old binary (CLI)", v[0], "cells/s", "", note);
+    row("sweep 50x50 compliant, this tree (CLI)", v[1], "cells/s", "", "same sweep, same run");
+    v[1].med /= v[0].med;
+    v[1].best /= v[0].best;
+    row("  new / old throughput", v[1], "x", "", "issue 11: at least 1.5 x");
+}
+
+/* One run of a bench_id binary: its median and best ns per dyn_inverse. */
+static int run_id(const char *bin, timing *t)
+{
+    char cmd[600];
+    FILE *p;
+    int n;
+    snprintf(cmd, sizeof cmd, "'%s' presets/astronaut.sd", bin);
+    p = popen(cmd, "r");
+    if (!p)
+        return -1;
+    n = fscanf(p, "%lf %lf", &t->med, &t->best);
+    return pclose(p) == 0 && n == 2 ? 0 : -1;
+}
+
+/* dyn_inverse of the old tree and of this one, each built from its own
+ * sources with bench_id.c, alternated; the ratio against issue 17's goal. */
+static void bench_id_old_new(const char *old_id, const char *new_id)
+{
+    enum { REPS = 3 };
+    double m[2][REPS], b[2][REPS];
+    timing v[2], r;
+    int k, rep;
+    if (!old_id || !new_id || access(old_id, X_OK) != 0 || access(new_id, X_OK) != 0) {
+        printf("  %-42s (skipped: bench_id builds missing; the old tree's sources need git)\n",
+               "  dyn_inverse, old tree vs this tree");
+        return;
+    }
+    for (rep = 0; rep < REPS; rep++)
+        for (k = 0; k < 2; k++) {
+            timing t;
+            if (run_id(k ? new_id : old_id, &t) != 0) {
+                printf("  %-42s (skipped: %s failed)\n", "  dyn_inverse, old tree vs this tree",
+                       k ? new_id : old_id);
+                return;
+            }
+            m[k][rep] = t.med;
+            b[k][rep] = t.best;
+        }
+    for (k = 0; k < 2; k++) {
+        v[k] = summarise(m[k], REPS, 1.0);
+        v[k].best = summarise(b[k], REPS, 1.0).best;
+    }
+    row("  dyn_inverse, old tree (bench_id)", v[0], "ns", "",
+        "the issue 17 'before' (Makefile OLDREV), same harness, alternated");
+    row("  dyn_inverse, this tree (bench_id)", v[1], "ns", "", "");
+    r.med = v[1].med / v[0].med;
+    r.best = v[1].best / v[0].best;
+    row("  this tree / old tree", r, "x", "< 0.75",
+        "0.8 x SD/FAST, the old tree being 1.02-1.09 x SD/FAST");
+}
+
+/* A 1,000,001-sample fixed run end to end through the library as `evadyn
+ * run` does it (run, summary with the load measures, the table to
+ * /dev/null), and optionally its CSV to /dev/null: s per run. */
+static timing bench_long_run(const eva_model *m, const eva_scenario *base, const char *step,
+                             int csv, int reps, long *samples)
+{
+    eva_scenario *s = malloc(sizeof *s);
+    eva_summary *sum = malloc(sizeof *sum);
+    eva_result r;
+    eva_diag d;
+    double t[MAX_REPS];
+    timing none = {NAN, NAN};
+    FILE *null = fopen("/dev/null", "w");
+    sim_data *sd = sim_data_new();
+    int rep, ok = s && sum && sd && null;
+    *s = *base;
+    sim_result_init(&r);
+    if (ok && scn_set(s, "output.step", step, &d) != 0)
+        ok = 0;
+    for (rep = 0; rep < reps && ok; rep++) {
+        eva_report_in in;
+        double t0 = now_s();
+        if (sim_run_data(sd, m, s, &r, &d, NULL, NULL) < 0) {
+            ok = 0;
+            break;
+        }
+        sum_compute(s, &r, sum);
+        in.model = m;
+        in.scn = s;
+        in.res = &r;
+        in.sum = sum;
+        report_table(&in, null);
+        if (csv)
+            report_csv(&in, null);
+        t[rep] = now_s() - t0;
+        *samples = r.n;
+    }
+    sim_result_free(&r);
+    sim_data_free(sd);
+    if (null)
+        fclose(null);
+    free(s);
+    free(sum);
+    return ok ? summarise(t, reps, 1.0) : none;
+}
+
 static int load(const char *path, eva_scenario *s, eva_model *m)
 {
     eva_diag d;
@@ -293,7 +469,7 @@ static int load(const char *path, eva_scenario *s, eva_model *m)
     return 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     eva_model *m = malloc(sizeof *m);
     eva_scenario *fixed = malloc(sizeof *fixed), *comp = malloc(sizeof *comp);
@@ -304,7 +480,20 @@ int main(void)
     timing v;
     int failed;
     char note[160];
+    const char *old_bin = NULL, *new_bin = "./evadyn", *old_id = NULL, *new_id = NULL;
+    double kin_sample = NAN;
+    int a;
 
+    for (a = 1; a + 1 < argc; a += 2) {
+        if (strcmp(argv[a], "--old") == 0)
+            old_bin = argv[a + 1][0] ? argv[a + 1] : NULL;
+        else if (strcmp(argv[a], "--evadyn") == 0)
+            new_bin = argv[a + 1];
+        else if (strcmp(argv[a], "--id-old") == 0)
+            old_id = argv[a + 1];
+        else if (strcmp(argv[a], "--id-new") == 0)
+            new_id = argv[a + 1];
+    }
     if (!m || !fixed || !comp || !mf || !mc)
         return 1;
     if (cores < 1)
@@ -333,6 +522,7 @@ int main(void)
     v = bench_inverse(m, 1);
     row("  without positions (dyn_inverse_at)", v, "ns", "",
         "the difference is kin_positions: a sincos per pin");
+    bench_id_old_new(old_id, new_id);
 
     /* What the figures above and below are built from, as Debian ships it. */
     row("  libm sincos, one angle", bench_sincos(), "ns", "",
@@ -353,6 +543,17 @@ int main(void)
     snprintf(note, sizeof note, "%ld samples%s", n, failed ? ", run failed" : "");
     row("kinematic sample (sts63-fixed)", scaled(v, 1e9 / (double)n), "ns", "< 350", note);
     row("kinematic run (sts63-fixed)", scaled(v, 1e3), "ms", "", note);
+    kin_sample = v.med * 1e9 / (double)n;
+
+    /* The same preset, long: whole-run cost per sample (issue 17). */
+    v = bench_long_run(mf, fixed, "0.00001", 0, 3, &n);
+    snprintf(note, sizeof note, "%ld samples: run, summary, table (as evadyn run)", n);
+    row("whole fixed run, per sample", scaled(v, 1e9 / (double)n), "ns", "", note);
+    v = scaled(v, 1e9 / (double)n / kin_sample);
+    row("  whole run / kinematic sample", v, "x", "< 1.5", "issue 17: within 1.5 x");
+    v = bench_long_run(mf, fixed, "0.0001", 1, 3, &n);
+    snprintf(note, sizeof note, "%ld samples, the CSV (44 numbers a row) to /dev/null", n);
+    row("  the same with --csv, per sample", scaled(v, 1e9 / (double)n), "ns", "", note);
 
     /* Compliant run: sts63-compliant. */
     v = bench_run(mc, comp, 21, &n, &failed);
@@ -366,7 +567,7 @@ int main(void)
         sweep_result res;
         double t[3];
         int rep, reps = 3;
-        long counts[4] = {0, 0, 0, 0}, k;
+        long counts[SWEEP_NSTATUS] = {0}, k;
         memset(&sp, 0, sizeof sp);
         sp.base = comp;
         sp.model = mc;
@@ -390,19 +591,23 @@ int main(void)
             t[rep] = res.seconds;
             if (rep == reps - 1)
                 for (k = 0; k < res.count; k++)
-                    counts[res.cell[k].status]++;
+                    counts[sweep_status_index(res.cell[k].status)]++;
             sweep_result_free(&res);
         }
         v = summarise(t, reps, 1.0);
         snprintf(note, sizeof note,
-                 "radius 0.025..0.15 m x period 10..40 s, %d jobs: %ld ok, %ld exceeded, "
-                 "%ld failed",
-                 sp.jobs, counts[0], counts[1], counts[2]);
+                 "radius 0.025..0.15 m x period 10..40 s, %d jobs: %ld ok, %ld at limit, "
+                 "%ld exceeded, %ld failed",
+                 sp.jobs, counts[sweep_status_index(SWEEP_OK)],
+                 counts[sweep_status_index(SWEEP_AT_LIMIT)],
+                 counts[sweep_status_index(SWEEP_EXCEEDED)],
+                 counts[sweep_status_index(SWEEP_FAILED)]);
         row("sweep 50x50 sts63-compliant, total", v, "s", "< 10", note);
         v.med = (double)sp.count / v.med;
         v.best = (double)sp.count / v.best;
-        row("sweep 50x50 sts63-compliant, throughput", v, "cells/s", "", "");
+        row("sweep 50x50 sts63-compliant, throughput", v, "cells/s", "", "issue 17: >= 1000 on 2 cores");
     }
+    bench_cli_sweep(old_bin, new_bin, cores);
 
     /* Explorer edit-to-redraw: a radius edit, the re-run and the redraw of
      * every pane on an off-screen 120x40 xterm, for both presets. */

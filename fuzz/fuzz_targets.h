@@ -356,7 +356,7 @@ static inline void ft_short_run(const eva_model *m, const eva_scenario *s)
         nd += s->joint[i].mode == EVA_MODE_DRIVEN;
         nc += s->joint[i].mode == EVA_MODE_COMPLIANT;
     }
-    n = sim_sample_count(s, NULL, &d);
+    n = sim_sample_count(NULL, s, NULL, &d);
     if (n < 0 || n > FT_RUN_SAMPLES || nc > 0 || nd != 3)
         return;
     sim_result_init(&r);
@@ -687,7 +687,7 @@ static inline int ft_run_allowed(const eva_session *s, const char *cmd, int *run
     if (strcmp(cmd, "run") != 0 && s->run_state != EVA_OUTCOME_NONE && s->run_gen == s->gen)
         return 1; /* the last result (or failure) is reused */
     eva_diag_clear(&d);
-    n = sim_sample_count(&s->scn, NULL, &d);
+    n = sim_sample_count(NULL, &s->scn, NULL, &d);
     if (n < 0)
         return 1; /* refused before any work */
     if (*runs >= FT_MAX_RUNS || n > FT_MAX_SAMPLES)

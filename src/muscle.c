@@ -63,18 +63,26 @@ void musc_fill(const eva_model *m, const eva_task *t, eva_result *r)
     for (i = 0; i < nq; i++) {
         suit_joint sj;
         int in_task = i < t->nq, has_suit = in_task && t->joint[i].has_suit;
+        /* strength by angle and rate (anderson2007) per sample; a table's
+         * band (or none) is the same at every sample: once */
+        int varies = in_task && t->joint[i].strength == EVA_STRENGTH_ANDERSON2007;
+        double lo = NAN, hi = NAN;
         if (has_suit)
             musc_suit_side(t, i, &sj);
+        if (in_task && !varies)
+            musc_strength(m, t, i, 0.0, 0.0, &lo, &hi);
         for (k = 0; k < r->n; k++) {
             size_t ix = (size_t)k * (size_t)nq + (size_t)i;
             double q = r->q[ix], qd = r->qd[ix];
             double st = has_suit ? suit_torque(&sj, q, qd) : 0.0;
             r->suit[ix] = st;
             r->muscle[ix] = r->tau[ix] - st;
-            if (in_task)
+            if (varies) {
                 musc_strength(m, t, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
-            else
-                r->strength_lo[ix] = r->strength_hi[ix] = NAN;
+            } else {
+                r->strength_lo[ix] = lo;
+                r->strength_hi[ix] = hi;
+            }
         }
     }
 }

@@ -119,30 +119,31 @@ static int too_many_samples(const eva_scenario *s, double T, double need, eva_di
                         T, s->step, count, (long)EVA_MAX_SAMPLES);
 }
 
-long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
+/* The count, with the path compiled into the workspace w (its task and
+ * motion are scratch here: a run rewrites them after counting). */
+static long sample_count(sim_ws *w, const eva_scenario *s, double *duration, eva_diag *d)
 {
-    static _Thread_local traj_motion tm; /* a path is too large for every caller's stack */
-    static _Thread_local eva_task tt;    /* so is the task's path */
-    traj_circle *tr = &tm.circle;
+    traj_motion *tm = &w->tr;
+    traj_circle *tr = &tm->circle;
     const double zero[3] = {0, 0, 0};
     double T, k, need;
     long n;
-    if (scn_compile_path(s, &tt, d) != 0)
+    if (scn_compile_path(s, &w->task, d) != 0)
         return -1;
-    if (tt.is_path) {
+    if (w->task.is_path) {
         if (!(s->step > 0))
             return eva_diag_set(d, s->path, 0, 0, "output step must be positive");
-        if (path_motion(&tm, &tt, s, zero, d) != 0)
+        if (path_motion(tm, &w->task, s, zero, d) != 0)
             return -1;
     } else if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
         return eva_diag_set(d, s->path, 0, 0,
                             "period, revolutions and output step must be positive");
-    else if ((tm.is_path = 0, traj_init(tr, &tt.circle, zero)) != 0)
+    else if ((tm->is_path = 0, traj_init(tr, &w->task.circle, zero)) != 0)
         return eva_diag_set(d, s->path, 0, 0,
                             "trajectory.ramp of %g s covers more than the %g revolutions "
                             "(the ramp alone takes ramp/(2*period) revolutions)",
                             s->traj.ramp, s->traj.revolutions);
-    T = traj_motion_duration(&tm);
+    T = traj_motion_duration(tm);
     k = floor(T / s->step + 1e-9);
     need = k + 1;
     if (isfinite(k) && T - k * s->step > 1e-9 * (T > 1 ? T : 1))
@@ -152,6 +153,21 @@ long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d)
     n = (long)need;
     if (duration)
         *duration = T;
+    return n;
+}
+
+long sim_sample_count(sim_data *sd, const eva_scenario *s, double *duration, eva_diag *d)
+{
+    long n;
+    if (sd)
+        return sample_count(&sd->w, s, duration, d);
+    /* no run data given: a workspace for this call (the path and the
+     * task are too large for a caller's stack) */
+    sd = sim_data_new();
+    if (!sd)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    n = sample_count(&sd->w, s, duration, d);
+    sim_data_free(sd);
     return n;
 }
 
@@ -452,14 +468,14 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
 
 int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
 {
-    sim_ws *w = malloc(sizeof *w);
+    sim_data *sd = sim_data_new();
     int rc;
-    if (!w)
+    if (!sd)
         return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    rc = classify(w, m, s, d);
-    free(w);
-    if (rc == 0 && sim_sample_count(s, NULL, d) < 0)
+    rc = classify(&sd->w, m, s, d);
+    if (rc == 0 && sim_sample_count(sd, s, NULL, d) < 0)
         rc = -1;
+    sim_data_free(sd);
     return rc;
 }
 
@@ -506,7 +522,7 @@ eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s
 
     /* Stage 1: what kind of run, how many samples; the result's arrays
      * (re)allocated only when they are too small. */
-    n = sim_sample_count(s, &T, d);
+    n = sim_sample_count(sd, s, &T, d);
     if (n < 0)
         return EVA_OUTCOME_INVALID;
     if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)

@@ -93,7 +93,9 @@ eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s
                  eva_diag *d, sim_stop_fn stop, void *user);
 
 /* Number of samples and end time the scenario asks for; -1 with diag when
- * over EVA_MAX_SAMPLES or otherwise impossible. */
-long sim_sample_count(const eva_scenario *s, double *duration, eva_diag *d);
+ * over EVA_MAX_SAMPLES or otherwise impossible. The path is laid out in the
+ * workspace of the run data sd (it is scratch there: a run rewrites it);
+ * sd NULL allocates a workspace for the call. */
+long sim_sample_count(sim_data *sd, const eva_scenario *s, double *duration, eva_diag *d);
 
 #endif

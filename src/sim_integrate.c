@@ -28,8 +28,10 @@
  * (solved with the rates' factorisation of the arm, w->fac) and
  * the compliant rows become the nc x nc system
  *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
- * solved by SUNDIALS' dense LU (written out for nc = 3: ik_lu3). Returns 0 or -1 after sim_set_failure. */
-static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
+ * solved by SUNDIALS' dense LU (written out for nc = 3: ik_lu3). With
+ * want_tau, every joint's torque too (an output sample); CVODE's
+ * right-hand sides need the accelerations alone. Returns 0 or -1 after sim_set_failure. */
+static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, int want_tau)
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3], h[EVA_MAX_BODIES];
     double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
@@ -117,7 +119,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc)
     }
     /* Every joint's torque, tau = M qdd + h: inverse dynamics, linear in
      * qdd, from the pieces already at hand. */
-    for (i = 0; i < nq; i++) {
+    for (i = 0; want_tau && i < nq; i++) {
         double tq = h[i];
         for (j = 0; j < nq; j++)
             tq += w->M[i * nq + j] * w->qdd[j];
@@ -150,7 +152,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     const double *yy = N_VGetArrayPointer(y);
     double *yd = N_VGetArrayPointer(ydot);
     int i, nc = w->nc;
-    if (mixed_eval(w, t, yy, yy + nc) != 0) {
+    if (mixed_eval(w, t, yy, yy + nc, 0) != 0) {
         return defer_failure(w);
     }
     for (i = 0; i < nc; i++) {
@@ -282,7 +284,7 @@ static int fd_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix Jac, vo
 static int integrated_eval(sim_ws *w, double t, const double *yy)
 {
     if (w->nc > 0)
-        return mixed_eval(w, t, yy, yy + w->nc);
+        return mixed_eval(w, t, yy, yy + w->nc, 1);
     if (resolved_rate_eval(w, t, yy, 1) != 0)
         return -1;
     dyn_inverse_at(w->m, &w->kp, w->qd, w->qdd, w->tau);
@@ -343,6 +345,8 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
     sd->y = N_VNew_Serial(ny, sd->ctx);
     if (!sd->y)
         sim_set_failure(&sd->w, SIM_FAIL_SETUP, 0.0, -1, "out of memory");
+    else
+        N_VEnableFusedOps_Serial(sd->y, SUNTRUE);
     return sd->y;
 }
 
@@ -467,13 +471,6 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
             break;
         if (sim_store(w, r, t) != 0 || sim_stop_requested(w, t))
             break;
-    }
-    {
-        long steps = 0, nfe = 0;
-        CVodeGetNumSteps(cv, &steps);
-        CVodeGetNumRhsEvals(cv, &nfe);
-        r->steps = steps;
-        r->rhs_evals = nfe;
     }
     {
         long steps = 0, nfe = 0;

@@ -48,7 +48,12 @@ double suit_spring_torque(const suit_joint *j, double q)
 
 double suit_hysteresis_torque(const suit_joint *j, double qd)
 {
-    return -j->hysteresis * tanh(qd / SUIT_OMEGA0);
+    double x = qd / SUIT_OMEGA0;
+    /* No hysteresis (no suit, or none on this joint): the zero without the
+     * tanh, with the same sign (tanh keeps the sign of a finite x). */
+    if (j->hysteresis == 0.0 && isfinite(x))
+        return -j->hysteresis * x;
+    return -j->hysteresis * tanh(x);
 }
 
 double suit_torque(const suit_joint *j, double q, double qd)

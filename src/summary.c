@@ -168,7 +168,8 @@ static void joint_load(const eva_task *t, const eva_task_joint *jc, const eva_re
                    effort_et_for(jc ? jc->name : ""), out);
 }
 
-void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out)
+/* The summary, with the load measures of every joint when want_load. */
+static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, int want_load)
 {
     int i, k, nq = r->nq, n;
     memset(out, 0, sizeof *out);
@@ -238,7 +239,8 @@ void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out)
         range_finish(&js->muscle, n);
         if (js->strength_pct.min > js->strength_pct.max)
             range_finish(&js->strength_pct, 0);
-        joint_load(t, jc, r, i, n, &js->load);
+        if (want_load)
+            joint_load(t, jc, r, i, n, &js->load);
         if (js->angle_exceeded || js->torque_exceeded)
             out->exceeded = 1;
         else if (js->angle_at_limit || js->torque_at_limit)
@@ -246,6 +248,16 @@ void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out)
     }
     if (out->exceeded)
         out->at_limit = 0;
+}
+
+void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out)
+{
+    summarise(t, r, out, 1);
+}
+
+void sum_compute_limits(const eva_task *t, const eva_result *r, eva_summary *out)
+{
+    summarise(t, r, out, 0);
 }
 
 const char *sum_joint_status(const eva_joint_summary *js)

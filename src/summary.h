@@ -67,6 +67,11 @@ typedef struct {
  * tolerances (t NULL: no limits, zero tolerances). */
 void sum_compute(const eva_task *t, const eva_result *r, eva_summary *out);
 
+/* sum_compute without the load measures (every joint's `load` left zero):
+ * status, extremes, limit checks and margins, what a sweep cell reads, at
+ * a fraction of the cost (the endurance index's powers are most of it). */
+void sum_compute_limits(const eva_task *t, const eva_result *r, eva_summary *out);
+
 /* Status word of one joint: "ok", "at limit", "ANGLE", "TORQUE" or
  * "ANGLE+TORQUE" (exceeded past the tolerance). */
 const char *sum_joint_status(const eva_joint_summary *js);

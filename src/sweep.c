@@ -299,7 +299,7 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
         cell_invalid(c, &d);
         return;
     }
-    sum_compute(w->task, &w->res, w->sum);
+    sum_compute_limits(w->task, &w->res, w->sum); /* the cell needs no load measures */
     if (w->res.failed) {
         int fj = w->res.fail_joint;
         sim_fail_msg f = {SIM_FAIL_TEXT_REASON, NULL, 4, w->res.fail_t, 0.0,

@@ -295,7 +295,7 @@ static void test_sample_times(void **state)
     assert_close(r.t[11], 1.05, 1e-12);
     s.step = 1e-9;
     s.traj.period = 1e6;
-    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
     assert_non_null(strstr(d.msg, "limit"));
     sim_result_free(&r);
 }
@@ -310,9 +310,9 @@ static void test_sample_limit_exact(void **state)
     char want[64];
     (void)state;
     fixed_scenario(&s, 0.15, 1.0, 1.0 / (double)(EVA_MAX_SAMPLES - 1));
-    assert_int_equal(sim_sample_count(&s, NULL, &d), EVA_MAX_SAMPLES);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), EVA_MAX_SAMPLES);
     s.step = 1.0 / (double)EVA_MAX_SAMPLES;
-    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
     snprintf(want, sizeof want, "needs %ld samples; the limit is %ld", EVA_MAX_SAMPLES + 1,
              EVA_MAX_SAMPLES);
     assert_non_null(strstr(d.msg, want));
@@ -328,20 +328,20 @@ static void test_sample_limit_names_revolutions(void **state)
     eva_diag d;
     (void)state;
     assert_int_equal(scn_parse(text, "r.eva", &s, &d), 0);
-    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
     assert_string_equal(d.file, "r.eva");
     assert_int_equal(d.line, 5);
     assert_int_equal(d.col, 16);
     assert_non_null(strstr(d.msg, "trajectory.revolutions = 300000"));
     /* set afterwards: no longer the file's place */
     assert_int_equal(scn_set(&s, "trajectory.revolutions", "400000", &d), 0);
-    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
     assert_int_equal(d.line, 0);
     /* one revolution at a tiny step: the step is to blame */
     assert_int_equal(scn_set(&s, "trajectory.revolutions", "1", &d), 0);
     assert_int_equal(scn_parse("[model]\nfile = x.sd\n[trajectory]\nradius = 0.1\nperiod = 1\n"
                                "[output]\nstep = 1e-7\n", "t.eva", &s, &d), 0);
-    assert_int_equal(sim_sample_count(&s, NULL, &d), -1);
+    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
     assert_int_equal(d.line, 7);
     assert_int_equal(d.col, 8);
 }
