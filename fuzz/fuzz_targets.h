@@ -198,11 +198,31 @@ static inline void ft_check_scenario(const eva_scenario *s)
     }
 }
 
-/* Same values (paths and line numbers aside); implicit joints (added by
- * scn_resolve, never saved) are left out of a when skip_implicit. Returns
- * NULL when equal, else what differs. */
-static inline const char *ft_scn_diff(const eva_scenario *a, const eva_scenario *b,
-                                      int skip_implicit)
+/* The task's joints against the scenario they were compiled from: one per
+ * model coordinate, every joint of the file on exactly one coordinate under
+ * its own name, the others (pins without a section) fixed. */
+static inline void ft_check_mapping(const eva_scenario *s, const eva_task *t, int nq)
+{
+    int seen[EVA_MAX_BODIES] = {0}, r;
+    FT_REQUIRE(t->nq == nq, "task of %d coordinates on %d pins", t->nq, nq);
+    for (r = 0; r < t->nq; r++) {
+        int j = t->joint[r].scn_joint;
+        FT_REQUIRE(j >= -1 && j < s->njoint, "coordinate %d from joint %d", r, j);
+        if (j < 0) {
+            FT_REQUIRE(t->joint[r].mode == EVA_MODE_FIXED, "a pin without a section moves");
+            continue;
+        }
+        FT_REQUIRE(!seen[j]++, "joint %d on two coordinates", j);
+        FT_REQUIRE(strcmp(t->joint[r].name, s->joint[j].name) == 0, "coordinate %d named %s",
+                   r, t->joint[r].name);
+    }
+    for (r = 0; r < s->njoint; r++)
+        FT_REQUIRE(seen[r] == 1, "joint %s on no coordinate", s->joint[r].name);
+}
+
+/* Same values (paths and line numbers aside). Returns NULL when equal,
+ * else what differs. */
+static inline const char *ft_scn_diff(const eva_scenario *a, const eva_scenario *b)
 {
     int i, na = 0;
     if (strcmp(a->name, b->name) != 0)
@@ -223,8 +243,6 @@ static inline const char *ft_scn_diff(const eva_scenario *a, const eva_scenario 
     for (i = 0; i < a->njoint; i++) {
         const eva_joint_cfg *x = &a->joint[i], *y;
         int k;
-        if (skip_implicit && x->implicit)
-            continue;
         na++;
         k = scn_find_joint(b, x->name);
         if (k < 0)
@@ -241,9 +259,6 @@ static inline const char *ft_scn_diff(const eva_scenario *a, const eva_scenario 
                                       x->torque_limits[1] != y->torque_limits[1])))
             return "joint values";
     }
-    for (i = 0; i < b->njoint; i++)
-        if (b->joint[i].implicit)
-            return "implicit joint in a parsed scenario";
     if (na != b->njoint)
         return "joint count";
     return NULL;
@@ -502,7 +517,6 @@ static inline int ft_sdfile(const uint8_t *data, size_t size)
             memset(j, 0, sizeof *j);
             snprintf(j->name, sizeof j->name, "%s", m->body[k].name);
             snprintf(j->body, sizeof j->body, "%s", m->body[k].name);
-            j->q = -1;
             j->mode = EVA_MODE_DRIVEN;
             j->start = 10.0 * (i % 3 + 1);
         }
@@ -540,7 +554,7 @@ static inline void ft_round_trip(const eva_scenario *s, const char *orig)
         FT_REQUIRE(0, "formatted scenario does not re-parse: %s:%d:%d: %s", d.file, d.line,
                    d.col, d.msg);
     }
-    diff = ft_scn_diff(s, b, 0);
+    diff = ft_scn_diff(s, b);
     if (diff)
         fprintf(stderr, "---- formatted scenario ----\n%s---- end ----\n", out);
     FT_REQUIRE(diff == NULL, "re-parsed scenario differs (%s)", diff);
@@ -577,7 +591,7 @@ static inline void ft_get_set(const eva_scenario *s)
                        key, v, d.msg);
         }
     }
-    FT_REQUIRE(ft_scn_diff(s, t, 0) == NULL, "get/set changed %s", ft_scn_diff(s, t, 0));
+    FT_REQUIRE(ft_scn_diff(s, t) == NULL, "get/set changed %s", ft_scn_diff(s, t));
     free(t);
 }
 
@@ -621,7 +635,7 @@ static inline int ft_scenario(const uint8_t *data, size_t size)
         }
         if (rc != 0) {
             ft_check_diag(&d, NULL, NULL);
-            FT_REQUIRE(ft_scn_diff(r, s, 0) == NULL, "a failed set changed the scenario");
+            FT_REQUIRE(ft_scn_diff(r, s) == NULL, "a failed set changed the scenario");
         } else {
             changed = 1;
         }
@@ -637,10 +651,13 @@ static inline int ft_scenario(const uint8_t *data, size_t size)
     if (scn_resolve(r, ft.astronaut, &d) != 0) {
         ft_check_diag(&d, NULL, NULL);
     } else {
-        int i;
-        FT_REQUIRE(r->njoint == ft.astronaut->nq, "resolved %d joints", r->njoint);
-        for (i = 0; i < r->njoint; i++)
-            FT_REQUIRE(r->joint[i].q == i, "joint %d has coordinate %d", i, r->joint[i].q);
+        eva_task *t = malloc(sizeof *t);
+        if (!t)
+            abort();
+        FT_REQUIRE(ft_scn_diff(r, s) == NULL, "resolving changed the scenario");
+        FT_REQUIRE(scn_compile_joints(r, ft.astronaut, t, &d) == 0, "resolved, not compiled");
+        ft_check_mapping(r, t, ft.astronaut->nq);
+        free(t);
         ft_short_run(ft.astronaut, r);
     }
 out:
@@ -780,16 +797,12 @@ static inline int ft_script_line(const eva_session *s, const char *line, char *o
 
 static inline void ft_check_session(const eva_session *s)
 {
-    int i;
     if (!s->loaded)
         return;
     FT_REQUIRE(s->hpos >= 0 && s->hpos < s->hcount && s->hcount <= SES_HISTORY,
                "history %d of %d", s->hpos, s->hcount);
     FT_REQUIRE(s->saved_pos >= -1 && s->saved_pos < s->hcount, "saved_pos %d", s->saved_pos);
-    FT_REQUIRE(s->scn.njoint == s->model.nq, "%d joints on %d pins", s->scn.njoint,
-               s->model.nq);
-    for (i = 0; i < s->scn.njoint; i++)
-        FT_REQUIRE(s->scn.joint[i].q == i, "joint %d has coordinate %d", i, s->scn.joint[i].q);
+    ft_check_mapping(&s->scn, &s->task, s->model.nq);
     ft_check_scenario(&s->scn);
     if (s->have_result) {
         FT_REQUIRE(s->res.n >= 0 && s->res.n <= s->res.cap && s->res.nq == s->res_model.nq,
@@ -833,8 +846,8 @@ static inline int ft_script(const uint8_t *data, size_t size)
             FT_REQUIRE(scn_load(saved, back, NULL, &d) == 0,
                        "saved scenario %s does not load: %s:%d:%d: %s", saved, d.file, d.line,
                        d.col, d.msg);
-            FT_REQUIRE(ft_scn_diff(&s->scn, back, 1) == NULL, "saved scenario differs (%s)",
-                       ft_scn_diff(&s->scn, back, 1));
+            FT_REQUIRE(ft_scn_diff(&s->scn, back) == NULL, "saved scenario differs (%s)",
+                       ft_scn_diff(&s->scn, back));
         }
     }
     ses_free(s);

@@ -57,8 +57,11 @@ static void make_label(char *buf, size_t n, const char *path, const char *const 
 /* Coordinate of joint `name` on a side, -1 when it has none. */
 static int side_joint(const eva_session *s, const char *name)
 {
-    int j = scn_find_joint(&s->res_scn, name);
-    return j >= 0 && j < s->res.nq ? j : -1;
+    int j;
+    for (j = 0; j < s->res.nq && j < s->res_task.nq; j++)
+        if (strcmp(s->res_task.joint[j].name, name) == 0)
+            return j;
+    return -1;
 }
 
 static void pair_joints(eva_compare *c)
@@ -67,8 +70,8 @@ static void pair_joints(eva_compare *c)
     c->nj = 0;
     for (side = 0; side < 2; side++) {
         const eva_session *s = c->side[side];
-        for (j = 0; j < s->res.nq && j < s->res_scn.njoint; j++) {
-            const char *name = s->res_scn.joint[j].name;
+        for (j = 0; j < s->res.nq && j < s->res_task.nq; j++) {
+            const char *name = s->res_task.joint[j].name;
             int k, seen = 0;
             for (k = 0; k < c->nj; k++)
                 if (strcmp(c->joint[k].name, name) == 0)
@@ -236,7 +239,7 @@ void cmp_table(const eva_compare *c, FILE *out)
     fprintf(out, "status    A %s, B %s\n", sum_status(&c->side[0]->sum),
             sum_status(&c->side[1]->sum));
     fprintf(out, "units     angle deg, torque N*m%s; differences B - A\n\n",
-            c->side[0]->res_scn.bilateral ? " per side" : "");
+            c->side[0]->res_task.bilateral ? " per side" : "");
 
     /* Column heads. */
     fprintf(out, "%-*s", nw, "");

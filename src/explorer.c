@@ -32,7 +32,7 @@ void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
 void xp_clamp_view(xp_state *st)
 {
     const eva_result *r = xp_result(st);
-    int nj = st->ses->scn.njoint;
+    int nj = xp_nrows(st);
     if (st->joint >= nj)
         st->joint = nj > 0 ? nj - 1 : 0;
     if (st->joint < 0)
@@ -54,6 +54,70 @@ void xp_redraw(xp_state *st, int flags)
 const eva_result *xp_result(const xp_state *st)
 {
     return st->ses->have_result ? &st->ses->res : NULL;
+}
+
+/* ---- joint rows ------------------------------------------------------------ */
+
+int xp_nrows(const xp_state *st)
+{
+    return st->ses->loaded ? st->ses->task.nq : 0;
+}
+
+int xp_row_coord(const xp_state *st, int row)
+{
+    const eva_task *t = &st->ses->task;
+    int nj = st->ses->scn.njoint, r, k;
+    if (row < 0 || row >= xp_nrows(st))
+        return -1;
+    for (r = 0, k = row - nj; r < t->nq; r++) {
+        int sj = t->joint[r].scn_joint;
+        if (row < nj ? sj == row : sj < 0 && k-- == 0)
+            return r;
+    }
+    return -1;
+}
+
+const eva_joint_cfg *xp_row_cfg(const xp_state *st, int row)
+{
+    return row >= 0 && row < st->ses->scn.njoint && row < xp_nrows(st) ? &st->ses->scn.joint[row]
+                                                                        : NULL;
+}
+
+const char *xp_row_name(const xp_state *st, int row)
+{
+    int r = xp_row_coord(st, row);
+    return r >= 0 ? st->ses->task.joint[r].name : "";
+}
+
+int xp_row_res(const xp_state *st, int row)
+{
+    const eva_session *s = st->ses;
+    const char *name = xp_row_name(st, row);
+    int r;
+    if (!s->have_result || !name[0])
+        return -1;
+    for (r = 0; r < s->res_task.nq && r < s->res.nq; r++)
+        if (strcmp(s->res_task.joint[r].name, name) == 0)
+            return r;
+    return -1;
+}
+
+int xp_res_row(const xp_state *st, int res_coord)
+{
+    int row;
+    for (row = 0; row < xp_nrows(st); row++)
+        if (xp_row_res(st, row) == res_coord)
+            return row;
+    return -1;
+}
+
+const eva_task_joint *xp_row_shown(const xp_state *st, int row)
+{
+    const eva_session *s = st->ses;
+    int r;
+    if (s->have_result)
+        return (r = xp_row_res(st, row)) >= 0 ? &s->res_task.joint[r] : NULL;
+    return (r = xp_row_coord(st, row)) >= 0 ? &s->task.joint[r] : NULL;
 }
 
 int xp_cursor_sample(const xp_state *st)
@@ -137,14 +201,22 @@ int xp_after_session_change(xp_state *st)
 int xp_apply_set(xp_state *st, const char *key, const char *value)
 {
     eva_diag d;
-    char b[700];
+    char b[700], sel[EVA_NAME_MAX];
+    int flags, row;
+    snprintf(sel, sizeof sel, "%s", xp_row_name(st, st->joint));
     if (ses_set(st->ses, key, value, &d) != 0) {
         eva_diag_format(&d, b, sizeof b);
         xp_msg(st, XR_ERROR, "%s", b);
         return XD_STATUS;
     }
     xp_msg(st, XR_NORMAL, "%s = %s", key, value[0] ? value : "(none)");
-    return xp_after_session_change(st);
+    flags = xp_after_session_change(st);
+    for (row = 0; sel[0] && row < xp_nrows(st); row++)
+        if (strcmp(xp_row_name(st, row), sel) == 0) {
+            st->joint = row; /* a pin given a section moves among the file's joints */
+            break;
+        }
+    return flags;
 }
 
 /* First word of a command line. */
@@ -336,8 +408,9 @@ int explorer_main(const char *scenario_path, const char *argv0)
     if (st->ses->have_result) {
         int j;
         for (j = 0; j < st->ses->sum.nq; j++)
-            if (st->ses->sum.joint[j].angle_exceeded || st->ses->sum.joint[j].torque_exceeded) {
-                st->joint = j;
+            if ((st->ses->sum.joint[j].angle_exceeded || st->ses->sum.joint[j].torque_exceeded) &&
+                xp_res_row(st, j) >= 0) {
+                st->joint = xp_res_row(st, j);
                 break;
             }
     }

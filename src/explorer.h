@@ -310,7 +310,7 @@ struct xp_state {
     int depth;                       /* views on the stack */
     /* the selection every pane of the main view follows */
     int focus;                       /* XP_PANE_* */
-    int joint;                       /* selected joint (model coordinate) */
+    int joint;                       /* selected joint row (xp_row_*: file order) */
     double cursor_t;                 /* s, time under the cursor */
     int save_confirmed;              /* the user agreed to overwrite the opened file */
     unsigned long seen_load;         /* session load_gen the view was set up for */
@@ -340,6 +340,22 @@ int xp_run_command(xp_state *st, const char *line);
 /* Draw the main view and refresh (benchmarks, callers outside the loop). */
 void xp_redraw(xp_state *st, int flags);
 const eva_result *xp_result(const xp_state *st);
+
+/* The joint rows: the current scenario's joints in file order, then the
+ * model's pins without a section (ses->task), so editing keeps rows where
+ * the file has them. Rows, their model coordinate in the current task, the
+ * scenario joint (NULL: a pin without a section), the name, the row's
+ * coordinate in the shown result (matched by name in res_task; -1 when
+ * there is no result or it lacks the joint), the row of a result
+ * coordinate (-1 none), and the compiled joint to show (the result's when
+ * there is one, else the current task's; NULL none). */
+int xp_nrows(const xp_state *st);
+int xp_row_coord(const xp_state *st, int row);
+const eva_joint_cfg *xp_row_cfg(const xp_state *st, int row);
+const char *xp_row_name(const xp_state *st, int row);
+int xp_row_res(const xp_state *st, int row);
+int xp_res_row(const xp_state *st, int res_coord);
+const eva_task_joint *xp_row_shown(const xp_state *st, int row);
 int xp_cursor_sample(const xp_state *st);
 /* Keep the cursor time inside the result and the joint inside the scenario. */
 void xp_clamp_view(xp_state *st);

@@ -52,16 +52,17 @@ int xb_pin(xp_baseline *b, const xp_state *st)
         return -1;
     }
     b->sum = s->sum;
-    b->njoint = s->res_scn.njoint < XB_MAX_JOINTS ? s->res_scn.njoint : XB_MAX_JOINTS;
-    for (i = 0; i < b->njoint; i++)
-        snprintf(b->name[i], sizeof b->name[i], "%s", s->res_scn.joint[i].name);
+    b->njoint = s->res_task.nq < XB_MAX_JOINTS ? s->res_task.nq : XB_MAX_JOINTS;
+    for (i = 0; i < b->njoint; i++) /* by the result's coordinate, as b->sum */
+        snprintf(b->name[i], sizeof b->name[i], "%s", s->res_task.joint[i].name);
     /* the values of every parameter row, to say later which one changed */
     for (i = 0; i < xpp_count() && b->nkeys < XB_MAX_KEYS; i++) {
         const xp_param *p = xpp_row(i);
         if (!p->k)
             continue;
         xpp_key(st, i, b->key[b->nkeys], sizeof b->key[0]);
-        if (scn_get(&s->res_scn, b->key[b->nkeys], b->val[b->nkeys], sizeof b->val[0]) == 0)
+        if (scn_get_or_default(&s->res_scn, b->key[b->nkeys], b->val[b->nkeys],
+                               sizeof b->val[0]) == 0)
             b->nkeys++;
     }
     b->have = 1;
@@ -97,7 +98,7 @@ int xb_describe(const xp_baseline *b, const eva_scenario *now, char *buf, size_t
     int i, ndiff = 0, first = -1;
     char cur[sizeof b->val[0]], first_now[sizeof b->val[0]] = "";
     for (i = 0; i < b->nkeys; i++) {
-        if (scn_get(now, b->key[i], cur, sizeof cur) != 0 || strcmp(cur, b->val[i]) == 0)
+        if (scn_get_or_default(now, b->key[i], cur, sizeof cur) != 0 || strcmp(cur, b->val[i]) == 0)
             continue;
         if (first < 0) {
             first = i;

@@ -6,6 +6,7 @@
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
 #include "inputs.h"
+#include "text.h"
 
 #include <curses.h>
 #include <math.h>
@@ -111,8 +112,8 @@ static void draw_status(const xp_state *st)
     } else if (s->run_state == EVA_OUTCOME_FAILED) {
         const eva_result *res = &s->res;
         sim_fail_msg f = {SIM_FAIL_TEXT_PAREN, " FAILED", 3, res->fail_t, 0.0,
-                          res->fail_joint >= 0 && res->fail_joint < s->res_scn.njoint
-                              ? s->res_scn.joint[res->fail_joint].name : NULL,
+                          res->fail_joint >= 0 && res->fail_joint < s->res_task.nq
+                              ? s->res_task.joint[res->fail_joint].name : NULL,
                           res->fail_kind, res->fail_reason};
         size_t k = (size_t)sim_fail_text(buf, sizeof buf - 1, &f);
         if (k < sizeof buf - 1)
@@ -237,7 +238,7 @@ int xd_table_joint_at(const xp_state *st, int y)
 {
     const xp_rect *r = &st->lay.table;
     int j = y - r->y - 2;
-    if (y < r->y + 2 || y >= r->y + r->h || j >= st->ses->scn.njoint)
+    if (y < r->y + 2 || y >= r->y + r->h || j >= xp_nrows(st))
         return -1;
     return j;
 }
@@ -315,7 +316,7 @@ static void table_head(const xp_state *st, const int show[NCOL])
 }
 
 /* The status cell of a joint: what was exceeded first and when. */
-static xp_role status_cell(const eva_joint_cfg *jc, const eva_joint_summary *js, int ok_data,
+static xp_role status_cell(const eva_task_joint *jc, const eva_joint_summary *js, int ok_data,
                            char *buf, size_t n)
 {
     char t[24];
@@ -334,7 +335,7 @@ static xp_role status_cell(const eva_joint_cfg *jc, const eva_joint_summary *js,
         snprintf(buf, n, " %s %s", what, t);
         return XR_EXCEEDED;
     }
-    if (!jc->has_angle_limits && !jc->has_torque_limits) {
+    if (!jc || (!jc->has_angle_limits && !jc->has_torque_limits)) {
         snprintf(buf, n, " no limits");
         return XR_DIM;
     }
@@ -378,37 +379,52 @@ static void delta_text(char *buf, size_t n, int w, double d)
     snprintf(buf, n, "%*s", w, t);
 }
 
+/* Row j's limits as shown: angles in degrees, torques per side (the task
+ * holds radians and both sides); 0 when it has none. */
+static int shown_limits(const xp_state *st, int j, int torque, double lim[2])
+{
+    const eva_task_joint *jc = xp_row_shown(st, j);
+    const eva_session *s = st->ses;
+    double sc = s->have_result ? s->res_task.torque_scale : s->task.torque_scale;
+    if (!jc || !(torque ? jc->has_torque_limits : jc->has_angle_limits))
+        return 0;
+    lim[0] = torque ? jc->torque_limits[0] * sc : jc->angle_limits[0] * TXT_RAD2DEG;
+    lim[1] = torque ? jc->torque_limits[1] * sc : jc->angle_limits[1] * TXT_RAD2DEG;
+    return 1;
+}
+
 /* Text of cell c of joint row j and its role (base: the row's). */
 static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role base, char *buf,
                           size_t n)
 {
     const eva_session *s = st->ses;
-    const eva_scenario *sc = s->have_result ? &s->res_scn : &s->scn;
-    const eva_joint_cfg *jc = &sc->joint[j];
-    const eva_joint_summary *js = &s->sum.joint[j];
-    int ok_data = s->have_result && j < s->sum.nq && s->sum.samples > 0;
+    const eva_task_joint *jc = xp_row_shown(st, j);
+    int rj = xp_row_res(st, j);
+    const eva_joint_summary *js = &s->sum.joint[rj >= 0 ? rj : 0];
+    int ok_data = s->have_result && rj >= 0 && rj < s->sum.nq && s->sum.samples > 0;
     xp_role role = base;
     switch (c) {
     case C_NAME:
-        snprintf(buf, n, "%d %s", j + 1, jc->name);
+        snprintf(buf, n, "%d %s", j + 1, xp_row_name(st, j));
         break;
     case C_MODE:
-        snprintf(buf, n, " %-9s", scn_mode_name(jc->mode));
+        snprintf(buf, n, " %-9s", scn_mode_name(jc ? jc->mode : EVA_MODE_FIXED));
         break;
     case C_AMIN: case C_AMAX: case C_TMIN: case C_TMAX: {
         const eva_range *rg = c < C_TMIN ? &js->angle : &js->torque;
         double v = (c == C_AMIN || c == C_TMIN) ? (ok_data ? rg->min : NAN)
                                                 : (ok_data ? rg->max : NAN);
-        int has = c < C_TMIN ? jc->has_angle_limits : jc->has_torque_limits;
-        const double *lim = c < C_TMIN ? jc->angle_limits : jc->torque_limits;
+        double lim[2];
+        int has = shown_limits(st, j, c >= C_TMIN, lim);
         fmt_fit(buf, n, col_w[c], v);
         if (!sel && has && !isnan(v) && (v < lim[0] || v > lim[1]))
             role = XR_EXCEEDED;
         break;
     }
     case C_ALIM: case C_TLIM: {
-        int has = c == C_ALIM ? jc->has_angle_limits : jc->has_torque_limits;
-        pair_text(buf, n, has, c == C_ALIM ? jc->angle_limits : jc->torque_limits);
+        double lim[2];
+        int has = shown_limits(st, j, c == C_TLIM, lim);
+        pair_text(buf, n, has, lim);
         if (!sel && !has)
             role = XR_DIM;
         break;
@@ -431,7 +447,7 @@ static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role bas
         break;
     }
     case C_DTAU: case C_DANG: {
-        int bj = xb_joint(&st->base, jc->name);
+        int bj = xb_joint(&st->base, xp_row_name(st, j));
         xb_diff d;
         if (!ok_data || bj < 0 || bj >= st->base.sum.nq) {
             snprintf(buf, n, "%*s", col_w[c], "-");
@@ -444,7 +460,7 @@ static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role bas
         break;
     }
     case C_SPARK:
-        xsp_cell(st, j, buf, n);
+        xsp_cell(st, rj, buf, n);
         if (!sel)
             role = XR_DATA;
         break;
@@ -457,13 +473,11 @@ static xp_role table_cell(const xp_state *st, int j, int c, int sel, xp_role bas
 static void draw_table(const xp_state *st)
 {
     const xp_rect *r = &st->lay.table;
-    const eva_session *s = st->ses;
-    const eva_scenario *sc = s->have_result ? &s->res_scn : &s->scn;
     int show[NCOL], c, j, focused = st->focus == XP_PANE_TABLE;
     table_columns(st, r->w, show);
     xd_clear_rect(r);
     table_head(st, show);
-    for (j = 0; j < sc->njoint && 2 + j < r->h; j++) {
+    for (j = 0; j < xp_nrows(st) && 2 + j < r->h; j++) {
         int y = r->y + 2 + j, x = r->x, sel = j == st->joint;
         xp_role base = sel ? (focused ? XR_SELECTED : XR_TITLE) : XR_NORMAL;
         xt_fill(y, r->x, r->w, sel ? base : XR_NORMAL);

@@ -202,9 +202,9 @@ static void fig_body(xp_canvas *c, const fig_proj *pj, const eva_model *m,
 /* 1 when joint q of the result is beyond a limit at sample ks. */
 static int beyond_limit(const eva_session *s, const eva_result *res, int ks, int q)
 {
-    const eva_joint_cfg *jc = &s->res_scn.joint[q];
-    double a = res->q[(size_t)ks * (size_t)res->nq + (size_t)q] * RAD2DEG;
-    double t = res->tau[(size_t)ks * (size_t)res->nq + (size_t)q];
+    const eva_task_joint *jc = &s->res_task.joint[q];
+    double a = res->q[(size_t)ks * (size_t)res->nq + (size_t)q]; /* rad, as the task's limits */
+    double t = res->tau[(size_t)ks * (size_t)res->nq + (size_t)q] / s->res_task.torque_scale;
     return (jc->has_angle_limits && (a < jc->angle_limits[0] || a > jc->angle_limits[1])) ||
            (jc->has_torque_limits && (t < jc->torque_limits[0] || t > jc->torque_limits[1]));
 }
@@ -220,7 +220,7 @@ static void fig_joints(xp_canvas *c, const fig_proj *pj, const eva_session *s,
         int role = XR_JOINT, x, y;
         if (bd->joint != EVA_JOINT_PIN || bd->q < 0)
             continue;
-        if (bd->q < s->res_scn.njoint && beyond_limit(s, res, ks, bd->q))
+        if (bd->q < s->res_task.nq && beyond_limit(s, res, ks, bd->q))
             role = XR_EXCEEDED;
         x = fx(pj, P[b][0]);
         y = fy(pj, P[b][1]);

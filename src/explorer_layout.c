@@ -50,7 +50,7 @@ void xl_compute(int lines, int cols, int nq, xp_layout *L)
 void xl_layout(xp_state *st)
 {
     const xp_layout *L = &st->lay;
-    xl_compute(LINES, COLS, st->ses->scn.njoint, &st->lay);
+    xl_compute(LINES, COLS, xp_nrows(st), &st->lay);
     if (L->too_small)
         return;
     xc_size(&st->trace.cv, L->trace.w - XP_LABEL_W, L->trace.h - 2, st->utf8);

@@ -27,7 +27,7 @@ static int sel_next(xp_state *st, int dir)
 static int h_up_down(xp_state *st, int key)
 {
     int dir = (key == 'k' || key == XK(KEY_UP)) ? -1 : 1;
-    int nj = st->ses->scn.njoint;
+    int nj = xp_nrows(st);
     if (st->focus == XP_PANE_PARAMS)
         return sel_next(st, dir);
     if (nj > 0) {
@@ -129,8 +129,8 @@ static int h_nudge(xp_state *st, int key)
 static int h_digit(xp_state *st, int key)
 {
     int j = key - '1';
-    if (j >= st->ses->scn.njoint) {
-        xp_msg(st, XR_WARN, "there are %d joints", st->ses->scn.njoint);
+    if (j >= xp_nrows(st)) {
+        xp_msg(st, XR_WARN, "there are %d joints", xp_nrows(st));
         return XD_STATUS;
     }
     st->joint = j;
@@ -139,13 +139,14 @@ static int h_digit(xp_state *st, int key)
 
 static int h_mode(xp_state *st, int key)
 {
-    const eva_scenario *s = &st->ses->scn;
+    const eva_joint_cfg *c = xp_row_cfg(st, st->joint); /* NULL: a pin without a section */
+    eva_mode mode = c ? c->mode : EVA_MODE_FIXED;
     char k[EVA_NAME_MAX + 40];
     (void)key;
-    if (st->joint < 0 || st->joint >= s->njoint)
+    if (st->joint < 0 || st->joint >= xp_nrows(st))
         return 0;
-    snprintf(k, sizeof k, "joint.%s.mode", s->joint[st->joint].name);
-    return xp_apply_set(st, k, scn_mode_name((eva_mode)(((int)s->joint[st->joint].mode + 1) % 3)));
+    snprintf(k, sizeof k, "joint.%s.mode", xp_row_name(st, st->joint));
+    return xp_apply_set(st, k, scn_mode_name((eva_mode)(((int)mode + 1) % 3)));
 }
 
 static int h_qty(xp_state *st, int key)
@@ -313,8 +314,8 @@ static int h_message(xp_state *st, int key)
         const eva_result *r = &s->res;
         char why[400];
         sim_fail_msg f = {SIM_FAIL_TEXT_OF, NULL, 6, r->fail_t, r->duration,
-                          r->fail_joint >= 0 && r->fail_joint < s->res_scn.njoint
-                              ? s->res_scn.joint[r->fail_joint].name : NULL,
+                          r->fail_joint >= 0 && r->fail_joint < s->res_task.nq
+                              ? s->res_task.joint[r->fail_joint].name : NULL,
                           r->fail_kind, r->fail_reason};
         sim_fail_text(why, sizeof why, &f);
         used += (size_t)snprintf(text + used, sizeof text - used,
@@ -455,7 +456,7 @@ static int wait_ms(const xp_state *st)
 
 static void draw(xp_state *st, int flags)
 {
-    if (st->lay.nq != st->ses->scn.njoint || st->lay.lines != LINES || st->lay.cols != COLS)
+    if (st->lay.nq != xp_nrows(st) || st->lay.lines != LINES || st->lay.cols != COLS)
         flags |= XD_LAYOUT;
     if (flags & XD_LAYOUT) {
         xl_layout(st);

@@ -177,12 +177,20 @@ int xpp_joint_row(void)
 
 /* ---- values ---------------------------------------------------------------- */
 
-static const eva_joint_cfg *sel_joint(const xp_state *st)
+/* Name of the selected joint row, NULL when none; a pin without a section
+ * shows its defaults (scn_get_or_default) and a set adds the section. */
+static const char *sel_joint(const xp_state *st)
 {
-    const eva_scenario *s = &st->ses->scn;
-    if (st->joint < 0 || st->joint >= s->njoint)
+    if (st->joint < 0 || st->joint >= xp_nrows(st))
         return NULL;
-    return &s->joint[st->joint];
+    return xp_row_name(st, st->joint);
+}
+
+/* The selected row's mode: its section's, fixed for a pin without one. */
+static eva_mode sel_mode(const xp_state *st)
+{
+    const eva_joint_cfg *c = xp_row_cfg(st, st->joint);
+    return c ? c->mode : EVA_MODE_FIXED;
 }
 
 static void fmt_num(double v, char *buf, size_t n)
@@ -195,12 +203,12 @@ static void fmt_num(double v, char *buf, size_t n)
 void xpp_key(const xp_state *st, int i, char *buf, size_t n)
 {
     const xp_param *p = xpp_row(i);
-    const eva_joint_cfg *j = sel_joint(st);
+    const char *j = sel_joint(st);
     if (!p || !p->k) {
         snprintf(buf, n, "%s", "");
         return;
     }
-    scn_key_name(p->k, p->per_joint ? (j ? j->name : "?") : "", buf, n);
+    scn_key_name(p->k, p->per_joint ? (j ? j : "?") : "", buf, n);
 }
 
 /* The row's value as the scenario writes it ("" when none). */
@@ -209,7 +217,7 @@ static int row_text(const xp_state *st, int i, char *buf, size_t n)
     char key[EVA_NAME_MAX + 48];
     xpp_key(st, i, key, sizeof key);
     buf[0] = '\0';
-    return key[0] && scn_get(&st->ses->scn, key, buf, n) == 0 ? 0 : -1;
+    return key[0] && scn_get_or_default(&st->ses->scn, key, buf, n) == 0 ? 0 : -1;
 }
 
 /* Both numbers of a pair row's key; 0 when it has none. */
@@ -236,7 +244,7 @@ static int row_number(const xp_state *st, int i, double *v)
         return 1;
     }
     xpp_key(st, i, key, sizeof key);
-    return scn_get_number(&st->ses->scn, key, v) == 0; /* rest without a value: start */
+    return scn_get_number_or_default(&st->ses->scn, key, v) == 0; /* rest without a value: start */
 }
 
 /* The circle's keys of [trajectory] (all but shape): unused by a path. */
@@ -257,8 +265,7 @@ static int is_spring_key(const xp_param *p)
 void xpp_value(const xp_state *st, int i, char *buf, size_t n, int *dim)
 {
     const xp_param *p = xpp_row(i);
-    const eva_scenario *s = &st->ses->scn;
-    const eva_joint_cfg *j = sel_joint(st);
+    const char *j = sel_joint(st);
     char text[128];
     double v;
     *dim = 0;
@@ -267,7 +274,7 @@ void xpp_value(const xp_state *st, int i, char *buf, size_t n, int *dim)
         return;
     if (p->kind == XPK_JOINT) {
         if (j)
-            snprintf(buf, n, "%s %d/%d", j->name, st->joint + 1, s->njoint);
+            snprintf(buf, n, "%s %d/%d", j, st->joint + 1, xp_nrows(st));
         return;
     }
     if (p->per_joint && !j)
@@ -283,7 +290,7 @@ void xpp_value(const xp_state *st, int i, char *buf, size_t n, int *dim)
         row_text(st, i, buf, n);
         return;
     }
-    if (j && j->mode != EVA_MODE_COMPLIANT && is_spring_key(p))
+    if (j && sel_mode(st) != EVA_MODE_COMPLIANT && is_spring_key(p))
         *dim = 1;
     if (!row_number(st, i, &v)) {
         snprintf(buf, n, "%s", "none");
@@ -314,9 +321,9 @@ void xpp_edit_text(const xp_state *st, int i, char *buf, size_t n)
         return;
     }
     if (p->kind == XPK_JOINT) {
-        const eva_joint_cfg *j = sel_joint(st);
+        const char *j = sel_joint(st);
         if (j)
-            snprintf(buf, n, "%s", j->name);
+            snprintf(buf, n, "%s", j);
     }
 }
 
@@ -325,16 +332,15 @@ void xpp_edit_text(const xp_state *st, int i, char *buf, size_t n)
 /* Select a joint by name or 1-based number. */
 static int pick_joint(xp_state *st, const char *text)
 {
-    const eva_scenario *s = &st->ses->scn;
     char *end;
     long k = strtol(text, &end, 10);
     int i;
-    if (end != text && *end == '\0' && k >= 1 && k <= s->njoint) {
+    if (end != text && *end == '\0' && k >= 1 && k <= xp_nrows(st)) {
         st->joint = (int)k - 1;
         return XD_ALL;
     }
-    for (i = 0; i < s->njoint; i++)
-        if (strcmp(s->joint[i].name, text) == 0) {
+    for (i = 0; i < xp_nrows(st); i++)
+        if (strcmp(xp_row_name(st, i), text) == 0) {
             st->joint = i;
             return XD_ALL;
         }
@@ -444,7 +450,6 @@ static int nudge_series(xp_state *st, int i, const char *key, int dir, int big)
 int xpp_nudge(xp_state *st, int i, int dir, int big)
 {
     const xp_param *p = xpp_row(i);
-    const eva_scenario *s = &st->ses->scn;
     char key[EVA_NAME_MAX + 48], val[64];
     double v;
     if (!p || p->kind == XPK_HEADING)
@@ -452,8 +457,8 @@ int xpp_nudge(xp_state *st, int i, int dir, int big)
     if (p->kind == XPK_LIST)
         return xsg_open(st, 0);
     if (p->kind == XPK_JOINT) {
-        if (s->njoint > 0)
-            st->joint = (st->joint + dir + s->njoint) % s->njoint;
+        if (xp_nrows(st) > 0)
+            st->joint = (st->joint + dir + xp_nrows(st)) % xp_nrows(st);
         return XD_ALL;
     }
     if (p->per_joint && !sel_joint(st))

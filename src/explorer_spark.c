@@ -48,7 +48,7 @@ void xsp_cell(const xp_state *st, int j, char *buf, size_t n)
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     size_t used = 0;
     buf[0] = '\0';
-    if (!s->have_result || j >= r->nq || cells <= 0 || n < 2)
+    if (!s->have_result || j < 0 || j >= r->nq || cells <= 0 || n < 2)
         return;
     if (cells > (int)(sizeof lv / sizeof lv[0]))
         cells = (int)(sizeof lv / sizeof lv[0]);
@@ -61,10 +61,11 @@ void xsp_cell(const xp_state *st, int j, char *buf, size_t n)
         hi = x > hi ? x : hi;
     }
     if (q == XQ_TORQUE) { /* torque: size from zero, to the strength limit when there is one */
-        const eva_joint_cfg *jc = &s->res_scn.joint[j];
+        const eva_task_joint *jc = &s->res_task.joint[j];
+        double sc = s->res_task.torque_scale; /* per side, like the torques */
         lo = 0;
-        if (j < s->res_scn.njoint && jc->has_torque_limits)
-            hi = fmax(hi, fmax(fabs(jc->torque_limits[0]), fabs(jc->torque_limits[1])));
+        if (j < s->res_task.nq && jc->has_torque_limits)
+            hi = fmax(hi, fmax(fabs(jc->torque_limits[0] * sc), fabs(jc->torque_limits[1] * sc)));
     }
     /* levels are scale-free: lo and hi are in the series' own units (rad or N*m) */
     xsp_sample(v + j, (size_t)r->nq, ns, cells, q == XQ_TORQUE, lo, hi,

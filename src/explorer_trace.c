@@ -50,13 +50,21 @@ static double qty_value(const eva_result *r, int q, int k, int j)
     }
 }
 
-/* Limits of a quantity for joint j of the result's scenario; 0 if none. */
+/* Coordinate of the selected row in the result, -1 none. */
+static int trace_joint(const xp_state *st)
+{
+    return xp_row_res(st, st->joint);
+}
+
+/* Limits of a quantity for joint j of the result's task, as shown (deg, N*m
+ * per side); 0 if none. */
 static int qty_limits(const xp_state *st, int q, int j, double lim[2])
 {
-    const eva_joint_cfg *jc = &st->ses->res_scn.joint[j];
+    const eva_task *t = &st->ses->res_task;
+    const eva_task_joint *jc = &t->joint[j];
     if (q == XQ_TORQUE && jc->has_torque_limits) {
-        lim[0] = jc->torque_limits[0];
-        lim[1] = jc->torque_limits[1];
+        lim[0] = jc->torque_limits[0] * t->torque_scale;
+        lim[1] = jc->torque_limits[1] * t->torque_scale;
         return 1;
     }
     if (q == XQ_STRENGTH) { /* |muscle| / strength: one limit, 100 % */
@@ -65,8 +73,8 @@ static int qty_limits(const xp_state *st, int q, int j, double lim[2])
         return 1;
     }
     if (q == XQ_ANGLE && jc->has_angle_limits) {
-        lim[0] = jc->angle_limits[0];
-        lim[1] = jc->angle_limits[1];
+        lim[0] = jc->angle_limits[0] * RAD2DEG;
+        lim[1] = jc->angle_limits[1] * RAD2DEG;
         return 1;
     }
     return 0;
@@ -126,10 +134,10 @@ static double hi_all(const eva_result *r, int q, int j)
 static void trace_title(const xp_state *st, const eva_result *res, int ks)
 {
     const xp_rect *r = &st->lay.trace;
-    int j = st->joint, q = st->trace.qty;
+    int j = trace_joint(st), q = st->trace.qty;
     char title[200], right[120];
     double v = qty_value(res, q, ks, j);
-    snprintf(title, sizeof title, " %s %s %s%s", st->ses->res_scn.joint[j].name, qty_name(q),
+    snprintf(title, sizeof title, " %s %s %s%s", st->ses->res_task.joint[j].name, qty_name(q),
              qty_unit(q), st->base.have ? (st->utf8 ? "  ┄ baseline" : "  .. baseline") : "");
     if (fabs(v) < 1e-9 * (fabs(hi_all(res, q, j)) + 1e-300))
         v = 0;
@@ -144,7 +152,7 @@ static void trace_title(const xp_state *st, const eva_result *res, int ks)
 /* The data range, widened to the limits that lie near it, padded. */
 static void trace_scale_of(const xp_state *st, const eva_result *res, trace_scale *sc)
 {
-    int j = st->joint, q = st->trace.qty, k;
+    int j = trace_joint(st), q = st->trace.qty, k;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     sc->has_lim = qty_limits(st, q, j, sc->lim);
     sc->lim_in[0] = sc->lim_in[1] = 1;
@@ -203,7 +211,7 @@ static void trace_baseline(xp_state *st, const trace_scale *sc)
 {
     const xp_baseline *b = &st->base;
     xp_canvas *c = &st->trace.cv;
-    int bj = xb_joint(b, st->ses->res_scn.joint[st->joint].name), k, px = 0, py = 0;
+    int bj = xb_joint(b, st->ses->res_task.joint[trace_joint(st)].name), k, px = 0, py = 0;
     if (bj < 0 || bj >= b->nq || st->trace.qty == XQ_STRENGTH) /* no muscle pinned */
         return;
     for (k = 0; k < b->n; k++) {
@@ -240,7 +248,7 @@ static void trace_joins(xp_state *st, const trace_scale *sc)
 static void trace_plot(xp_state *st, const eva_result *res, const trace_scale *sc)
 {
     xp_canvas *c = &st->trace.cv;
-    int j = st->joint, q = st->trace.qty, k, i, px = 0, py = 0, pout = 0, havep = 0;
+    int j = trace_joint(st), q = st->trace.qty, k, i, px = 0, py = 0, pout = 0, havep = 0;
     xc_clear(c);
     if (sc->lo < 0 && sc->hi > 0)
         for (k = 0; k < c->dw; k += 4)
@@ -379,14 +387,16 @@ void xtr_draw(xp_state *st)
     double peak;
     int ks;
     xd_clear_rect(r);
-    if (!res || res->n <= 0 || st->joint < 0 || st->joint >= res->nq || c->cw < 2 || c->ch < 2) {
+    if (!res || res->n <= 0 || trace_joint(st) < 0 || trace_joint(st) >= res->nq || c->cw < 2 ||
+        c->ch < 2) {
         xd_title_bar(r, st->focus == XP_PANE_TRACE, " Trace", NULL);
         xt_put(r->y + 2, r->x + 2, r->w - 4, XR_DIM,
                res ? "no samples for this joint" : "no result yet");
         return;
     }
     ks = xp_cursor_sample(st);
-    if (st->trace.qty == XQ_STRENGTH && !xtr_strength_samples(res, st->joint, res->n, &peak)) {
+    if (st->trace.qty == XQ_STRENGTH &&
+        !xtr_strength_samples(res, trace_joint(st), res->n, &peak)) {
         trace_title(st, res, ks);
         xt_put(r->y + 2, r->x + 2, r->w - 4, XR_DIM, "no strength data for this joint");
         return;

@@ -129,8 +129,6 @@ int musc_warnings(const eva_scenario *s, FILE *out)
     int i, n = 0;
     for (i = 0; i < s->njoint; i++) {
         const eva_joint_cfg *j = &s->joint[i];
-        if (j->implicit)
-            continue;
         if (j->mode != EVA_MODE_COMPLIANT && (j->stiffness != 0.0 || j->damping != 0.0)) {
             warn(out, s, j, j->mode == EVA_MODE_DRIVEN
                                 ? "stiffness and damping are ignored: the joint is driven "

@@ -132,8 +132,6 @@ static int set_ref(eva_scenario *s, const char *key, const scn_ref *r, const cha
     }
     rc = scnk_set(elem, k, val, err, sizeof err, &epos);
     if (rc == 0) {
-        if (S->hidden_off >= 0)
-            memset((char *)elem + S->hidden_off, 0, sizeof(int)); /* the user's now */
         if (i < 0)
             i = scnk_add_elem(s, k->sec, r->elem, strlen(r->elem));
         base = scnk_base(s, k->sec, i);
@@ -209,22 +207,55 @@ static const void *ref_base(const eva_scenario *s, const scn_ref *r)
     return scnk_cbase(s, r->key->sec, i);
 }
 
-int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n)
+/* An element of any family, for the defaults of one that does not exist. */
+typedef union {
+    eva_joint_cfg joint;      /* [joint.NAME] */
+    eva_segment_cfg seg;      /* [segment.N] */
+} any_elem;
+
+/* ref_base, or with `dflt` for an element s lacks, the defaults it would
+ * have if added (in *tmp). */
+static const void *ref_base_or(const eva_scenario *s, const scn_ref *r, int dflt, any_elem *tmp)
+{
+    const void *base = ref_base(s, r);
+    const scn_section *S = &scn_sections[r->key->sec];
+    if (base || !dflt || S->kind == SCN_PLAIN)
+        return base;
+    assert(S->elem_size <= sizeof *tmp);
+    memset(tmp, 0, sizeof *tmp);
+    scnk_elem_defaults(r->key->sec, tmp, r->elem);
+    return tmp;
+}
+
+static int get_text(const eva_scenario *s, const char *key, char *buf, size_t n, int dflt)
 {
     scn_ref r;
+    any_elem tmp;
     const void *base;
-    if (n == 0 || scn_lookup(key, &r, NULL) || !(base = ref_base(s, &r)))
+    if (n == 0 || scn_lookup(key, &r, NULL) || !(base = ref_base_or(s, &r, dflt, &tmp)))
         return -1;
     scnk_get(base, r.key, buf, n);
     return 0;
 }
 
-int scn_get_number(const eva_scenario *s, const char *key, double *v)
+int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n)
+{
+    return get_text(s, key, buf, n, 0);
+}
+
+int scn_get_or_default(const eva_scenario *s, const char *key, char *buf, size_t n)
+{
+    return get_text(s, key, buf, n, 1);
+}
+
+static int get_number(const eva_scenario *s, const char *key, double *v, int dflt)
 {
     scn_ref r;
+    any_elem tmp;
     const char *base;
     const scn_key *k;
-    if (scn_lookup(key, &r, NULL) || !scn_key_numeric(r.key) || !(base = ref_base(s, &r)))
+    if (scn_lookup(key, &r, NULL) || !scn_key_numeric(r.key) ||
+        !(base = ref_base_or(s, &r, dflt, &tmp)))
         return -1;
     k = r.key;
     if (k->kind == SCN_OPTNUM && !*(const int *)(base + k->has_off)) {
@@ -236,6 +267,16 @@ int scn_get_number(const eva_scenario *s, const char *key, double *v)
     }
     *v = *(const double *)(base + k->off);
     return 0;
+}
+
+int scn_get_number(const eva_scenario *s, const char *key, double *v)
+{
+    return get_number(s, key, v, 0);
+}
+
+int scn_get_number_or_default(const eva_scenario *s, const char *key, double *v)
+{
+    return get_number(s, key, v, 1);
 }
 
 /* 1 when a flagged key of sec differs between a and b (elements too). */
@@ -345,8 +386,6 @@ static int check_section(const eva_scenario *s, scn_sec_id sec, eva_diag *d)
                               S->name, nm);
             break;
         }
-        if (scnk_hidden(s, sec, i)) /* hidden: defaults, named after a model body */
-            continue;
         memcpy(t, base, size);
         for (k = 0; k < scn_nkeys && rc == 0; k++) {
             const scn_key *key = &scn_keys[k];
@@ -508,10 +547,9 @@ static int check_values(const eva_scenario *s, eva_diag *d)
     return scn_path_check(s, d); /* what needs a whole segment (scenario_path.c) */
 }
 
-int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d)
+int scn_resolve(const eva_scenario *s, const eva_model *m, eva_diag *d)
 {
-    eva_joint_cfg *out;
-    int of_q[EVA_MAX_BODIES];   /* explicit joint index of each coordinate, -1 none */
+    int of_q[EVA_MAX_BODIES];   /* joint index of each coordinate, -1 none */
     int i, r;
     char pins[600];
     assert(s->njoint >= 0 && s->njoint <= EVA_MAX_BODIES);
@@ -540,10 +578,7 @@ int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d)
     for (i = 0; i < s->njoint; i++) {
         const eva_joint_cfg *j = &s->joint[i];
         const char *body = j->body[0] ? j->body : j->name;
-        int col = j->line ? 1 : 0, k;
-        if (j->implicit)
-            continue;
-        k = eva_model_find_body(m, body);
+        int col = j->line ? 1 : 0, k = eva_model_find_body(m, body);
         if (k < 0)
             return eva_diag_set(d, s->path, j->line, col,
                                 "joint '%s': no body '%s' in the model; the bodies with a "
@@ -561,42 +596,6 @@ int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d)
                                 s->joint[of_q[r]].name, s->joint[of_q[r]].line);
         of_q[r] = i;
     }
-    out = malloc(sizeof(eva_joint_cfg) * EVA_MAX_BODIES);
-    if (!out)
-        return eva_diag_set(d, s->path, 0, 0, "out of memory");
-    for (r = 0; r < m->nq; r++) {
-        eva_joint_cfg *j = &out[r];
-        if (of_q[r] >= 0) {
-            *j = s->joint[of_q[r]];
-            if (!j->body[0])
-                snprintf(j->body, sizeof j->body, "%s", j->name);
-        } else {
-            /* A pin without a section: fixed at 0 deg, named after its body
-             * (with a suffix if an explicit joint already has that name). */
-            const char *bn = m->body[m->q_body[r]].name;
-            char nm[EVA_NAME_MAX];
-            int suffix = 1, taken;
-            snprintf(nm, sizeof nm, "%s", bn);
-            do {
-                taken = 0;
-                for (i = 0; i < s->njoint; i++)
-                    if (!s->joint[i].implicit && strcmp(s->joint[i].name, nm) == 0)
-                        taken = 1;
-                if (taken) {
-                    char sfx[16];
-                    int w = snprintf(sfx, sizeof sfx, "_%d", ++suffix);
-                    snprintf(nm, sizeof nm, "%.*s%s", EVA_NAME_MAX - 1 - w, bn, sfx);
-                }
-            } while (taken);
-            scnk_elem_defaults(SCN_SEC_JOINT, j, nm);
-            snprintf(j->body, sizeof j->body, "%s", bn);
-            j->implicit = 1;
-        }
-        j->q = r;
-    }
-    memcpy(s->joint, out, sizeof(eva_joint_cfg) * (size_t)m->nq);
-    s->njoint = m->nq;
-    free(out);
     return 0;
 }
 

@@ -2,9 +2,11 @@
  * limits, output and solver settings (.eva files, SPEC §3).
  *
  * eva_scenario is a plain value (copyable with `=`), so the session can keep
- * an undo history of them. Angles are stored in degrees as written; the
- * simulation converts. After scn_resolve() the joints are in model
- * coordinate order: joint[i] is coordinate i.
+ * an undo history of them. It holds the file as the user wrote it: angles
+ * in degrees, per-side values, joints in file order and only those the file
+ * (or a set) names. What a run reads is the compiled task (scn_compile,
+ * task.h): model coordinates, radians, both sides; nothing converts or
+ * reorders the scenario itself.
  */
 #ifndef EVA_SCENARIO_H
 #define EVA_SCENARIO_H
@@ -44,8 +46,7 @@ typedef enum {
 
 typedef struct {
     char name[EVA_NAME_MAX];  /* NAME of the [joint.NAME] section */
-    char body[EVA_NAME_MAX];  /* body whose pin joint this is */
-    int q;                    /* model coordinate, -1 until resolved */
+    char body[EVA_NAME_MAX];  /* body whose pin joint this is, "" = NAME */
     double start;             /* deg, angle at t = 0 */
     eva_mode mode;            /* fixed | compliant | driven */
     double stiffness;         /* N*m/rad per side (compliant) */
@@ -74,9 +75,6 @@ typedef struct {
     int damping_line, damping_col;
     int suit_stiffness_line, suit_stiffness_col;
     int suit_hysteresis_line, suit_hysteresis_col;
-    int implicit;             /* 1: added by scn_resolve() for a pin without a
-                               * section (fixed at 0 deg); never saved. A
-                               * scn_set() on the joint makes it explicit. */
 } eva_joint_cfg;
 
 typedef struct {
@@ -176,8 +174,6 @@ typedef struct {
     int max;              /* capacity of the array */
     size_t name_off;      /* SCN_NAMED: offset of the char[EVA_NAME_MAX] name */
     size_t line_off;      /* offset of the int header line (0 when not from a file) */
-    int hidden_off;       /* offset of an int "not the user's" flag (never saved,
-                           * cleared by a set), -1 when none */
     void (*init)(void *elem, const char *name); /* after the key defaults: the rest
                            * of a new element (name is its NAME or N), NULL: none */
 } scn_section;
@@ -263,16 +259,18 @@ int scn_add(eva_scenario *s, scn_sec_id sec, const char *name, eva_diag *d);
 int scn_differs(const eva_scenario *a, const eva_scenario *b, unsigned flags);
 
 /* Compile the scenario against its model into the task a run reads
- * (task.h): every model coordinate with its joint (a pin without a section
- * fixed at 0 deg), angles in radians, stiffness, damping and torque limits
- * on the model (both sides when bilateral), the path in SI. s need not be
- * resolved: joints are matched to coordinates by body. Returns 0, or -1
- * with diag (unknown endpoint or body, a bad path). */
+ * (task.h): every model coordinate with its joint, joint[r].scn_joint the
+ * scenario joint it came from (a pin without a section: -1, fixed at 0 deg,
+ * named after its body, with a suffix when a joint of the file has that
+ * name), angles in radians, stiffness, damping and torque limits on the
+ * model (both sides when bilateral), the suit and strength, the path in SI,
+ * the check tolerances. Joints are matched to coordinates by body. Returns
+ * 0, or -1 with diag (unknown endpoint or body, a bad path). */
 int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
 
-/* The joints part of scn_compile alone (nq and joint[]): what a run's
- * columns are when the rest (the path) may not compile. Returns 0, or -1
- * with diag (a body without a pin). */
+/* The joints part of scn_compile alone (nq, joint[], bilateral,
+ * torque_scale): what a run's columns are when the rest (the path) may not
+ * compile. Returns 0, or -1 with diag (a body without a pin). */
 int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
 
 /* The part of scn_compile that needs no model: the path (is_path, circle,
@@ -302,6 +300,12 @@ int scn_set_assign(eva_scenario *s, const char *assign, eva_diag *d);
  * or -1 if the key does not exist. */
 int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n);
 
+/* scn_get and scn_get_number, and for a key of a family element s lacks
+ * (joint.NAME of a pin without a section), the value it would have if
+ * added: its default. */
+int scn_get_or_default(const eva_scenario *s, const char *key, char *buf, size_t n);
+int scn_get_number_or_default(const eva_scenario *s, const char *key, double *v);
+
 /* Largest stiffness (N*m/rad) and damping (N*m*s/rad) of compliant joint j
  * whose torque the solver's tolerances (solver.rtol, solver.atol) still give
  * to within 1 N*m, the suit's part included; scn_check_springs() refuses
@@ -316,11 +320,12 @@ void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *km
  * value came from --set or an edit). */
 int scn_check_springs(const eva_scenario *s, eva_diag *d);
 
-/* Check the scenario against a model: every joint names a pin body, the
- * endpoint exists, values in range; then put joints in coordinate order,
- * adding a fixed joint at 0 deg (named after its body) for every pin that
- * has no section. Returns 0 or -1 with diag. */
-int scn_resolve(eva_scenario *s, const eva_model *m, eva_diag *d);
+/* Check the scenario against a model: every joint names a pin body (one
+ * joint a pin), the endpoint exists, values in range. The scenario is left
+ * as written: which coordinate each joint drives and the pins without a
+ * section (fixed at 0 deg) are the compiled task's (scn_compile). Returns
+ * 0 or -1 with diag. */
+int scn_resolve(const eva_scenario *s, const eva_model *m, eva_diag *d);
 
 /* Path of the model file: model_file relative to the scenario's directory
  * (absolute paths kept). */

@@ -11,20 +11,25 @@
 #include "suit.h"
 #include "text.h"
 
-/* Coordinate r as a pin without a section: fixed at 0, named after its body. */
-static void implicit_joint(eva_task_joint *tj, const eva_model *m, int r)
+/* Coordinate r as a pin without a section: fixed at 0, named after its
+ * body, with a suffix (_2, _3, ...) when a joint of the file has that name. */
+static void implicit_joint(eva_task_joint *tj, const eva_scenario *s, const eva_model *m, int r)
 {
+    const char *bn = m->body[m->q_body[r]].name;
+    int suffix = 1;
     memset(tj, 0, sizeof *tj);
-    snprintf(tj->name, sizeof tj->name, "%s", m->body[m->q_body[r]].name);
+    snprintf(tj->name, sizeof tj->name, "%s", bn);
+    while (scn_find_joint(s, tj->name) >= 0) {
+        char sfx[16];
+        int w = snprintf(sfx, sizeof sfx, "_%d", ++suffix);
+        snprintf(tj->name, sizeof tj->name, "%.*s%s", EVA_NAME_MAX - 1 - w, bn, sfx);
+    }
     tj->scn_joint = -1;
     tj->mode = EVA_MODE_FIXED;
     tj->weight = 1.0;
+    tj->strength_factor = 1.0;
 }
 
-/* The suit on joint j, per side as the keys give them: [suit] model = none
- * gives none; emu the table at [suit] pressure with each joint's suit_* keys
- * overriding; custom the keys alone (0 when unset). Sets has_suit and
- * suit_uncalibrated. */
 static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint_cfg *j)
 {
     suit_joint *out = &tj->suit;
@@ -78,24 +83,23 @@ int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, e
     double side = s->bilateral ? 2.0 : 1.0;
     int r, i;
     t->nq = m->nq;
+    t->bilateral = s->bilateral;
+    t->torque_scale = 1.0 / side;
     for (r = 0; r < m->nq; r++)
-        implicit_joint(&t->joint[r], m, r);
+        t->joint[r].scn_joint = -1;
     for (i = 0; i < s->njoint; i++) {
         const eva_joint_cfg *j = &s->joint[i];
         const char *body = j->body[0] ? j->body : j->name;
         int k = eva_model_find_body(m, body);
-        if (j->implicit)
-            continue; /* resolve's stand-in for a pin without a section */
         if (k < 0 || m->body[k].q < 0)
             return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
                                 "joint '%s': body '%s' has no pin joint in the model", j->name,
                                 body);
         task_joint(&t->joint[m->body[k].q], s, i, side);
     }
-    for (i = 0; i < s->njoint; i++) /* resolve's names of pins without a section */
-        if (s->joint[i].implicit && s->joint[i].q >= 0 && s->joint[i].q < m->nq &&
-            t->joint[s->joint[i].q].scn_joint < 0)
-            snprintf(t->joint[s->joint[i].q].name, EVA_NAME_MAX, "%s", s->joint[i].name);
+    for (r = 0; r < m->nq; r++)
+        if (t->joint[r].scn_joint < 0)
+            implicit_joint(&t->joint[r], s, m, r);
     return 0;
 }
 
@@ -128,11 +132,9 @@ int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag
                             s->endpoint);
     if (scn_compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
         return -1;
-    t->torque_scale = 1.0 / (s->bilateral ? 2.0 : 1.0);
     t->step = s->step;
     t->rtol = s->rtol;
     t->atol = s->atol;
-    t->bilateral = s->bilateral;
     t->suit_model = s->suit_model;
     t->suit_pressure = s->suit_pressure;
     t->angle_tol = s->check.angle_tolerance * TXT_DEG;

@@ -137,7 +137,7 @@ static char *format_clean(const eva_scenario *s)
     sb_str(&b, "# evadyn scenario: SI units (m, s, kg, N*m), angles in degrees.\n");
     for (sec = 0; sec < SCN_NSEC; sec++)
         for (i = 0; i < scnk_count(s, (scn_sec_id)sec); i++) {
-            if (scnk_hidden(s, (scn_sec_id)sec, i) || !section_wanted(s, (scn_sec_id)sec))
+            if (!section_wanted(s, (scn_sec_id)sec))
                 continue;
             if (!first)
                 sb_str(&b, "\n");
@@ -253,8 +253,6 @@ static void on_header(fmt_state *st, fmt_cur *c, const char *p, const scnp_line 
     }
     c->oj = scnk_find_elem(st->o, (scn_sec_id)c->sec, en, el);
     c->sj = scnk_find_elem(st->s, (scn_sec_id)c->sec, en, el);
-    if (c->sj >= 0 && scnk_hidden(st->s, (scn_sec_id)c->sec, c->sj))
-        c->sj = -1;
     c->drop = c->sj < 0 || c->oj < 0;
     if (!c->drop)
         st->present[slot(st, c->sec, c->sj)] = 1;
@@ -293,7 +291,7 @@ static void append_missing(sbuf *b, fmt_state *st)
     for (sec = 0; sec < SCN_NSEC; sec++) {
         if (scn_sections[sec].kind != SCN_PLAIN) {
             for (i = 0; i < scnk_count(st->s, (scn_sec_id)sec); i++) {
-                if (scnk_hidden(st->s, (scn_sec_id)sec, i) || st->present[slot(st, sec, i)])
+                if (st->present[slot(st, sec, i)])
                     continue;
                 sb_str(b, "\n");
                 emit_section(b, st->s, (scn_sec_id)sec, i);

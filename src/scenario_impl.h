@@ -22,8 +22,6 @@ void scnk_elem_name(const eva_scenario *s, scn_sec_id sec, int i, char *buf, siz
 /* Element whose NAME / N is name[0..len), -1 if none. */
 int scnk_find_elem(const eva_scenario *s, scn_sec_id sec, const char *name, size_t len);
 
-/* 1 when element i is hidden (added by resolve, never saved). */
-int scnk_hidden(const eva_scenario *s, scn_sec_id sec, int i);
 
 /* Header line of element i (0 when not from a file). */
 int scnk_elem_line(const eva_scenario *s, scn_sec_id sec, int i);

@@ -22,7 +22,6 @@ static void joint_init(void *elem, const char *name)
     eva_joint_cfg *j = elem;
     snprintf(j->name, sizeof j->name, "%s", name);
     snprintf(j->body, sizeof j->body, "%s", name); /* body = NAME unless given */
-    j->q = -1;
 }
 
 const scn_section scn_sections[SCN_NSEC] = {
@@ -39,7 +38,7 @@ const scn_section scn_sections[SCN_NSEC] = {
                          .array = offsetof(eva_scenario, seg),
                          .elem_size = sizeof(eva_segment_cfg),
                          .count = offsetof(eva_scenario, nseg), .max = EVA_MAX_SEGMENTS,
-                         .line_off = offsetof(eva_segment_cfg, line), .hidden_off = -1},
+                         .line_off = offsetof(eva_segment_cfg, line)},
     [SCN_SEC_SUIT] = {.name = "suit", .comment = "the space suit's torque on every joint"},
     [SCN_SEC_JOINT] = {.name = "joint", .kind = SCN_NAMED, .example = "joint.hip.stiffness",
                        .array = offsetof(eva_scenario, joint),
@@ -47,7 +46,6 @@ const scn_section scn_sections[SCN_NSEC] = {
                        .count = offsetof(eva_scenario, njoint), .max = EVA_MAX_BODIES,
                        .name_off = offsetof(eva_joint_cfg, name),
                        .line_off = offsetof(eva_joint_cfg, line),
-                       .hidden_off = (int)offsetof(eva_joint_cfg, implicit),
                        .init = joint_init},
 };
 
@@ -366,15 +364,6 @@ int scnk_find_elem(const eva_scenario *s, scn_sec_id sec, const char *name, size
             return i;
     }
     return -1;
-}
-
-int scnk_hidden(const eva_scenario *s, scn_sec_id sec, int i)
-{
-    const scn_section *S = &scn_sections[sec];
-    int h = 0;
-    if (S->kind != SCN_PLAIN && S->hidden_off >= 0)
-        memcpy(&h, (const char *)scnk_cbase(s, sec, i) + S->hidden_off, sizeof h);
-    return h;
 }
 
 int scnk_elem_line(const eva_scenario *s, scn_sec_id sec, int i)

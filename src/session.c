@@ -74,6 +74,14 @@ void ses_free(eva_session *s)
     free(s);
 }
 
+/* The current scenario's joints on its model (it was resolved against it). */
+static void compile_current(eva_session *s)
+{
+    eva_diag d;
+    if (scn_compile_joints(&s->scn, &s->model, &s->task, &d) != 0)
+        assert(!"a resolved scenario's joints compile");
+}
+
 static int need_loaded(const eva_session *s, eva_diag *d)
 {
     if (s->loaded)
@@ -104,6 +112,7 @@ int ses_load(eva_session *s, const char *path, eva_diag *d)
     }
     s->scn = *scn;
     s->model = *m;
+    compile_current(s);
     free(scn);
     free(m);
     free(s->text);
@@ -149,6 +158,7 @@ static void push_state(eva_session *s, const eva_scenario *next)
     if (s->saved_pos >= s->hcount)
         s->saved_pos = -1;
     s->scn = *next;
+    compile_current(s);
     s->gen = ++s->next_gen;
     s->hist[s->hpos] = s->scn;
     s->hgen[s->hpos] = s->gen;
@@ -331,6 +341,7 @@ static int goto_state(eva_session *s, int pos, eva_diag *d)
     }
     s->hpos = pos;
     s->scn = s->hist[pos];
+    compile_current(s);
     s->gen = s->hgen[pos];
     return 0;
 }

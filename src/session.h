@@ -39,8 +39,11 @@ typedef struct {
     int loaded;                  /* 1 once a scenario is loaded */
     char path[EVA_PATH_MAX];     /* scenario file the session was loaded from */
     char *text;                  /* its source text (malloc'd), NULL if none */
-    eva_scenario scn;            /* current scenario, resolved against model */
+    eva_scenario scn;            /* current scenario as written (resolved against model:
+                                  * valid on it, but left in file order) */
     eva_model model;             /* model of the current scenario */
+    eva_task task;               /* its joints compiled on model (scn_compile_joints):
+                                  * coordinate of each joint, the pins without a section */
     unsigned long gen;           /* bumped on every change of scn (set, undo, redo, load) */
     unsigned long load_gen;      /* bumped on every successful load */
     unsigned long next_gen;      /* last generation number handed out */

@@ -177,14 +177,14 @@ double sim_sample_time(const eva_scenario *s, double T, long i, long n)
 }
 
 /* Names of the given coordinates, comma separated. */
-static void joint_list(const eva_scenario *s, const int *idx, int n, char *buf, size_t len)
+static void joint_list(const eva_task *t, const int *idx, int n, char *buf, size_t len)
 {
     size_t used = 0;
     int i;
     buf[0] = '\0';
     for (i = 0; i < n && used + 2 < len; i++)
         used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? ", " : "",
-                                 s->joint[idx[i]].name);
+                                 t->joint[idx[i]].name);
     if (n == 0)
         snprintf(buf, len, "none");
 }
@@ -201,27 +201,23 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
     w->s = s;
     w->nq = m->nq;
     w->fail_joint = -1;
-    if (s->njoint != m->nq)
-        return eva_diag_set(d, s->path, 0, 0,
-                            "scenario has %d joints but the model has %d pins (not resolved?)",
-                            s->njoint, m->nq);
     if (scn_compile(s, m, &w->task, d) != 0 || scn_check_springs(s, d) != 0)
         return -1;
     w->endpoint = w->task.endpoint;
     for (i = 0; i < m->nq; i++) {
-        const eva_joint_cfg *j = &s->joint[i];
-        if (w->task.joint[i].mode == EVA_MODE_DRIVEN) {
+        const eva_task_joint *j = &w->task.joint[i];
+        if (j->mode == EVA_MODE_DRIVEN) {
             if (!(m->body[w->endpoint].qmask & ((uint64_t)1 << i)))
                 return eva_diag_set(d, s->path, j->line, 0,
                                     "joint '%s' is driven but does not move the endpoint '%s'; "
                                     "only joints between ground and the endpoint can drive it",
                                     j->name, s->endpoint);
             w->drv[w->nd++] = i;
-        } else if (w->task.joint[i].mode == EVA_MODE_COMPLIANT) {
+        } else if (j->mode == EVA_MODE_COMPLIANT) {
             w->cmp[w->nc++] = i;
         }
     }
-    joint_list(s, w->drv, w->nd, names, sizeof names);
+    joint_list(&w->task, w->drv, w->nd, names, sizeof names);
     if (w->nd < 3)
         return eva_diag_set(d, s->path, 0, 0,
                             "the endpoint pose (x, y, angle) needs at least three driven joints; "
@@ -281,7 +277,7 @@ static void check_reach(sim_ws *w)
     reach_setup(&arm, w->m, w->endpoint, w->drv, w->nd, w->q0);
     if (reach_check_path(&arm, &w->tr.path, 400, &rr) < 0)
         return;
-    joint_list(w->s, w->drv, w->nd, names, sizeof names);
+    joint_list(&w->task, w->drv, w->nd, names, sizeof names);
     w->reach_t = rr.t;
     snprintf(w->reach_reason, sizeof w->reach_reason,
              "segment %d leaves the reach of %.40s at t = %.4g s, by up to %.3g m",

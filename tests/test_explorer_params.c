@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -310,6 +311,51 @@ static void test_rows_name_keys_of_the_scenario(void **state)
     }
 }
 
+/* Rows follow the file: its joints in file order, then the pins without a
+ * section (their defaults shown); editing such a pin gives it a section at
+ * the end of the file and the selection stays on it. */
+static void test_rows_in_file_order(void **state)
+{
+    char path[] = "/tmp/evadyn-test-rows-XXXXXX", model[4096], buf[128];
+    int fd, row = row_of("mode", 0), dim;
+    xp_state *st;
+    FILE *f;
+    (void)state;
+    assert_non_null(realpath("../presets/astronaut.sd", model));
+    fd = mkstemp(path);
+    assert_true(fd >= 0);
+    f = fdopen(fd, "w");
+    assert_non_null(f);
+    fprintf(f, "[model]\nfile = %s\nendpoint = hand\n[trajectory]\nradius = 0.15\n"
+               "period = 10\n[output]\nstep = 0.1\n"
+               "[joint.wrist]\nbody = hand\nmode = driven\n"
+               "[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n"
+               "[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n",
+            model);
+    fclose(f);
+    st = xp_state_new(path, 0);
+    assert_non_null(st);
+    assert_int_equal(xp_nrows(st), 6);
+    assert_string_equal(xp_row_name(st, 0), "wrist");
+    assert_string_equal(xp_row_name(st, 2), "shoulder");
+    assert_string_equal(xp_row_name(st, 3), "shank"); /* pins in model order */
+    assert_string_equal(xp_row_name(st, 5), "trunk");
+    assert_null(xp_row_cfg(st, 4));
+    assert_int_equal(xp_row_coord(st, 0), 5);
+    assert_int_equal(xp_row_res(st, 0), 5);  /* the result's wrist column */
+    assert_int_equal(xp_res_row(st, 3), 2);  /* its shoulder column: row 2 */
+    st->joint = 4;                            /* thigh: defaults shown */
+    xpp_value(st, row, buf, sizeof buf, &dim);
+    assert_non_null(strstr(buf, "fixed"));
+    xpp_nudge(st, row, +1, 0);               /* fixed -> compliant: a section */
+    assert_int_equal(st->ses->scn.njoint, 4);
+    assert_string_equal(st->ses->scn.joint[3].name, "thigh");
+    assert_string_equal(xp_row_name(st, st->joint), "thigh"); /* still selected */
+    assert_int_equal(st->joint, 3);
+    xp_state_free(st);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -325,6 +371,7 @@ int main(void)
         cmocka_unit_test(test_step_series),
         cmocka_unit_test_setup_teardown(test_step_row_follows_series, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test(test_rows_from_the_key_table),
+        cmocka_unit_test(test_rows_in_file_order),
         cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario,
                                         tu_xp_setup, tu_xp_teardown),
     };

@@ -143,13 +143,13 @@ static void test_round_trip_detects_difference(void **state)
     assert_non_null(b);
     scn_defaults(a);
     *b = *a;
-    assert_null(ft_scn_diff(a, b, 0));
+    assert_null(ft_scn_diff(a, b));
     b->traj.radius = nextafter(a->traj.radius, 1.0);
-    assert_non_null(ft_scn_diff(a, b, 0));
+    assert_non_null(ft_scn_diff(a, b));
     *b = *a;
     assert_int_equal(scn_set(b, "joint.extra.mode", "driven", NULL), 0);
-    assert_non_null(ft_scn_diff(a, b, 0));
-    assert_non_null(ft_scn_diff(b, a, 0));
+    assert_non_null(ft_scn_diff(a, b));
+    assert_non_null(ft_scn_diff(b, a));
     free(a);
     free(b);
 }

@@ -83,7 +83,6 @@ static void set_joint(eva_scenario *s, int i, eva_mode mode, double start, int h
     memset(j, 0, sizeof *j);
     snprintf(j->name, sizeof j->name, "%s", names[i]);
     snprintf(j->body, sizeof j->body, "%s", bodies[i]);
-    j->q = i;
     j->start = start;
     j->mode = mode;
     j->has_angle_limits = hal;

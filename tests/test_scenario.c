@@ -69,11 +69,10 @@ static void assert_joint_equal(const eva_joint_cfg *a, const eva_joint_cfg *b)
     }
 }
 
-/* Every saved field equal (path, lines and coordinates aside); joints
- * matched by name, implicit joints of `a` not expected in `b`. */
+/* Every saved field equal (path and lines aside); joints matched by name. */
 static void assert_scn_equal(const eva_scenario *a, const eva_scenario *b)
 {
-    int i, na = 0, nb = 0;
+    int i;
     assert_string_equal(a->name, b->name);
     assert_string_equal(a->model_file, b->model_file);
     assert_string_equal(a->endpoint, b->endpoint);
@@ -89,18 +88,12 @@ static void assert_scn_equal(const eva_scenario *a, const eva_scenario *b)
     assert_same(a->rtol, b->rtol);
     assert_same(a->atol, b->atol);
     for (i = 0; i < a->njoint; i++) {
-        int k;
-        if (a->joint[i].implicit)
-            continue;
-        na++;
-        k = scn_find_joint(b, a->joint[i].name);
+        int k = scn_find_joint(b, a->joint[i].name);
         if (k < 0)
             fail_msg("joint '%s' missing after the round trip", a->joint[i].name);
         assert_joint_equal(&a->joint[i], &b->joint[k]);
     }
-    for (i = 0; i < b->njoint; i++)
-        nb += !b->joint[i].implicit;
-    assert_int_equal(na, nb);
+    assert_int_equal(a->njoint, b->njoint);
 }
 
 static void load_ok(const char *path, eva_scenario *s, char **text)
@@ -159,7 +152,6 @@ static void check_joint(const eva_scenario *s, int i, const char *name, const ch
         assert_true(j->torque_limits[0] == tmin);
         assert_true(j->torque_limits[1] == tmax);
     }
-    assert_int_equal(j->implicit, 0);
 }
 
 /* The SPEC §3 limits table, common to both presets. */
@@ -385,7 +377,6 @@ static void test_lenient_forms(void **state)
     assert_true(S.joint[0].angle_limits[0] == -70 && S.joint[0].angle_limits[1] == 0);
     assert_int_equal(S.joint[0].has_torque_limits, 0);
     assert_int_equal(S.joint[0].line, 9);
-    assert_int_equal(S.joint[0].q, -1);
     /* defaults of keys not given */
     assert_string_equal(S.name, "");
     assert_string_equal(S.endpoint, "hand");
@@ -444,7 +435,6 @@ static void test_set_get(void **state)
     assert_int_equal(S.njoint, 7);
     assert_string_equal(joint(&S, "neck")->body, "neck");
     assert_int_equal(joint(&S, "neck")->mode, EVA_MODE_FIXED);
-    assert_int_equal(joint(&S, "neck")->q, -1);
 
     /* errors leave the scenario as it was and name the key */
     T = S;
@@ -516,8 +506,6 @@ static void assert_keys_equal(const eva_scenario *a, const eva_scenario *b)
             continue;
         }
         for (i = 0; K->sec == SCN_SEC_JOINT && i < a->njoint; i++) {
-            if (a->joint[i].implicit)
-                continue;
             scn_key_name(K, a->joint[i].name, key, sizeof key);
             assert_int_equal(scn_get(a, key, va, sizeof va), 0);
             if (scn_get(b, key, vb, sizeof vb) != 0)
@@ -947,79 +935,92 @@ static void build_model(eva_model *m)
 
 #define RBASE "[model]\nfile = m.sd\nendpoint = c\n[trajectory]\nradius = 0.1\nperiod = 1\n"
 
+/* The task's coordinate of scenario joint i, -1 none. */
+static int coord_of(const eva_task *t, int i)
+{
+    int r;
+    for (r = 0; r < t->nq; r++)
+        if (t->joint[r].scn_joint == i)
+            return r;
+    return -1;
+}
+
 static void test_resolve(void **state)
 {
+    static eva_task t;
     eva_diag d;
-    char *out;
+    char *out, *text;
     (void)state;
     build_model(&M);
-    parse_ok(RBASE "[joint.jd]\nbody = d\nstart = 30\nmode = driven\n"
-                   "[joint.ja]\nbody = a\nstart = 10\n",
-             &S);
-    assert_int_equal(scn_resolve(&S, &M, &d), 0);
-    assert_int_equal(S.njoint, 3);
-    assert_string_equal(S.joint[0].name, "ja");
-    assert_true(S.joint[0].start == 10);
-    assert_int_equal(S.joint[0].implicit, 0);
-    /* pin b has no section: fixed at 0, named after its body, implicit */
-    assert_string_equal(S.joint[1].name, "b");
-    assert_string_equal(S.joint[1].body, "b");
-    assert_int_equal(S.joint[1].mode, EVA_MODE_FIXED);
-    assert_true(S.joint[1].start == 0);
-    assert_int_equal(S.joint[1].implicit, 1);
-    assert_int_equal(S.joint[1].line, 0);
-    assert_string_equal(S.joint[2].name, "jd");
-    assert_int_equal(S.joint[2].mode, EVA_MODE_DRIVEN);
-    assert_int_equal(S.joint[2].line, 7);
-    for (int i = 0; i < 3; i++)
-        assert_int_equal(S.joint[i].q, i);
-
-    /* idempotent */
+    text = "[model]\nfile = m.sd\nendpoint = c\n[trajectory]\nradius = 0.1\nperiod = 1\n"
+           "[joint.jd]\nbody = d\nstart = 30\nmode = driven\n"
+           "[joint.ja]\nbody = a\nstart = 10\n";
+    parse_ok(text, &S);
     T = S;
-    assert_int_equal(scn_resolve(&T, &M, &d), 0);
-    assert_int_equal(T.njoint, 3);
-    for (int i = 0; i < 3; i++) {
-        assert_joint_equal(&S.joint[i], &T.joint[i]);
-        assert_int_equal(T.joint[i].q, i);
-        assert_int_equal(T.joint[i].implicit, S.joint[i].implicit);
-    }
-
-    /* implicit joints are not saved ... */
+    assert_int_equal(scn_resolve(&S, &M, &d), 0);
+    /* the scenario is left as written: file order, no joint added */
+    assert_scn_equal(&T, &S);
+    assert_int_equal(S.njoint, 2);
+    assert_string_equal(S.joint[0].name, "jd");
+    assert_string_equal(S.joint[1].name, "ja");
+    out = scn_format(&S, text); /* save after load: the file itself */
+    assert_string_equal(out, text);
+    free(out);
     out = scn_format(&S, NULL);
     assert_null(strstr(out, "[joint.b]"));
-    assert_non_null(strstr(out, "[joint.ja]"));
+    assert_true(strstr(out, "[joint.jd]") < strstr(out, "[joint.ja]"));
     free(out);
-    /* ... until they are edited */
+
+    /* the mapping is the compiled task's: a <- ja, d <- jd, b a pin
+     * without a section, fixed at 0 and named after its body */
+    assert_int_equal(scn_compile_joints(&S, &M, &t, &d), 0);
+    assert_int_equal(t.nq, 3);
+    assert_int_equal(coord_of(&t, 1), 0);
+    assert_int_equal(coord_of(&t, 0), 2);
+    assert_string_equal(t.joint[0].name, "ja");
+    assert_close(t.joint[0].start, 10 * M_PI / 180, 1e-15);
+    assert_string_equal(t.joint[1].name, "b");
+    assert_int_equal(t.joint[1].scn_joint, -1);
+    assert_int_equal(t.joint[1].mode, EVA_MODE_FIXED);
+    assert_true(t.joint[1].start == 0);
+    assert_int_equal(t.joint[1].line, 0);
+    assert_string_equal(t.joint[2].name, "jd");
+    assert_int_equal(t.joint[2].mode, EVA_MODE_DRIVEN);
+    assert_int_equal(t.joint[2].line, 7);
+    /* the pin without a section shows its defaults, and a set adds it at the end */
+    {
+        char buf[64];
+        double v;
+        assert_int_equal(scn_get(&S, "joint.b.mode", buf, sizeof buf), -1);
+        assert_int_equal(scn_get_or_default(&S, "joint.b.mode", buf, sizeof buf), 0);
+        assert_string_equal(buf, "fixed");
+        assert_int_equal(scn_get_number_or_default(&S, "joint.b.rest", &v), 0);
+        assert_true(v == 0);
+        assert_int_equal(scn_get_or_default(&S, "joint.b.body", buf, sizeof buf), 0);
+        assert_string_equal(buf, "b");
+    }
+    T = S;
     set_ok(&T, "joint.b.start", "5");
-    assert_int_equal(T.joint[1].implicit, 0);
-    out = scn_format(&T, NULL);
-    assert_non_null(strstr(out, "[joint.b]\nbody = b"));
-    free(out);
     assert_int_equal(scn_resolve(&T, &M, &d), 0);
     assert_int_equal(T.njoint, 3);
-    assert_true(T.joint[1].start == 5);
-    assert_int_equal(T.joint[1].implicit, 0);
+    assert_string_equal(T.joint[2].name, "b");
+    assert_true(T.joint[2].start == 5);
+    out = scn_format(&T, text);
+    assert_non_null(strstr(out, "[joint.b]\nbody = b"));
+    assert_int_equal(strncmp(out, text, strlen(text)), 0); /* the file first, as it was */
+    free(out);
+    assert_int_equal(scn_compile_joints(&T, &M, &t, &d), 0);
+    assert_int_equal(t.joint[1].scn_joint, 2);
+    assert_close(t.joint[1].start, 5 * M_PI / 180, 1e-15);
 
-    /* a joint added by --set after resolving is placed by the next resolve */
-    parse_ok(RBASE "[joint.ja]\nbody = a\n", &S);
-    assert_int_equal(scn_resolve(&S, &M, &d), 0);
-    set_ok(&S, "joint.jb.body", "b");
-    set_ok(&S, "joint.jb.mode", "compliant");
-    assert_int_equal(scn_resolve(&S, &M, &d), 0);
-    assert_int_equal(S.njoint, 3);
-    assert_string_equal(S.joint[1].name, "jb");
-    assert_int_equal(S.joint[1].implicit, 0);
-    assert_int_equal(S.joint[2].implicit, 1);
-    assert_string_equal(S.joint[2].name, "d");
-
-    /* an implicit name already taken by an explicit joint gets a suffix */
+    /* a pin's name already taken by a joint of the file gets a suffix */
     parse_ok(RBASE "[joint.b]\nbody = d\n", &S);
     assert_int_equal(scn_resolve(&S, &M, &d), 0);
-    assert_string_equal(S.joint[1].name, "b_2");
-    assert_string_equal(S.joint[1].body, "b");
-    assert_string_equal(S.joint[2].name, "b");
-    assert_int_equal(scn_resolve(&S, &M, &d), 0);
-    assert_string_equal(S.joint[1].name, "b_2");
+    assert_int_equal(S.njoint, 1);
+    assert_int_equal(scn_compile_joints(&S, &M, &t, &d), 0);
+    assert_string_equal(t.joint[1].name, "b_2");
+    assert_string_equal(t.joint[2].name, "b");
+    assert_string_equal(t.joint[0].name, "a");
 }
 
 static void test_resolve_errors(void **state)
@@ -1038,7 +1039,6 @@ static void test_resolve_errors(void **state)
     assert_non_null(strstr(d.msg, "'x'"));
     assert_non_null(strstr(d.msg, "a, b, d"));
     assert_scn_equal(&T, &S); /* unchanged on failure */
-    assert_int_equal(S.joint[0].q, -1);
     /* a welded body */
     parse_ok(RBASE "[joint.jc]\nbody = c\n", &S);
     assert_int_equal(scn_resolve(&S, &M, &d), -1);
@@ -1115,14 +1115,26 @@ static void test_load_sequence(void **state)
     assert_int_equal(M.nq, 6);
     assert_int_equal(S.njoint, 6);
     for (i = 0; i < 6; i++) {
-        assert_string_equal(S.joint[i].name, order[i]);
-        assert_int_equal(S.joint[i].q, i);
+        assert_string_equal(S.joint[i].name, order[i]); /* the file's order, the model's too */
         assert_int_equal(M.body[M.q_body[i]].q, i);
         assert_string_equal(M.body[M.q_body[i]].name, S.joint[i].body);
     }
     assert_true(S.traj.radius == 0.1);
     assert_int_equal(joint(&S, "hip")->mode, EVA_MODE_COMPLIANT);
     free(text);
+    /* loading (which resolves) and saving gives the file back, byte for byte */
+    {
+        static const char *const presets[] = {FIXED_PRESET, COMPLIANT_PRESET};
+        for (i = 0; i < 2; i++) {
+            char *again;
+            text = NULL;
+            assert_int_equal(eva_load(presets[i], NULL, 0, &S, &text, &M, &d), 0);
+            again = scn_format(&S, text);
+            assert_string_equal(again, text);
+            free(again);
+            free(text);
+        }
+    }
 
     /* a bad --set: no file, says which --set */
     T = S;
@@ -1141,8 +1153,6 @@ static void test_load_sequence(void **state)
     /* both presets load and resolve as they are */
     assert_int_equal(eva_load(COMPLIANT_PRESET, NULL, 0, &S, NULL, &M, &d), 0);
     assert_int_equal(S.njoint, 6);
-    for (i = 0; i < 6; i++)
-        assert_int_equal(S.joint[i].implicit, 0);
     /* reload after editing model.file to something missing keeps the old model */
     set_ok(&S, "model.file", "missing.sd");
     T = S;

@@ -386,6 +386,77 @@ static void test_save_load_roundtrip(void **state)
     ses_free(s);
 }
 
+/* ---- the scenario as written ------------------------------------------------ */
+
+/* Joints out of model order and pins without a section: loading, setting,
+ * undo and save keep the file's order and text (the coordinates are the
+ * task's), and the run's columns follow the model. */
+static void test_file_order_kept(void **state)
+{
+    char path[PATH_MAX], model[PATH_MAX], text[PATH_MAX + 1024], *saved, *out;
+    eva_session *s;
+    eva_diag d;
+    FILE *f;
+    (void)state;
+    assert_non_null(realpath("../presets/astronaut.sd", model));
+    snprintf(text, sizeof text,
+             "[model]\nfile = %s\nendpoint = hand\nbilateral = yes\n"
+             "[trajectory]\nradius = 0.15  # m\nperiod = 10\n[output]\nstep = 0.1\n"
+             "[joint.wrist]\nbody = hand\nmode = driven\n"
+             "[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n"
+             "[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n"
+             "angle_limits = 0 180\n"
+             "[joint.hip]\nbody = trunk\nstart = -53.5\n",
+             model);
+    tmp_path(path, sizeof path, "order.eva");
+    f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+    s = loaded(path);
+    /* as written: four joints in file order; the task has all six pins */
+    assert_int_equal(s->scn.njoint, 4);
+    assert_string_equal(s->scn.joint[0].name, "wrist");
+    assert_string_equal(s->scn.joint[3].name, "hip");
+    assert_int_equal(s->task.nq, 6);
+    assert_string_equal(s->task.joint[0].name, "shank"); /* pins named after their body */
+    assert_int_equal(s->task.joint[0].scn_joint, -1);
+    assert_string_equal(s->task.joint[5].name, "wrist");
+    assert_int_equal(s->task.joint[5].scn_joint, 0);
+    /* save after load gives the file back */
+    assert_int_equal(ses_save(s, NULL, &d), 0);
+    saved = tu_slurp(path);
+    assert_string_equal(saved, text);
+    free(saved);
+    /* the run's columns are the model's coordinates */
+    assert_true(ses_run(s, &d) >= 0);
+    assert_int_equal(s->res.nq, 6);
+    assert_string_equal(s->res_task.joint[3].name, "shoulder");
+    assert_true(isfinite(s->sum.joint[3].angle_margin)); /* the shoulder's limits, there */
+    assert_true(isnan(s->sum.joint[5].angle_margin));    /* the wrist has none */
+    /* a set on a joint keeps the order; on a pin without a section appends it */
+    free(ok(s, "set joint.elbow.start 120"));
+    assert_string_equal(s->scn.joint[1].name, "elbow");
+    free(ok(s, "set joint.thigh.start 5"));
+    assert_int_equal(s->scn.njoint, 5);
+    assert_string_equal(s->scn.joint[4].name, "thigh");
+    assert_int_equal(s->task.joint[1].scn_joint, 4);
+    out = scn_format(&s->scn, s->text);
+    assert_int_equal(strncmp(out, text, strlen("[model]")), 0);
+    assert_non_null(strstr(out, "[joint.thigh]"));
+    free(out);
+    /* undo twice: the file as loaded, byte for byte */
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(s->scn.njoint, 4);
+    assert_int_equal(s->task.joint[1].scn_joint, -1);
+    out = scn_format(&s->scn, s->text);
+    assert_string_equal(out, text);
+    free(out);
+    assert_false(ses_dirty(s));
+    ses_free(s);
+}
+
 /* ---- commands ---------------------------------------------------------------- */
 
 static void test_commands(void **state)
@@ -598,6 +669,7 @@ int main(void)
         cmocka_unit_test(test_bad_input_keeps_last_good),
         cmocka_unit_test(test_compliant_runs),
         cmocka_unit_test(test_save_load_roundtrip),
+        cmocka_unit_test(test_file_order_kept),
         cmocka_unit_test(test_commands),
         cmocka_unit_test(test_failure_command_status),
         cmocka_unit_test(test_recovery_fallback),

@@ -80,7 +80,6 @@ static void joint(eva_scenario *s, int i, const char *name)
     memset(j, 0, sizeof *j);
     snprintf(j->name, sizeof j->name, "%s", name);
     snprintf(j->body, sizeof j->body, "%s", name);
-    j->q = i;
     j->mode = EVA_MODE_DRIVEN;
 }
 

@@ -232,6 +232,7 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
                                long index)
 {
     eva_scenario *s = malloc(sizeof *s);
+    eva_task *t = malloc(sizeof *t); /* the cell compiled: which joint each column is */
     const sweep_cell *c = &r->cell[index - r->first];
     const double *ratio = &r->ratio[(size_t)(index - r->first) * 2 * (size_t)r->nj];
     eva_result res;
@@ -241,6 +242,7 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
     int a, j, rc, worst_j = -1, worst_q = 0;
     double worst = NAN;
     assert_non_null(s);
+    assert_non_null(t);
     *s = *l->s;
     for (a = 0; a < sp->nax; a++) {
         char val[64];
@@ -249,6 +251,7 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
         if (scn_set(s, sp->ax[a].key, val, &d) != 0) {
             assert_int_equal(c->status, SWEEP_INVALID);
             free(s);
+            free(t);
             return;
         }
     }
@@ -258,13 +261,8 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
         assert_int_equal(c->status, SWEEP_INVALID);
         goto out;
     }
-    {
-        eva_task *t = malloc(sizeof *t);
-        assert_non_null(t);
-        assert_int_equal(scn_compile(s, l->m, t, &d), 0);
-        sum_compute(t, &res, &sum);
-        free(t);
-    }
+    assert_int_equal(scn_compile(s, l->m, t, &d), 0);
+    sum_compute(t, &res, &sum);
     if (res.failed)
         assert_int_equal(c->status, SWEEP_FAILED);
     else
@@ -273,11 +271,12 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
                                                    : SWEEP_OK);
     /* The ratios, from the summary's extremes by the documented rule,
      * written out here independently of sweep_band_ratio. */
-    for (j = 0; j < s->njoint; j++) {
-        const eva_joint_cfg *jc = &s->joint[j];
+    for (j = 0; j < t->nq; j++) { /* column j: coordinate j, its joint as written */
+        int sj = t->joint[j].scn_joint;
+        const eva_joint_cfg *jc = sj >= 0 ? &s->joint[sj] : NULL;
         const eva_joint_summary *js = &sum.joint[j];
         int q;
-        for (q = 0; q < 2; q++) {
+        for (q = 0; q < 2 && jc; q++) {
             int has = q ? jc->has_torque_limits : jc->has_angle_limits;
             const double *lim = q ? jc->torque_limits : jc->angle_limits;
             double vmin = q ? js->torque.min : js->angle.min;
@@ -328,6 +327,7 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
 out:
     sim_result_free(&res);
     free(s);
+    free(t);
 }
 
 static void test_cells_equal_single_runs_fixed(void **state)

@@ -82,7 +82,6 @@ static inline void tu_scenario(eva_scenario *s, const eva_model *m, const char *
         memset(j, 0, sizeof *j);
         snprintf(j->name, sizeof j->name, "%s", m->body[m->q_body[i]].name);
         snprintf(j->body, sizeof j->body, "%s", m->body[m->q_body[i]].name);
-        j->q = i;
         j->mode = EVA_MODE_FIXED;
     }
 }
