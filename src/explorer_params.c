@@ -265,6 +265,7 @@ static int is_spring_key(const xp_param *p)
 void xpp_value(const xp_state *st, int i, char *buf, size_t n, int *dim)
 {
     const xp_param *p = xpp_row(i);
+    const eva_scenario *s = &st->ses->scn;
     const char *j = sel_joint(st);
     char text[128];
     double v;

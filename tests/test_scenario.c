@@ -2,8 +2,8 @@
  * malformed text is rejected at the right line and column with a message
  * saying what was expected; --set and get agree; save -> load gives back
  * exactly the same scenario (clean and comment-keeping formats); comments
- * survive an edited save; resolve against a hand-built model (order,
- * implicit joints, errors, idempotence); hostile input never crashes.
+ * survive an edited save; resolve against a hand-built model (the task's
+ * mapping, the scenario left as written, errors); hostile input never crashes.
  * Run from tests/ (presets are ../presets/). */
 #include <math.h>
 #include <setjmp.h>
