@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include "fileio.h"
-#include "suit.h"
 #include "text.h"
 
 /* ------------------------------------------------------------------ */
@@ -429,22 +428,6 @@ void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *km
     *cmax = SCN_SPRING_TORQUE_ERR / s->atol;
 }
 
-/* The suit's spring and hysteresis on joint j as a run adds them to the
- * joint (musc_suit_joint does the same for the run): the joint's own suit_*
- * keys over the emu placeholder values, nothing with [suit] model = none. */
-static void suit_of(const eva_scenario *s, const eva_joint_cfg *j, double *k, double *h)
-{
-    suit_joint sj;
-    memset(&sj, 0, sizeof sj);
-    *k = *h = 0.0;
-    if (s->suit_model == EVA_SUIT_NONE)
-        return;
-    if (s->suit_model == EVA_SUIT_EMU)
-        (void)suit_emu(j->name, s->suit_pressure, &sj); /* no row: zeros */
-    *k = j->has_suit_stiffness ? j->suit_stiffness : sj.stiffness;
-    *h = j->has_suit_hysteresis ? j->suit_hysteresis : sj.hysteresis;
-}
-
 /* One part of a compliant joint's spring (or damper) as the solver sees it:
  * the joint's key or the suit's, with where it was given. */
 typedef struct {
@@ -513,11 +496,14 @@ int scn_check_springs(const eva_scenario *s, eva_diag *d)
     for (i = 0; i < s->njoint; i++) {
         const eva_joint_cfg *j = &s->joint[i];
         spring_part own, suit;
+        suit_joint sj;
         double kmax, cmax, ks, hs;
         if (j->mode != EVA_MODE_COMPLIANT)
             continue;
         scn_spring_bounds(s, j, &kmax, &cmax);
-        suit_of(s, j, &ks, &hs);
+        (void)scnc_suit(s, j, &sj);
+        ks = sj.stiffness;
+        hs = sj.hysteresis;
         own.v = j->stiffness;
         snprintf(own.key, sizeof own.key, "joint.%s.stiffness", j->name);
         own.line = j->stiffness_line;

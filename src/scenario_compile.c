@@ -30,13 +30,12 @@ static void implicit_joint(eva_task_joint *tj, const eva_scenario *s, const eva_
     tj->strength_factor = 1.0;
 }
 
-static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint_cfg *j)
+int scnc_suit(const eva_scenario *s, const eva_joint_cfg *j, suit_joint *out)
 {
-    suit_joint *out = &tj->suit;
     int emu = 0, user;
     memset(out, 0, sizeof *out);
     if (s->suit_model == EVA_SUIT_NONE)
-        return;
+        return 0;
     if (s->suit_model == EVA_SUIT_EMU && suit_emu(j->name, s->suit_pressure, out) >= 0)
         emu = 1;
     if (j->has_suit_stiffness)
@@ -46,8 +45,15 @@ static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint
     if (j->has_suit_hysteresis)
         out->hysteresis = j->suit_hysteresis;
     user = j->has_suit_stiffness + j->has_suit_neutral + j->has_suit_hysteresis;
-    tj->has_suit = emu || user;
-    tj->suit_uncalibrated = emu && user < 3;
+    return emu ? (user < 3 ? 2 : 1) : user ? 1 : 0;
+}
+
+/* The suit on joint j (scnc_suit); sets has_suit and suit_uncalibrated. */
+static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint_cfg *j)
+{
+    int how = scnc_suit(s, j, &tj->suit);
+    tj->has_suit = how > 0;
+    tj->suit_uncalibrated = how == 2;
 }
 
 /* Joint j of the scenario as coordinate data; side: 2 when bilateral. */

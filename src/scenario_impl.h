@@ -1,12 +1,19 @@
 /* scenario_impl.h — what the scenario_*.c files share and nothing else
  * includes: element access for families and the value codec of the key
  * table. Names say where they live: scnk_ in scenario_keys.c, scnp_ in
- * scenario_parse.c. */
+ * scenario_parse.c, scnc_ in scenario_compile.c. */
 #ifndef EVA_SCENARIO_IMPL_H
 #define EVA_SCENARIO_IMPL_H
 
 #include <stddef.h>
 #include "scenario.h"
+#include "suit.h"
+
+/* The suit on joint j, per side as the keys give them: [suit] model = none
+ * gives none; emu the table at [suit] pressure with each joint's suit_* keys
+ * overriding; custom the keys alone (0 when unset). Returns 0 no suit, 1
+ * the suit from the keys alone, 2 emu values in it (uncalibrated). */
+int scnc_suit(const eva_scenario *s, const eva_joint_cfg *j, suit_joint *out);
 
 /* Number of elements of family section sec in s (1 for a plain section). */
 int scnk_count(const eva_scenario *s, scn_sec_id sec);
