@@ -71,6 +71,7 @@ typedef struct {
     int line;                 /* line of the section header, 0 if none */
     /* where a file gave these values (line, column of the value), 0 when
      * set otherwise (--set, an edit, a default): for messages about them */
+    int mode_line, mode_col;
     int stiffness_line, stiffness_col;
     int damping_line, damping_col;
     int suit_stiffness_line, suit_stiffness_col;

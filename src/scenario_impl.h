@@ -107,9 +107,9 @@ size_t scnp_skip_bom(const char *text);
 
 /* The keys whose place in the file is kept for later messages (model.file,
  * model.endpoint, trajectory.revolutions, output.step, suit.pressure and a
- * joint's stiffness, damping, suit_stiffness and suit_hysteresis: the
- * model is read, the endpoint resolved, the run's length and the springs
- * checked after parsing): 1 with pointers to the line and column fields
+ * joint's mode, stiffness, damping, suit_stiffness and suit_hysteresis: the
+ * model is read, the endpoint resolved, the run's length, the springs and
+ * the compliant joints' inertia checked after parsing): 1 with pointers to the line and column fields
  * (of joint elem for joint keys), 0 otherwise. */
 int scnp_key_pos(eva_scenario *s, const scn_key *k, int elem, int **line, int **col);
 

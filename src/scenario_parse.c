@@ -136,6 +136,8 @@ int scnp_key_pos(eva_scenario *s, const scn_key *k, int elem, int **line, int **
     static const struct {
         size_t key, line, col; /* offsets in eva_joint_cfg */
     } joint_pos[] = {
+        {offsetof(eva_joint_cfg, mode), offsetof(eva_joint_cfg, mode_line),
+         offsetof(eva_joint_cfg, mode_col)},
         {offsetof(eva_joint_cfg, stiffness), offsetof(eva_joint_cfg, stiffness_line),
          offsetof(eva_joint_cfg, stiffness_col)},
         {offsetof(eva_joint_cfg, damping), offsetof(eva_joint_cfg, damping_line),

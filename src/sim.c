@@ -264,6 +264,47 @@ static int prepare(sim_ws *w, eva_diag *d)
     return 0;
 }
 
+/* Stage: no two driven joints turn about the same point. Such a pair moves
+ * the endpoint along the same direction, so the arm is singular in every
+ * posture where it holds (a zero-length segment between them: always).
+ * Returns 0 or -1 with diag: at the outer body in the model file when the
+ * pins coincide in the reference configuration too, else at the outer
+ * joint's section (its start posture folds the arm onto itself). */
+static int check_arm_pins(sim_ws *w, eva_diag *d)
+{
+    const eva_model *m = w->m;
+    double tol = 1e-9 * w->ik.len, zero[EVA_MAX_BODIES] = {0};
+    kin_pos *ref = malloc(sizeof *ref);
+    int i, j, rc = 0;
+    if (!ref)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    kin_positions(m, zero, ref);
+    for (i = 0; i < w->nd && rc == 0; i++)
+        for (j = i + 1; j < w->nd && rc == 0; j++) {
+            int bi = m->q_body[w->drv[i]], bj = m->q_body[w->drv[j]];
+            const eva_task_joint *ji = &w->task.joint[w->drv[i]], *jj = &w->task.joint[w->drv[j]];
+            int line = jj->scn_joint >= 0 ? w->s->joint[jj->scn_joint].line : 0;
+            if (hypot(w->kp.jp[bi][0] - w->kp.jp[bj][0], w->kp.jp[bi][1] - w->kp.jp[bj][1]) >
+                tol)
+                continue;
+            if (hypot(ref->jp[bi][0] - ref->jp[bj][0], ref->jp[bi][1] - ref->jp[bj][1]) <= tol)
+                rc = eva_diag_set(d, m->path, m->body[bj].line, m->body[bj].line ? 1 : 0,
+                                  "the pins of driven joints '%s' and '%s' are at the same "
+                                  "point in every posture (body '%s' has no length between "
+                                  "them), so the arm is singular everywhere: give the segment "
+                                  "a length or drive other joints", ji->name, jj->name,
+                                  m->body[m->body[bj].parent].name);
+            else
+                rc = eva_diag_set(d, w->s->path, line, line ? 1 : 0,
+                                  "the start posture puts the pins of driven joints '%s' and "
+                                  "'%s' at the same point (the arm folded onto itself), where "
+                                  "the arm is singular: change the joints' start angles",
+                                  ji->name, jj->name);
+        }
+    free(ref);
+    return rc;
+}
+
 /* Stage: a path checked against the reach of the driven joints before the
  * run (SPEC §9); where it leaves the reach the run will stop. */
 static void check_reach(sim_ws *w)
@@ -522,6 +563,8 @@ eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s
     if (n < 0)
         return EVA_OUTCOME_INVALID;
     if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)
+        return EVA_OUTCOME_INVALID;
+    if (check_arm_pins(w, d) != 0 || (w->nc > 0 && sim_check_inertia(w, d) != 0))
         return EVA_OUTCOME_INVALID;
     check_reach(w);
     if (result_alloc(r, m->nq, n) != 0) {

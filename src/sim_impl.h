@@ -114,6 +114,12 @@ double sim_sample_time(const eva_scenario *s, double T, long i, long n);
 /* Release the CVODE memory, vectors, matrix and solver (not the context). */
 void sim_cvode_release(sim_data *sd);
 
+/* Stage, before a compliant run: each compliant joint moves enough
+ * inertia for its equation of motion to be solved and its accelerations
+ * to mean something (sim_integrate.c says how much). Returns 0 or -1 with
+ * diag; the workspace is left as it was. */
+int sim_check_inertia(sim_ws *w, eva_diag *d);
+
 /* Stage: the integrated run (compliant or redundant arm), sample by sample. */
 void sim_run_integrated(sim_data *sd, eva_result *r, long n);
 

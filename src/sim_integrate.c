@@ -14,30 +14,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The mixed problem of a compliant run at time t for compliant angles qc
- * and rates qdc: driven joints from the constraint, then the accelerations
- * of the active joints (compliant C, driven D; fixed joints are locked) from
- *   M_CC qdd_C + M_CD qdd_D = tau_spring - h_C    compliant rows of the equations of motion
- *   J_C  qdd_C + J_D  qdd_D = a - Jdot qd         endpoint acceleration
- * This is the full system [M_AA -S_D; J_A 0] in (qdd_A, tau_D) without its
- * driven rows: they are the only ones holding the unknown driven torques,
- * so they fix nothing but those torques, which the caller takes from
- * inverse dynamics afterwards. With J_D square (three driven joints) the
- * constraint gives
- *   qdd_D = g + G qdd_C,   J_D g = a - Jdot qd,   J_D G = -J_C,
- * (solved with the rates' factorisation of the arm, w->fac) and
- * the compliant rows become the nc x nc system
- *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
- * solved by SUNDIALS' dense LU (written out for nc = 3: ik_lu3). With
- * want_tau, every joint's torque too (an output sample); CVODE's
- * right-hand sides need the accelerations alone. Returns 0 or -1 after sim_set_failure. */
-static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, int want_tau)
+/* The reduced system of the mixed problem at t (mixed_eval): the driven
+ * joints solved, the nc x nc matrix in w->sys, its right-hand side in z, g
+ * and G in gG, the bias forces in h. Returns 0 or -1 after sim_set_failure. */
+static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc, double *z,
+                        double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], double *h)
 {
-    double J[3 * EVA_MAX_BODIES], v[3], a[3], h[EVA_MAX_BODIES];
+    double J[3 * EVA_MAX_BODIES], v[3], a[3];
     double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
-    double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
-    double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES];
-    sunindextype piv[EVA_MAX_BODIES];
     kin_vel kv;
     kin_acc ka;
     int i, j, k, nq = w->nq, nc = w->nc;
@@ -91,6 +75,40 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
             w->sys[j][i] = sij;
         }
     }
+    return 0;
+
+singular:
+    sim_fail_singular(w, t);
+    return -1;
+}
+
+/* The mixed problem of a compliant run at time t for compliant angles qc
+ * and rates qdc: driven joints from the constraint, then the accelerations
+ * of the active joints (compliant C, driven D; fixed joints are locked) from
+ *   M_CC qdd_C + M_CD qdd_D = tau_spring - h_C    compliant rows of the equations of motion
+ *   J_C  qdd_C + J_D  qdd_D = a - Jdot qd         endpoint acceleration
+ * This is the full system [M_AA -S_D; J_A 0] in (qdd_A, tau_D) without its
+ * driven rows: they are the only ones holding the unknown driven torques,
+ * so they fix nothing but those torques, which the caller takes from
+ * inverse dynamics afterwards. With J_D square (three driven joints) the
+ * constraint gives
+ *   qdd_D = g + G qdd_C,   J_D g = a - Jdot qd,   J_D G = -J_C,
+ * (solved with the rates' factorisation of the arm, w->fac) and
+ * the compliant rows become the nc x nc system
+ *   (M_CC + M_CD G) qdd_C = tau_spring - h_C - M_CD g,
+ * solved by SUNDIALS' dense LU (written out for nc = 3: ik_lu3). With
+ * want_tau, every joint's torque too (an output sample); CVODE's
+ * right-hand sides need the accelerations alone. Returns 0 or -1 after sim_set_failure. */
+static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, int want_tau)
+{
+    double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
+    double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES], h[EVA_MAX_BODIES];
+    sunindextype piv[EVA_MAX_BODIES];
+    int i, j, k, nq = w->nq, nc = w->nc;
+    const double *g = gG[0];
+
+    if (mixed_system(w, t, qc, qdc, z, gG, h) != 0)
+        return -1;
     if (nc == 3) {
         /* three compliant joints (the legs): the written-out 3x3 LU, the
          * same operations as the library's */
@@ -130,6 +148,104 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
 singular:
     sim_fail_singular(w, t);
     return -1;
+}
+
+/* Largest error (rad/s^2) the solver's tolerances may give a compliant
+ * joint's acceleration, above which a run is refused. The solver holds
+ * each angle to about atol + rtol|q| and each rate to atol, so a joint's
+ * spring and damper (the suit's included) give their torque only to
+ * k (atol + rtol|q|) + c atol (the stiffness bound keeps that within 1
+ * N*m, scn_spring_bounds); over the inertia the compliant joints move
+ * (the inverse of the reduced system) that is an error of acceleration. A
+ * joint that moves next to no inertia turns it into anything: with every
+ * mass and inertia scaled by 1e-8 (a 0.8 ug astronaut) the estimate is 190
+ * rad/s^2 and the accelerations came out up to 71 deg/s^2 off those of
+ * mode = fixed, which such light legs must match (angles and torques
+ * agreed to 1e-7). The estimate is pessimistic (scaled by 1e-6: 1.9 rad/s^2
+ * estimated, 0.4 deg/s^2 seen); the shipped astronaut stays under 1.5
+ * rad/s^2 even with every leg spring at its bound. */
+#define SIM_ACC_ERR_MAX 10.0
+
+/* The inertia each compliant joint moves at the start (the reduced system
+ * of the mixed problem, the driven joints holding the path), checked
+ * before the run: a singular system (a massless model) cannot be
+ * integrated at all, and one so light that the solver's tolerances leave
+ * its accelerations uncertain by more than SIM_ACC_ERR_MAX gives no
+ * meaningful accelerations. The workspace is left as it was. Returns 0 or
+ * -1 with diag at the joint's mode key. */
+int sim_check_inertia(sim_ws *w, eva_diag *d)
+{
+    double qc[EVA_MAX_BODIES] = {0}, qdc[EVA_MAX_BODIES] = {0}, z[EVA_MAX_BODIES];
+    double h[EVA_MAX_BODIES];
+    double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], inv[EVA_MAX_BODIES][EVA_MAX_BODIES];
+    double *cols[EVA_MAX_BODIES], worst = 0.0;
+    sunindextype piv[EVA_MAX_BODIES];
+    sim_ws *save = malloc(sizeof *save);
+    int i, j, nc = w->nc, bad = -1, singular = 0, rc = 0;
+    if (!save)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    *save = *w;
+    for (i = 0; i < nc; i++)
+        qc[i] = w->q0[w->cmp[i]];
+    if (mixed_system(w, 0.0, qc, qdc, z, gG, h) != 0)
+        goto out; /* the arm cannot hold the start: the run reports it */
+    for (j = 0; j < nc; j++)
+        cols[j] = w->sys[j];
+    j = (int)SUNDlsMat_denseGETRF(cols, nc, nc, piv);
+    if (j != 0) {
+        bad = w->cmp[j - 1]; /* its column depends on the ones before */
+        singular = 1;
+    }
+    for (i = 0; !singular && i < nc; i++) {
+        memset(inv[i], 0, sizeof inv[i]);
+        inv[i][i] = 1.0;
+        SUNDlsMat_denseGETRS(cols, nc, piv, inv[i]); /* column i of the inverse */
+    }
+    /* joint i's acceleration error from every compliant joint's torque
+     * error (spring and damper, the suit's included) */
+    for (i = 0; !singular && i < nc; i++) {
+        double acc = 0.0;
+        for (j = 0; j < nc; j++) {
+            int c = w->cmp[j];
+            double q = fmax(fabs(w->q0[c]), fabs(w->rest[c]));
+            acc += fabs(inv[j][i]) *
+                   ((w->kk[c] + w->suit[c].stiffness) * (w->task.atol + w->task.rtol * q) +
+                    (w->cc[c] + w->suit[c].hysteresis / SUIT_OMEGA0) * w->task.atol);
+        }
+        if (!isfinite(inv[i][i]) || !(inv[i][i] > 0.0)) {
+            bad = w->cmp[i];
+            singular = 1;
+        } else if (!(acc <= worst)) {
+            worst = acc;
+            if (acc > SIM_ACC_ERR_MAX)
+                bad = w->cmp[i];
+        }
+    }
+    if (bad >= 0) {
+        const eva_task_joint *tj = &w->task.joint[bad];
+        int sj = tj->scn_joint, line = sj >= 0 ? w->s->joint[sj].mode_line : 0;
+        int col = sj >= 0 ? w->s->joint[sj].mode_col : 0, at = -1;
+        for (i = 0; i < nc; i++)
+            if (w->cmp[i] == bad)
+                at = i;
+        if (singular)
+            rc = eva_diag_set(d, w->s->path, line, col,
+                              "key 'joint.%s.mode': compliant, but what joint '%s' moves has no "
+                              "mass or inertia (model %.150s), so its equation of motion has "
+                              "no acceleration to solve for; give the bodies mass or use "
+                              "mode = fixed", tj->name, tj->name, w->m->path);
+        else
+            rc = eva_diag_set(d, w->s->path, line, col,
+                              "key 'joint.%s.mode': compliant, but joint '%s' moves only %.3g "
+                              "kg*m^2 (model %.150s), so the solver gives its acceleration "
+                              "only to %.2g rad/s^2 (over %g); give the bodies real masses or "
+                              "use mode = fixed", tj->name, tj->name,
+                              1.0 / inv[at][at], w->m->path, worst, SIM_ACC_ERR_MAX);
+    }
+out:
+    *w = *save;
+    free(save);
+    return rc;
 }
 
 /* A right-hand side failed: remember why in rhs_fail_*, clear the run's

@@ -9,6 +9,7 @@
 #include "kinematics.h"
 #include "sdfile.h"
 #include "sim.h"
+#include "text.h"
 
 enum { ANKLE, KNEE, HIP, SHOULDER, ELBOW, WRIST };
 
@@ -727,6 +728,109 @@ static void test_reused_data(void **state)
     sim_data_free(sd);
 }
 
+/* The astronaut with every mass and inertia times f (0: massless). */
+static void scaled_model(eva_model *m, double f)
+{
+    eva_diag d;
+    int k;
+    *m = astro;
+    for (k = 0; k < m->nbody; k++) {
+        m->body[k].mass *= f;
+        m->body[k].izz *= f;
+    }
+    assert_int_equal(eva_model_finish(m, &d), 0);
+}
+
+/* Degenerate models (issue 16). Kane's equations are linear in the masses
+ * and inertias: a fixed run of the astronaut scaled by f has the same
+ * motion and f times its torques, down to a massless one (no torque at
+ * all). A compliant run is refused before it starts when its compliant
+ * joints move no inertia (singular) or so little that the solver gives no
+ * meaningful accelerations, naming the joint; a light model above that
+ * runs and, its legs being light, moves like mode = fixed. */
+static void test_degenerate_masses(void **state)
+{
+    static eva_model light;
+    static const double scale[3] = {1e-12, 1e-6, 0.0};
+    eva_scenario s;
+    eva_result ref, r;
+    eva_diag d;
+    long i;
+    int k;
+    (void)state;
+    sim_result_init(&ref);
+    sim_result_init(&r);
+    fixed_scenario(&s, 0.15, 10, 0.05);
+    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    for (k = 0; k < 3; k++) {
+        double f = scale[k], peak = 0.0, e = 0.0;
+        scaled_model(&light, f);
+        assert_int_equal(sim_run(&light, &s, &r, &d), 0);
+        assert_int_equal(r.n, ref.n);
+        for (i = 0; i < r.n * 6; i++) {
+            assert_true(r.q[i] == ref.q[i]); /* the kinematics know no mass */
+            peak = fmax(peak, fabs(ref.tau[i]));
+            e = fmax(e, fabs(r.tau[i] - f * ref.tau[i]));
+        }
+        assert_true(e <= 1e-12 * f * peak);
+    }
+    /* compliant: massless and 1e-12 are refused at the joint's mode key */
+    compliant_scenario(&s, 150, 30);
+    s.joint[KNEE].mode_line = 7;
+    s.joint[KNEE].mode_col = 8;
+    scaled_model(&light, 0.0);
+    assert_int_equal(sim_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_non_null(strstr(d.msg, "key 'joint.shank.mode': compliant, but what joint 'shank' "
+                                  "moves has no mass or inertia"));
+    scaled_model(&light, 1e-12);
+    assert_int_equal(sim_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_non_null(strstr(d.msg, "key 'joint.thigh.mode': compliant, but joint 'thigh' moves "
+                                  "only "));
+    assert_non_null(strstr(d.msg, "mode = fixed"));
+    assert_int_equal(d.line, 7);
+    assert_int_equal(d.col, 8);
+    /* 1e-6: runs; angles as with the legs fixed to 1e-4 deg, accelerations
+     * to 1 deg/s^2 after the start (at t = 0 the legs are free: at rest,
+     * their springs hold nothing yet) */
+    scaled_model(&light, 1e-6);
+    assert_int_equal(sim_run(&light, &s, &r, &d), 0);
+    for (k = 0; k < 3; k++)
+        s.joint[k].mode = EVA_MODE_FIXED;
+    assert_int_equal(sim_run(&light, &s, &ref, &d), 0);
+    assert_int_equal(r.n, ref.n);
+    for (i = 6; i < r.n * 6; i++) {
+        assert_true(fabs(r.q[i] - ref.q[i]) < 1e-4 * TXT_DEG);
+        assert_true(fabs(r.qdd[i] - ref.qdd[i]) < 1.0 * TXT_DEG);
+    }
+    sim_result_free(&ref);
+    sim_result_free(&r);
+}
+
+/* Two driven joints about the same point (a zero-length forearm) move the
+ * endpoint alike in every posture: refused before the run, at the model's
+ * body, naming both joints (here named after their bodies). */
+static void test_zero_length_segment(void **state)
+{
+    static eva_model m;
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    int hand = eva_model_find_body(&astro, "hand");
+    int forearm = eva_model_find_body(&astro, "forearm");
+    (void)state;
+    sim_result_init(&r);
+    m = astro;
+    m.body[forearm].btj[0] = m.body[forearm].btj[1] = 0.0;
+    m.body[hand].itj[0] = m.body[hand].itj[1] = 0.0;
+    assert_int_equal(eva_model_finish(&m, &d), 0);
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    assert_int_equal(sim_run(&m, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_non_null(strstr(d.msg, "driven joints 'forearm' and 'hand' are at the same point in "
+                                  "every posture"));
+    assert_int_equal(d.line, m.body[hand].line);
+    sim_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -751,6 +855,8 @@ int main(void)
         cmocka_unit_test(test_near_singular_compliant),
         cmocka_unit_test(test_compliant_needs_three),
         cmocka_unit_test(test_reused_data),
+        cmocka_unit_test(test_degenerate_masses),
+        cmocka_unit_test(test_zero_length_segment),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
 }
