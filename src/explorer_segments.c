@@ -500,6 +500,14 @@ static xp_role line_text(const xp_state *st, int line, char *buf, size_t n)
 
 #define MAX_FOOT 4
 
+/* Lines the list has: the segments, the heading, the selected one's keys. */
+static int last_line(const xp_state *st)
+{
+    const eva_scenario *s = &st->ses->scn;
+    const scn_key *k[MAX_KEY_ROWS];
+    return s->nseg == 0 ? 0 : s->nseg + 1 + key_rows(&s->seg[st->segv.seg], k, MAX_KEY_ROWS);
+}
+
 /* The table's foot labels ("a add", ...) laid out over as many lines of w
  * columns as they need (at most MAX_FOOT); lines used. */
 static int footer_lines(char out[][64], int w)
@@ -529,7 +537,7 @@ static void seg_draw(xp_state *st, int flags)
     const xp_rect *r = &st->lay.params;
     const eva_scenario *s = &st->ses->scn;
     xp_segment_view *v = &st->segv;
-    char title[80], foot[MAX_FOOT][64], buf[160];
+    char title[80], foot[MAX_FOOT][64], buf[160], more[16];
     double T = 0;
     int i, vis, nlines, sel, nfoot;
     (void)flags;
@@ -540,7 +548,7 @@ static void seg_draw(xp_state *st, int flags)
     vis = r->h - 1 - nfoot;
     for (i = 0; i < s->nseg; i++)
         T += s->seg[i].duration;
-    nlines = s->nseg + 1 + MAX_KEY_ROWS;
+    nlines = last_line(st);
     sel = row_line(st, v->row);
     if (sel < v->top)
         v->top = sel > 0 && sel == s->nseg + 1 ? sel - 1 : sel; /* keep the heading */
@@ -552,15 +560,16 @@ static void seg_draw(xp_state *st, int flags)
                  s->nseg == 1 ? "" : "s", T);
     else
         snprintf(title, sizeof title, " Segments (unused: circle)");
-    xd_title_bar(r, 1, title, NULL);
+    /* lines above or below the pane: an arrow at the title's end */
+    snprintf(more, sizeof more, "%s%s", v->top > 0 ? (st->utf8 ? "↑" : "^") : "",
+             v->top + vis < last_line(st) ? (st->utf8 ? "↓" : "v") : "");
+    xd_title_bar(r, 1, title, more);
     if (s->nseg == 0)
         xt_put(r->y + 1, r->x, r->w, XR_DIM, " no segments: a adds one");
     for (i = 0; i < vis && v->top + i < nlines; i++) {
         xp_role role = line_text(st, v->top + i, buf, sizeof buf);
         xt_put(r->y + 1 + i, r->x, r->w, role, buf);
     }
-    if (v->top > 0)
-        xt_put(r->y + 1, r->x + r->w - 6, 6, XR_DIM, " more");
     for (i = 0; i < nfoot; i++)
         xt_put(r->y + r->h - nfoot + i, r->x, r->w, XR_KEY, foot[i]);
 }

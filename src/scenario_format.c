@@ -194,6 +194,7 @@ typedef struct {
     int sj;       /* element index in s (families; 0 for plain sections) */
     int oj;       /* element index in the original */
     int drop;     /* 1: element not in s, leave the section out */
+    sbuf *out;    /* where its lines go: the text, or its element's buffer */
 } fmt_cur;
 
 typedef struct {
@@ -202,6 +203,15 @@ typedef struct {
     int slot0[SCN_NSEC];         /* first slot of each section */
     unsigned char *written;      /* [slot][key]: key already in the output */
     unsigned char *present;      /* [slot]: section / element in the original */
+    /* An indexed family whose elements s still knows by the original's
+     * header lines (the explorer's segment list inserts, deletes and
+     * reorders them): each original section follows its element to its new
+     * N, comments and all, and the family is written in s's order. */
+    int ident[SCN_NSEC];         /* 1: the family is matched by header line */
+    int *o2s;                    /* [slot of an original element]: s element, -1 gone */
+    sbuf *elem;                  /* [slot of an s element]: its section's text */
+    size_t splice[SCN_NSEC];     /* where in the text the family goes */
+    int spliced[SCN_NSEC];       /* 1: splice holds a place */
 } fmt_state;
 
 static int slot(const fmt_state *st, int sec, int elem)
@@ -252,10 +262,136 @@ static void on_header(fmt_state *st, fmt_cur *c, const char *p, const scnp_line 
         return;
     }
     c->oj = scnk_find_elem(st->o, (scn_sec_id)c->sec, en, el);
-    c->sj = scnk_find_elem(st->s, (scn_sec_id)c->sec, en, el);
+    if (st->ident[c->sec]) /* the element that has this section's header line */
+        c->sj = c->oj >= 0 ? st->o2s[slot(st, c->sec, c->oj)] : -1;
+    else
+        c->sj = scnk_find_elem(st->s, (scn_sec_id)c->sec, en, el);
     c->drop = c->sj < 0 || c->oj < 0;
     if (!c->drop)
         st->present[slot(st, c->sec, c->sj)] = 1;
+    if (!c->drop && st->ident[c->sec])
+        c->out = &st->elem[slot(st, c->sec, c->sj)];
+}
+
+/* The header line of an element that keeps its section under a new N:
+ * [name.N] with the rest of the line (a comment) as it was. */
+static void renamed_header(sbuf *b, const fmt_state *st, const fmt_cur *c, const char *p,
+                           size_t raw, const scnp_line *ls)
+{
+    char en[EVA_NAME_MAX];
+    scnk_elem_name(st->s, (scn_sec_id)c->sec, c->sj, en, sizeof en);
+    sb_add(b, p, ls->name);
+    sb_str(b, scn_sections[c->sec].name);
+    sb_str(b, ".");
+    sb_str(b, en);
+    sb_add(b, p + ls->name + ls->name_len, raw - ls->name - ls->name_len);
+    sb_str(b, "\n");
+}
+
+/* Match the elements of each indexed family to the original's sections by
+ * header line; a family is matched so when some element has a line and
+ * every line given is a distinct header of the original (else elements
+ * are matched by N, as named families always are). */
+static void match_families(fmt_state *st)
+{
+    int sec, i, k;
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        int ns, no, some = 0, ok = 1;
+        if (scn_sections[sec].kind != SCN_INDEXED)
+            continue;
+        ns = scnk_count(st->s, (scn_sec_id)sec);
+        no = scnk_count(st->o, (scn_sec_id)sec);
+        for (k = 0; k < no; k++)
+            st->o2s[slot(st, sec, k)] = -1;
+        for (i = 0; i < ns && ok; i++) {
+            int line = scnk_elem_line(st->s, (scn_sec_id)sec, i);
+            if (!line)
+                continue;
+            some = 1;
+            for (k = 0; k < no && scnk_elem_line(st->o, (scn_sec_id)sec, k) != line; k++)
+                ;
+            if (k == no || st->o2s[slot(st, sec, k)] >= 0)
+                ok = 0;
+            else
+                st->o2s[slot(st, sec, k)] = i;
+        }
+        st->ident[sec] = some && ok;
+    }
+}
+
+/* Blank and comment lines waiting at a header (pend; cut: its bytes up to
+ * and with the last blank line): when a matched family's section ends or
+ * begins there, the comment block right above the header goes with the
+ * next section and the rest stays with the one that ended; otherwise all
+ * of it stays in the text where it was. */
+static void place_pending(sbuf *b, const fmt_state *st, const fmt_cur *prev,
+                          const fmt_cur *next, const sbuf *pend, size_t cut)
+{
+    int fam_prev = prev->sec >= 0 && st->ident[prev->sec];
+    int fam_next = next->sec >= 0 && st->ident[next->sec];
+    const char *t = pend->p ? pend->p : "";
+    if (!fam_prev && !fam_next) {
+        sb_add(b, t, pend->len);
+        return;
+    }
+    sb_add(fam_prev && !prev->drop ? prev->out : b, t, cut);
+    if (!fam_next)
+        sb_add(b, t + cut, pend->len - cut);
+    else if (!next->drop)
+        sb_add(next->out, t + cut, pend->len - cut); /* a deleted one's comments go too */
+}
+
+static int ends_blank(const sbuf *b)
+{
+    return b->len >= 2 && b->p[b->len - 1] == '\n' &&
+           (b->p[b->len - 2] == '\n' || (b->len >= 3 && b->p[b->len - 2] == '\r' &&
+                                         b->p[b->len - 3] == '\n'));
+}
+
+/* Each matched family at its place in the text: its elements in s's
+ * order, the original's section where one has it (under its new N), a new
+ * element the clean way; a blank line between two that were not next to
+ * each other. */
+static void splice_families(sbuf *b, fmt_state *st)
+{
+    int sec, j, k;
+    for (sec = 0; sec < SCN_NSEC; sec++) {
+        sbuf blk = {0};
+        int ns, no, prev = -2;
+        if (!st->ident[sec] || !st->spliced[sec])
+            continue;
+        ns = scnk_count(st->s, (scn_sec_id)sec);
+        no = scnk_count(st->o, (scn_sec_id)sec);
+        for (j = 0; j < ns; j++) {
+            const sbuf *e = &st->elem[slot(st, sec, j)];
+            for (k = 0; k < no && st->o2s[slot(st, sec, k)] != j; k++)
+                ;
+            if (k == no || !st->present[slot(st, sec, j)])
+                k = -1;
+            if (blk.len && !(k >= 0 && k == prev + 1) && !ends_blank(&blk))
+                sb_str(&blk, "\n");
+            if (k >= 0) {
+                sb_add(&blk, e->p ? e->p : "", e->len);
+            } else {
+                emit_section(&blk, st->s, (scn_sec_id)sec, j);
+                st->present[slot(st, sec, j)] = 1;
+            }
+            prev = k >= 0 ? k : -2; /* after a new one, nothing follows on */
+        }
+        if (prev != no - 1 && blk.len && b->len > st->splice[sec] && !ends_blank(&blk))
+            sb_str(&blk, "\n");
+        if (blk.oom) {
+            b->oom = 1;
+        } else if (blk.len) { /* b = b[0, splice) blk b[splice, len) */
+            size_t at = st->splice[sec], tail = b->len - at;
+            sb_add(b, blk.p, blk.len); /* room, then move */
+            if (!b->oom) {
+                memmove(b->p + at + blk.len, b->p + at, tail);
+                memcpy(b->p + at, blk.p, blk.len);
+            }
+        }
+        free(blk.p);
+    }
 }
 
 /* A key line of the original: kept when its value is unchanged. */
@@ -298,7 +434,7 @@ static void append_missing(sbuf *b, fmt_state *st)
             }
         } else if (!st->present[slot(st, sec, 0)]) {
             sbuf keysb = {0};
-            fmt_cur tc = {sec, 0, 0, 0};
+            fmt_cur tc = {sec, 0, 0, 0, &keysb};
             flush_missing(&keysb, st, &tc);
             if (keysb.len) {
                 sb_str(b, "\n");
@@ -317,8 +453,8 @@ static void append_missing(sbuf *b, fmt_state *st)
 static int keep_lines(sbuf *b, fmt_state *st, const char *orig)
 {
     sbuf pend = {0};
-    fmt_cur c = {-1, 0, 0, 0};
-    size_t pos = scnp_skip_bom(orig), len, raw;
+    fmt_cur c = {-1, 0, 0, 0, b};
+    size_t pos = scnp_skip_bom(orig), len, raw, cut = 0;
     const char *p;
     if (pos)
         sb_add(b, orig, pos);
@@ -329,11 +465,21 @@ static int keep_lines(sbuf *b, fmt_state *st, const char *orig)
             return -1; /* cannot happen for text that parsed */
         }
         if (ls.kind == SCNP_SECTION) {
-            flush_missing(b, st, &c);
-            sb_add(b, pend.p ? pend.p : "", pend.len);
-            pend.len = 0;
-            on_header(st, &c, p, &ls);
-            if (!c.drop) {
+            fmt_cur next = {-1, 0, 0, 0, b};
+            flush_missing(c.out, st, &c);
+            on_header(st, &next, p, &ls);
+            place_pending(b, st, &c, &next, &pend, cut);
+            pend.len = cut = 0;
+            if (next.sec >= 0 && st->ident[next.sec] && !st->spliced[next.sec]) {
+                st->spliced[next.sec] = 1; /* the family's place in the text */
+                st->splice[next.sec] = b->len;
+            }
+            c = next;
+            if (c.drop)
+                continue;
+            if (st->ident[c.sec]) {
+                renamed_header(c.out, st, &c, p, raw, &ls);
+            } else {
                 sb_add(b, p, raw);
                 sb_str(b, "\n");
             }
@@ -343,13 +489,15 @@ static int keep_lines(sbuf *b, fmt_state *st, const char *orig)
             sbuf *to = c.sec < 0 ? b : &pend;
             sb_add(to, p, raw);
             sb_str(to, "\n");
+            if (to == &pend && ls.comment == len) /* blank, not a comment */
+                cut = pend.len;
         } else {
-            sb_add(b, pend.p ? pend.p : "", pend.len);
-            pend.len = 0;
-            on_keyline(b, st, &c, p, len, raw, &ls);
+            sb_add(c.out, pend.p ? pend.p : "", pend.len);
+            pend.len = cut = 0;
+            on_keyline(c.out, st, &c, p, len, raw, &ls);
         }
     }
-    flush_missing(b, st, &c);
+    flush_missing(c.out, st, &c);
     sb_add(b, pend.p ? pend.p : "", pend.len);
     if (pend.oom)
         b->oom = 1;
@@ -371,16 +519,30 @@ static char *format_keep(const eva_scenario *s, const char *orig, const eva_scen
     }
     st.written = calloc((size_t)slots * (size_t)scn_nkeys, 1);
     st.present = calloc((size_t)slots, 1);
-    if (!st.written || !st.present) {
+    st.o2s = calloc((size_t)slots, sizeof *st.o2s);
+    st.elem = calloc((size_t)slots, sizeof *st.elem);
+    if (!st.written || !st.present || !st.o2s || !st.elem) {
         free(st.written);
         free(st.present);
+        free(st.o2s);
+        free(st.elem);
         return NULL;
     }
+    match_families(&st);
     rc = keep_lines(&b, &st, orig);
-    if (rc == 0)
+    if (rc == 0) {
+        splice_families(&b, &st);
         append_missing(&b, &st);
+    }
+    for (sec = 0; sec < slots; sec++) {
+        if (st.elem[sec].oom)
+            b.oom = 1;
+        free(st.elem[sec].p);
+    }
     free(st.written);
     free(st.present);
+    free(st.o2s);
+    free(st.elem);
     if (rc) {
         free(b.p);
         return format_clean(s);

@@ -449,6 +449,45 @@ static int same_dir(const char *a, const char *b)
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+/* A segment of sc known by its header line in the old text gets its line
+ * in the new one (old[i] -> now[i], m pairs); one the new text lacks, 0. */
+static void remap_lines(eva_scenario *sc, const int *old, const int *now, int m)
+{
+    int j, i;
+    for (j = 0; j < sc->nseg; j++) {
+        int line = sc->seg[j].line, to = 0;
+        for (i = 0; i < m && line; i++)
+            if (old[i] == line)
+                to = now[i];
+        sc->seg[j].line = to;
+    }
+}
+
+/* After a save rewrote the session's text: every state's segments carry
+ * their header lines in the new text, so that the next comment-keeping
+ * save still finds each segment's own section after an insert, delete or
+ * reorder (scenario_format.c matches them by line). */
+static void resync_segment_lines(eva_session *s)
+{
+    eva_scenario *n = malloc(sizeof *n);
+    int old[EVA_MAX_SEGMENTS] = {0}, now[EVA_MAX_SEGMENTS] = {0}, m, h, i;
+    eva_diag d;
+    if (n && scn_parse(s->text, s->path, n, &d) == 0 && n->nseg == s->scn.nseg) {
+        m = s->scn.nseg;
+        for (i = 0; i < m; i++) {
+            old[i] = s->scn.seg[i].line;
+            now[i] = n->seg[i].line;
+        }
+        for (h = 0; h < s->hcount; h++)
+            if (h != s->hpos)
+                remap_lines(&s->hist[h], old, now, m);
+        remap_lines(&s->res_scn, old, now, m);
+        for (i = 0; i < m; i++) /* the state saved: its segments are the text's */
+            s->scn.seg[i].line = s->hist[s->hpos].seg[i].line = now[i];
+    }
+    free(n);
+}
+
 int ses_save(eva_session *s, const char *path, eva_diag *d)
 {
     int own;
@@ -486,6 +525,7 @@ int ses_save(eva_session *s, const char *path, eva_diag *d)
         if (t) {
             free(s->text);
             s->text = t;
+            resync_segment_lines(s);
         }
     }
     return 0;

@@ -141,6 +141,8 @@ f=$scn
 check "save: segment.1 kept with its comment" "grep -q '^to = 0.15 0  *# m, anterior' '$f'"
 check "save: segment.2 the 3 s line" "awk '/^\[segment.2\]/{s=1;next} /^\[/{s=0} s' '$f' | grep -q '^duration = 3' && awk '/^\[segment.2\]/{s=1;next} /^\[/{s=0} s' '$f' | grep -q '^kind = line'"
 check "save: no segment.3" "! grep -q 'segment.3' '$f'"
+check "save: the deleted hold's comment gone with it" "! grep -q 'the legs settle' '$f'"
+check "save: the added segment written the clean way" "awk '/^\[segment.2\]/{s=1;next} /^\[/{s=0} s' '$f' | grep -q '^kind = line  *# line | rotate | hold | arc'"
 "$EVADYN" run "$f" >"$tmp/run.out" 2>"$tmp/run.err"
 rc=$?
 check "save: the file runs (exit $rc)" "[ $rc -eq 0 ] || [ $rc -eq 1 ]"

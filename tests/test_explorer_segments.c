@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -419,6 +420,81 @@ static void test_shape_row(void **state)
     fail_msg("no segments row");
 }
 
+/* A whole file into memory (NULL when it cannot be read). */
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = NULL;
+    long n;
+    if (!f)
+        return NULL;
+    if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
+        (buf = calloc(1, (size_t)n + 1)) && fread(buf, 1, (size_t)n, f) != (size_t)n) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    return buf;
+}
+
+static void spit(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fputs(text, f) >= 0, 1);
+    fclose(f);
+}
+
+/* Saved after a reorder, the file keeps each segment's comments with it;
+ * reordered back and saved again, it is the original byte for byte; an
+ * undo past the second save and a third save give the first file again
+ * (the session keeps the segments' header lines in step with its text). */
+static void test_saves_keep_comments_with_segments(void **state)
+{
+    char dir[] = "/tmp/evadyn-segXXXXXX", scn[64], sd[64];
+    char *orig, *model, *first, *now;
+    xp_state *st;
+    eva_session *s;
+    eva_diag d;
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(scn, sizeof scn, "%s/move.eva", dir);
+    snprintf(sd, sizeof sd, "%s/astronaut.sd", dir);
+    orig = slurp(TU_MOVE15);
+    model = slurp("../presets/astronaut.sd");
+    assert_non_null(orig);
+    assert_non_null(model);
+    spit(scn, orig);
+    spit(sd, model);
+    st = xp_state_new(scn, 0);
+    assert_non_null(st);
+    s = st->ses;
+    st->segv.seg = st->segv.row = 0;
+    xsg_reorder(st, +1); /* the hold first */
+    assert_int_equal(ses_save(s, NULL, &d), 0);
+    first = slurp(scn);
+    assert_non_null(strstr(first, "[segment.1]\nkind = hold                # the legs settle"));
+    assert_non_null(strstr(first, "[segment.2]\nkind = line\nto = 0.15 0                # m, anterior"));
+    xsg_reorder(st, -1); /* back */
+    assert_int_equal(ses_save(s, NULL, &d), 0);
+    now = slurp(scn);
+    assert_string_equal(now, orig);
+    free(now);
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_int_equal(s->scn.seg[0].kind, PATH_HOLD);
+    assert_int_equal(ses_save(s, NULL, &d), 0);
+    now = slurp(scn);
+    assert_string_equal(now, first);
+    free(now);
+    free(first);
+    xp_state_free(st);
+    unlink(scn);
+    unlink(sd);
+    rmdir(dir);
+    free(orig);
+    free(model);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -433,6 +509,7 @@ int main(void)
                                         tu_xp_teardown),
         cmocka_unit_test_setup_teardown(test_session_key_rows, move_setup, tu_xp_teardown),
         cmocka_unit_test_setup_teardown(test_shape_row, tu_xp_setup, tu_xp_teardown),
+        cmocka_unit_test(test_saves_keep_comments_with_segments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
