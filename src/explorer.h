@@ -480,8 +480,8 @@ void xf_draw(xp_state *st);
 /* ---- explorer_params.c ---- */
 /* Row kinds: a number nudged by steps, a number along the 1-2-5 series, a
  * choice of words, one side of a 'min max' pair, the joint selector, a
- * section heading, an indexed family (segments: Enter, + or - opens its
- * list view). */
+ * section heading, an indexed family (segments: Enter opens its list
+ * view). */
 enum { XPK_NUM, XPK_STEP, XPK_CHOICE, XPK_LIMIT, XPK_JOINT, XPK_HEADING, XPK_LIST };
 /* One row, derived from the scenario's key table (scn_keys). */
 typedef struct {

@@ -455,8 +455,10 @@ int xpp_nudge(xp_state *st, int i, int dir, int big)
     double v;
     if (!p || p->kind == XPK_HEADING)
         return 0;
-    if (p->kind == XPK_LIST)
-        return xsg_open(st, 0);
+    if (p->kind == XPK_LIST) {
+        xp_msg(st, XR_DIM, "Enter or p lists the segments (edit, add, delete, reorder)");
+        return XD_STATUS;
+    }
     if (p->kind == XPK_JOINT) {
         if (xp_nrows(st) > 0)
             st->joint = (st->joint + dir + xp_nrows(st)) % xp_nrows(st);

@@ -27,8 +27,8 @@ int xsg_insert(eva_scenario *s, int after, eva_diag *d)
     eva_segment_cfg g;
     char name[16];
     int at = after + 1, i;
-    if (after < -1 || after >= s->nseg)
-        after = s->nseg - 1, at = s->nseg;
+    if (after < -1 || after >= s->nseg) /* past the end: last */
+        at = s->nseg;
     snprintf(name, sizeof name, "%d", s->nseg + 1);
     if (scn_add(s, SCN_SEC_SEGMENT, name, d) < 0) /* the key defaults, at the end */
         return -1;
@@ -641,6 +641,27 @@ static int h_other(xp_state *st, int key)
     return flags < 0 ? XD_STATUS : flags | XD_ALL;
 }
 
+/* A click on a segment or key row selects it; elsewhere as in the main
+ * view. */
+static int h_mouse(xp_state *st, int key)
+{
+    const xp_rect *r = &st->lay.params;
+    MEVENT ev;
+    int line, nseg = st->ses->scn.nseg;
+    if (getmouse(&ev) != OK)
+        return XD_STATUS;
+    if (!(ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED)) || ev.x >= r->x + r->w ||
+        ev.y <= r->y || ev.y >= r->y + r->h) {
+        ungetmouse(&ev);
+        return h_other(st, key);
+    }
+    line = st->segv.top + ev.y - r->y - 1;
+    if (line < nseg || (line > nseg && line <= last_line(st)))
+        st->segv.row = line < nseg ? line : line - 1;
+    clamp(st);
+    return XD_ALL;
+}
+
 static int tick(xp_state *st)
 {
     return xm_view.tick ? xm_view.tick(st) : 0;
@@ -673,6 +694,8 @@ static const xp_key keys[] = {
     { { 'U', XK_CTRL('r'), 0 }, "U C-r", "redo", NULL, h_other, 0 },
     { { 's', 0 }, "s", "save the scenario (as in the main view)", NULL, h_other, 0 },
     { { '?', XK(KEY_F(1)), 0 }, "? F1", "the help", NULL, xpg_help, 0 },
+    { { XK(KEY_MOUSE), 0 }, "mouse", "click a segment or a key to select it", NULL, h_mouse,
+      0 },
     { { 'q', 27, 'p', 0 }, "q Esc p", "close the list (back to the parameters)", "q back",
       h_close, XKF_ANYSIZE },
     { { 0 }, "other keys", "as in the main view (Space, h l, t, b, g, c, :, e)",
