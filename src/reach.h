@@ -10,6 +10,7 @@
  * (joint angle limits are not counted: they are checked on the result).
  * The base and link lengths are taken at the start posture; compliant legs
  * may move the base during a run, which the run itself then reports.
+ * The module knows the model and paths, nothing of scenarios.
  */
 #ifndef EVA_REACH_H
 #define EVA_REACH_H

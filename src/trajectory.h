@@ -6,7 +6,9 @@
  * sign +1 for ccw. Without a ramp phi = omega*t; with one, the path speed
  * rises from rest to omega over `ramp` seconds as omega*(3u^2 - 2u^3),
  * u = t/ramp, so the acceleration is continuous. The orientation is held at
- * its start value.
+ * its start value. The module knows nothing of scenarios or models: it is
+ * handed the circle in SI (traj_circle_cfg) and the start pose
+ * (tests/e2e_layers.sh checks what it includes).
  */
 #ifndef EVA_TRAJECTORY_H
 #define EVA_TRAJECTORY_H
@@ -24,8 +26,7 @@ typedef struct {
     double duration;   /* s, end of the run: revolutions done */
 } traj_circle;
 
-/* The circle as a run needs it, in SI (scn_compile fills it from
- * [trajectory]). */
+/* The circle as a run needs it, in SI. */
 typedef struct {
     double radius;        /* m */
     double period;        /* s per revolution */
