@@ -10,6 +10,7 @@
 #include "compare.h"
 #include "evadyn.h"
 #include "fileio.h"
+#include "scenario.h"
 
 typedef enum { OUT_JSON, OUT_GNUPLOT, OUT_HTML } out_kind;
 
@@ -35,6 +36,41 @@ static int write_output(const eva_compare *c, const out_req *o, eva_diag *d)
         return rc != 0 ? -1 : eva_diag_set(d, o->path, 0, 0, "write error");
     }
     return eva_atomic_commit(&a, d);
+}
+
+/* The outputs checked before anything runs: writable, none of them a
+ * scenario, a scenario's model file (read from its [model] file; a
+ * scenario that cannot be read is cmp_open's to report) or another
+ * output. Returns 0 or -1 with diag. */
+static int check_outputs(const char *const paths[2], const out_req *outs, int nout,
+                         eva_diag *d)
+{
+    static const char *const roles[2][2] = {{"scenario A", "A's model"},
+                                            {"scenario B", "B's model"}};
+    char mp[2][EVA_PATH_MAX];
+    static const char *const opt[] = {"--json", "--gnuplot", "--report"};
+    eva_named_path ins[4], o[8];
+    eva_scenario *sc = malloc(sizeof *sc);
+    eva_diag ignore;
+    int i, nin = 0;
+    if (!sc)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    for (i = 0; i < 2 && paths[i]; i++) {
+        ins[nin].path = paths[i];
+        ins[nin++].role = roles[i][0];
+        if (scn_load(paths[i], sc, NULL, &ignore) == 0 && !scn_has_crew(sc) &&
+            sc->model_file[0]) {
+            scn_model_path(sc, mp[i], sizeof mp[i]);
+            ins[nin].path = mp[i];
+            ins[nin++].role = roles[i][1];
+        }
+    }
+    free(sc);
+    for (i = 0; i < nout; i++) {
+        o[i].path = outs[i].path;
+        o[i].role = opt[outs[i].kind];
+    }
+    return eva_outputs_check(o, nout, ins, nin, d);
 }
 
 int cmp_main(int argc, char **argv)
@@ -102,7 +138,12 @@ int cmp_main(int argc, char **argv)
     if (ndash + (table && ndash) > 1)
         return cli_usage_error("only one output can go to standard output ('-')%s", "");
 
-    /* Stage 2: both sides, loaded, edited and run. */
+    /* Stage 2: the outputs checked; both sides, loaded, edited and run. */
+    eva_diag_clear(&d);
+    if (check_outputs(paths, outs, nout, &d) != 0) {
+        eva_diag_print(&d, stderr);
+        return EVA_EXIT_INPUT;
+    }
     c = malloc(sizeof *c);
     if (!c) {
         fprintf(stderr, "evadyn: out of memory\n");

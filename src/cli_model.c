@@ -142,8 +142,15 @@ int cli_model(int argc, char **argv)
     /* Stage 3: the output file is checked before anything is printed, so a
      * bad --write leaves nothing half done. */
     if (write) {
-        eva_named_path outp = {write, "--write"}, inp = {src, "the input"};
-        if (eva_outputs_check(&outp, 1, &inp, 1, &d) != 0) {
+        eva_named_path outp = {write, "--write"}, inp[2] = {{src, "the input"}, {NULL, NULL}};
+        char mp[EVA_PATH_MAX];
+        int nin = 1;
+        if (is_scenario(src) && !scn_has_crew(s) && s->model_file[0]) {
+            scn_model_path(s, mp, sizeof mp); /* the model file it reads */
+            inp[nin].path = mp;
+            inp[nin++].role = "its model";
+        }
+        if (eva_outputs_check(&outp, 1, inp, nin, &d) != 0) {
             eva_diag_print(&d, stderr);
             goto out;
         }

@@ -66,6 +66,8 @@ int cli_script(const char *path, FILE *out, FILE *err)
             fclose(fp);
         return EVA_EXIT_INPUT;
     }
+    if (fp != stdin)
+        ses_protect(s, path); /* no export or save over the script being read */
 
     /* Stage 2: one command a line; the first error stops the script. */
     while ((rc = read_line(fp, line, sizeof line, &d)) != 0) {

@@ -488,6 +488,37 @@ static void resync_segment_lines(eva_session *s)
     free(n);
 }
 
+void ses_protect(eva_session *s, const char *path)
+{
+    snprintf(s->protect, sizeof s->protect, "%s", path ? path : "");
+}
+
+/* An output (role: "save", "csv", ...) checked like a headless run's: its
+ * directory takes new files, and it is none of the session's inputs (the
+ * scenario unless own_ok, its model file, the protected file; by device
+ * and inode, through links). Returns 0 or -1 with diag. */
+static int output_ok(const eva_session *s, const char *path, const char *role, int own_ok,
+                     eva_diag *d)
+{
+    eva_named_path out = {path, role}, ins[3];
+    char mp[EVA_PATH_MAX];
+    int nin = 0;
+    if (!own_ok && s->path[0]) {
+        ins[nin].path = s->path;
+        ins[nin++].role = "the scenario";
+    }
+    if (!scn_has_crew(&s->scn) && s->scn.model_file[0]) {
+        scn_model_path(&s->scn, mp, sizeof mp);
+        ins[nin].path = mp;
+        ins[nin++].role = "its model";
+    }
+    if (s->protect[0]) {
+        ins[nin].path = s->protect;
+        ins[nin++].role = "the script";
+    }
+    return eva_outputs_check(&out, 1, ins, nin, d);
+}
+
 int ses_save(eva_session *s, const char *path, eva_diag *d)
 {
     int own;
@@ -498,6 +529,8 @@ int ses_save(eva_session *s, const char *path, eva_diag *d)
             return eva_diag_set(d, NULL, 0, 0, "the scenario has no file yet; save FILE");
         path = s->path;
     }
+    if (output_ok(s, path, "save", 1, d) != 0)
+        return -1;
     own = same_file(path, s->path);
     if (!own && !same_dir(path, s->scn.path) && s->scn.model_file[0] &&
         s->scn.model_file[0] != '/') { /* ([crew] scenarios name no model file) */
@@ -546,7 +579,10 @@ int ses_export(eva_session *s, eva_report_kind kind, const char *path, eva_diag 
 {
     eva_report_in in;
     eva_diag fd;
-    int rc = ses_ensure_run(s, d);
+    int rc;
+    if (need_loaded(s, d) || output_ok(s, path, report_formats[kind].cmd, 0, d) != 0)
+        return -1;
+    rc = ses_ensure_run(s, d);
     if (rc < 0)
         return -1;
     fd = *d;

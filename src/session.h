@@ -77,6 +77,8 @@ typedef struct {
     eva_diag err;                /* last error of any operation */
     sim_stop_fn stop;            /* asked during runs whether to stop (NULL: never) */
     void *stop_user;             /* its argument */
+    char protect[EVA_PATH_MAX];  /* another input no export or save may overwrite (the
+                                  * script being read), "" none */
 } eva_session;
 
 /* Allocate an empty session (nothing loaded). NULL when out of memory. */
@@ -140,8 +142,14 @@ int ses_save_recovery(eva_session *s, char *where, size_t n, eva_diag *d);
 
 /* Save the scenario (comment-preserving). path NULL or "" = the session's
  * own path (clears the dirty flag); another path writes a copy there and
- * the session keeps its own path. Returns 0 or -1 with diag. */
+ * the session keeps its own path (never over the model file or a
+ * ses_protect file). Returns 0 or -1 with diag. */
 int ses_save(eva_session *s, const char *path, eva_diag *d);
+
+/* Name one more input that exports and saves must not overwrite (the
+ * scenario, its model file are always kept; this adds e.g. the script
+ * file). */
+void ses_protect(eva_session *s, const char *path);
 
 /* What the reports read of the result shown (res, sum, res_scn, res_model). */
 eva_report_in ses_report_in(const eva_session *s);

@@ -72,6 +72,40 @@ check "two outputs, one file: exit 2, nothing written" \
 "$EVADYN" run "$F" --csv /dev/null --json /dev/null >out.txt 2>err.txt
 check "two outputs to /dev/null are fine" "[ \$? -eq 0 ]"
 
+# the other commands that write files refuse their inputs too: a script's
+# exports and save (the scenario, its model, the script itself), compare's
+# outputs (either scenario, a model; all checked before the runs) and
+# model --write over the scenario's model
+for c in "csv keep.eva" "json astronaut.sd" "report hard.eva" "csv self.script" \
+    "save astronaut.sd" "save self.script"; do
+    printf 'load keep.eva\nrun\n%s\n' "$c" >self.script
+    cp self.script self.orig
+    "$EVADYN" script self.script >out.txt 2>err.txt
+    rc=$?
+    check "script '$c': exit 2 at line 3, every input intact" \
+        "[ $rc -eq 2 ] && cmp -s keep.eva keep.orig && cmp -s astronaut.sd astronaut.orig && cmp -s self.script self.orig && grep -q '^evadyn: self.script:3: .*names the same file as .*refusing to overwrite an input' err.txt"
+done
+printf 'load keep.eva\nset trajectory.radius 0.1\nsave\nsave copy.eva\n' >self.script
+"$EVADYN" script self.script >out.txt 2>err.txt
+check "script: save to its own file and a copy still work" \
+    "[ \$? -eq 0 ] && grep -q '^radius = 0.1 ' keep.eva && [ -s copy.eva ]"
+cp keep.orig keep.eva
+ln -f keep.eva hard.eva # (the save replaced keep.eva's inode)
+for o in "--json keep.eva" "--json $C" "--gnuplot astronaut.sd" "--report hard.eva"; do
+    cp "$C" c.orig
+    "$EVADYN" compare keep.eva "$C" $o >out.txt 2>err.txt
+    rc=$?
+    check "compare $o: exit 2, inputs intact" \
+        "[ $rc -eq 2 ] && cmp -s keep.eva keep.orig && cmp -s $C c.orig && cmp -s astronaut.sd astronaut.orig && grep -q 'refusing to overwrite an input' err.txt"
+done
+rm -f ok.json
+"$EVADYN" compare keep.eva "$C" --json ok.json --report /nonexistent/r.html >out.txt 2>err.txt
+check "compare: a bad second output is found before the runs, the first not written" \
+    "[ \$? -eq 2 ] && [ ! -e ok.json ] && [ ! -s out.txt ] && grep -q '^evadyn: /nonexistent/r.html: ' err.txt"
+"$EVADYN" model keep.eva --write astronaut.sd >out.txt 2>err.txt
+check "model SCENARIO --write ITS-MODEL: exit 2, model intact" \
+    "[ \$? -eq 2 ] && cmp -s astronaut.sd astronaut.orig && grep -q 'its model' err.txt"
+
 # every output path is checked before the simulation
 rm -f ok.csv
 "$EVADYN" run "$F" --csv ok.csv --json /nonexistent/x.json >out.txt 2>err.txt
