@@ -26,7 +26,7 @@ CFLAGS  ?= $(OPT) -g
 CFLAGS  += -std=c11 -D_DEFAULT_SOURCE $(WARN) $(NCURSES_CFLAGS) \
            -DEVA_DATADIR='"$(DATADIR)"' $(EXTRA_CFLAGS)
 LDLIBS   = -lsundials_cvode -lsundials_nvecserial -lsundials_sunmatrixdense \
-           -lsundials_sunlinsoldense -lnettle $(NCURSES_LIBS) -lpthread -lm
+           -lsundials_sunlinsoldense -lnettle -lsleef $(NCURSES_LIBS) -lpthread -lm
 BUILD   ?= build
 EVADYN  ?= evadyn
 

@@ -44,8 +44,9 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
 {
     kin_vel kv;
     kin_acc ka;
-    /* Accelerations of every c.m. and body from (q, qd, qdd), then Kane. */
-    kin_motion(m, kp, qd, qdd, &kv, &ka);
+    /* Accelerations of every c.m. and body from (q, qd, qdd), then Kane
+     * (which needs no c.m. velocity). */
+    kin_motion_acc(m, kp, qd, qdd, &kv, &ka);
     dyn_inverse_from(m, kp, &ka, tau);
 }
 
@@ -53,7 +54,7 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
                  double *tau)
 {
     kin_pos kp;
-    kin_positions(m, q, &kp);
+    kin_positions_fast(m, q, &kp); /* SLEEF's sincos: within 1 ulp of kin_positions */
     dyn_inverse_at(m, &kp, qd, qdd, tau);
 }
 

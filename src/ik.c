@@ -369,6 +369,18 @@ int ik_singular_joint(const eva_model *m, const ik_problem *pr, const double *q)
     return who;
 }
 
+/* The angle atan2(y, x) of a vector of length r (> 0), by asin(y / r)
+ * where the angle is small (a third of atan2's time: from one sample to
+ * the next a joint turns by hundredths of a radian), else atan2. Both are
+ * within rounding of the angle there: asin's slope is near 1 and an error
+ * of r scales only the small y / r. */
+static double small_angle(double y, double x, double r)
+{
+    if (x > 0.0 && fabs(y) < 0.5 * r)
+        return asin(y / r);
+    return atan2(y, x);
+}
+
 int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3], double *q,
                    const kin_pos *kp)
 {
@@ -414,10 +426,11 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
     sg = copysign(sqrt(1.0 - cg * cg), s0);
     c2 = cg * c0 + sg * s0; /* R(d2) = R(wanted) R(now)^T */
     s2 = sg * c0 - cg * s0;
-    d2 = atan2(s2, c2);
+    d2 = small_angle(s2, c2, 1.0);
     w[0] = u[0] + c2 * v[0] - s2 * v[1];
     w[1] = u[1] + s2 * v[0] + c2 * v[1];
-    d1 = atan2(w[0] * d[1] - w[1] * d[0], w[0] * d[0] + w[1] * d[1]);
+    d1 = small_angle(w[0] * d[1] - w[1] * d[0], w[0] * d[0] + w[1] * d[1],
+                     sqrt((w[0] * w[0] + w[1] * w[1]) * (d[0] * d[0] + d[1] * d[1])));
     q[pr->chain[0]] += d1;
     q[pr->chain[1]] += d2;
     q[pr->chain[2]] += dt - d1 - d2;
@@ -486,7 +499,7 @@ ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double tar
         if (e < pr->tol)
             tries = 1; /* polishing: no backtracking below rounding level */
         /* Newton step on the analytic Jacobian; damped where singular. */
-        kin_jacobian(m, kp, pr->endpoint, J);
+        kin_jacobian_cols(m, kp, pr->endpoint, pr->dmask, J); /* the driven columns */
         scaled_columns(pr, J, nq, cols);
         bs[0] = r[0] / pr->len;
         bs[1] = r[1] / pr->len;

@@ -100,7 +100,8 @@ ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double tar
 /* Closed form for exactly three driven pins (all between ground and the
  * endpoint, as the problem requires): the driven entries of q (rad) moved
  * so that the endpoint reaches target, from the positions kp at q, keeping
- * the side the arm bends to now. One sincos and two atan2, no iteration.
+ * the side the arm bends to now. One sincos and two atan2 (asin for a small
+ * turn), no iteration.
  * Returns 0, or -1 (q untouched) when it does not apply: not three driven
  * joints, target out of reach, or the arm (nearly) straight or folded,
  * where the side to bend to is Newton's to find. kp is not updated. */

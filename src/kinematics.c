@@ -8,7 +8,9 @@
  */
 #include "kinematics.h"
 
+#include <emmintrin.h>
 #include <math.h>
+#include <sleef.h>
 
 /* Rotate v by angle (cos c, sin s). */
 static void rot(double c, double s, const double v[2], double out[2])
@@ -70,10 +72,76 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
             body_position(m, q, k, kp);
 }
 
-/* The outward pass of kin_motion; inlined with `want_acc` constant, so that
- * each use compiles without the tests it does not need. */
+/* Positions of the bodies in the bit mask `bodies` (in body order; every
+ * other body as kp holds it), with the cos and sin of their angles from
+ * SLEEF two at a time: first every angle (a sum of pins), then the
+ * trigonometry, then the points, which need the parents' cos and sin. */
+static void positions_batch(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
+{
+    double ang[EVA_MAX_BODIES + 1], sn[EVA_MAX_BODIES + 1], cn[EVA_MAX_BODIES + 1];
+    int idx[EVA_MAX_BODIES], n = 0, i, k;
+    uint64_t left;
+    for (left = bodies; left; left &= left - 1) {
+        const eva_body *b;
+        k = __builtin_ctzll(left);
+        b = &m->body[k];
+        kp->theta[k] = (b->parent >= 0 ? kp->theta[b->parent] : 0.0);
+        if (b->q >= 0) {
+            kp->theta[k] += q[b->q];
+            ang[n] = kp->theta[k];
+            idx[n++] = k;
+        }
+    }
+    ang[n] = 0.0; /* the second lane of an odd count */
+    for (i = 0; i < n; i += 2) {
+        Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(ang + i));
+        _mm_storeu_pd(sn + i, r.x);
+        _mm_storeu_pd(cn + i, r.y);
+    }
+    for (i = 0; i < n; i++) {
+        kp->cs[idx[i]][0] = cn[i];
+        kp->cs[idx[i]][1] = sn[i];
+    }
+    for (left = bodies; left; left &= left - 1) {
+        const eva_body *b;
+        double r[2];
+        k = __builtin_ctzll(left);
+        b = &m->body[k];
+        if (b->parent >= 0) {
+            int p = b->parent;
+            rot(kp->cs[p][0], kp->cs[p][1], b->itj, r);
+            kp->jp[k][0] = kp->com[p][0] + r[0];
+            kp->jp[k][1] = kp->com[p][1] + r[1];
+            if (b->q < 0) {
+                kp->cs[k][0] = kp->cs[p][0];
+                kp->cs[k][1] = kp->cs[p][1];
+            }
+        } else {
+            kp->jp[k][0] = b->itj[0];
+            kp->jp[k][1] = b->itj[1];
+            if (b->q < 0) {
+                kp->cs[k][0] = 1.0;
+                kp->cs[k][1] = 0.0;
+            }
+        }
+        rot(kp->cs[k][0], kp->cs[k][1], b->btj, r);
+        kp->com[k][0] = kp->jp[k][0] - r[0];
+        kp->com[k][1] = kp->jp[k][1] - r[1];
+    }
+}
+
+void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
+{
+    uint64_t all = m->nbody >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << m->nbody) - 1;
+    positions_batch(m, q, all, kp);
+}
+
+/* The outward pass of kin_motion; inlined with `want_acc` and `want_vel`
+ * constant, so that each use compiles without the work it does not need
+ * (the accelerations read the angular velocities only). */
 static inline void motion_pass(const eva_model *m, const kin_pos *kp, const double *qd,
-                               const double *qdd, kin_vel *kv, kin_acc *ka, const int want_acc)
+                               const double *qdd, kin_vel *kv, kin_acc *ka, const int want_acc,
+                               const int want_vel)
 {
     int k;
     for (k = 0; k < m->nbody; k++) {
@@ -86,8 +154,10 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
             w = kv->omega[p];
             dx = kp->jp[k][0] - kp->com[p][0];
             dy = kp->jp[k][1] - kp->com[p][1];
-            vj[0] = kv->vel[p][0] - w * dy;
-            vj[1] = kv->vel[p][1] + w * dx;
+            if (want_vel) {
+                vj[0] = kv->vel[p][0] - w * dy;
+                vj[1] = kv->vel[p][1] + w * dx;
+            }
             if (want_acc) {
                 al = ka->alpha[p];
                 aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
@@ -103,8 +173,10 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
         kv->omega[k] = w;
         dx = kp->com[k][0] - kp->jp[k][0];
         dy = kp->com[k][1] - kp->jp[k][1];
-        kv->vel[k][0] = vj[0] - w * dy;
-        kv->vel[k][1] = vj[1] + w * dx;
+        if (want_vel) {
+            kv->vel[k][0] = vj[0] - w * dy;
+            kv->vel[k][1] = vj[1] + w * dx;
+        }
         if (want_acc) {
             ka->alpha[k] = al;
             ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
@@ -117,9 +189,15 @@ void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const d
                 kin_vel *kv, kin_acc *ka)
 {
     if (ka)
-        motion_pass(m, kp, qd, qdd, kv, ka, 1);
+        motion_pass(m, kp, qd, qdd, kv, ka, 1, 1);
     else
-        motion_pass(m, kp, qd, NULL, kv, NULL, 0);
+        motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1);
+}
+
+void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+                    kin_vel *kv, kin_acc *ka)
+{
+    motion_pass(m, kp, qd, qdd, kv, ka, 1, 0);
 }
 
 void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
@@ -170,6 +248,28 @@ void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
         if (mask & ((uint64_t)1 << r)) {
             int jb = m->q_body[r];
             /* ez x (c_b - P_r) = (-(dy), dx) */
+            J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
+            J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
+            J[2 * nq + r] = 1.0;
+        } else {
+            J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
+        }
+    }
+}
+
+void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t cols, double *J)
+{
+    int nq = m->nq;
+    uint64_t mask = m->body[b].qmask;
+    /* kin_jacobian's columns one by one, only those asked for (a Newton
+     * step needs the driven joints', a kinematic sample no others) */
+    while (cols) {
+        int r = __builtin_ctzll(cols);
+        cols &= cols - 1;
+        if (r >= nq)
+            break;
+        if (mask & ((uint64_t)1 << r)) {
+            int jb = m->q_body[r];
             J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
             J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
             J[2 * nq + r] = 1.0;

@@ -36,6 +36,13 @@ void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
  * hold the positions at q for every other coordinate on entry. */
 void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp);
 
+/* kin_positions with SLEEF's vectorised sincos (two angles at a time,
+ * Debian's libsleef): the same geometry, each cos and sin within 1 ulp of
+ * libm's (equal for most angles), the trigonometry in about half the time
+ * for a whole body (dyn_inverse). Runs keep kin_positions, bit for bit (for
+ * the three bodies an arm moves SLEEF did not win). */
+void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp);
+
 /* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */
 void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv);
 
@@ -44,6 +51,13 @@ void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin
  * terms alone), in one outward pass. */
 void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
                 kin_vel *kv, kin_acc *ka);
+
+/* kin_motion for the angular velocities (kv->omega; the c.m. velocities
+ * kv->vel are not computed) and the accelerations (qdd NULL = all zero):
+ * the same values, for a caller that needs no c.m. velocity (inverse
+ * dynamics; kin_accelerations with the same kv). */
+void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+                    kin_vel *kv, kin_acc *ka);
 
 /* Accelerations for qdd[nq] (rad/s^2) at positions kp and the velocities
  * kv that kin_motion gave for the same rates: what kin_motion computes
@@ -58,6 +72,10 @@ void kin_body_pose(const kin_pos *kp, int b, double pose[3]);
  * (row 0: x, row 1: y, row 2: angle). Column r is ez x (c_b - P_r) and 1
  * when coordinate r moves b, zero otherwise. */
 void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J);
+
+/* The columns r of kin_jacobian whose bit r is set in `cols` (the same
+ * values); the other columns of J are left as they are. */
+void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t cols, double *J);
 
 /* Time derivative of the Jacobian of body b (3 x nq, row-major) at
  * positions kp and velocities kv: column r is ez x (v_b - v_P_r), 0. */

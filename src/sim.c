@@ -213,8 +213,10 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
                                     "only joints between ground and the endpoint can drive it",
                                     j->name, s->endpoint);
             w->drv[w->nd++] = i;
+            w->jmask |= (uint64_t)1 << i;
         } else if (j->mode == EVA_MODE_COMPLIANT) {
             w->cmp[w->nc++] = i;
+            w->jmask |= (uint64_t)1 << i;
         }
     }
     joint_list(&w->task, w->drv, w->nd, names, sizeof names);
@@ -352,24 +354,16 @@ void sim_fail_singular(sim_ws *w, double t)
                 ik_status_text(IK_SINGULAR));
 }
 
-/* Solve the driven joints for the target at t (others as in w->q) and
- * their rates given the other joints' rates in w->qd; w->kp holds the
- * positions at w->q on entry. Fills kp, target, pose and the arm's factorisation; returns 0 or -1
- * after sim_set_failure. */
-int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J)
+/* The driven joints' rates at the solved posture (w->kp at w->q) given the
+ * other joints' rates in w->qd: J_D qd_D = v - J_other qd_other, with the
+ * arm's factorisation kept in w->fac for the accelerations. Fills pose and
+ * the driven and compliant columns of J (3 x nq); returns 0 or -1 after sim_set_failure. */
+static int driven_rates(sim_ws *w, double t, const double v[3], double *J)
 {
     double b[3], x[EVA_MAX_BODIES];
-    int i, r, its = 0, nq = w->nq;
-    ik_status st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
-    w->ik_iters += its;
-    if (st != IK_OK) {
-        sim_set_failure(w, ik_fail_kind(st), t, ik_singular_joint(w->m, &w->ik, w->q),
-                    ik_status_text(st));
-        return -1;
-    }
+    int i, r, nq = w->nq;
     kin_body_pose(&w->kp, w->endpoint, w->pose);
-    kin_jacobian(w->m, &w->kp, w->endpoint, J);
-    /* J_D qd_D = v - J_other qd_other */
+    kin_jacobian_cols(w->m, &w->kp, w->endpoint, w->jmask, J); /* driven, compliant */
     for (r = 0; r < 3; r++) {
         b[r] = v[r];
         for (i = 0; i < w->nc; i++)
@@ -384,6 +378,31 @@ int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J)
     for (i = 0; i < w->nd; i++)
         w->qd[w->drv[i]] = x[i];
     return 0;
+}
+
+/* The outcome of an inverse-kinematics solve at t: 0, or -1 after
+ * sim_set_failure. */
+static int ik_outcome(sim_ws *w, double t, ik_status st, int its)
+{
+    w->ik_iters += its;
+    if (st == IK_OK)
+        return 0;
+    sim_set_failure(w, ik_fail_kind(st), t, ik_singular_joint(w->m, &w->ik, w->q),
+                    ik_status_text(st));
+    return -1;
+}
+
+/* Solve the driven joints for the target at t (others as in w->q) by
+ * Newton and their rates given the other joints' rates in w->qd; w->kp
+ * holds the positions at w->q on entry. Fills kp, target, pose and the
+ * arm's factorisation; returns 0 or -1 after sim_set_failure. */
+int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J)
+{
+    int its = 0;
+    ik_status st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    if (ik_outcome(w, t, st, its) != 0)
+        return -1;
+    return driven_rates(w, t, v, J);
 }
 
 /* Warm start of the next solve at time t: the driven joints moved on from
@@ -406,19 +425,26 @@ static int kinematic_sample(sim_ws *w, double t)
     double J[3 * EVA_MAX_BODIES], v[3], a[3], b[3], x[EVA_MAX_BODIES];
     kin_vel kv;
     kin_acc ka;
-    int i;
-    /* Newton from the predicted posture. (ik_solve_closed from the last
-     * posture, with the prediction only where it declines, would save about
-     * a fifth of the sample, but its answer differs from Newton's in the
-     * last bits, which shows in the outputs: HACKING, performance notes.) */
-    sim_predict_driven(w, t);
-    kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
+    int i, its = 0;
+    ik_status st = IK_NO_CONVERGENCE;
+    /* The arm from the last posture (w->kp holds its positions): three
+     * driven pins in closed form (one sincos, two atan2, one position
+     * update); where that does not apply (more joints, an arm nearly
+     * straight or folded, a target out of reach) Newton from the posture
+     * predicted with the last rates and accelerations. */
     traj_motion_eval(&w->tr, t, w->target, v, a);
-    if (sim_solve_driven(w, t, v, J) != 0)
+    if (w->nd == 3)
+        st = ik_solve_closed(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    if (st != IK_OK) {
+        sim_predict_driven(w, t);
+        kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
+        st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    }
+    if (ik_outcome(w, t, st, its) != 0 || driven_rates(w, t, v, J) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
      * qdd = 0; then the accelerations again with qdd, for the torques. */
-    kin_motion(w->m, &w->kp, w->qd, NULL, &kv, &ka);
+    kin_motion_acc(w->m, &w->kp, w->qd, NULL, &kv, &ka); /* no c.m. velocity needed */
     for (i = 0; i < 2; i++)
         b[i] = a[i] - ka.acc[w->endpoint][i];
     b[2] = a[2];
@@ -434,6 +460,21 @@ static int kinematic_sample(sim_ws *w, double t)
     return 0;
 }
 
+/* A joint value is not finite: the failure at t, against the first such
+ * joint. */
+static int store_overflow(sim_ws *w, double t)
+{
+    int i;
+    for (i = 0; i < w->nq; i++)
+        if (!isfinite(w->q[i]) || !isfinite(w->qd[i]) || !isfinite(w->qdd[i]) ||
+            !isfinite(w->tau[i] * w->scale))
+            break;
+    sim_set_failure(w, SIM_FAIL_OVERFLOW, t, i < w->nq ? i : -1,
+                    "joint values overflow (the motion is too fast or too large for double "
+                    "precision)");
+    return -1;
+}
+
 /* Copy the workspace state into sample i of the result. */
 int sim_store(sim_ws *w, eva_result *r, double t)
 {
@@ -444,31 +485,35 @@ int sim_store(sim_ws *w, eva_result *r, double t)
         return -1;
     }
     /* Overflow (e.g. an absurdly fast path) is numerical trouble, not a
-     * result: stop before a non-finite sample gets into the output. */
-    for (i = 0; i < nq; i++)
-        if (!isfinite(w->q[i]) || !isfinite(w->qd[i]) || !isfinite(w->qdd[i]) ||
-            !isfinite(w->tau[i] * w->scale)) {
-            sim_set_failure(w, SIM_FAIL_OVERFLOW, t, i, "joint values overflow (the motion is too fast or too "
-                                 "large for double precision)");
+     * result: stop before a non-finite sample gets into the output. One
+     * test for all: x - x is 0 for a finite x and NaN otherwise. */
+    {
+        const double *q = w->q, *qd = w->qd, *qdd = w->qdd, *tau = w->tau;
+        double *rq = r->q + k * nq, *rqd = r->qd + k * nq, *rqdd = r->qdd + k * nq;
+        double *rtau = r->tau + k * nq, *rp = r->pose + k * 3, *rt = r->target + k * 3;
+        double bad = 0.0, sc = w->scale;
+        for (i = 0; i < nq; i++) {
+            double tq = tau[i] * sc;
+            bad += (q[i] - q[i]) + (qd[i] - qd[i]) + (qdd[i] - qdd[i]) + (tq - tq);
+            rq[i] = q[i];
+            rqd[i] = qd[i];
+            rqdd[i] = qdd[i];
+            rtau[i] = tq;
+        }
+        if (bad != bad)
+            return store_overflow(w, t);
+        if (!isfinite(w->pose[0]) || !isfinite(w->pose[1]) || !isfinite(w->pose[2])) {
+            sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is "
+                                                         "too large for double precision)");
             return -1;
         }
-    if (!isfinite(w->pose[0]) || !isfinite(w->pose[1]) || !isfinite(w->pose[2])) {
-        sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is too large for double "
-                              "precision)");
-        return -1;
+        for (i = 0; i < 3; i++) {
+            rp[i] = w->pose[i];
+            rt[i] = w->target[i];
+        }
     }
     r->t[k] = t;
-    for (i = 0; i < nq; i++) {
-        r->q[k * nq + i] = w->q[i];
-        r->qd[k * nq + i] = w->qd[i];
-        r->qdd[k * nq + i] = w->qdd[i];
-        r->tau[k * nq + i] = w->tau[i] * w->scale;
-    }
-    for (i = 0; i < 3; i++) {
-        r->pose[k * 3 + i] = w->pose[i];
-        r->target[k * 3 + i] = w->target[i];
-    }
-    r->n++;
+    r->n++; /* the sample is kept only now */
     return 0;
 }
 

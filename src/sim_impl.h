@@ -34,6 +34,7 @@ typedef struct {
     int nd, nc;                  /* driven, compliant joints */
     int drv[EVA_MAX_BODIES];     /* driven coordinates */
     int cmp[EVA_MAX_BODIES];     /* compliant coordinates */
+    uint64_t jmask;              /* bit r set for each driven or compliant coordinate r */
     double q0[EVA_MAX_BODIES];   /* rad, start angles */
     double rest[EVA_MAX_BODIES]; /* rad, spring rest angles */
     double kk[EVA_MAX_BODIES];   /* N*m/rad, spring stiffness on the model (lumped) */

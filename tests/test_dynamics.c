@@ -238,6 +238,44 @@ static void test_linearity_in_acceleration(void **state)
     }
 }
 
+/* dyn_inverse takes its positions from kin_positions_fast (SLEEF's
+ * sincos): its torques agree with dyn_inverse_at on kin_positions (libm)
+ * to 1e-13 of the largest, at random states of a branched tree with
+ * gravity (angles up to several turns, where the two differ most), and the
+ * positions themselves to 1e-14 m. */
+static void test_fast_positions_match(void **state)
+{
+    eva_model m;
+    uint64_t rng = 11;
+    double q[8], qd[8], qdd[8], t1[8], t2[8];
+    int trial, k, n;
+    (void)state;
+    build_tree(&m);
+    n = m.nq;
+    for (trial = 0; trial < 200; trial++) {
+        kin_pos a, b;
+        double big = 0.0;
+        random_state(&rng, n, q, qd, qdd);
+        for (k = 0; k < n; k++)
+            q[k] *= 1 + trial % 7; /* up to several turns */
+        kin_positions(&m, q, &a);
+        kin_positions_fast(&m, q, &b);
+        for (k = 0; k < m.nbody; k++) {
+            assert_close(a.com[k][0], b.com[k][0], 1e-14);
+            assert_close(a.com[k][1], b.com[k][1], 1e-14);
+            assert_close(a.cs[k][0], b.cs[k][0], 4e-16);
+            assert_close(a.cs[k][1], b.cs[k][1], 4e-16);
+            assert_true(a.theta[k] == b.theta[k]);
+        }
+        dyn_inverse_at(&m, &a, qd, qdd, t1);
+        dyn_inverse(&m, q, qd, qdd, t2);
+        for (k = 0; k < n; k++)
+            big = fmax(big, fabs(t1[k]));
+        for (k = 0; k < n; k++)
+            assert_close(t2[k], t1[k], 1e-13 * big);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -247,6 +285,7 @@ int main(void)
         cmocka_unit_test(test_mass_matrix_hessian),
         cmocka_unit_test(test_lagrange_consistency),
         cmocka_unit_test(test_linearity_in_acceleration),
+        cmocka_unit_test(test_fast_positions_match),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

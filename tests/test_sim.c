@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "dynamics.h"
+#include "ik.h"
 #include "kinematics.h"
 #include "sdfile.h"
 #include "sim.h"
@@ -87,6 +88,79 @@ static void test_fixed_follows_circle(void **state)
         assert_close(r.q[i * r.nq + HIP], -53.5 * M_PI / 180, 1e-15);
         assert_close(r.qd[i * r.nq + KNEE], 0, 0);
     }
+    sim_result_free(&r);
+}
+
+/* Kinematic runs solve the arm in closed form (ik_solve_closed); before,
+ * Newton from the predicted posture (ik_solve_at) gave the angles, then
+ * the rates and accelerations from the Jacobian and the torques from
+ * inverse dynamics. That computation, redone here at every sample of the
+ * fixed preset with the endpoint velocity and acceleration the run
+ * reached, agrees with the run's: angles to 1e-12 rad and torques to
+ * 1e-12 of each joint's largest (issue 17 allows 1e-12 relative). The
+ * largest differences are printed. */
+static void test_closed_form_matches_newton_run(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    ik_problem pr;
+    double q[6], qd[6], qdd[6], tau[6], big[6] = {0}, dq = 0.0, dtau = 0.0;
+    const int drv[3] = {SHOULDER, ELBOW, WRIST};
+    int hand = eva_model_find_body(&astro, "hand"), i, j;
+    long k;
+    (void)state;
+    fixed_scenario(&s, 0.15, 10, 0.01);
+    sim_result_init(&r);
+    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    ik_setup(&pr, &astro, hand, drv, 3, r.q);
+    memcpy(q, r.q, sizeof q);
+    memset(qd, 0, sizeof qd);
+    memset(qdd, 0, sizeof qdd);
+    for (k = 0; k < r.n; k++)
+        for (i = 0; i < 6; i++)
+            big[i] = fmax(big[i], fabs(r.tau[k * 6 + i]));
+    for (k = 0; k < r.n; k++) {
+        const double *qk = r.q + k * 6, *qdk = r.qd + k * 6, *qddk = r.qdd + k * 6;
+        double J[18], v[3] = {0, 0, 0}, a[3], b[3], x[6], dt = k ? r.t[k] - r.t[k - 1] : 0.0;
+        kin_pos kp;
+        kin_vel kv;
+        kin_acc ka;
+        /* the endpoint's velocity and acceleration in the run */
+        kin_positions(&astro, qk, &kp);
+        kin_jacobian(&astro, &kp, hand, J);
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 6; j++)
+                v[i] += J[i * 6 + j] * qdk[j];
+        kin_motion(&astro, &kp, qdk, qddk, &kv, &ka);
+        a[0] = ka.acc[hand][0];
+        a[1] = ka.acc[hand][1];
+        a[2] = ka.alpha[hand];
+        /* Newton from the prediction, then rates, accelerations, torques */
+        for (i = 0; i < 3; i++)
+            q[drv[i]] += qd[drv[i]] * dt + 0.5 * qdd[drv[i]] * dt * dt;
+        assert_int_equal(ik_solve(&astro, &pr, r.target + 3 * k, q, &kp, NULL), IK_OK);
+        kin_jacobian(&astro, &kp, hand, J);
+        assert_int_equal(ik_lsolve(&pr, J, 6, v, x, NULL), 0);
+        for (i = 0; i < 3; i++)
+            qd[drv[i]] = x[i];
+        kin_motion(&astro, &kp, qd, NULL, &kv, &ka);
+        b[0] = a[0] - ka.acc[hand][0];
+        b[1] = a[1] - ka.acc[hand][1];
+        b[2] = a[2];
+        assert_int_equal(ik_lsolve(&pr, J, 6, b, x, NULL), 0);
+        for (i = 0; i < 3; i++)
+            qdd[drv[i]] = x[i];
+        dyn_inverse_at(&astro, &kp, qd, qdd, tau);
+        for (i = 0; i < 6; i++) {
+            dq = fmax(dq, fabs(q[i] - qk[i]));
+            dtau = fmax(dtau, fabs(tau[i] * r.torque_scale - r.tau[k * 6 + i]) / big[i]);
+        }
+    }
+    print_message("closed form vs Newton over %d samples: angles within %.2g rad, torques "
+                  "within %.2g of each joint's largest\n", r.n, dq, dtau);
+    assert_true(dq < 1e-12);
+    assert_true(dtau < 1e-12);
     sim_result_free(&r);
 }
 
@@ -835,6 +909,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fixed_follows_circle),
+        cmocka_unit_test(test_closed_form_matches_newton_run),
         cmocka_unit_test(test_fixed_derivatives_consistent),
         cmocka_unit_test(test_fixed_power_balance),
         cmocka_unit_test(test_direction_mirror),
