@@ -198,13 +198,55 @@ int xp_after_session_change(xp_state *st)
     return flags;
 }
 
+/* The body of a pin without a section whose name (row name) is not its
+ * body's ("b_2" beside a joint of the file named "b"); NULL otherwise. A set
+ * of joint.NAME.KEY must then name the body too. */
+static const char *renamed_pin_body(const xp_state *st, const char *key)
+{
+    const eva_model *m = &st->ses->model;
+    int row;
+    if (strncmp(key, "joint.", 6) != 0)
+        return NULL;
+    for (row = 0; row < xp_nrows(st); row++) {
+        const char *nm = xp_row_name(st, row), *body;
+        size_t len = strlen(nm);
+        int r;
+        if (xp_row_cfg(st, row) || strncmp(key + 6, nm, len) != 0 || key[6 + len] != '.')
+            continue;
+        r = xp_row_coord(st, row);
+        body = r >= 0 ? m->body[m->q_body[r]].name : NULL;
+        return body && strcmp(body, nm) != 0 ? body : NULL;
+    }
+    return NULL;
+}
+
+/* ses_set, or for a renamed pin the body and the key in one edit. */
+static int set_key(xp_state *st, const char *key, const char *value, eva_diag *d)
+{
+    const char *body = renamed_pin_body(st, key);
+    eva_scenario *c;
+    char bkey[EVA_NAME_MAX + 16];
+    int rc;
+    if (!body)
+        return ses_set(st->ses, key, value, d);
+    c = malloc(sizeof *c);
+    if (!c)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    *c = st->ses->scn;
+    snprintf(bkey, sizeof bkey, "%.*s.body", (int)(strrchr(key, '.') - key), key);
+    rc = scn_set(c, bkey, body, d) != 0 || scn_set(c, key, value, d) != 0
+             ? -1 : ses_replace(st->ses, c, d);
+    free(c);
+    return rc;
+}
+
 int xp_apply_set(xp_state *st, const char *key, const char *value)
 {
     eva_diag d;
     char b[700], sel[EVA_NAME_MAX];
     int flags, row;
     snprintf(sel, sizeof sel, "%s", xp_row_name(st, st->joint));
-    if (ses_set(st->ses, key, value, &d) != 0) {
+    if (set_key(st, key, value, &d) != 0) {
         eva_diag_format(&d, b, sizeof b);
         xp_msg(st, XR_ERROR, "%s", b);
         return XD_STATUS;

@@ -75,7 +75,11 @@ typedef struct {
 
 /* What to run. Start from sweep_default_spec() and set what differs. */
 typedef struct {
-    const eva_scenario *base; /* loaded and resolved (--set applied); read only */
+    const eva_scenario *base; /* as written, loaded and resolved (--set applied); read
+                               * only: each cell sets the varied keys on a copy and
+                               * compiles it (scn_compile), the run and its ratios read
+                               * that task; base's own text is only echoed (name, file,
+                               * the fingerprint) */
     const eva_model *model;   /* its model; read only, shared by the workers */
     int nax;                  /* varied keys, 1 or 2 */
     sweep_axis ax[SWEEP_MAX_AXES];
@@ -95,7 +99,7 @@ typedef struct {
 /* What came out: cells first .. first+count-1 of the grid, or with index
  * set (bisection) the count cells at those grid indices. */
 typedef struct {
-    int nj;                   /* joints per cell, the base scenario's (model order) */
+    int nj;                   /* joints per cell: the base task's model coordinates */
     char (*jname)[EVA_NAME_MAX]; /* [nj] their names */
     long first, count;        /* the slice */
     long *index;              /* [count] grid index of each cell, ascending; NULL: the slice */

@@ -356,6 +356,44 @@ static void test_rows_in_file_order(void **state)
     unlink(path);
 }
 
+/* A pin whose body name a joint of the file has taken is named NAME_2; an
+ * edit of it gives it a section that names its body, in one undo step. */
+static void test_renamed_pin_edit(void **state)
+{
+    char path[] = "/tmp/evadyn-test-rows-XXXXXX", model[4096];
+    int fd, row = row_of("start", 0), h0;
+    xp_state *st;
+    FILE *f;
+    (void)state;
+    assert_non_null(realpath("../presets/astronaut.sd", model));
+    fd = mkstemp(path);
+    assert_true(fd >= 0);
+    f = fdopen(fd, "w");
+    assert_non_null(f);
+    fprintf(f, "[model]\nfile = %s\nendpoint = hand\n[trajectory]\nradius = 0.15\n"
+               "period = 10\n[output]\nstep = 0.1\n"
+               "[joint.thigh]\nbody = trunk\n" /* the hip, under another name */
+               "[joint.wrist]\nbody = hand\nmode = driven\n"
+               "[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n"
+               "[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n",
+            model);
+    fclose(f);
+    st = xp_state_new(path, 0);
+    assert_non_null(st);
+    assert_string_equal(xp_row_name(st, 5), "thigh_2"); /* the thigh body's pin */
+    h0 = st->ses->hpos;
+    st->joint = 5;
+    xpp_nudge(st, row, +1, 0);
+    assert_int_equal(st->ses->hpos, h0 + 1);
+    assert_int_equal(st->ses->scn.njoint, 5);
+    assert_string_equal(st->ses->scn.joint[4].name, "thigh_2");
+    assert_string_equal(st->ses->scn.joint[4].body, "thigh");
+    assert_true(st->ses->scn.joint[4].start > 0);
+    assert_string_equal(xp_row_name(st, st->joint), "thigh_2");
+    xp_state_free(st);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -372,6 +410,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_step_row_follows_series, tu_xp_setup, tu_xp_teardown),
         cmocka_unit_test(test_rows_from_the_key_table),
         cmocka_unit_test(test_rows_in_file_order),
+        cmocka_unit_test(test_renamed_pin_edit),
         cmocka_unit_test_setup_teardown(test_rows_name_keys_of_the_scenario,
                                         tu_xp_setup, tu_xp_teardown),
     };
