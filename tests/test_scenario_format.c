@@ -36,8 +36,10 @@ static char *section(const char *text, const char *hdr, char **above)
 {
     const char *at = strstr(text, hdr), *end, *start;
     char *out;
-    if (!at)
+    if (!at) {
         fail_msg("no %s in\n%s", hdr, text);
+        return NULL;
+    }
     end = strstr(at + 1, "\n[");
     end = end ? end + 1 : at + strlen(at);
     out = strndup(at, (size_t)(end - at));
