@@ -164,9 +164,9 @@ void xsg_describe(const eva_segment_cfg *g, int utf8, char *buf, size_t n)
     if (g->turn != 0.0)
         snprintf(turn, sizeof turn, " %+g%s", g->turn, deg);
     switch (g->kind) {
-    case PATH_LINE:
-        snprintf(buf, n, "line %g %g m%s", g->has_to ? g->to[0] : 0.0,
-                 g->has_to ? g->to[1] : 0.0, turn);
+    case PATH_LINE: /* the unit where there is room for it */
+        snprintf(buf, n, "line %g %g%s%s", g->has_to ? g->to[0] : 0.0,
+                 g->has_to ? g->to[1] : 0.0, turn[0] ? "" : " m", turn);
         break;
     case PATH_ROTATE:
         snprintf(buf, n, "rotate%s", turn[0] ? turn : " 0");
@@ -464,6 +464,29 @@ static void edit_where(const xp_state *st, int *y, int *x, int *w, void *arg)
     }
 }
 
+/* s padded with blanks to `cols` columns, or cut to them ending in an
+ * ellipsis (every character one column; UTF-8 sequences kept whole). */
+static void pad_cols(char *s, size_t n, int cols, int utf8)
+{
+    size_t i = 0, cut = 0;
+    int c = 0;
+    while (s[i] && c < cols) {
+        if (c == cols - 1)
+            cut = i; /* where the ellipsis goes if more follows */
+        i++;
+        while (((unsigned char)s[i] & 0xc0) == 0x80) /* continuation bytes */
+            i++;
+        c++;
+    }
+    if (s[i] && n > cut + 4) {
+        snprintf(s + cut, n - cut, "%s", utf8 ? "…" : "~");
+        return;
+    }
+    for (; c < cols && i + 1 < n; c++)
+        s[i++] = ' ';
+    s[i < n ? i : n - 1] = '\0';
+}
+
 /* The text of list line `line` and its role. */
 static xp_role line_text(const xp_state *st, int line, char *buf, size_t n)
 {
@@ -476,7 +499,8 @@ static xp_role line_text(const xp_state *st, int line, char *buf, size_t n)
     buf[0] = '\0';
     if (line < s->nseg) { /* a segment: number, what it does, how long */
         xsg_describe(&s->seg[line], st->utf8, what, sizeof what);
-        snprintf(buf, n, "%2d %-15.15s %6gs", line + 1, what, s->seg[line].duration);
+        pad_cols(what, sizeof what, 17, st->utf8);
+        snprintf(buf, n, "%2d %s %5gs", line + 1, what, s->seg[line].duration);
         return row == v->row ? XR_SELECTED : line == v->seg ? XR_TITLE : XR_NORMAL;
     }
     if (s->nseg == 0)
