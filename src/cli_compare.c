@@ -31,11 +31,11 @@ static int write_output(const eva_compare *c, const out_req *o, eva_diag *d)
     case OUT_GNUPLOT: cmp_gnuplot(c, o->path, a.fp); break;
     case OUT_HTML: rc = cmp_html(c, a.fp, d); break;
     }
-    if (rc != 0 || ferror(a.fp)) {
+    if (rc != 0) {
         eva_atomic_abort(&a);
-        return rc != 0 ? -1 : eva_diag_set(d, o->path, 0, 0, "write error");
+        return -1;
     }
-    return eva_atomic_commit(&a, d);
+    return eva_atomic_commit(&a, d); /* a write error, on standard output too, told once */
 }
 
 /* The outputs checked before anything runs: writable, none of them a
@@ -171,10 +171,8 @@ int cmp_main(int argc, char **argv)
             eva_diag_print(&d, stderr);
             rc = EVA_EXIT_INPUT;
         }
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "evadyn: error writing to standard output\n");
+    if (cli_out_check(stdout, stderr) != 0)
         rc = EVA_EXIT_INPUT;
-    }
     failed = c->outcome[0] > 0 || c->outcome[1] > 0;
     for (i = 0; i < 2; i++)
         if (c->outcome[i] > 0)

@@ -134,6 +134,8 @@ if [ -w /dev/full ]; then
     full "sweep" "$EVADYN" sweep "$F" --vary trajectory.radius=0.05:0.1:2 --jobs 1
     printf 'load %s\nhelp\n' "$F" >help.script
     full "script" "$EVADYN" script help.script
+    full "compare" "$EVADYN" compare "$F" --vs trajectory.radius=0.1
+    full "compare --json -" "$EVADYN" compare "$F" --vs trajectory.radius=0.1 --json -
     full "--help" "$EVADYN" run --help
 else
     skip "standard output write errors (no /dev/full)"
