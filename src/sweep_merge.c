@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fileio.h"
 #include "sweep_out.h"
 
 /* One shard file being read. */
@@ -288,8 +289,8 @@ int sweep_merge_read(const char *const *paths, int n, sweep_merged *m, eva_diag 
         memset(&f, 0, sizeof f);
         f.path = paths[i];
         f.part = i;
-        if (!(f.fp = fopen(paths[i], "r")))
-            return eva_diag_set(d, paths[i], 0, 0, "cannot read: %s", strerror(errno));
+        if (!(f.fp = eva_open_input(paths[i], d))) /* a FIFO or device: refused, not read */
+            return -1;
         rc = read_file(m, &f, paths[0], d);
         free(f.line);
         fclose(f.fp);

@@ -212,6 +212,12 @@ $T "$EVADYN" script in.fifo >out.txt 2>err.txt
 check "script FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO' err.txt"
 $T "$EVADYN" model /dev/zero >out.txt 2>err.txt
 check "model /dev/zero: exit 2, a character device" "[ \$? -eq 2 ] && grep -q 'character device' err.txt"
+$T "$EVADYN" sweep merge in.fifo >out.txt 2>err.txt
+check "sweep merge FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q '^evadyn: in.fifo: is a FIFO' err.txt"
+$T "$EVADYN" sweep in.fifo --vary trajectory.radius=0.1:0.2:2 >out.txt 2>err.txt
+check "sweep FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO' err.txt"
+$T "$EVADYN" compare in.fifo --vs trajectory.radius=0.1 >out.txt 2>err.txt
+check "compare FIFO: exit 2 at once" "[ \$? -eq 2 ] && grep -q 'FIFO' err.txt"
 
 # ---- saving keeps mode and owner --------------------------------------------------
 cp "$F" private.eva
