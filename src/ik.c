@@ -474,6 +474,32 @@ ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target
     return ik_solve_at(m, pr, target, q, kp, iters);
 }
 
+/* 1 when the target's position is farther from the innermost driven pin
+ * than the arm can stretch: the distances from pin to pin and from the
+ * last pin to the endpoint c.m. added up (they do not change while only
+ * the driven joints move). Newton's steps are bounded, so a target
+ * kilometres away ends its iterations with the arm still bent, and the
+ * stretched-arm test alone called it "did not converge". */
+static int beyond_span(const eva_model *m, const ik_problem *pr, const kin_pos *kp,
+                       const double target[3])
+{
+    int order[EVA_MAX_BODIES], i, j, n = pr->nd;
+    double span = 0.0;
+    const double *p0, *c = kp->com[pr->endpoint];
+    for (i = 0; i < n; i++) { /* driven bodies from ground outward */
+        int b = m->q_body[pr->d[i]];
+        for (j = i; j > 0 && order[j - 1] > b; j--)
+            order[j] = order[j - 1];
+        order[j] = b;
+    }
+    for (i = 0; i + 1 < n; i++)
+        span += hypot(kp->jp[order[i + 1]][0] - kp->jp[order[i]][0],
+                      kp->jp[order[i + 1]][1] - kp->jp[order[i]][1]);
+    span += hypot(c[0] - kp->jp[order[n - 1]][0], c[1] - kp->jp[order[n - 1]][1]);
+    p0 = kp->jp[order[0]];
+    return !(hypot(target[0] - p0[0], target[1] - p0[1]) <= span * (1.0 + 1e-9));
+}
+
 ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double target[3],
                       double *q, kin_pos *kp, int *iters)
 {
@@ -541,9 +567,12 @@ ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double tar
         *iters = it;
 
     /* Converged: conditioning is the caller's next solve's business (the
-     * rates); otherwise tell a stretched arm from plain non-convergence. */
+     * rates); otherwise tell a stretched arm, or a target beyond the
+     * arm's span, from plain non-convergence. */
     if (e < pr->tol * 1e3 && e < 1e-9)
         return IK_OK;
+    if (beyond_span(m, pr, kp, target))
+        return IK_OUT_OF_REACH;
     kin_jacobian(m, kp, pr->endpoint, J);
     scaled_columns(pr, J, nq, cols);
     bs[0] = bs[1] = bs[2] = 0.0;

@@ -74,6 +74,17 @@ static void test_out_of_reach(void **state)
     assert_int_equal(ik_solve(&m, &pr, target, q, &kp, NULL), IK_OUT_OF_REACH);
     /* the arm stretched toward it: the elbow is the joint concerned */
     assert_int_equal(ik_singular_joint(&m, &pr, q), 2);
+    /* far beyond (a kilometre, and 1e300 m): Newton's bounded steps leave
+     * the arm bent, but the target is past the arm's span all the same */
+    kin_body_pose(&kp, 3, target);
+    target[0] += 1000.0;
+    q[1] = 0;
+    q[2] = 0.5;
+    q[3] = 1.0;
+    kin_positions(&m, q, &kp);
+    assert_int_equal(ik_solve(&m, &pr, target, q, &kp, NULL), IK_OUT_OF_REACH);
+    target[1] = 1e300;
+    assert_int_equal(ik_solve(&m, &pr, target, q, &kp, NULL), IK_OUT_OF_REACH);
 }
 
 /* A straight elbow makes the arm singular, and the elbow is named. */
