@@ -50,51 +50,72 @@ static double fraction(double muscle, double strength)
     return a / strength;
 }
 
-void effort_compute(const double *t, int n, const double *qd, const double *muscle, int stride,
-                    const double *lo, const double *hi, int sstride, const effort_et *et,
-                    effort_joint *out)
+void effort_begin(effort_acc *a, const effort_et *et, int strength)
 {
-    double sq = 0.0, duration, peak = 0.0;
-    double p0 = 0, a0 = 0, s0 = 0, h0 = 0, r0 = 0;
-    int i, have = lo != NULL && hi != NULL && n > 0;
+    memset(a, 0, sizeof *a);
+    a->et = et;
+    a->have = strength;
+}
 
-    memset(out, 0, sizeof *out);
-    for (i = 0; i < n; i++) {
-        double m = muscle[(long)i * stride];
-        double p = m * qd[(long)i * stride];
-        double st = !have ? NAN : m >= 0.0 ? hi[(long)i * sstride] : -lo[(long)i * sstride];
-        double f = fraction(m, st);
-        double h = f > 0.5 ? 1.0 : 0.0;     /* above half of strength */
-        double r = f > 0.0 ? 1.0 / effort_endurance_time(et, f) : 0.0;
-        if (isnan(f))
-            have = 0;
-        else if (f > peak)
-            peak = f;
-        if (i > 0) {
-            /* trapezoids over [t[i-1], t[i]] */
-            double dt = t[i] - t[i - 1];
-            out->work_pos += 0.5 * dt * (fmax(p0, 0.0) + fmax(p, 0.0));
-            out->work_neg += 0.5 * dt * (fmin(p0, 0.0) + fmin(p, 0.0));
-            out->impulse += 0.5 * dt * (a0 + fabs(m));
-            sq += 0.5 * dt * (s0 + m * m);
-            out->above_half_s += 0.5 * dt * (h0 + h);
-            out->endurance += 0.5 * dt * (r0 + r);
-        }
-        p0 = p;
-        a0 = fabs(m);
-        s0 = m * m;
-        h0 = h;
-        r0 = r;
+void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi)
+{
+    effort_joint *out = &a->out;
+    double p = m * qd;
+    double st = !a->have ? NAN : m >= 0.0 ? hi : -lo;
+    double f = fraction(m, st);
+    double h = f > 0.5 ? 1.0 : 0.0;     /* above half of strength */
+    double r = f > 0.0 ? 1.0 / effort_endurance_time(a->et, f) : 0.0;
+    if (isnan(f))
+        a->have = 0;
+    else if (f > a->peak)
+        a->peak = f;
+    if (a->n > 0) {
+        /* trapezoids over [t_prev, t] */
+        double dt = t - a->t_prev;
+        out->work_pos += 0.5 * dt * (fmax(a->p0, 0.0) + fmax(p, 0.0));
+        out->work_neg += 0.5 * dt * (fmin(a->p0, 0.0) + fmin(p, 0.0));
+        out->impulse += 0.5 * dt * (a->a0 + fabs(m));
+        a->sq += 0.5 * dt * (a->s0 + m * m);
+        out->above_half_s += 0.5 * dt * (a->h0 + h);
+        out->endurance += 0.5 * dt * (a->r0 + r);
+    } else {
+        a->t_first = t;
+        a->m_first = m;
     }
-    duration = n > 1 ? t[n - 1] - t[0] : 0.0;
-    out->rms = duration > 0.0 ? sqrt(sq / duration) : (n > 0 ? fabs(muscle[0]) : 0.0);
-    out->has_strength = have;
-    if (have) {
-        out->peak_pct = 100.0 * peak;
+    a->p0 = p;
+    a->a0 = fabs(m);
+    a->s0 = m * m;
+    a->h0 = h;
+    a->r0 = r;
+    a->t_prev = t;
+    a->n++;
+}
+
+void effort_end(const effort_acc *a, effort_joint *out)
+{
+    double duration = a->n > 1 ? a->t_prev - a->t_first : 0.0;
+    *out = a->out;
+    out->rms = duration > 0.0 ? sqrt(a->sq / duration) : (a->n > 0 ? fabs(a->m_first) : 0.0);
+    out->has_strength = a->have && a->n > 0;
+    if (out->has_strength) {
+        out->peak_pct = 100.0 * a->peak;
         out->endurance_flag = out->endurance >= 1.0;
     } else {
         out->peak_pct = NAN;
         out->above_half_s = NAN;
         out->endurance = NAN;
     }
+}
+
+void effort_compute(const double *t, int n, const double *qd, const double *muscle, int stride,
+                    const double *lo, const double *hi, int sstride, const effort_et *et,
+                    effort_joint *out)
+{
+    effort_acc a;
+    int i, have = lo != NULL && hi != NULL;
+    effort_begin(&a, et, have);
+    for (i = 0; i < n; i++)
+        effort_add(&a, t[i], qd[(long)i * stride], muscle[(long)i * stride],
+                   have ? lo[(long)i * sstride] : NAN, have ? hi[(long)i * sstride] : NAN);
+    effort_end(&a, out);
 }

@@ -53,4 +53,30 @@ void effort_compute(const double *t, int n, const double *qd, const double *musc
                     const double *lo, const double *hi, int sstride, const effort_et *et,
                     effort_joint *out);
 
+/* The same measures sample by sample (effort_compute is begin, add for
+ * each sample in time order, end; the same operations in the same order):
+ * for a caller reading many joints' samples in one pass. */
+typedef struct {
+    const effort_et *et;   /* the joint's endurance row */
+    effort_joint out;      /* the integrals so far (J, N*m*s, s, D) */
+    int have;              /* 1 while every sample had strength data */
+    long n;                /* samples added */
+    double peak;           /* largest fraction of strength so far */
+    double sq;             /* N^2*m^2*s, integral of muscle^2 so far */
+    double t_first, t_prev; /* s, first and last sample times */
+    double m_first;        /* N*m, the first sample's muscle torque */
+    double p0, a0, s0, h0, r0; /* the last sample's power (W), |muscle| (N*m),
+                            * muscle^2 (N^2*m^2), above-half flag, 1/ET (1/s) */
+} effort_acc;
+
+/* Start; strength 0 when the joint has no strength data at all. */
+void effort_begin(effort_acc *a, const effort_et *et, int strength);
+
+/* One sample at time t (s): rate qd (rad/s), muscle torque m (N*m),
+ * strength lo <= 0 and hi >= 0 (N*m, NaN: none). */
+void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi);
+
+/* The measures of the samples added. */
+void effort_end(const effort_acc *a, effort_joint *out);
+
 #endif

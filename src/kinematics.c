@@ -261,6 +261,10 @@ void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t co
 {
     int nq = m->nq;
     uint64_t mask = m->body[b].qmask;
+    if (nq < 64 && (cols & (((uint64_t)1 << nq) - 1)) == ((uint64_t)1 << nq) - 1) {
+        kin_jacobian(m, kp, b, J); /* all of them */
+        return;
+    }
     /* kin_jacobian's columns one by one, only those asked for (a Newton
      * step needs the driven joints', a kinematic sample no others) */
     while (cols) {

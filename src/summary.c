@@ -148,30 +148,92 @@ static double strength_pct(double mu, const double lim[2])
     return st > 0.0 ? 100.0 * fabs(mu) / st : HUGE_VAL;
 }
 
-/* Load measures of joint i over the first n samples (effort.h). */
-static void joint_load(const eva_task *t, const eva_task_joint *jc, const eva_result *r, int i,
-                       int n, effort_joint *out)
+/* Where joint i's strength for the load measures comes from (effort.h):
+ * the stored bands, the constant torque_limits per side (results built
+ * without musc_fill; tl set), or none. */
+typedef enum { LOAD_NONE, LOAD_STORED, LOAD_CONST } load_source;
+
+/* Start joint i's load measures; returns the strength's source. */
+static load_source load_begin(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
+                              effort_acc *ea, double tl[2])
 {
-    const double *mu = r->muscle ? r->muscle : r->tau;
-    const double *lo = r->strength_lo, *hi = r->strength_hi;
-    double tl[2];
-    int nq = r->nq;
-    if (!lo && jc && jc->has_torque_limits) {
-        /* no stored strength: constant limits per side, one value read with stride 0 */
+    load_source src = LOAD_NONE;
+    if (r->strength_lo && r->strength_hi) {
+        src = LOAD_STORED;
+    } else if (!r->strength_lo && jc && jc->has_torque_limits) {
         tl[0] = jc->torque_limits[0] * t->torque_scale;
         tl[1] = jc->torque_limits[1] * t->torque_scale;
-        effort_compute(r->t, n, r->qd + i, mu + i, nq, &tl[0], &tl[1], 0,
-                       effort_et_for(jc->name), out);
-        return;
+        src = LOAD_CONST;
     }
-    effort_compute(r->t, n, r->qd + i, mu + i, nq, lo ? lo + i : NULL, hi ? hi + i : NULL, nq,
-                   effort_et_for(jc ? jc->name : ""), out);
+    effort_begin(ea, effort_et_for(jc ? jc->name : ""), src != LOAD_NONE);
+    return src;
+}
+
+/* Sample ix (at time tk) of joint i into its load measures. */
+static inline void load_add(effort_acc *ea, load_source src, const double tl[2],
+                            const eva_result *r, size_t ix, double tk)
+{
+    double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
+    double lo = src == LOAD_STORED ? r->strength_lo[ix] : src == LOAD_CONST ? tl[0] : NAN;
+    double hi = src == LOAD_STORED ? r->strength_hi[ix] : src == LOAD_CONST ? tl[1] : NAN;
+    effort_add(ea, tk, r->qd[ix], mu, lo, hi);
+}
+
+#define SUM_BLOCK 512 /* samples a block (with every joint's arrays: some 200 kB) */
+
+/* Sample ix (at time tk) of one joint into its extremes and checks. */
+static inline void sample_add(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
+                              size_t ix, double tk, eva_joint_summary *js, limit_check *ca,
+                              limit_check *ct)
+{
+    double a = r->q[ix] * TXT_RAD2DEG;
+    double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
+    double lim[2];
+    range_add(&js->angle, a);
+    range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
+    range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
+    range_add(&js->torque, r->tau[ix]);
+    range_add(&js->suit, r->suit ? r->suit[ix] : 0.0);
+    range_add(&js->muscle, mu);
+    check_add(ca, r->q[ix], tk);
+    if (strength_at(t, jc, r, ix, lim)) {
+        /* strength may vary from sample to sample (anderson2007) */
+        ct->on = 1;
+        ct->lim[0] = lim[0];
+        ct->lim[1] = lim[1];
+        check_add(ct, mu, tk);
+        range_add(&js->strength_pct, strength_pct(mu, lim));
+    }
+}
+
+/* A joint's extremes and checks finished over n samples. */
+static void joint_finish(eva_joint_summary *js, const limit_check *ca, const limit_check *ct,
+                         int n)
+{
+    range_finish(&js->angle, n);
+    range_finish(&js->velocity, n);
+    range_finish(&js->acceleration, n);
+    range_finish(&js->torque, n);
+    check_finish(ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
+                 &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
+    js->angle_worst *= TXT_RAD2DEG;
+    js->angle_margin *= TXT_RAD2DEG;
+    check_finish(ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
+                 &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
+    range_finish(&js->suit, n);
+    range_finish(&js->muscle, n);
+    if (js->strength_pct.min > js->strength_pct.max)
+        range_finish(&js->strength_pct, 0);
 }
 
 /* The summary, with the load measures of every joint when want_load. */
 static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, int want_load)
 {
-    int i, k, nq = r->nq, n;
+    limit_check ca[EVA_MAX_BODIES], ct[EVA_MAX_BODIES];
+    effort_acc ea[EVA_MAX_BODIES];
+    load_source src[EVA_MAX_BODIES];
+    double tl[EVA_MAX_BODIES][2];
+    int i, k, k0, k1, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
         nq = EVA_MAX_BODIES;
@@ -188,15 +250,17 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
     out->valid_end_s = n > 0 ? r->t[n - 1] : NAN;
     out->failed = r->failed;
 
-    /* Stage 2: per joint, extremes and both limit checks in one pass. */
+    /* Stage 2: extremes, both limit checks and the load measures of every
+     * joint, block by block of samples: a long run's arrays are read from
+     * memory once, not once per joint (each joint's samples are taken in
+     * the same order). */
     for (i = 0; i < nq; i++) {
         eva_joint_summary *js = &out->joint[i];
         const eva_task_joint *jc = (t && i < t->nq) ? &t->joint[i] : NULL;
-        limit_check ca, ct;
         /* angles checked in the model's radians, reported in degrees */
-        check_init(&ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL,
+        check_init(&ca[i], jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL,
                    t ? t->angle_tol : 0.0);
-        check_init(&ct, 0, NULL, out->torque_tol); /* on with the first strength band */
+        check_init(&ct[i], 0, NULL, out->torque_tol); /* on with the first strength band */
         range_reset(&js->angle);
         range_reset(&js->velocity);
         range_reset(&js->acceleration);
@@ -204,43 +268,29 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
         range_reset(&js->suit);
         range_reset(&js->muscle);
         range_reset(&js->strength_pct);
-        for (k = 0; k < n; k++) {
-            size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
-            double a = r->q[ix] * TXT_RAD2DEG;
-            double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
-            double lim[2];
-            range_add(&js->angle, a);
-            range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
-            range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
-            range_add(&js->torque, r->tau[ix]);
-            range_add(&js->suit, r->suit ? r->suit[ix] : 0.0);
-            range_add(&js->muscle, mu);
-            check_add(&ca, r->q[ix], r->t[k]);
-            if (strength_at(t, jc, r, ix, lim)) {
-                /* strength may vary from sample to sample (anderson2007) */
-                ct.on = 1;
-                ct.lim[0] = lim[0];
-                ct.lim[1] = lim[1];
-                check_add(&ct, mu, r->t[k]);
-                range_add(&js->strength_pct, strength_pct(mu, lim));
+        if (want_load)
+            src[i] = load_begin(t, jc, r, &ea[i], tl[i]);
+    }
+    for (k0 = 0; k0 < n; k0 = k1) {
+        k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
+        for (i = 0; i < nq; i++) {
+            const eva_task_joint *jc = (t && i < t->nq) ? &t->joint[i] : NULL;
+            eva_joint_summary *js = &out->joint[i];
+            for (k = k0; k < k1; k++) {
+                size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
+                sample_add(t, jc, r, ix, r->t[k], js, &ca[i], &ct[i]);
+                if (want_load)
+                    load_add(&ea[i], src[i], tl[i], r, ix, r->t[k]);
             }
         }
-        range_finish(&js->angle, n);
-        range_finish(&js->velocity, n);
-        range_finish(&js->acceleration, n);
-        range_finish(&js->torque, n);
-        check_finish(&ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
-                     &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
-        js->angle_worst *= TXT_RAD2DEG;
-        js->angle_margin *= TXT_RAD2DEG;
-        check_finish(&ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
-                     &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
-        range_finish(&js->suit, n);
-        range_finish(&js->muscle, n);
-        if (js->strength_pct.min > js->strength_pct.max)
-            range_finish(&js->strength_pct, 0);
+    }
+
+    /* Stage 3: per joint, the checks' verdicts and the load measures. */
+    for (i = 0; i < nq; i++) {
+        eva_joint_summary *js = &out->joint[i];
+        joint_finish(js, &ca[i], &ct[i], n);
         if (want_load)
-            joint_load(t, jc, r, i, n, &js->load);
+            effort_end(&ea[i], &js->load);
         if (js->angle_exceeded || js->torque_exceeded)
             out->exceeded = 1;
         else if (js->angle_at_limit || js->torque_at_limit)
