@@ -522,6 +522,9 @@ extern const xp_view xs_view;        /* the sweep map */
 int xs_marked(const xp_state *st, const char *key);
 /* Mark / unmark the selected parameter as a sweep key; redraw flags. */
 int xs_toggle(xp_state *st);
+/* Mark / unmark a numeric key by its full name ("segment.1.duration"),
+ * big its large nudge (the default range); redraw flags. */
+int xs_toggle_key(xp_state *st, const char *key, double big);
 /* Open the sweep view: run the map when out of date, show it; redraw flags. */
 int xs_open(xp_state *st);
 void xs_free(xp_state *st);

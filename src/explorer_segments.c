@@ -495,7 +495,7 @@ static xp_role line_text(const xp_state *st, int line, char *buf, size_t n)
     const scn_key *k[MAX_KEY_ROWS];
     char what[64], val[64], key[64];
     double t0 = 0;
-    int i, nk, row = line < s->nseg ? line : line - 1;
+    int i, nk, mark, row = line < s->nseg ? line : line - 1;
     buf[0] = '\0';
     if (line < s->nseg) { /* a segment: number, what it does, how long */
         xsg_describe(&s->seg[line], st->utf8, what, sizeof what);
@@ -517,7 +517,8 @@ static xp_role line_text(const xp_state *st, int line, char *buf, size_t n)
     full_key(st, k[row - s->nseg], key, sizeof key);
     if (scn_get(s, key, val, sizeof val) != 0)
         val[0] = '\0';
-    snprintf(buf, n, " %-12s %6s %s", k[row - s->nseg]->label, val,
+    mark = xs_marked(st, key); /* a sweep key: its number in the margin */
+    snprintf(buf, n, "%c%-12s %6s %s", mark ? '0' + mark : ' ', k[row - s->nseg]->label, val,
              k[row - s->nseg]->unit ? k[row - s->nseg]->unit : "");
     return row == v->row ? XR_SELECTED : XR_NORMAL;
 }
@@ -650,6 +651,21 @@ static int h_reorder(xp_state *st, int key)
     return xsg_reorder(st, key == 'K' || key == XK(KEY_SR) ? -1 : 1);
 }
 
+/* The selected key as a sweep key (S then maps it, as for a parameter). */
+static int h_vary(xp_state *st, int key)
+{
+    const scn_key *k = row_key(st);
+    char name[64];
+    (void)key;
+    if (!k || !scn_key_numeric(k) || !(k->nudge[1] > 0)) {
+        xp_msg(st, XR_WARN, "select a numeric key of the segment (duration, turn, ...) to "
+                            "sweep it");
+        return XD_STATUS;
+    }
+    full_key(st, k, name, sizeof name);
+    return xs_toggle_key(st, name, k->nudge[1]) | XD_ALL;
+}
+
 static int h_close(xp_state *st, int key)
 {
     (void)st;
@@ -714,6 +730,7 @@ static const xp_key keys[] = {
       0 },
     { { 'J', XK(KEY_SF), 0 }, "J S-Down", "move the selected segment down", NULL, h_reorder,
       0 },
+    { { 'v', 0 }, "v", "mark / unmark the key as a sweep key (S: the map)", NULL, h_vary, 0 },
     { { 'u', 0 }, "u", "undo (any edit, as in the main view)", "u undo", h_other, 0 },
     { { 'U', XK_CTRL('r'), 0 }, "U C-r", "redo", NULL, h_other, 0 },
     { { 's', 0 }, "s", "save the scenario (as in the main view)", NULL, h_other, 0 },

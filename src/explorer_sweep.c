@@ -41,14 +41,18 @@ int xs_toggle(xp_state *st)
 {
     const xp_param *p = xpp_row(st->par.row);
     char key[160];
-    int k;
     if (!p || p->kind != XPK_NUM || !scn_key_numeric(p->k)) {
         xp_msg(st, XR_WARN, "only numeric parameters can be swept (radius, period, "
                             "stiffness, ...)");
         return XD_STATUS;
     }
     xpp_key(st, st->par.row, key, sizeof key);
-    k = xs_marked(st, key);
+    return xs_toggle_key(st, key, p->large);
+}
+
+int xs_toggle_key(xp_state *st, const char *key, double big)
+{
+    int k = xs_marked(st, key);
     if (k) {
         /* Unmark; a second key moves up to be the first. */
         if (k == 1 && st->sw.n == 2) {
@@ -62,8 +66,8 @@ int xs_toggle(xp_state *st)
             st->sw.big[0] = st->sw.big[1];
             st->sw.n = 1;
         }
-        memcpy(st->sw.key[st->sw.n], key, sizeof st->sw.key[0]);
-        st->sw.big[st->sw.n] = p->large;
+        snprintf(st->sw.key[st->sw.n], sizeof st->sw.key[0], "%s", key);
+        st->sw.big[st->sw.n] = big;
         st->sw.n++;
     }
     if (st->sw.n == 0)

@@ -1,12 +1,13 @@
 #!/bin/sh
 # End-to-end: the explorer's segment list on presets/move-15cm-forward.eva
 # driven in a headless tmux (SPEC §9, issue 12): open it with p, add a
-# segment, edit its duration, move it, delete one, undo and redo, and the
-# screen says so each time; the trace ticks the joins; :save writes the
-# segments renumbered 1..N without a gap, and the file runs. Then the shape
-# row turns a circle scenario into a path (the circle as one arc) in one
-# undo step, and the list fits 80x24 and 120x36. Skips (exit 0) only when
-# tmux is not installed.
+# segment, edit its duration (and mark it as a sweep key), move it, delete
+# one, undo and redo, and the screen says so each time; the trace ticks the
+# joins; :save writes the segments renumbered 1..N without a gap (comments
+# with their segments, the new one the clean way), and the file runs. Then
+# the shape row turns a circle scenario into a path (the circle as one arc)
+# in one undo step, and the list fits its pane at 80x24 and 120x36. Skips
+# (exit 0) only when tmux is not installed.
 set -u
 EVADYN=${EVADYN:-../evadyn}
 if ! command -v tmux >/dev/null 2>&1; then
@@ -105,6 +106,12 @@ T send-keys -t e2e C-u 3 Enter
 check "edit: duration 3 s" "wait_for 'Path  3 segments, 28 s'"
 check "edit: the list shows it" "pane | grep -q '^ 2 line 0 0 m  *3s'"
 check "edit: status names the key" "grep -q 'segment.2.duration = 3' '$tmp/screen'"
+
+# --- v marks the key as a sweep key (its number in the margin), v again unmarks
+T send-keys -t e2e v
+check "sweep key: marked" "wait_for 'sweep: segment.2.duration' && pane | grep -q '^1duration  *3 s'"
+T send-keys -t e2e v
+check "sweep key: unmarked" "wait_for 'no sweep keys marked' && pane | grep -q '^ duration  *3 s'"
 
 # --- J moves it below the hold
 T send-keys -t e2e J
