@@ -193,6 +193,44 @@ static void test_set_error_changes_nothing(void **state)
     ses_free(s);
 }
 
+/* ses_replace: several keys in one edit, one undo step back to the exact
+ * value; a state that does not check (a path without segments, a missing
+ * model) changes nothing. */
+static void test_replace_is_one_edit(void **state)
+{
+    eva_session *s = loaded(FIXED);
+    eva_scenario *before = malloc(sizeof *before), *c = malloc(sizeof *c);
+    eva_diag d;
+    unsigned long gen;
+    int h0 = s->hpos;
+    (void)state;
+    *before = s->scn;
+    *c = s->scn;
+    c->traj.radius = 0.1;
+    c->traj.period = 12;
+    assert_int_equal(ses_replace(s, c, &d), 0);
+    assert_int_equal(s->hpos, h0 + 1);
+    assert_double_equal(s->scn.traj.radius, 0.1, 0);
+    assert_double_equal(s->scn.traj.period, 12, 0);
+    assert_true(ses_dirty(s));
+    assert_int_equal(ses_undo(s, &d), 0);
+    assert_memory_equal(&s->scn, before, sizeof *before);
+    gen = s->gen;
+    *c = s->scn;
+    c->traj.shape = EVA_SHAPE_PATH; /* no [segment.1] */
+    assert_int_equal(ses_replace(s, c, &d), -1);
+    assert_non_null(strstr(d.msg, "segment"));
+    *c = s->scn;
+    snprintf(c->model_file, sizeof c->model_file, "no-such-model.sd");
+    assert_int_equal(ses_replace(s, c, &d), -1);
+    assert_memory_equal(&s->scn, before, sizeof *before);
+    assert_int_equal(s->gen, gen);
+    assert_int_equal(s->hpos, h0);
+    free(before);
+    free(c);
+    ses_free(s);
+}
+
 static void test_history_bound(void **state)
 {
     eva_session *s = loaded(FIXED);
@@ -663,6 +701,7 @@ int main(void)
         cmocka_unit_test(test_load),
         cmocka_unit_test(test_set_undo_exact),
         cmocka_unit_test(test_set_error_changes_nothing),
+        cmocka_unit_test(test_replace_is_one_edit),
         cmocka_unit_test(test_history_bound),
         cmocka_unit_test(test_run_and_radius),
         cmocka_unit_test(test_run_failure_keeps_partial),
