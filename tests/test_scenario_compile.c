@@ -1,11 +1,13 @@
 /* test_scenario_compile.c — scn_compile: the task's values computed
  * independently from the scenario text (degrees to radians, per side to
  * both sides), coordinates matched by body whatever the joint order, pins
- * without a section fixed at 0, the circle in SI. */
+ * without a section fixed at 0, the circle in SI, check tolerances, suit
+ * and strength. */
 #include "testutil.h"
 
 #include "load.h"
 #include "sdfile.h"
+#include "suit.h"
 
 #define COMPLIANT_PRESET "../presets/sts63-compliant.eva"
 #define MODEL_FILE "../presets/astronaut.sd"
@@ -135,6 +137,50 @@ static void test_by_body(void **state)
     free(raw);
 }
 
+/* What summary, muscle and the reports read (issue 11): the check
+ * tolerances in radians and on the model, strength source and factor, the
+ * suit on the model (custom keys per side doubled, neutral in radians;
+ * emu's values marked uncalibrated, as suit_emu gives them), the section
+ * line. */
+static void test_check_suit_strength(void **state)
+{
+    const char *sets[] = {"check.angle_tolerance=0.5", "check.torque_tolerance=2",
+                          "check.failure_window=0.25", "suit.model=custom",
+                          "joint.elbow.suit_stiffness=3", "joint.elbow.suit_neutral=90",
+                          "joint.elbow.suit_hysteresis=0.5", "joint.wrist.strength_factor=0.65",
+                          "joint.hip.strength=anderson2007"};
+    const char *emu[] = {"suit.model=emu", "suit.pressure=29.6"};
+    const double pi = 3.14159265358979323846;
+    suit_joint ref;
+    (void)state;
+    load_ok(sets, 9);
+    compile_ok(&S, &T);
+    assert_close(T.angle_tol, 0.5 * pi / 180.0, 1e-17);
+    assert_close(T.torque_tol, 4.0, 0); /* both sides */
+    assert_close(T.failure_window, 0.25, 0);
+    assert_int_equal(T.bilateral, 1);
+    assert_int_equal(T.suit_model, EVA_SUIT_CUSTOM);
+    assert_int_equal(T.joint[4].has_suit, 1);
+    assert_int_equal(T.joint[4].suit_uncalibrated, 0);
+    assert_close(T.joint[4].suit.stiffness, 6.0, 0);
+    assert_close(T.joint[4].suit.hysteresis, 1.0, 0);
+    assert_close(T.joint[4].suit.neutral, pi / 2, 1e-15);
+    assert_int_equal(T.joint[3].has_suit, 0); /* custom: only the keys given */
+    assert_close(T.joint[5].strength_factor, 0.65, 0);
+    assert_close(T.joint[4].strength_factor, 1.0, 0);
+    assert_int_equal(T.joint[2].strength, EVA_STRENGTH_ANDERSON2007);
+    assert_int_equal(T.joint[4].strength, EVA_STRENGTH_TABLE);
+    assert_int_equal(T.joint[4].line, S.joint[scn_find_joint(&S, "elbow")].line);
+    assert_true(T.joint[4].line > 0);
+    load_ok(emu, 2);
+    compile_ok(&S, &T);
+    assert_int_equal(suit_emu("knee", 29.6, &ref), 0); /* a row of the table, uncalibrated */
+    assert_int_equal(T.joint[1].has_suit, 1);
+    assert_int_equal(T.joint[1].suit_uncalibrated, 1);
+    assert_close(T.joint[1].suit.stiffness, 2.0 * ref.stiffness, 0);
+    assert_close(T.joint[1].suit.neutral, ref.neutral, 0);
+}
+
 static void test_errors(void **state)
 {
     eva_diag d;
@@ -156,6 +202,7 @@ int main(void)
         cmocka_unit_test(test_unilateral_rest),
         cmocka_unit_test(test_circle),
         cmocka_unit_test(test_by_body),
+        cmocka_unit_test(test_check_suit_strength),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
