@@ -286,10 +286,10 @@ static void table_head(const xp_state *st, const int show[NCOL])
     const eva_session *s = st->ses;
     const eva_summary *sm = &s->sum;
     int have = s->have_result, x = r->x, c;
-    const eva_scenario *sc = have ? &s->res_scn : &s->scn;
+    const eva_task *tk = have ? &s->res_task : &s->task;
     char title[200], right[80];
     snprintf(title, sizeof title, " Limits  %s, %s%s", st->utf8 ? "θ deg" : "angle deg",
-             st->utf8 ? "τ Nm" : "torque Nm", sc->bilateral ? " per side" : "");
+             st->utf8 ? "τ Nm" : "torque Nm", tk->bilateral ? " per side" : "");
     right[0] = '\0';
     if (have && s->run_state == EVA_OUTCOME_INVALID)
         snprintf(right, sizeof right, "last good result (%s)",
@@ -383,14 +383,10 @@ static void delta_text(char *buf, size_t n, int w, double d)
  * holds radians and both sides); 0 when it has none. */
 static int shown_limits(const xp_state *st, int j, int torque, double lim[2])
 {
-    const eva_task_joint *jc = xp_row_shown(st, j);
     const eva_session *s = st->ses;
-    double sc = s->have_result ? s->res_task.torque_scale : s->task.torque_scale;
-    if (!jc || !(torque ? jc->has_torque_limits : jc->has_angle_limits))
-        return 0;
-    lim[0] = torque ? jc->torque_limits[0] * sc : jc->angle_limits[0] * TXT_RAD2DEG;
-    lim[1] = torque ? jc->torque_limits[1] * sc : jc->angle_limits[1] * TXT_RAD2DEG;
-    return 1;
+    const eva_task_joint *jc = xp_row_shown(st, j);
+    return torque ? task_torque_limits_side(s->have_result ? &s->res_task : &s->task, jc, lim)
+                  : task_angle_limits_deg(jc, lim);
 }
 
 /* Text of cell c of joint row j and its role (base: the row's). */

@@ -61,11 +61,10 @@ void xsp_cell(const xp_state *st, int j, char *buf, size_t n)
         hi = x > hi ? x : hi;
     }
     if (q == XQ_TORQUE) { /* torque: size from zero, to the strength limit when there is one */
-        const eva_task_joint *jc = &s->res_task.joint[j];
-        double sc = s->res_task.torque_scale; /* per side, like the torques */
+        double tl[2];
         lo = 0;
-        if (j < s->res_task.nq && jc->has_torque_limits)
-            hi = fmax(hi, fmax(fabs(jc->torque_limits[0] * sc), fabs(jc->torque_limits[1] * sc)));
+        if (j < s->res_task.nq && task_torque_limits_side(&s->res_task, &s->res_task.joint[j], tl))
+            hi = fmax(hi, fmax(fabs(tl[0]), fabs(tl[1])));
     }
     /* levels are scale-free: lo and hi are in the series' own units (rad or N*m) */
     xsp_sample(v + j, (size_t)r->nq, ns, cells, q == XQ_TORQUE, lo, hi,

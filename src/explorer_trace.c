@@ -62,21 +62,15 @@ static int qty_limits(const xp_state *st, int q, int j, double lim[2])
 {
     const eva_task *t = &st->ses->res_task;
     const eva_task_joint *jc = &t->joint[j];
-    if (q == XQ_TORQUE && jc->has_torque_limits) {
-        lim[0] = jc->torque_limits[0] * t->torque_scale;
-        lim[1] = jc->torque_limits[1] * t->torque_scale;
-        return 1;
-    }
+    if (q == XQ_TORQUE)
+        return task_torque_limits_side(t, jc, lim);
     if (q == XQ_STRENGTH) { /* |muscle| / strength: one limit, 100 % */
         lim[0] = -HUGE_VAL;
         lim[1] = 100.0;
         return 1;
     }
-    if (q == XQ_ANGLE && jc->has_angle_limits) {
-        lim[0] = jc->angle_limits[0] * RAD2DEG;
-        lim[1] = jc->angle_limits[1] * RAD2DEG;
-        return 1;
-    }
+    if (q == XQ_ANGLE)
+        return task_angle_limits_deg(jc, lim);
     return 0;
 }
 

@@ -31,6 +31,7 @@ int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double
                   double *lo, double *hi)
 {
     const eva_task_joint *j = &t->joint[i];
+    double tl[2];
     *lo = *hi = NAN;
     if (j->strength == EVA_STRENGTH_ANDERSON2007) {
         int a = strength_find(j->name);
@@ -42,11 +43,10 @@ int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double
         strength_limits((strength_joint)a, sex, mass, h, j->strength_factor, q, qd, lo, hi);
         return 1;
     }
-    if (!j->has_torque_limits)
+    if (!task_torque_limits_side(t, j, tl)) /* per side, like the torques */
         return 0;
-    /* per side, like the torques (the scale is a power of two: exact) */
-    *lo = j->strength_factor * (j->torque_limits[0] * t->torque_scale);
-    *hi = j->strength_factor * (j->torque_limits[1] * t->torque_scale);
+    *lo = j->strength_factor * tl[0];
+    *hi = j->strength_factor * tl[1];
     return 1;
 }
 

@@ -63,22 +63,12 @@ static inline int has_tlim(const eva_report_in *in, int i)
  * (converted here, at the print edge). 0 when the joint has none. */
 static inline int angle_lim_deg(const eva_report_in *in, int i, double lim[2])
 {
-    const eva_task_joint *j = jtask(in, i);
-    if (!j || !j->has_angle_limits)
-        return 0;
-    lim[0] = j->angle_limits[0] * TXT_RAD2DEG;
-    lim[1] = j->angle_limits[1] * TXT_RAD2DEG;
-    return 1;
+    return task_angle_limits_deg(jtask(in, i), lim);
 }
 
 static inline int torque_lim_side(const eva_report_in *in, int i, double lim[2])
 {
-    const eva_task_joint *j = jtask(in, i);
-    if (!j || !j->has_torque_limits)
-        return 0;
-    lim[0] = j->torque_limits[0] * in->task->torque_scale;
-    lim[1] = j->torque_limits[1] * in->task->torque_scale;
-    return 1;
+    return task_torque_limits_side(in->task, jtask(in, i), lim);
 }
 
 static inline const char *scn_title(const eva_report_in *in)

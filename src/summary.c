@@ -132,11 +132,7 @@ static int strength_at(const eva_task *t, const eva_task_joint *jc, const eva_re
         lim[1] = r->strength_hi[ix];
         return !isnan(lim[0]) && !isnan(lim[1]);
     }
-    if (!jc || !jc->has_torque_limits)
-        return 0;
-    lim[0] = jc->torque_limits[0] * t->torque_scale;
-    lim[1] = jc->torque_limits[1] * t->torque_scale;
-    return 1;
+    return task_torque_limits_side(t, jc, lim);
 }
 
 /* Per cent of the strength in the muscle torque's direction. */
@@ -160,9 +156,7 @@ static load_source load_begin(const eva_task *t, const eva_task_joint *jc, const
     load_source src = LOAD_NONE;
     if (r->strength_lo && r->strength_hi) {
         src = LOAD_STORED;
-    } else if (!r->strength_lo && jc && jc->has_torque_limits) {
-        tl[0] = jc->torque_limits[0] * t->torque_scale;
-        tl[1] = jc->torque_limits[1] * t->torque_scale;
+    } else if (!r->strength_lo && task_torque_limits_side(t, jc, tl)) {
         src = LOAD_CONST;
     }
     effort_begin(ea, effort_et_for(jc ? jc->name : ""), src != LOAD_NONE);

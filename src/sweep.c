@@ -241,16 +241,10 @@ static void joint_ratios(const eva_task *t, int k, const eva_joint_summary *js, 
 {
     const eva_task_joint *jc = &t->joint[k];
     double lim[2];
-    if (jc->has_angle_limits) {
-        lim[0] = jc->angle_limits[0] * TXT_RAD2DEG;
-        lim[1] = jc->angle_limits[1] * TXT_RAD2DEG;
+    if (task_angle_limits_deg(jc, lim))
         ratio[0] = sweep_band_ratio(lim, jc->start * TXT_RAD2DEG, js->angle.min, js->angle.max);
-    }
-    if (jc->has_torque_limits) {
-        lim[0] = jc->torque_limits[0] * t->torque_scale; /* per side, like the torques */
-        lim[1] = jc->torque_limits[1] * t->torque_scale;
+    if (task_torque_limits_side(t, jc, lim)) /* per side, like the torques */
         ratio[1] = sweep_band_ratio(lim, 0.0, js->torque.min, js->torque.max);
-    }
 }
 
 static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)

@@ -14,6 +14,7 @@
 #include "evadyn.h"
 #include "path.h"
 #include "suit.h"
+#include "text.h"
 #include "trajectory.h"
 
 typedef enum {
@@ -79,5 +80,27 @@ typedef struct {
     double failure_window;               /* s: samples this close before a failure are
                                           * flagged (summary.h) */
 } eva_task;
+
+/* Joint j's limits as outputs show them (the one conversion back, at the
+ * print edge): angles in degrees; torques per side, like the reported
+ * torques (times torque_scale, a power of two: exact). 0 when j has none. */
+static inline int task_angle_limits_deg(const eva_task_joint *j, double lim[2])
+{
+    if (!j || !j->has_angle_limits)
+        return 0;
+    lim[0] = j->angle_limits[0] * TXT_RAD2DEG;
+    lim[1] = j->angle_limits[1] * TXT_RAD2DEG;
+    return 1;
+}
+
+static inline int task_torque_limits_side(const eva_task *t, const eva_task_joint *j,
+                                          double lim[2])
+{
+    if (!j || !j->has_torque_limits)
+        return 0;
+    lim[0] = j->torque_limits[0] * t->torque_scale;
+    lim[1] = j->torque_limits[1] * t->torque_scale;
+    return 1;
+}
 
 #endif

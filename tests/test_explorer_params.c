@@ -311,30 +311,41 @@ static void test_rows_name_keys_of_the_scenario(void **state)
     }
 }
 
-/* Rows follow the file: its joints in file order, then the pins without a
- * section (their defaults shown); editing such a pin gives it a section at
- * the end of the file and the selection stays on it. */
-static void test_rows_in_file_order(void **state)
+/* An explorer state on a scenario of the shipped astronaut with the arm
+ * driven (wrist, elbow, shoulder sections in that order) after `first`
+ * (more sections, may be ""); its file in path (unlink it). */
+static xp_state *state_on(char path[], const char *first)
 {
-    char path[] = "/tmp/evadyn-test-rows-XXXXXX", model[4096], buf[128];
-    int fd, row = row_of("mode", 0), dim;
+    char model[4096];
     xp_state *st;
     FILE *f;
-    (void)state;
+    int fd;
     assert_non_null(realpath("../presets/astronaut.sd", model));
     fd = mkstemp(path);
     assert_true(fd >= 0);
     f = fdopen(fd, "w");
     assert_non_null(f);
     fprintf(f, "[model]\nfile = %s\nendpoint = hand\n[trajectory]\nradius = 0.15\n"
-               "period = 10\n[output]\nstep = 0.1\n"
+               "period = 10\n[output]\nstep = 0.1\n%s"
                "[joint.wrist]\nbody = hand\nmode = driven\n"
                "[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n"
                "[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n",
-            model);
+            model, first);
     fclose(f);
     st = xp_state_new(path, 0);
     assert_non_null(st);
+    return st;
+}
+
+/* Rows follow the file: its joints in file order, then the pins without a
+ * section (their defaults shown); editing such a pin gives it a section at
+ * the end of the file and the selection stays on it. */
+static void test_rows_in_file_order(void **state)
+{
+    char path[] = "/tmp/evadyn-test-rows-XXXXXX", buf[128];
+    int row = row_of("mode", 0), dim;
+    xp_state *st = state_on(path, "");
+    (void)state;
     assert_int_equal(xp_nrows(st), 6);
     assert_string_equal(xp_row_name(st, 0), "wrist");
     assert_string_equal(xp_row_name(st, 2), "shoulder");
@@ -360,27 +371,11 @@ static void test_rows_in_file_order(void **state)
  * edit of it gives it a section that names its body, in one undo step. */
 static void test_renamed_pin_edit(void **state)
 {
-    char path[] = "/tmp/evadyn-test-rows-XXXXXX", model[4096];
-    int fd, row = row_of("start", 0), h0;
-    xp_state *st;
-    FILE *f;
+    char path[] = "/tmp/evadyn-test-rows-XXXXXX";
+    int row = row_of("start", 0), h0;
+    xp_state *st = state_on(path, "[joint.thigh]\nbody = trunk\n"); /* the hip, renamed */
     (void)state;
-    assert_non_null(realpath("../presets/astronaut.sd", model));
-    fd = mkstemp(path);
-    assert_true(fd >= 0);
-    f = fdopen(fd, "w");
-    assert_non_null(f);
-    fprintf(f, "[model]\nfile = %s\nendpoint = hand\n[trajectory]\nradius = 0.15\n"
-               "period = 10\n[output]\nstep = 0.1\n"
-               "[joint.thigh]\nbody = trunk\n" /* the hip, under another name */
-               "[joint.wrist]\nbody = hand\nmode = driven\n"
-               "[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n"
-               "[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n",
-            model);
-    fclose(f);
-    st = xp_state_new(path, 0);
-    assert_non_null(st);
-    assert_string_equal(xp_row_name(st, 5), "thigh_2"); /* the thigh body's pin */
+    assert_string_equal(xp_row_name(st, 5), "thigh_2"); /* after shank, the pins in order */ /* the thigh body's pin */
     h0 = st->ses->hpos;
     st->joint = 5;
     xpp_nudge(st, row, +1, 0);
