@@ -35,6 +35,7 @@
 #include "scenario.h"
 #include "sdfile.h"
 #include "explorer.h"
+#include "inputs.h"
 #include "session.h"
 #include "sim.h"
 #include "summary.h"
@@ -421,27 +422,33 @@ static timing bench_long_run(const eva_model *m, const eva_scenario *base, const
 {
     eva_scenario *s = malloc(sizeof *s);
     eva_summary *sum = malloc(sizeof *sum);
+    eva_task *task = malloc(sizeof *task);
+    eva_inputs *inputs = malloc(sizeof *inputs);
     eva_result r;
     eva_diag d;
     double t[MAX_REPS];
     timing none = {NAN, NAN};
     FILE *null = fopen("/dev/null", "w");
     sim_data *sd = sim_data_new();
-    int rep, ok = s && sum && sd && null;
-    *s = *base;
+    int rep, ok = s && sum && task && inputs && sd && null;
+    if (ok)
+        *s = *base;
     sim_result_init(&r);
     if (ok && scn_set(s, "output.step", step, &d) != 0)
         ok = 0;
     for (rep = 0; rep < reps && ok; rep++) {
         eva_report_in in;
         double t0 = now_s();
-        if (sim_run_data(sd, m, s, &r, &d, NULL, NULL) < 0) {
+        /* what cli_run does after loading: run, compile, summarise, report */
+        if (sim_run_data(sd, m, s, &r, &d, NULL, NULL) < 0 || scn_compile(s, m, task, &d) != 0) {
             ok = 0;
             break;
         }
-        sum_compute(s, &r, sum);
+        sum_compute(task, &r, sum);
+        inputs_of(s, inputs);
         in.model = m;
-        in.scn = s;
+        in.task = task;
+        in.inputs = inputs;
         in.res = &r;
         in.sum = sum;
         report_table(&in, null);
@@ -456,6 +463,8 @@ static timing bench_long_run(const eva_model *m, const eva_scenario *base, const
         fclose(null);
     free(s);
     free(sum);
+    free(task);
+    free(inputs);
     return ok ? summarise(t, reps, 1.0) : none;
 }
 
