@@ -334,6 +334,12 @@ int eva_atomic_open(eva_atomic *a, const char *path, eva_diag *d)
             return eva_diag_set(d, path, 0, 0, "is a directory, expected a file");
         if (!S_ISREG(st.st_mode) || is_stdout_file(&st))
             return open_in_place(a, &st, d);
+        /* A file its owner made read-only stays as it is: renaming the
+         * temporary over it would replace it all the same (only the
+         * directory's permission counts), against what the mode says. */
+        if (access(path, W_OK) != 0)
+            return eva_diag_set(d, path, 0, 0, "cannot write: %s (a read-only file is not "
+                                "replaced)", strerror(errno));
     } else if (errno != ENOENT) {
         return eva_diag_set(d, path, 0, 0, "cannot write: %s", strerror(errno));
     }

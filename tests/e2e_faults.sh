@@ -230,6 +230,35 @@ check "save keeps the owner" "[ \$(stat -c %u:%g private.eva) = $owner ]"
 chmod 640 ref.csv
 "$EVADYN" run "$F" --csv ref.csv >/dev/null 2>&1
 check "an output keeps its mode 640" "[ \$(stat -c %a ref.csv) = 640 ]"
+# as root, another user's file keeps its owner too
+if [ "$(id -u)" -eq 0 ] && id nobody >/dev/null 2>&1; then
+    chown nobody private.eva
+    "$EVADYN" script save.script >out.txt 2>err.txt
+    check "root's save keeps another user's file theirs" \
+        "[ \$? -eq 0 ] && [ \$(stat -c %U private.eva) = nobody ] && [ \$(stat -c %a private.eva) = 600 ]"
+fi
+# a read-only file is not replaced (a rename over it would need only the
+# directory's permission); as root, checked as nobody
+as_user=""
+if [ "$(id -u)" -eq 0 ]; then
+    if id nobody >/dev/null 2>&1 && command -v setpriv >/dev/null 2>&1; then
+        as_user="setpriv --reuid=nobody --regid=$(id -g nobody) --clear-groups"
+    fi
+fi
+if [ "$(id -u)" -ne 0 ] || [ -n "$as_user" ]; then
+    mkdir ro && cp "$F" astronaut.sd ro/ && echo old >ro/ro.csv
+    printf 'load %s\nset trajectory.radius 0.1\nsave\n' "$F" >ro/save.script
+    chmod 444 ro/ro.csv ro/"$F"
+    [ -n "$as_user" ] && chown -R nobody ro
+    (cd ro && $as_user "$EVADYN" run "$F" --csv ro.csv) >out.txt 2>err.txt
+    check "--csv READ-ONLY-FILE: exit 2, the file as it was" \
+        "[ \$? -eq 2 ] && [ \$(cat ro/ro.csv) = old ] && grep -q 'read-only file is not replaced' err.txt"
+    (cd ro && $as_user "$EVADYN" script save.script) >out.txt 2>err.txt
+    check "save of a read-only scenario: exit 2, the file as it was" \
+        "[ \$? -eq 2 ] && cmp -s ro/$F $F && grep -q 'save.script:3: .*read-only' err.txt"
+else
+    skip "read-only outputs (root without setpriv or nobody)"
+fi
 
 # ---- text that leaves the program ---------------------------------------------------
 printf 'load %s\nfrob\033]0;pwned\007\n' "$F" >esc.script
