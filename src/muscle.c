@@ -57,33 +57,42 @@ void musc_suit_side(const eva_task *t, int i, suit_joint *out)
     out->hysteresis *= t->torque_scale;
 }
 
+#define MUSC_BLOCK 512 /* samples a block: a long run's arrays are read from memory once */
+
 void musc_fill(const eva_model *m, const eva_task *t, eva_result *r)
 {
-    int i, k, nq = r->nq;
+    suit_joint sj[EVA_MAX_BODIES];
+    int has_suit[EVA_MAX_BODIES], varies[EVA_MAX_BODIES];
+    double lo[EVA_MAX_BODIES], hi[EVA_MAX_BODIES];
+    int i, k, k0, k1, nq = r->nq > EVA_MAX_BODIES ? EVA_MAX_BODIES : r->nq;
     for (i = 0; i < nq; i++) {
-        suit_joint sj;
-        int in_task = i < t->nq, has_suit = in_task && t->joint[i].has_suit;
+        int in_task = i < t->nq;
+        has_suit[i] = in_task && t->joint[i].has_suit;
         /* strength by angle and rate (anderson2007) per sample; a table's
          * band (or none) is the same at every sample: once */
-        int varies = in_task && t->joint[i].strength == EVA_STRENGTH_ANDERSON2007;
-        double lo = NAN, hi = NAN;
-        if (has_suit)
-            musc_suit_side(t, i, &sj);
-        if (in_task && !varies)
-            musc_strength(m, t, i, 0.0, 0.0, &lo, &hi);
-        for (k = 0; k < r->n; k++) {
-            size_t ix = (size_t)k * (size_t)nq + (size_t)i;
-            double q = r->q[ix], qd = r->qd[ix];
-            double st = has_suit ? suit_torque(&sj, q, qd) : 0.0;
-            r->suit[ix] = st;
-            r->muscle[ix] = r->tau[ix] - st;
-            if (varies) {
-                musc_strength(m, t, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
-            } else {
-                r->strength_lo[ix] = lo;
-                r->strength_hi[ix] = hi;
+        varies[i] = in_task && t->joint[i].strength == EVA_STRENGTH_ANDERSON2007;
+        lo[i] = hi[i] = NAN;
+        if (has_suit[i])
+            musc_suit_side(t, i, &sj[i]);
+        if (in_task && !varies[i])
+            musc_strength(m, t, i, 0.0, 0.0, &lo[i], &hi[i]);
+    }
+    for (k0 = 0; k0 < r->n; k0 = k1) {
+        k1 = r->n - k0 > MUSC_BLOCK ? k0 + MUSC_BLOCK : r->n;
+        for (i = 0; i < nq; i++)
+            for (k = k0; k < k1; k++) {
+                size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
+                double q = r->q[ix], qd = r->qd[ix];
+                double st = has_suit[i] ? suit_torque(&sj[i], q, qd) : 0.0;
+                r->suit[ix] = st;
+                r->muscle[ix] = r->tau[ix] - st;
+                if (varies[i]) {
+                    musc_strength(m, t, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
+                } else {
+                    r->strength_lo[ix] = lo[i];
+                    r->strength_hi[ix] = hi[i];
+                }
             }
-        }
     }
 }
 
