@@ -470,6 +470,17 @@ static int merge_problems(const sweep_merged *m, char **paths)
     return m->nmissing || m->nrepeated;
 }
 
+/* The inputs an output of the merge must not be: the shards (ins[0..n-1])
+ * and the scenario they name (in the slot after them). Returns the count. */
+static int with_scenario(eva_named_path *ins, int n, const sweep_merged *m)
+{
+    if (m->scn && m->scn->path[0]) {
+        ins[n].path = m->scn->path;
+        ins[n++].role = "the shards' scenario";
+    }
+    return n;
+}
+
 static int merge_command(int argc, char **argv)
 {
     const char *csv_path = NULL, *gp_path = NULL;
@@ -519,7 +530,8 @@ static int merge_command(int argc, char **argv)
         rc = EVA_EXIT_INPUT;
     } else if (merge_problems(&m, parts)) {
         rc = EVA_EXIT_INPUT;
-    } else if (open_outputs(csv_path, gp_path, ins, nparts, &csv, &gp) != 0) {
+    } else if (open_outputs(csv_path, gp_path, ins, with_scenario(ins, nparts, &m), &csv,
+                            &gp) != 0) {
         rc = EVA_EXIT_INPUT;
     } else {
         /* Stage 3: the whole sweep's outputs. */

@@ -106,6 +106,17 @@ check "compare: a bad second output is found before the runs, the first not writ
 check "model SCENARIO --write ITS-MODEL: exit 2, model intact" \
     "[ \$? -eq 2 ] && cmp -s astronaut.sd astronaut.orig && grep -q 'its model' err.txt"
 
+# sweep merge: neither a shard nor the scenario the shards name
+"$EVADYN" sweep keep.eva --vary trajectory.radius=0.1:0.15:4 --shard 1/2 --csv p1.csv >/dev/null 2>&1
+"$EVADYN" sweep keep.eva --vary trajectory.radius=0.1:0.15:4 --shard 2/2 --csv p2.csv >/dev/null 2>&1
+cp p1.csv p1.orig
+"$EVADYN" sweep merge p1.csv p2.csv --csv p1.csv >out.txt 2>err.txt
+check "sweep merge --csv A-SHARD: exit 2, the shard intact" \
+    "[ \$? -eq 2 ] && cmp -s p1.csv p1.orig && grep -q 'a shard' err.txt"
+"$EVADYN" sweep merge p1.csv p2.csv --gnuplot keep.eva >out.txt 2>err.txt
+check "sweep merge --gnuplot THE-SCENARIO: exit 2, the scenario intact" \
+    "[ \$? -eq 2 ] && cmp -s keep.eva keep.orig && grep -q \"the shards' scenario\" err.txt"
+
 # every output path is checked before the simulation
 rm -f ok.csv
 "$EVADYN" run "$F" --csv ok.csv --json /nonexistent/x.json >out.txt 2>err.txt
