@@ -225,6 +225,7 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
         const eva_task_joint *tj = &w->task.joint[bad];
         int sj = tj->scn_joint, line = sj >= 0 ? w->s->joint[sj].mode_line : 0;
         int col = sj >= 0 ? w->s->joint[sj].mode_col : 0, at = -1;
+        const char *model = w->m->path[0] ? w->m->path : "built from [crew]";
         for (i = 0; i < nc; i++)
             if (w->cmp[i] == bad)
                 at = i;
@@ -233,14 +234,14 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
                               "key 'joint.%s.mode': compliant, but what joint '%s' moves has no "
                               "mass or inertia (model %.150s), so its equation of motion has "
                               "no acceleration to solve for; give the bodies mass or use "
-                              "mode = fixed", tj->name, tj->name, w->m->path);
+                              "mode = fixed", tj->name, tj->name, model);
         else
             rc = eva_diag_set(d, w->s->path, line, col,
                               "key 'joint.%s.mode': compliant, but joint '%s' moves only %.3g "
                               "kg*m^2 (model %.150s), so the solver gives its acceleration "
                               "only to %.2g rad/s^2 (over %g); give the bodies real masses or "
                               "use mode = fixed", tj->name, tj->name,
-                              1.0 / inv[at][at], w->m->path, worst, SIM_ACC_ERR_MAX);
+                              1.0 / inv[at][at], model, worst, SIM_ACC_ERR_MAX);
     }
 out:
     *w = *save;
