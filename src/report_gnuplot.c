@@ -93,7 +93,7 @@ static void gp_header(const eva_report_in *in, const char *target, FILE *out, in
         suffix[1] = suffix[2];
         what[1] = what[2];
     }
-    snprintf(title, sizeof title, "the run of scenario \"%s\"", scn_title(in));
+    snprintf(title, sizeof title, "the run of scenario \"%s\"", rpt_title(in));
     gp_preamble(out, target, title, "every sample", suffix, what, in->model ? 3 : 2, width,
                 height);
 }
@@ -205,7 +205,7 @@ static void gp_joint_panels(const eva_report_in *in, FILE *out, int rows)
                  "spacing 0.07, %.3f title ",
             rows, rows > 3 ? 0.045 : 0.08);
     snprintf(title, sizeof title, "%s: joint angles (left) and torques%s (right), status %s",
-             scn_title(in), per_side(in) ? " per side" : "", sum_status(in->sum));
+             rpt_title(in), per_side(in) ? " per side" : "", sum_status(in->sum));
     gp_str(out, title);
     fprintf(out, " font \",15\"\n");
     for (i = 0; i < nq; i++) {
@@ -403,7 +403,7 @@ static void gp_posture_plot(const eva_report_in *in, FILE *out, int ninst, int p
                  "    set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n",
             t0, t1);
     snprintf(title, sizeof title, "%s: posture at %d instants (colour = time) and hand path",
-             scn_title(in), ninst);
+             rpt_title(in), ninst);
     fprintf(out, "    set title ");
     gp_title_inputs(in, out, title);
     fprintf(out, " font \",15\"\n");

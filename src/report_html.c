@@ -92,7 +92,7 @@ int report_html(const eva_report_in *in, FILE *out, eva_diag *d)
         "Figure 2. Stick figures along the run with the payload and the hand path.",
         "Figure 3. Muscle torque (torque minus the suit's) in per cent of strength; dashed: "
         "50 % and 100 %."};
-    const char *title = scn_title(in);
+    const char *title = rpt_title(in);
     char *table;
 
     /* Title and status first: what a reviewer reads before anything else. */

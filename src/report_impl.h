@@ -71,7 +71,7 @@ static inline int torque_lim_side(const eva_report_in *in, int i, double lim[2])
     return task_torque_limits_side(in->task, jtask(in, i), lim);
 }
 
-static inline const char *scn_title(const eva_report_in *in)
+static inline const char *rpt_title(const eva_report_in *in)
 {
     if (in->inputs && in->inputs->name[0])
         return in->inputs->name;

@@ -155,7 +155,7 @@ void report_json(const eva_report_in *in, FILE *out)
     int nq = njoints(in), i;
 
     fputs("{\n  \"scenario\": ", out);
-    report_json_string(out, scn_title(in));
+    report_json_string(out, rpt_title(in));
     if (in->model) {
         fputs(",\n  \"inputs\": ", out);
         inputs_json(in->model, in->inputs, 2, out);

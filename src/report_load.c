@@ -280,7 +280,7 @@ void rload_gnuplot_panels(const eva_report_in *in, FILE *out, int col0, int rows
         char title[1024], line[512];
         rload_suit_line(in, line, sizeof line);
         snprintf(title, sizeof title, "%s: muscle torque in %% of strength (%s)",
-                 scn_title(in), line);
+                 rpt_title(in), line);
         gp_str(out, title);
     }
     fprintf(out, " font \",12\"\n");

@@ -19,7 +19,7 @@ static void put_oneline(FILE *out, const char *s)
 /* The Storage header's name line: the scenario name on one line. */
 static void storage_name(const eva_report_in *in, FILE *out)
 {
-    put_oneline(out, scn_title(in));
+    put_oneline(out, rpt_title(in));
     fputc('\n', out);
 }
 

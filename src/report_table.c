@@ -127,7 +127,7 @@ static void table_header(const eva_report_in *in, FILE *out)
     const eva_result *r = in->res;
     const eva_summary *sm = in->sum;
     int nq = njoints(in), nbad = count_exceeded(in), nat = count_at_limit(in);
-    fprintf(out, "scenario  %s\n", scn_title(in));
+    fprintf(out, "scenario  %s\n", rpt_title(in));
     if (in->model)
         inputs_table(in->model, in->inputs, out); /* what the run came from (SPEC §10) */
     fprintf(out, "run       %g s planned, %d samples", r->duration, r->n > 0 ? r->n : 0);
