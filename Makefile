@@ -36,6 +36,11 @@ OBJS     = $(SRCS:src/%.c=$(BUILD)/%.o)
 LIBOBJS  = $(LIBSRCS:src/%.c=$(BUILD)/%.o)
 TESTSRCS = $(wildcard tests/test_*.c)
 TESTBINS = $(TESTSRCS:tests/%.c=$(BUILD)/tests/%)
+# Test helpers (tests/*.c that are not test_*.c, e.g. json_read.c): one
+# library every test binary links, so a test uses a helper by its header.
+HELPSRCS = $(filter-out $(TESTSRCS),$(wildcard tests/*.c))
+HELPOBJS = $(HELPSRCS:tests/%.c=$(BUILD)/testhelp/%.o)
+HELPLIB  = $(BUILD)/libtesthelp.a
 BENCHBIN = $(BUILD)/bench/bench
 # bench: the "before" of the speed figures (issues 11 and 17): the old
 # tree's binary, and its sources for bench_id (git history needed)
@@ -60,9 +65,17 @@ $(BUILD)/libevadyn.a: $(LIBOBJS)
 $(BUILD)/%.o: src/%.c $(wildcard src/*.h) | $(BUILD)
 	$(CC) $(CFLAGS) -MMD -c -o $@ $<
 
-$(BUILD)/tests/%: tests/%.c $(BUILD)/libevadyn.a $(wildcard tests/*.h) | $(BUILD)
+$(BUILD)/testhelp/%.o: tests/%.c $(wildcard tests/*.h) $(wildcard src/*.h) | $(BUILD)
+	@mkdir -p $(BUILD)/testhelp
+	$(CC) $(CFLAGS) -Isrc -c -o $@ $<
+
+$(HELPLIB): $(HELPOBJS)
+	@rm -f $@
+	ar rcs $@ $(HELPOBJS)
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libevadyn.a $(HELPLIB) $(wildcard tests/*.h) | $(BUILD)
 	@mkdir -p $(BUILD)/tests
-	$(CC) $(CFLAGS) -Isrc -o $@ $< $(BUILD)/libevadyn.a -lcmocka $(LDLIBS)
+	$(CC) $(CFLAGS) -Isrc -o $@ $< $(HELPLIB) $(BUILD)/libevadyn.a -lcmocka $(LDLIBS)
 
 $(BENCHBIN): bench/bench.c $(BUILD)/libevadyn.a | $(BUILD)
 	@mkdir -p $(BUILD)/bench
@@ -86,7 +99,7 @@ run: deps $(EVADYN)
 	./$(EVADYN) presets/sts63-compliant.eva
 
 test: deps $(EVADYN) $(TESTBINS)
-	@EVADYN=$(abspath $(EVADYN)) sh tests/run_tests.sh $(abspath $(BUILD)/tests)
+	@EVADYN=$(abspath $(EVADYN)) sh tests/run_tests.sh $(abspath $(BUILD)/tests) $(T)
 
 test-cluster: $(EVADYN)
 	@EVADYN_EXTRA_PKGS="slurm-wlm munge $(EVADYN_EXTRA_PKGS)" sh .ci/install-deps
@@ -138,7 +151,7 @@ sanitize: deps
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) EVADYN=$(SAN_BUILD)/evadyn OPT=-O1 \
 	    EXTRA_CFLAGS="$(SAN_FLAGS)" LDFLAGS="$(SAN_FLAGS)" sanitize-bins
 	@rm -f $(SAN_LOG).*
-	@$(SAN_ENV) EVADYN=$(abspath $(SAN_BUILD)/evadyn) sh tests/run_tests.sh $(abspath $(SAN_BUILD)/tests); \
+	@$(SAN_ENV) EVADYN=$(abspath $(SAN_BUILD)/evadyn) sh tests/run_tests.sh $(abspath $(SAN_BUILD)/tests) $(T); \
 	    rc=$$?; if ls $(SAN_LOG).* >/dev/null 2>&1; then cat $(SAN_LOG).*; \
 	    echo "sanitize: FAILED, sanitizer reports above ($(SAN_LOG).*)"; exit 1; fi; exit $$rc
 

@@ -2,14 +2,7 @@
 # End-to-end: `evadyn compare` (SPEC §12). A scenario compared with itself
 # differs by nothing; two radii differ by exactly what the two single runs
 # say; outputs are written atomically, render, and bad input exits 2.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 fixed=../presets/sts63-fixed.eva
 
 # "NAME QTY MIN MAX" per joint and quantity (angle, torque) from JSON lines
@@ -108,5 +101,4 @@ check "unknown key: exit 2" "[ $? -eq 2 ] && [ -s '$tmp/err' ]"
 "$EVADYN" compare "$fixed" --vs trajectory.radius=0.1 --json - --report - >/dev/null 2>"$tmp/err"
 check "two outputs on stdout refused" "[ $? -eq 2 ] && grep -q 'standard output' '$tmp/err'"
 
-echo "e2e_compare: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_compare

@@ -4,14 +4,7 @@
 # with model.file and with the equivalent [crew]; a [payload] changes the
 # run and says so in every output; bad [crew] values are file:line:col
 # errors; the model's SHA-256 is sha256sum's.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 
 # --- model --write: the written file describes the same bodies
 "$EVADYN" model ../presets/sts63-fixed.eva --write "$tmp/w.sd" >"$tmp/m.out" 2>"$tmp/err"
@@ -117,5 +110,4 @@ printf 'load ../presets/crew-large.eva\nset crew.mass 85\nset payload.grip 0.5 0
 check "save elsewhere: reloads" "[ $? -eq 0 ] && grep -q '^crew.mass = 85' '$tmp/o' && grep -q '^payload.grip = 0.5 0.1' '$tmp/o'"
 check "save elsewhere: no model file written in" "! grep -q '^file' '$tmp/elsewhere/s.eva'"
 
-echo "e2e_crew: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_crew

@@ -1,10 +1,8 @@
 #!/bin/sh
 # The documentation matches the code: every option that `evadyn --help`
 # lists and every command appears in the man page and the README.
-set -u
-EVADYN=${EVADYN:-../evadyn}
+. "$(dirname "$0")/lib_e2e.sh"
 man=../man/evadyn.1
-fails=0
 opts=$("$EVADYN" --help | grep -o -- '--[a-z][a-z-]*' | sort -u)
 [ -n "$opts" ] || { echo "FAIL no options in --help"; exit 1; }
 for o in $opts; do
@@ -31,5 +29,4 @@ for c in load set get run table csv json mot sto report gnuplot save undo redo h
         echo "FAIL man lacks script command $c"; fails=$((fails + 1))
     fi
 done
-echo "e2e_docs: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_docs

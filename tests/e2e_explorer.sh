@@ -4,25 +4,19 @@
 # the sweep view, a too-small terminal and back, save/export, quit with and without unsaved
 # edits, SIGTERM and Ctrl-C, NO_COLOR, and a sane terminal after every exit.
 # Skips (exit 0) only when tmux is not installed.
-set -u
-EVADYN=${EVADYN:-../evadyn}
+. "$(dirname "$0")/lib_e2e.sh"
 if ! command -v tmux >/dev/null 2>&1; then
     echo "SKIP e2e_explorer: tmux is not installed"
     exit 0
 fi
-here=$(cd "$(dirname "$0")" && pwd)
 case $EVADYN in /*) ;; *) EVADYN=$(cd "$(dirname "$EVADYN")" && pwd)/$(basename "$EVADYN") ;; esac
-tmp=$(mktemp -d)
 # a private server (socket name) in a private directory, removed at the end
 TMUX_TMPDIR=$tmp
 export TMUX_TMPDIR
 unset TMUX
 sock=evadyn-test-$$
 T() { tmux -L "$sock" "$@"; }
-trap 'T kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+trap 'T kill-server >/dev/null 2>&1; e2e_cleanup' EXIT
 check() { if eval "$2"; then ok "$1"; else bad "$1"; echo "---- screen:"; cat "$tmp/screen"; echo "----"; fi; }
 
 # the scenario and its model in a scratch directory (the explorer saves and
@@ -363,5 +357,4 @@ check "NO_COLOR: no colour codes" "! T capture-pane -p -e -t e2e | grep -q \"\$(
 T send-keys -t e2e q
 check "NO_COLOR: quits" "wait_shell"
 
-[ "$fails" -eq 0 ] && echo "e2e_explorer: all passed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_explorer

@@ -6,16 +6,7 @@
 # with 128+signal; FIFOs and devices as inputs are refused without
 # blocking; saving keeps a file's mode; control bytes do not reach the
 # terminal.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-skip() { echo "SKIP $1"; }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 cp "$here/../presets/astronaut.sd" "$here/../presets/sts63-fixed.eva" \
     "$here/../presets/sts63-compliant.eva" "$tmp/"
 cd "$tmp" || exit 1
@@ -290,4 +281,4 @@ else
     skip "invalid UTF-8 in JSON (no python3)"
 fi
 
-[ "$fails" -eq 0 ]
+e2e_end e2e_faults

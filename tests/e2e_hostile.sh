@@ -5,16 +5,7 @@
 # when the trouble is inside it), nothing on stdout, and no output file or
 # leftover temporary; an export that cannot be written leaves nothing behind;
 # a run that goes out of reach is a result (exit 3) with its partial samples.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d)
-trap 'chmod -R u+rwx "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-skip() { echo "SKIP $1"; }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 root=0
 [ "$(id -u)" -eq 0 ] && root=1
 
@@ -399,4 +390,4 @@ check "out of reach: JSON status failed" "grep -q '\"status\": *\"failed\"' '$ou
 check "out of reach: JSON failure record" "grep -q '\"failure\": *{' '$out/p.json'"
 check "out of reach: no temporaries" "[ \$(ls -A '$out' | wc -l) -eq 2 ]"
 
-[ "$fails" -eq 0 ]
+e2e_end e2e_hostile

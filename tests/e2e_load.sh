@@ -4,14 +4,7 @@
 # recomputed from the CSV as the integral of muscle x angular velocity, and
 # the torque impulse as the integral of |muscle| — and the suited preset's
 # placeholders marked wherever a user sees them.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 
 for preset in sts63-suited sts63-compliant; do
     "$EVADYN" run ../presets/$preset.eva --csv "$tmp/$preset.csv" --json "$tmp/$preset.json" \
@@ -45,5 +38,4 @@ check "suited: --help says so" "\"$EVADYN\" --help | grep -q 'UNCALIBRATED'"
 check "suited: the man page says so" "grep -qi 'uncalibrated' ../man/evadyn.1"
 check "endurance index labelled an estimate" "grep -q 'estimate' '$tmp/table'"
 
-echo "e2e_load: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_load

@@ -2,14 +2,7 @@
 # End-to-end: the GNU parallel recipe (contrib/parallel/sweep.sh) runs a
 # sweep in shards with GNU parallel and merges them; the merged CSV, the
 # gnuplot map and the report equal the one-machine sweep's byte for byte.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 unset SLURM_ARRAY_TASK_ID SLURM_CPUS_PER_TASK
 
 if ! command -v parallel >/dev/null 2>&1; then
@@ -35,5 +28,4 @@ check "recipe: the gnuplot map too" "cmp -s '$tmp/one/sweep.gp' '$tmp/par/sweep.
 check "recipe: the map and boundary too" "[ \"\$(sed 1d '$tmp/one/map.txt')\" = \"\$(sed 1d '$tmp/par/map.txt')\" ]"
 check "recipe: the report says it was merged from 7 shards" "head -n 1 '$tmp/par/map.txt' | grep -q 'merged from 7 shards'"
 
-echo "e2e_parallel: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_parallel

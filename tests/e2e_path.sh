@@ -1,14 +1,7 @@
 #!/bin/sh
 # End-to-end: `shape = path` (SPEC §9) through the real binary — the two
 # shipped move presets and the bad inputs a planner can write.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 
 # --- "move the payload 1 m forward": out of reach, exit 3, samples kept
 "$EVADYN" run ../presets/move-1m-forward.eva --csv "$tmp/1m.csv" >/dev/null 2>"$tmp/err"
@@ -52,5 +45,4 @@ bad_case negdur   '[segment.1]\nkind = hold\nduration = -2\n' $((n + 3))
 bad_case nan      '[segment.1]\nkind = line\nto = nan 0\nduration = 5\n' $((n + 3))
 bad_case arcradius '[segment.1]\nkind = arc\nradius = 0\nsweep = 90\nduration = 5\n' $((n + 3))
 
-echo "e2e_path: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_path

@@ -4,20 +4,13 @@
 # parses and renders to a picture, no reference to anything outside the
 # page, and a clear error naming the package when gnuplot is missing.
 # Skips (exit 0) only when the checking tools are not installed.
-set -u
-EVADYN=${EVADYN:-../evadyn}
+. "$(dirname "$0")/lib_e2e.sh"
 for tool in xmllint rsvg-convert gnuplot base64; do
     if ! command -v "$tool" >/dev/null 2>&1; then
         echo "SKIP e2e_report: $tool is not installed"
         exit 0
     fi
 done
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
 
 # Each <img src="data:image/svg+xml;base64,..."> of a page, decoded to
 # $2/fig-N.svg; prints how many.
@@ -90,5 +83,4 @@ check "no gnuplot: exit 2" "[ $rc -eq 2 ]"
 check "no gnuplot: names the package" "grep -q 'gnuplot-nox' '$tmp/err'"
 check "no gnuplot: nothing half-written" "[ ! -e '$tmp/none.html' ] && ! ls -a '$tmp' | grep -q '^\.none'"
 
-echo "e2e_report: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_report

@@ -1,14 +1,7 @@
 #!/bin/sh
 # End-to-end: `evadyn run` on the presets — table, CSV, JSON, --check and
 # exit status, as a user or a planning script would call it.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 
 # --- the table is the default output
 "$EVADYN" run ../presets/sts63-fixed.eva >"$tmp/table" 2>"$tmp/err"
@@ -157,5 +150,4 @@ check "stdout: --table with --json - refused" "[ $? -eq 2 ] && [ ! -s '$tmp/two'
 "$EVADYN" run ../presets/sts63-fixed.eva --json - --csv "$tmp/one.csv" >"$tmp/one" 2>"$tmp/err"
 check "stdout: one format on - with a file beside it works" "[ $? -eq 0 ] && head -c 1 '$tmp/one' | grep -q '{' && [ -s '$tmp/one.csv' ]"
 
-echo "e2e_run: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_run

@@ -1,14 +1,7 @@
 #!/bin/sh
 # End-to-end: `evadyn script FILE|-` — scripted sessions from a file and from
 # standard input, their outputs, error lines and exit status (SPEC §7).
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 
 # --- a session on standard input: set, get, run, table, exports
 "$EVADYN" script - >"$tmp/out" 2>"$tmp/err" <<EOF
@@ -129,5 +122,4 @@ rc=$?
 check "missing script: exit 2" "[ $rc -eq 2 ]"
 check "missing script: message" "grep -q \"^evadyn: $tmp/none.txt: \" '$tmp/err'"
 
-[ "$fails" -eq 0 ] && echo "e2e_script: all passed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_script

@@ -4,15 +4,7 @@
 # bound is 1 N*m / (atol + rtol*|q|) for stiffness and 1 N*m / atol for
 # damping; sts63-compliant's hip (start -53.5 deg, rtol 1e-8, atol 1e-10)
 # gives 1.06e8 N*m/rad. Just below it the spring behaves like mode = fixed.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 cp "$here/../presets/astronaut.sd" "$here/../presets/sts63-compliant.eva" "$tmp/"
 cd "$tmp" || exit 1
 C=sts63-compliant.eva
@@ -94,4 +86,4 @@ check "suit_hysteresis: the damper's sum" \
 check "sweep of stiffness 1e9..1e50: exit 2 (no cell can run)" "[ \$? -eq 2 ]"
 check "sweep: the cells' reason is the bound" "grep -q 'largest meaningful value is $kmax' err.txt"
 
-[ "$fails" -eq 0 ]
+e2e_end e2e_spring_bound

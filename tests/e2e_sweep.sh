@@ -3,15 +3,8 @@
 # CSV's rows and columns, shards that concatenate to the whole, --jobs that
 # never change the bytes, the terminal map, the gnuplot map, and exit
 # status 2 for bad input.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
+. "$(dirname "$0")/lib_e2e.sh"
 unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_STEP SLURM_CPUS_PER_TASK
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
 
 fixed=../presets/sts63-fixed.eva
 vary="--vary trajectory.radius=0.05:0.3:4 --vary trajectory.period=5:20:3"
@@ -253,5 +246,4 @@ expect2 "merge without files" "needs the shards" merge
 expect2 "merge of a missing file" "nonexistent.csv" merge nonexistent.csv
 expect2 "both to stdout" "cannot both" "$fixed" --vary trajectory.radius=0:1:2 --csv - --gnuplot -
 
-echo "e2e_sweep: $fails failed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_sweep

@@ -5,18 +5,13 @@
 # presets/*.eva.recover made every fresh clone offer to restore it over the
 # preset). Outside a git checkout (a release tarball) there is nothing to
 # check.
-set -u
-here=$(cd "$(dirname "$0")" && pwd)
+. "$(dirname "$0")/lib_e2e.sh"
 top=$(cd "$here/.." && pwd)
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
 if ! command -v git >/dev/null 2>&1 || ! git -C "$top" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     echo "SKIP not a git checkout"
     exit 0
 fi
-list=$(mktemp)
-trap 'rm -f "$list"' EXIT
+list=$tmp/files
 git -C "$top" ls-files >"$list"
 
 expected() {
@@ -45,4 +40,4 @@ if git -C "$top" check-ignore -q build/x.o && git -C "$top" check-ignore -q evad
 for f in presets/sts63-fixed.eva.recover src/x.c.orig tests/core presets/a.eva~; do
     if expected "$f"; then bad "pattern list accepts $f"; else ok "pattern list refuses $f"; fi
 done
-[ "$fails" -eq 0 ]
+e2e_end e2e_tree

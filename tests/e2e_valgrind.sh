@@ -4,8 +4,7 @@
 # Skipped when valgrind is missing, and for sanitizer builds
 # (EVADYN_SANITIZE=1, set by `make sanitize`), which check the same and
 # cannot run under valgrind.
-set -u
-EVADYN=${EVADYN:-../evadyn}
+. "$(dirname "$0")/lib_e2e.sh"
 if [ "${EVADYN_SANITIZE:-}" = 1 ]; then
     echo "SKIP sanitizer build ($EVADYN): ASan/UBSan check it instead"
     exit 0
@@ -14,11 +13,6 @@ if ! command -v valgrind >/dev/null 2>&1; then
     echo "SKIP valgrind is not installed"
     exit 0
 fi
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
 
 # vg NAME EXPECTED_STATUS ARGS...: valgrind exits 9 on any error or leak.
 vg() {
@@ -49,4 +43,4 @@ printf 'load ../presets/sts63-fixed.eva\nset output.step 0.1\nrun\nset trajector
     "$tmp" >"$tmp/script"
 vg "scripted session" 0 script "$tmp/script"
 
-[ "$fails" -eq 0 ]
+e2e_end e2e_valgrind

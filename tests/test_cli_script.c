@@ -7,42 +7,12 @@
 #include <unistd.h>
 
 #include "testutil.h"
+#include "scratch.h"
 
 #include "cli.h"
 #include "evadyn.h"
 
 #define FIXED "../presets/sts63-fixed.eva"
-
-static char tmpdir[128];
-
-static int setup_dir(void **state)
-{
-    (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/evadyn-test-cli-script-XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int teardown_dir(void **state)
-{
-    char cmd[PATH_MAX + 16];
-    (void)state;
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
-}
-
-static void tmp_path(char *buf, size_t n, const char *name)
-{
-    assert_true(strlen(tmpdir) + strlen(name) + 2 <= n);
-    snprintf(buf, n, "%.127s/%.200s", tmpdir, name);
-}
-
-static void write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    assert_non_null(fp);
-    fputs(text, fp);
-    fclose(fp);
-}
 
 /* ---- scripts ------------------------------------------------------------------ */
 
@@ -52,8 +22,8 @@ static int script(const char *text, char **out, char **err)
     size_t lo = 0, le = 0;
     FILE *fo, *fe;
     int rc;
-    tmp_path(path, sizeof path, "script.txt");
-    write_file(path, text);
+    scratch_path(path, sizeof path, "script.txt");
+    scratch_write(path, text);
     fo = open_memstream(out, &lo);
     fe = open_memstream(err, &le);
     rc = cli_script(path, fo, fe);
@@ -92,7 +62,7 @@ static void test_script_error_line(void **state)
                             "get trajectory.radius\n",
                             &out, &err),
                      EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", scratch_dir());
     assert_true(strncmp(err, expect, strlen(expect)) == 0);
     assert_non_null(strstr(err, "trajectory.radius"));
     /* stopped at the first error: line 4 did not run */
@@ -101,18 +71,18 @@ static void test_script_error_line(void **state)
     free(err);
     /* an unknown command, and a command before any load */
     assert_int_equal(script("\n# nothing yet\nrun\n", &out, &err), EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: no scenario loaded", tmpdir);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: no scenario loaded", scratch_dir());
     assert_true(strncmp(err, expect, strlen(expect)) == 0);
     free(out);
     free(err);
     /* a bad scenario file names both places */
     {
         char bad[256], text[300];
-        tmp_path(bad, sizeof bad, "bad.eva");
-        write_file(bad, "[scenario]\nname = x\n[trajectory]\nradius = -2\n");
+        scratch_path(bad, sizeof bad, "bad.eva");
+        scratch_write(bad, "[scenario]\nname = x\n[trajectory]\nradius = -2\n");
         snprintf(text, sizeof text, "load %s\n", bad);
         assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
-        snprintf(expect, sizeof expect, "evadyn: %s/script.txt:1: %s", tmpdir, bad);
+        snprintf(expect, sizeof expect, "evadyn: %s/script.txt:1: %s", scratch_dir(), bad);
         assert_true(strncmp(err, expect, strlen(expect)) == 0);
         free(out);
         free(err);
@@ -122,7 +92,7 @@ static void test_script_error_line(void **state)
                             "trajectory.radius\n",
                             &out, &err),
                      EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", tmpdir);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: ", scratch_dir());
     assert_true(strncmp(err, expect, strlen(expect)) == 0);
     assert_null(strstr(out, "trajectory.radius ="));
     free(out);
@@ -140,7 +110,7 @@ static void test_script_sim_failure(void **state)
                             "get trajectory.radius\n",
                             &out, &err),
                      EVA_EXIT_SIM);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: simulation failed at t=", tmpdir);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:3: simulation failed at t=", scratch_dir());
     assert_true(strncmp(err, expect, strlen(expect)) == 0);
     assert_non_null(strstr(out, "trajectory.radius = 1"));
     free(out);
@@ -179,7 +149,7 @@ static void test_script_long_line(void **state)
     memset(text + strlen(text), 'x', EVA_LINE_MAX + 10);
     strcpy(text + strlen("load " FIXED "\nset scenario.name ") + EVA_LINE_MAX + 10, "\nrun\n");
     assert_int_equal(script(text, &out, &err), EVA_EXIT_INPUT);
-    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:2: line is longer", tmpdir);
+    snprintf(expect, sizeof expect, "evadyn: %s/script.txt:2: line is longer", scratch_dir());
     assert_true(strncmp(err, expect, strlen(expect)) == 0);
     free(text);
     free(out);
@@ -212,8 +182,8 @@ static void test_script_output_error(void **state)
     (void)state;
     if (!fo)
         skip();
-    tmp_path(path, sizeof path, "full.txt");
-    write_file(path, "help\nhelp\n");
+    scratch_path(path, sizeof path, "full.txt");
+    scratch_write(path, "help\nhelp\n");
     fe = open_memstream(&err, &le);
     rc = cli_script(path, fo, fe);
     fclose(fe);
@@ -232,7 +202,7 @@ static void test_script_fifo_refused(void **state)
     size_t lo = 0, le = 0;
     FILE *fo, *fe;
     (void)state;
-    tmp_path(path, sizeof path, "script.fifo");
+    scratch_path(path, sizeof path, "script.fifo");
     assert_int_equal(mkfifo(path, 0600), 0);
     fo = open_memstream(&out, &lo);
     fe = open_memstream(&err, &le);
@@ -258,5 +228,5 @@ int main(void)
         cmocka_unit_test(test_script_output_error),
         cmocka_unit_test(test_script_fifo_refused),
     };
-    return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
+    return cmocka_run_group_tests(tests, scratch_setup, scratch_teardown);
 }

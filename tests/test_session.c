@@ -19,11 +19,11 @@
 #include "evadyn.h"
 #include "session.h"
 #include "testutil.h"
+#include "scratch.h"
+#include "json_read.h"
 
 #define FIXED "../presets/sts63-fixed.eva"
 #define COMPLIANT "../presets/sts63-compliant.eva"
-
-static char tmpdir[128];
 
 #define assert_double_equal(a, b, tol)                                                    \
     do {                                                                                 \
@@ -31,27 +31,6 @@ static char tmpdir[128];
         if (!(fabs(a_ - b_) <= (tol)))                                                   \
             fail_msg("%s = %.17g, expected %.17g", #a, a_, b_);                          \
     } while (0)
-
-static int setup_dir(void **state)
-{
-    (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/evadyn-test-session-XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int teardown_dir(void **state)
-{
-    char cmd[PATH_MAX + 16];
-    (void)state;
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
-}
-
-static void tmp_path(char *buf, size_t n, const char *name)
-{
-    assert_true(strlen(tmpdir) + strlen(name) + 2 <= n);
-    snprintf(buf, n, "%.127s/%.200s", tmpdir, name);
-}
 
 static eva_session *loaded(const char *path)
 {
@@ -110,7 +89,7 @@ static void copy_preset(const char *preset, const char *name, char *out, size_t 
     assert_non_null(realpath("../presets/astronaut.sd", model));
     snprintf(set, sizeof set, "set model.file %s", model);
     free(ok(s, set));
-    tmp_path(out, n, name);
+    scratch_path(out, n, name);
     snprintf(set, sizeof set, "save %s", out);
     o = ok(s, set);
     free(o);
@@ -409,7 +388,7 @@ static void test_save_load_roundtrip(void **state)
     assert_string_equal(t->scn.name, "round trip");
     /* "save FILE" writes a copy and keeps the session's own file */
     free(ok(s, "set trajectory.period 11"));
-    tmp_path(line, sizeof line, "other.eva");
+    scratch_path(line, sizeof line, "other.eva");
     {
         char c[PATH_MAX + 40];
         snprintf(c, sizeof c, "save %s", line);
@@ -446,7 +425,7 @@ static void test_file_order_kept(void **state)
              "angle_limits = 0 180\n"
              "[joint.hip]\nbody = trunk\nstart = -53.5\n",
              model);
-    tmp_path(path, sizeof path, "order.eva");
+    scratch_path(path, sizeof path, "order.eva");
     f = fopen(path, "w");
     assert_non_null(f);
     fputs(text, f);
@@ -502,6 +481,7 @@ static void test_commands(void **state)
     eva_session *s = ses_new();
     char *out, path[PATH_MAX], line[PATH_MAX + 32];
     char *text;
+    jv *root;
     eva_diag d;
     (void)state;
     /* blank lines and comments */
@@ -575,39 +555,46 @@ static void test_commands(void **state)
     assert_true(strncmp(out, "t_s,", 4) == 0);
     free(out);
     out = ok(s, "json -");
-    assert_non_null(strstr(out, "\"status\""));
+    root = jparse(out);
+    assert_int_equal(jget(root, "status")->type, J_STR);
+    assert_int_equal(jget(root, "failure")->type, J_NULL);
+    assert_int_equal(jget(root, "joints")->n, s->model.nq);
+    jfree(root);
     free(out);
     fails(s, "csv", "needs a FILE");
     fails(s, "gnuplot -", "needs a FILE");
     /* files */
-    tmp_path(path, sizeof path, "out.csv");
+    scratch_path(path, sizeof path, "out.csv");
     snprintf(line, sizeof line, "csv %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
     assert_non_null(text);
     assert_true(strncmp(text, "t_s,", 4) == 0);
     free(text);
-    tmp_path(path, sizeof path, "out.json");
+    scratch_path(path, sizeof path, "out.json");
     snprintf(line, sizeof line, "json %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
     assert_non_null(text);
-    assert_non_null(strstr(text, "\"joints\""));
+    root = jparse(text);
+    assert_int_equal(jget(root, "joints")->type, J_ARR);
+    assert_int_equal((int)jget(root, "samples")->num, s->res.n);
+    jfree(root);
     free(text);
-    tmp_path(path, sizeof path, "out.gp");
+    scratch_path(path, sizeof path, "out.gp");
     snprintf(line, sizeof line, "gnuplot %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
     assert_non_null(text);
     assert_non_null(strstr(text, "plot"));
     free(text);
-    tmp_path(path, sizeof path, "out.mot");
+    scratch_path(path, sizeof path, "out.mot");
     snprintf(line, sizeof line, "mot %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
     assert_non_null(text);
     free(text);
-    tmp_path(path, sizeof path, "out.sto");
+    scratch_path(path, sizeof path, "out.sto");
     snprintf(line, sizeof line, "sto %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
@@ -615,7 +602,7 @@ static void test_commands(void **state)
     free(text);
     fails(s, "csv /no/such/dir/x.csv", NULL);
     /* save */
-    tmp_path(path, sizeof path, "saved.eva");
+    scratch_path(path, sizeof path, "saved.eva");
     snprintf(line, sizeof line, "save %s", path);
     free(ok(s, line));
     text = tu_slurp(path);
@@ -639,6 +626,7 @@ static void test_failure_command_status(void **state)
     eva_session *s = loaded(FIXED);
     char *out;
     eva_diag d;
+    jv *root;
     (void)state;
     free(ok(s, "set trajectory.radius 1"));
     assert_int_equal(cmd(s, "run", &out, &d), 1);
@@ -647,7 +635,11 @@ static void test_failure_command_status(void **state)
     free(out);
     /* reports of the partial run are still written */
     assert_int_equal(cmd(s, "json -", &out, &d), 1);
-    assert_non_null(strstr(out, "\"failed\""));
+    root = jparse(out);
+    assert_string_equal(jget(root, "status")->str, "failed");
+    assert_int_equal(jget(root, "failure")->type, J_OBJ);
+    assert_int_equal((int)jget(root, "samples")->num, s->res.n);
+    jfree(root);
     free(out);
     /* a run that cannot start is an error */
     free(ok(s, "set trajectory.radius 0.1"));
@@ -669,11 +661,11 @@ static void test_recovery_fallback(void **state)
     (void)state;
     memset(name, 'n', 250);
     strcpy(name + 250, ".eva"); /* 254 bytes: NAME.recover does not fit NAME_MAX */
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    snprintf(path, sizeof path, "%s/%s", scratch_dir(), name);
     snprintf(cmd, sizeof cmd, "sed 's|^file = astronaut.sd|file = %s/../presets/astronaut.sd|' %s > '%s'",
              getcwd(state_home, sizeof state_home), FIXED, path);
     assert_int_equal(system(cmd), 0);
-    tmp_path(state_home, sizeof state_home, "state");
+    scratch_path(state_home, sizeof state_home, "state");
     setenv("XDG_STATE_HOME", state_home, 1);
     s = loaded(path);
     assert_int_equal(ses_set(s, "trajectory.radius", "0.07", &d), 0);
@@ -684,7 +676,7 @@ static void test_recovery_fallback(void **state)
     assert_true(back->scn.traj.radius == 0.07);
     ses_free(back);
     /* a short name goes beside the scenario */
-    tmp_path(path, sizeof path, "short.eva");
+    scratch_path(path, sizeof path, "short.eva");
     assert_int_equal(ses_save(s, path, &d), 0);
     ses_free(s);
     s = loaded(path);
@@ -713,5 +705,5 @@ int main(void)
         cmocka_unit_test(test_failure_command_status),
         cmocka_unit_test(test_recovery_fallback),
     };
-    return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
+    return cmocka_run_group_tests(tests, scratch_setup, scratch_teardown);
 }
