@@ -8,15 +8,11 @@
  * slice (or the bisection); write the CSV, the gnuplot map and the report.
  * A merge reads the shards' CSVs and writes the same outputs for the whole.
  */
-#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "cli_sweep.h"
 
-#include <errno.h>
-#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cliopt.h"
@@ -26,15 +22,7 @@
 #include "sweep.h"
 #include "sweep_merge.h"
 #include "sweep_out.h"
-
-/* A whole number in [lo, hi] filling s. */
-static int parse_int(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtol(s, &end, 10);
-    return (!*s || *end != '\0' || errno == ERANGE || *out < lo || *out > hi) ? -1 : 0;
-}
+#include "text.h"
 
 /* The varied key must name something in the loaded scenario. */
 static int check_key(const eva_scenario *base, const sweep_axis *ax, const char *spec)
@@ -102,7 +90,8 @@ static int parse_shard(const char *v, sweep_args *a)
         return cli_usage_error("--shard %s: expected I/N, e.g. 2/4, or auto", v);
     memcpy(part, v, (size_t)(slash - v));
     part[slash - v] = '\0';
-    if (parse_int(slash + 1, 1, 1000000, &sn) != 0 || parse_int(part, 1, sn, &si) != 0)
+    if (txt_parse_long(slash + 1, 1, 1000000, &sn, NULL) != 0 ||
+        txt_parse_long(part, 1, sn, &si, NULL) != 0)
         return cli_usage_error("--shard %s: expected I/N with 1 <= I <= N", v);
     a->shard_i = (int)si;
     a->shard_n = (int)sn;
@@ -138,7 +127,7 @@ static int parse_args(int argc, char **argv, sweep_args *a, sweep_spec *sp)
             a->vary_spec[sp->nax++] = v;
         } else if (cli_is_opt(o, "--jobs")) {
             if (!(v = cli_opt_value(argc, argv, &i, "--jobs")) ||
-                parse_int(v, 1, SWEEP_MAX_JOBS, &a->jobs) != 0)
+                txt_parse_long(v, 1, SWEEP_MAX_JOBS, &a->jobs, NULL) != 0)
                 return cli_usage_error("--jobs needs a whole number of workers from 1 to %s",
                                        "256");
         } else if (cli_is_opt(o, "--shard")) {
@@ -209,7 +198,7 @@ static int check_args(sweep_args *a, sweep_spec *sp)
             return EVA_EXIT_INPUT;
         }
     }
-    sp->jobs = a->jobs > 0 ? (int)a->jobs : cli_sweep_default_jobs();
+    sp->jobs = a->jobs > 0 ? (int)a->jobs : sweep_default_jobs();
     if (a->shard_n > 0) {
         sp->shard = a->shard_i;
         sp->nshard = a->shard_n;
@@ -220,19 +209,17 @@ static int check_args(sweep_args *a, sweep_spec *sp)
 
 /* Progress on a terminal: cells done, time so far and left. */
 typedef struct {
-    struct timespec t0;         /* when the sweep started */
+    double t0;                  /* when the sweep started (txt_clock_s, s) */
     int shown;                  /* 1 once a line was drawn */
 } progress;
 
 static int show_progress(void *user, long done, long count)
 {
     progress *p = user;
-    struct timespec ts;
     char line[120];
     double el;
     int w;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    el = (double)(ts.tv_sec - p->t0.tv_sec) + 1e-9 * (double)(ts.tv_nsec - p->t0.tv_nsec);
+    el = txt_clock_s() - p->t0;
     if (done > 0 && done < count)
         w = snprintf(line, sizeof line, "sweep: %ld/%ld cells (%.0f%%), %.1f s, about %.1f s left",
                      done, count, 100.0 * (double)done / (double)count, el,
@@ -337,7 +324,7 @@ static int run_sweep(const sweep_args *a, sweep_spec *sp)
     if (open_outputs(a->csv_path, a->gp_path, ins, 2, &csv, &gp) != 0)
         return EVA_EXIT_INPUT;
     memset(&pr, 0, sizeof pr);
-    clock_gettime(CLOCK_MONOTONIC, &pr.t0);
+    pr.t0 = txt_clock_s();
     if (isatty(STDERR_FILENO)) {
         sp->poll = show_progress;
         sp->poll_user = &pr;
@@ -575,10 +562,10 @@ int cli_sweep_slurm_shard(const char *id, const char *min, const char *count,
                                            "job? give --shard I/N)",
                             !id ? "SLURM_ARRAY_TASK_ID"
                                 : !min ? "SLURM_ARRAY_TASK_MIN" : "SLURM_ARRAY_TASK_COUNT");
-    if (parse_int(id, 0, 100000000, &vid) != 0 ||
-        parse_int(count, 1, 1000000, &vcount) != 0 ||
-        parse_int(min, 0, 100000000, &vmin) != 0 ||
-        (step && *step && parse_int(step, 1, 100000000, &vstep) != 0))
+    if (txt_parse_long(id, 0, 100000000, &vid, NULL) != 0 ||
+        txt_parse_long(count, 1, 1000000, &vcount, NULL) != 0 ||
+        txt_parse_long(min, 0, 100000000, &vmin, NULL) != 0 ||
+        (step && *step && txt_parse_long(step, 1, 100000000, &vstep, NULL) != 0))
         return eva_diag_set(d, NULL, 0, 0, "--shard auto: the SLURM_ARRAY_TASK_* variables are "
                                            "not whole numbers (ID '%.20s', COUNT '%.20s')",
                             id, count);
@@ -590,17 +577,4 @@ int cli_sweep_slurm_shard(const char *id, const char *min, const char *count,
     *i = (int)((vid - vmin) / vstep + 1);
     *n = (int)vcount;
     return 0;
-}
-
-int cli_sweep_default_jobs(void)
-{
-    cpu_set_t set;
-    long n = sysconf(_SC_NPROCESSORS_ONLN), per;
-    const char *cpt = getenv("SLURM_CPUS_PER_TASK");
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
-        n = CPU_COUNT(&set);
-    if (cpt && parse_int(cpt, 1, 1000000, &per) == 0 && per < n)
-        n = per;
-    return n < 1 ? 1 : n > SWEEP_MAX_JOBS ? SWEEP_MAX_JOBS : (int)n;
 }

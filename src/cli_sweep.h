@@ -20,9 +20,4 @@ int sweep_main(int argc, char **argv);
 int cli_sweep_slurm_shard(const char *id, const char *min, const char *count,
                           const char *step, int *i, int *n, eva_diag *d);
 
-/* --jobs by default: the CPUs this process may run on (its affinity mask,
- * as taskset, cgroups or Slurm set it), at most SLURM_CPUS_PER_TASK when
- * that is set, at least 1 and at most SWEEP_MAX_JOBS. */
-int cli_sweep_default_jobs(void);
-
 #endif

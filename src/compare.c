@@ -18,8 +18,8 @@
 #include "html.h"
 #include "report.h"
 #include "summary.h"
+#include "text.h"
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 /* ---------------------------------------------------------------------- */
 /* Opening                                                                 */
@@ -335,7 +335,7 @@ static void gp_side_data(const eva_compare *c, int side, FILE *out)
                 fputs(" NaN NaN", out);
                 continue;
             }
-            fprintf(out, " %.9g %.9g", r->q[(size_t)s * (size_t)r->nq + (size_t)q] * RAD2DEG,
+            fprintf(out, " %.9g %.9g", r->q[(size_t)s * (size_t)r->nq + (size_t)q] * TXT_RAD2DEG,
                     r->tau[(size_t)s * (size_t)r->nq + (size_t)q]);
         }
         fputc('\n', out);

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "load.h"
+#include "text.h"
 
 void xp_msg(xp_state *st, xp_role role, const char *fmt, ...)
 {
@@ -503,13 +504,11 @@ int explorer_bench_redraw(const char *scenario_path, const char *type, int lines
 
     /* Stage 3: edit, re-run, redraw — what one key press costs. */
     for (i = 0; i < reps; i++) {
-        struct timespec t0, t1;
+        double t0 = txt_clock_s();
         int flags;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
         flags = xp_apply_set(st, "trajectory.radius", i % 2 ? "0.075" : "0.08");
         xp_redraw(st, flags);
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        ms[i] = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-6;
+        ms[i] = 1e3 * (txt_clock_s() - t0);
         if (st->ses->run_state == EVA_OUTCOME_INVALID)
             rc = -1;
     }

@@ -16,8 +16,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
-
 /* Joint point P and c.m. C of every body for angles q (rad), from the
  * model's forward kinematics. */
 static void fk(const eva_model *m, const double *q, double P[][2], double C[][2])

@@ -16,6 +16,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "text.h"
+
 #define MAX_ROWS 96
 
 /* 1-2-5 series for numbers without nudge steps (the output step). */
@@ -333,10 +335,9 @@ void xpp_edit_text(const xp_state *st, int i, char *buf, size_t n)
 /* Select a joint by name or 1-based number. */
 static int pick_joint(xp_state *st, const char *text)
 {
-    char *end;
-    long k = strtol(text, &end, 10);
+    long k;
     int i;
-    if (end != text && *end == '\0' && k >= 1 && k <= xp_nrows(st)) {
+    if (txt_parse_long(text, 1, xp_nrows(st), &k, NULL) == 0) {
         st->joint = (int)k - 1;
         return XD_ALL;
     }

@@ -14,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "fileio.h"
 #include "sweep_out.h"
@@ -162,11 +161,10 @@ static void run_sweep(xp_state *st)
 {
     sweep_spec *sp = &st->sw.spec;
     eva_diag d;
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
     xs_free(st);
     sp->base = &st->ses->scn;
     sp->model = &st->ses->model;
-    sp->jobs = cores < 1 ? 1 : (cores > SWEEP_MAX_JOBS ? SWEEP_MAX_JOBS : (int)cores);
+    sp->jobs = sweep_default_jobs(); /* as `evadyn sweep` does: affinity, Slurm */
     sp->first = 0;
     sp->count = sweep_total(sp->ax, sp->nax);
     sp->poll = poll_sweep;

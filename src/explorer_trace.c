@@ -6,6 +6,7 @@
 #define EVA_EXPLORER_INTERNAL
 #include "explorer.h"
 #include "muscle.h"
+#include "text.h"
 
 #include <curses.h>
 #include <math.h>
@@ -13,7 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RAD2DEG (180.0 / 3.14159265358979323846)
 
 /* The plot's scales: data range with its limits, and the dot mapping. */
 typedef struct {
@@ -42,11 +42,11 @@ static double qty_value(const eva_result *r, int q, int k, int j)
     size_t i = (size_t)k * (size_t)r->nq + (size_t)j;
     switch (q) {
     case XQ_TORQUE: return r->tau[i];
-    case XQ_ANGLE: return r->q[i] * RAD2DEG;
-    case XQ_VELOCITY: return r->qd[i] * RAD2DEG;
+    case XQ_ANGLE: return r->q[i] * TXT_RAD2DEG;
+    case XQ_VELOCITY: return r->qd[i] * TXT_RAD2DEG;
     case XQ_STRENGTH: /* NaN where the joint has no strength data */
         return r->muscle && r->strength_lo && r->strength_hi ? musc_strength_pct(r, k, j) : NAN;
-    default: return r->qdd[i] * RAD2DEG;
+    default: return r->qdd[i] * TXT_RAD2DEG;
     }
 }
 
@@ -211,9 +211,9 @@ static void trace_baseline(xp_state *st, const trace_scale *sc)
     for (k = 0; k < b->n; k++) {
         size_t i = (size_t)k * (size_t)b->nq + (size_t)bj;
         double v = st->trace.qty == XQ_TORQUE  ? b->tau[i]
-                   : st->trace.qty == XQ_ANGLE ? b->q[i] * RAD2DEG
-                   : st->trace.qty == XQ_VELOCITY ? b->qd[i] * RAD2DEG
-                                                  : b->qdd[i] * RAD2DEG;
+                   : st->trace.qty == XQ_ANGLE ? b->q[i] * TXT_RAD2DEG
+                   : st->trace.qty == XQ_VELOCITY ? b->qd[i] * TXT_RAD2DEG
+                                                  : b->qdd[i] * TXT_RAD2DEG;
         int x = tx(c, sc, b->t[k]), y = vy(c, sc, v);
         if (b->t[k] > sc->t1)
             break;

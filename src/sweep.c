@@ -9,16 +9,19 @@
  * the two counters. The model is shared read-only, except when a varied key
  * is model.file: then every cell re-reads its model (eva_reload_model).
  */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "sweep.h"
 
 #include <assert.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <sched.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "evadyn.h"
 #include "load.h"
@@ -83,7 +86,6 @@ static int parse_num(const char *s, size_t len, double *out)
 int sweep_parse_axis(const char *spec, sweep_axis *ax, eva_diag *d)
 {
     const char *eq = strchr(spec, '='), *c1, *c2, *nstr;
-    char *end;
     long n;
     size_t klen;
     memset(ax, 0, sizeof *ax);
@@ -108,9 +110,7 @@ int sweep_parse_axis(const char *spec, sweep_axis *ax, eva_diag *d)
         return eva_diag_set(d, NULL, 0, 0, "TO '%.*s' is not a finite number",
                             (int)(c2 - c1 - 1 < 40 ? c2 - c1 - 1 : 40), c1 + 1);
     nstr = c2 + 1;
-    errno = 0;
-    n = strtol(nstr, &end, 10);
-    if (!*nstr || *end != '\0' || errno == ERANGE || n < 1 || n > SWEEP_MAX_N)
+    if (txt_parse_long(nstr, 1, SWEEP_MAX_N, &n, NULL) != 0)
         return eva_diag_set(d, NULL, 0, 0, "N '%.40s' must be a whole number from 1 to %d",
                             nstr, SWEEP_MAX_N);
     ax->n = (int)n;
@@ -378,6 +378,19 @@ sweep_spec sweep_default_spec(void)
     sp.jobs = 1;
     sp.count = -1;
     return sp;
+}
+
+int sweep_default_jobs(void)
+{
+    cpu_set_t set;
+    long n = sysconf(_SC_NPROCESSORS_ONLN), per;
+    const char *cpt = getenv("SLURM_CPUS_PER_TASK");
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+        n = CPU_COUNT(&set);
+    if (cpt && txt_parse_long(cpt, 1, 1000000, &per, NULL) == 0 && per < n)
+        n = per;
+    return n < 1 ? 1 : n > SWEEP_MAX_JOBS ? SWEEP_MAX_JOBS : (int)n;
 }
 
 /* Which varied keys need more than scn_set per cell. */

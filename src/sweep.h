@@ -112,6 +112,12 @@ typedef struct {
 /* The defaults: no axes, one job, the whole grid, not a shard, no poll. */
 sweep_spec sweep_default_spec(void);
 
+/* The jobs a sweep uses by default (`evadyn sweep` without --jobs, the
+ * explorer's sweep view): the CPUs this process may run on (its affinity
+ * mask, as taskset, cgroups or Slurm set it), at most SLURM_CPUS_PER_TASK
+ * when that is a whole number, at least 1 and at most SWEEP_MAX_JOBS. */
+int sweep_default_jobs(void);
+
 /* Parse "KEY=FROM:TO:N" into ax. Returns 0, or -1 with diag ("expected ...",
  * without the "--vary ARG:" prefix, which the caller adds). */
 int sweep_parse_axis(const char *spec, sweep_axis *ax, eva_diag *d);

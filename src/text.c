@@ -106,6 +106,18 @@ txt_num txt_parse_number(const char *s, size_t len, double *out, size_t *stop)
     return TXT_NUM_OK;
 }
 
+int txt_parse_long(const char *s, long lo, long hi, long *out, const char **end)
+{
+    char *e;
+    errno = 0;
+    *out = strtol(s, &e, 10);
+    if (end)
+        *end = e;
+    if (e == s || errno == ERANGE || (!end && *e != '\0'))
+        return -1;
+    return *out < lo || *out > hi ? -1 : 0;
+}
+
 const char *txt_num_why(txt_num r)
 {
     switch (r) {

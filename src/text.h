@@ -44,6 +44,13 @@ typedef enum {
  * number ended (len when it filled the text). Thread-safe. */
 txt_num txt_parse_number(const char *s, size_t len, double *out, size_t *stop);
 
+/* A whole decimal number in [lo, hi] (strtol syntax, base 10: leading
+ * blanks and a sign allowed). With end NULL it must fill s; otherwise
+ * *end gets where it ended (what follows is the caller's). Returns 0 and
+ * sets *out, or -1 (no digits, trailing text, out of range) leaving *out
+ * unspecified. */
+int txt_parse_long(const char *s, long lo, long hi, long *out, const char **end);
+
 /* " (not a number)" and the like for a txt_num, for diagnostics; "" for OK. */
 const char *txt_num_why(txt_num r);
 

@@ -62,21 +62,21 @@ static void test_default_jobs_affinity(void **state)
     (void)state;
     unsetenv("SLURM_CPUS_PER_TASK");
     assert_int_equal(sched_getaffinity(0, sizeof old, &old), 0);
-    all = cli_sweep_default_jobs();
+    all = sweep_default_jobs();
     assert_int_equal(all, CPU_COUNT(&old) < SWEEP_MAX_JOBS ? CPU_COUNT(&old) : SWEEP_MAX_JOBS);
     CPU_ZERO(&one);
     CPU_SET(sched_getcpu() >= 0 ? sched_getcpu() : 0, &one);
     if (sched_setaffinity(0, sizeof one, &one) == 0) {
-        assert_int_equal(cli_sweep_default_jobs(), 1);
+        assert_int_equal(sweep_default_jobs(), 1);
         assert_int_equal(sched_setaffinity(0, sizeof old, &old), 0);
     }
-    assert_int_equal(cli_sweep_default_jobs(), all);
+    assert_int_equal(sweep_default_jobs(), all);
     setenv("SLURM_CPUS_PER_TASK", "1", 1);
-    assert_int_equal(cli_sweep_default_jobs(), 1);
+    assert_int_equal(sweep_default_jobs(), 1);
     setenv("SLURM_CPUS_PER_TASK", "4096", 1); /* more than the mask: the mask */
-    assert_int_equal(cli_sweep_default_jobs(), all);
+    assert_int_equal(sweep_default_jobs(), all);
     setenv("SLURM_CPUS_PER_TASK", "junk", 1);
-    assert_int_equal(cli_sweep_default_jobs(), all);
+    assert_int_equal(sweep_default_jobs(), all);
     unsetenv("SLURM_CPUS_PER_TASK");
 }
 
