@@ -141,10 +141,11 @@ SAN_ENV       = ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:exitcode=86:log_path
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
-FUZZ_NAMES    = sdfile scenario script
+FUZZ_NAMES    = sdfile scenario script sweep_merge
 FUZZ_MAXLEN_sdfile   = 4096
 FUZZ_MAXLEN_scenario = 4096
 FUZZ_MAXLEN_script   = 2048
+FUZZ_MAXLEN_sweep_merge = 8192
 FUZZ_OPTS    ?=
 
 sanitize: deps
@@ -163,7 +164,7 @@ fuzz:
 	    EXTRA_CFLAGS="-fsanitize=fuzzer-no-link $(SAN_FLAGS)" fuzz-bins
 	@for n in $(FUZZ_NAMES); do \
 	    case $$n in sdfile) len=$(FUZZ_MAXLEN_sdfile);; scenario) len=$(FUZZ_MAXLEN_scenario);; \
-	        *) len=$(FUZZ_MAXLEN_script);; esac; \
+	        sweep_merge) len=$(FUZZ_MAXLEN_sweep_merge);; *) len=$(FUZZ_MAXLEN_script);; esac; \
 	    mkdir -p $(FUZZ_BUILD)/corpus-$$n; \
 	    echo "fuzz $$n: $(FUZZ_SECONDS) s, max_len $$len"; \
 	    $(FUZZ_BUILD)/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=$$len -timeout=20 \

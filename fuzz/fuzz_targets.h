@@ -14,9 +14,14 @@
  *                     the default astronaut, a short run must end cleanly
  *   ft_script(...)    scripted-session lines (ses_command) against a session
  *                     loaded from a sandbox copy of sts63-fixed.eva
+ *   ft_sweep_merge(...) up to FT_MAX_SHARDS shard CSVs of `evadyn sweep
+ *                     --shard` separated by NULs, read by sweep_merge_read
+ *                     as `evadyn sweep merge` does; a merge that succeeds
+ *                     must hold each cell once, in order, and its CSV, map
+ *                     and gnuplot map must be written cleanly
  *   ft_cleanup()      remove the sandbox
  *
- * Inputs are text up to the first NUL (files with a NUL never reach the
+ * Inputs are text up to the first NUL (the merge target: NUL-separated files) (files with a NUL never reach the
  * parsers: eva_read_file rejects them). A violated invariant prints what
  * went wrong and calls abort(): libFuzzer records the input as a crash, the
  * replay test dies with it.
@@ -55,12 +60,16 @@
 #include "session.h"
 #include "sim.h"
 #include "summary.h"
+#include "sweep_merge.h"
+#include "sweep_out.h"
 
 #define FT_MAX_SETS 8          /* scn_set calls per scenario input */
 #define FT_MAX_LINES 64        /* session commands per script input */
 #define FT_MAX_RUNS 2          /* simulations per script input */
 #define FT_MAX_SAMPLES 401L    /* samples a fuzzed run may ask for */
 #define FT_RUN_SAMPLES 64L     /* samples of the runs the parser targets try */
+#define FT_MAX_SHARDS 3        /* shard files per merge input */
+#define FT_MERGE_OUT 20000L    /* merged cells whose outputs are written */
 
 typedef struct {
     int ready;                 /* ft_init succeeded */
@@ -277,12 +286,33 @@ static inline int ft_csv_fields(const char *line)
     return n;
 }
 
+/* No gnuplot command of a script holds a bare backquote (gnuplot runs
+ * `...` as a shell command, even inside double quotes). */
+static inline void ft_check_gnuplot(const char *buf)
+{
+    const char *line;
+    for (line = buf; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
+        const char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '#')
+            continue;
+        for (; *p && *p != '\n'; p++) {
+            const char *q = p;
+            while (q > line && q[-1] == '\\')
+                q--;
+            FT_REQUIRE(*p != '`' || (p - q) % 2 == 1,
+                       "bare backquote in a gnuplot command: %.120s", line);
+        }
+    }
+}
+
 /* No text of the scenario may escape its field: the CSV header has its
  * columns, and no gnuplot command holds a bare backquote (gnuplot runs
  * `...` as a shell command, even inside double quotes). */
 static inline void ft_check_reports(const eva_report_in *in)
 {
-    char *buf = NULL, *line;
+    char *buf = NULL;
     size_t len = 0;
     FILE *mem = open_memstream(&buf, &len);
     int want = 1 + 4 * in->model->nq + 3 + 3 * in->model->nq; /* SPEC §5 + §11 */
@@ -299,20 +329,7 @@ static inline void ft_check_reports(const eva_report_in *in)
         abort();
     report_gnuplot(in, "fuzz.gp", mem);
     fclose(mem);
-    for (line = buf; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
-        const char *p = line;
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (*p == '#')
-            continue;
-        for (; *p && *p != '\n'; p++) {
-            const char *q = p;
-            while (q > line && q[-1] == '\\')
-                q--;
-            FT_REQUIRE(*p != '`' || (p - q) % 2 == 1,
-                       "bare backquote in a gnuplot command: %.120s", line);
-        }
-    }
+    ft_check_gnuplot(buf);
     free(buf);
 }
 
@@ -854,6 +871,125 @@ static inline int ft_script(const uint8_t *data, size_t size)
     free(back);
     free(cmdline);
     free(text);
+    return 0;
+}
+
+/* ---- target: sweep shards (evadyn sweep merge) ------------------------ */
+
+/* What a successful merge holds: every cell once or named missing, rows in
+ * their index's slot, runs of named cells inside the grid. */
+static inline void ft_check_merged(const sweep_merged *m, int nfiles)
+{
+    long k, held = 0;
+    int i;
+    FT_REQUIRE(m->res.count >= 1 && m->res.count <= SWEEP_MAX_CELLS, "count %ld",
+               m->res.count);
+    FT_REQUIRE(m->header && m->scn && m->spec.merged == nfiles, "merged %d of %d files",
+               m->spec.merged, nfiles);
+    FT_REQUIRE(m->res.nj >= 0 && m->res.nj <= EVA_MAX_BODIES, "nj %d", m->res.nj);
+    for (k = 0; k < m->res.count; k++) {
+        const sweep_cell *c = &m->res.cell[k];
+        if (!m->row[k]) {
+            FT_REQUIRE(m->part[k] == -1, "cell %ld: no row but file %d", k, m->part[k]);
+            continue;
+        }
+        held++;
+        FT_REQUIRE(m->part[k] >= 0 && m->part[k] < nfiles, "cell %ld: file %d", k, m->part[k]);
+        FT_REQUIRE(strtol(m->row[k], NULL, 10) == k, "row of cell %ld: %.60s", k, m->row[k]);
+        FT_REQUIRE(c->limiting_joint >= -1 && c->limiting_joint < m->res.nj,
+                   "cell %ld: limiting joint %d of %d", k, c->limiting_joint, m->res.nj);
+        for (i = 0; i < SWEEP_NSTATUS && sweep_status_at(i) != c->status; i++)
+            ;
+        FT_REQUIRE(i < SWEEP_NSTATUS, "cell %ld: a row without its outcome (status %d)", k,
+                   (int)c->status);
+        FT_REQUIRE(memchr(c->reason, 0, sizeof c->reason), "cell %ld: reason", k);
+    }
+    FT_REQUIRE(held + m->nmissing == m->res.count, "%ld held + %ld missing of %ld", held,
+               m->nmissing, m->res.count);
+    FT_REQUIRE(m->nmiss_span <= SWEEP_MERGE_NAMED && m->nrep_span <= SWEEP_MERGE_NAMED &&
+               (m->nmissing > 0) == (m->nmiss_span > 0), "spans %d %d", m->nmiss_span,
+               m->nrep_span);
+    for (i = 0; i < m->nmiss_span + m->nrep_span; i++) {
+        const sweep_merge_span *s =
+            i < m->nmiss_span ? &m->missing[i] : &m->repeated[i - m->nmiss_span];
+        FT_REQUIRE(s->lo >= 0 && s->lo <= s->hi && s->hi < m->res.count, "span %ld..%ld",
+                   s->lo, s->hi);
+        FT_REQUIRE(i < m->nmiss_span || (s->part >= 0 && s->part < nfiles && s->other >= 0 &&
+                                         s->other < nfiles), "repeated span's files");
+    }
+}
+
+/* The whole sweep's outputs, as `evadyn sweep merge` writes them when no
+ * cell is missing or repeated: one CSV line per cell under the header, the
+ * map and report, a gnuplot map without a bare backquote. */
+static inline void ft_merge_outputs(const sweep_merged *m)
+{
+    char *buf = NULL, cell[400];
+    size_t len = 0;
+    long k, lines = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    if (!mem)
+        abort();
+    sweep_merge_csv(m, mem);
+    fclose(mem);
+    for (k = 0; buf[k]; k++)
+        lines += buf[k] == '\n';
+    FT_REQUIRE(lines == m->res.count + 1, "merged CSV has %ld lines for %ld cells", lines,
+               m->res.count);
+    free(buf);
+    buf = NULL;
+    mem = open_memstream(&buf, &len);
+    if (!mem)
+        abort();
+    sweep_gnuplot(&m->spec, &m->res, m->scn->name[0] ? m->scn->name : m->scn->path,
+                  "fuzz.gp", mem);
+    fclose(mem);
+    ft_check_gnuplot(buf);
+    free(buf);
+    sweep_report(&m->spec, &m->res, ft.devnull);
+    for (k = 0; k < m->res.count && k < 64; k++)
+        sweep_cell_text(&m->res, &m->res.cell[k], cell, sizeof cell);
+}
+
+static inline int ft_sweep_merge(const uint8_t *data, size_t size)
+{
+    char paths[FT_MAX_SHARDS][EVA_PATH_MAX + 32], *texts[FT_MAX_SHARDS];
+    const char *pp[FT_MAX_SHARDS];
+    sweep_merged *m = malloc(sizeof *m);
+    eva_diag d;
+    size_t off = 0;
+    int n = 0, i;
+    if (!m)
+        abort();
+    ft_box_clear();
+    /* the files: NUL-separated parts of the input, at least one */
+    while (n < FT_MAX_SHARDS && (n == 0 || off < size)) {
+        size_t used;
+        char name[32];
+        texts[n] = ft_cstr(data + off, size - off, &used);
+        snprintf(name, sizeof name, "part%d.csv", n + 1);
+        FT_REQUIRE(ft_write(ft.box, name, texts[n]) == 0, "cannot write %s", name);
+        snprintf(paths[n], sizeof paths[n], "%s/%s", ft.box, name);
+        pp[n] = paths[n];
+        off += used;
+        n++;
+    }
+    eva_diag_clear(&d);
+    if (sweep_merge_read(pp, n, m, &d) != 0) {
+        const char *text = NULL;
+        for (i = 0; i < n; i++)
+            if (strcmp(d.file, paths[i]) == 0)
+                text = texts[i];
+        ft_check_diag(&d, NULL, text);
+    } else {
+        ft_check_merged(m, n);
+        if (!m->nmissing && !m->nrepeated && m->res.count <= FT_MERGE_OUT)
+            ft_merge_outputs(m);
+    }
+    sweep_merge_free(m);
+    free(m);
+    for (i = 0; i < n; i++)
+        free(texts[i]);
     return 0;
 }
 

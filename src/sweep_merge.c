@@ -16,6 +16,7 @@
 
 #include "fileio.h"
 #include "sweep_out.h"
+#include "text.h"
 
 /* One shard file being read. */
 typedef struct {
@@ -135,8 +136,10 @@ static int start_sweep(sweep_merged *m, const shard_meta *mt, const char *header
     m->spec.base = m->scn;
     for (j = 0; j < mt->nj; j++)
         memcpy(m->res.jname[j], mt->jname[j], EVA_NAME_MAX);
-    for (k = 0; k < total; k++)
+    for (k = 0; k < total; k++) {
         m->part[k] = m->last[k] = -1;
+        m->res.cell[k].status = EVA_OUTCOME_NONE; /* until its '# cell' line */
+    }
     return 0;
 }
 
@@ -163,16 +166,6 @@ static int same_sweep(const sweep_merged *m, const shard_meta *mt, const shard_f
                         "or header differ)", first);
 }
 
-/* A whole number filling s[0..len). */
-static int parse_long(const char *s, const char **end, long *out)
-{
-    char *e;
-    errno = 0;
-    *out = strtol(s, &e, 10);
-    *end = e;
-    return e == s || errno == ERANGE ? -1 : 0;
-}
-
 /* Note cell ix in the runs kept: it extends the last run when it follows
  * it with the same files. */
 static void add_span(sweep_merge_span *s, int *n, int *more, long ix, int part, int other)
@@ -195,7 +188,7 @@ static int read_row(sweep_merged *m, shard_file *f, eva_diag *d)
 {
     const char *end;
     long ix;
-    if (parse_long(f->line, &end, &ix) != 0 || *end != ',' || ix < 0 || ix >= m->res.count)
+    if (txt_parse_long(f->line, 0, m->res.count - 1, &ix, &end) != 0 || *end != ',')
         return file_error(f, d, "expected a row starting with a cell index of the sweep");
     f->rows++;
     if (m->last[ix] >= 0) { /* held twice: name it later */
@@ -219,7 +212,7 @@ static int read_cell(sweep_merged *m, shard_file *f, eva_diag *d)
     int s;
     sweep_cell c;
     memset(&c, 0, sizeof c);
-    if (parse_long(p, &end, &ix) != 0 || *end != ' ' || ix < 0 || ix >= m->res.count ||
+    if (txt_parse_long(p, 0, m->res.count - 1, &ix, &end) != 0 || *end != ' ' ||
         m->last[ix] != f->part)
         return file_error(f, d, "expected '# cell INDEX ...' for a row of this file");
     p = end + 1;
@@ -233,8 +226,8 @@ static int read_cell(sweep_merged *m, shard_file *f, eva_diag *d)
                                 "invalid)");
     c.status = sweep_status_at(s);
     p += strlen(sweep_status_name(c.status)) + 1;
-    if (parse_long(p, &end, &lj) != 0 || lj < -1 || lj >= m->res.nj ||
-        parse_long(end, &end, &lq) != 0 || lq < -1 || lq > 1)
+    if (txt_parse_long(p, -1, m->res.nj - 1, &lj, &end) != 0 ||
+        txt_parse_long(end, -1, 1, &lq, &end) != 0)
         return file_error(f, d, "expected the limiting joint and quantity as numbers");
     c.limiting_joint = (int)lj;
     c.limiting_qty = lq < 0 ? 0 : (int)lq;
@@ -298,6 +291,11 @@ int sweep_merge_read(const char *const *paths, int n, sweep_merged *m, eva_diag 
     if (rc != 0)
         return -1;
     m->spec.merged = n;
+    for (k = 0; k < m->res.count; k++)
+        if (m->row[k] && m->res.cell[k].status == EVA_OUTCOME_NONE)
+            return eva_diag_set(d, paths[m->part[k]], 0, 0,
+                                "the row of cell %ld has no '# cell %ld ...' line (another "
+                                "cell's is there twice)", k, k);
     for (k = 0; k < m->res.count; k++)
         if (!m->row[k]) {
             add_span(m->missing, &m->nmiss_span, &m->more_spans, k, -1, -1);

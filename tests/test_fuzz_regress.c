@@ -134,6 +134,12 @@ static void test_script(void **state)
     replay("script", ft_script);
 }
 
+static void test_sweep_merge(void **state)
+{
+    (void)state;
+    replay("sweep_merge", ft_sweep_merge);
+}
+
 /* The harnesses' own checks catch what they are meant to catch. */
 static void test_round_trip_detects_difference(void **state)
 {
@@ -161,6 +167,7 @@ int main(void)
         cmocka_unit_test(test_sdfile),
         cmocka_unit_test(test_scenario),
         cmocka_unit_test(test_script),
+        cmocka_unit_test(test_sweep_merge),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -197,11 +197,54 @@ static void test_missing_and_repeated(void **state)
     teardown_grid(&f, 4);
 }
 
+/* A row whose "# cell" line is missing (another cell's line standing in
+ * for it, so the counts agree) is refused: its outcome would otherwise be
+ * taken as ok whatever the row says (seen while writing the sweep_merge
+ * fuzz harness, whose invariant now checks it too). */
+static void test_row_without_outcome(void **state)
+{
+    fixture f;
+    sweep_merged m;
+    eva_diag d;
+    char p[128], *text, *one, *end, *zero;
+    const char *order[1];
+    FILE *fp;
+    (void)state;
+    setup_grid(&f, "trajectory.radius=0.02:0.2:3", NULL);
+    write_shard(&f, 1, 1);
+    snprintf(p, sizeof p, "%s/part-1.csv", f.dir);
+    order[0] = p;
+    assert_int_equal(sweep_merge_read(order, 1, &m, &d), 0);
+    sweep_merge_free(&m);
+    /* "# cell 1 ..." replaced by a second "# cell 0 ..." */
+    text = tu_slurp(p);
+    assert_non_null(text);
+    one = strstr(text, "\n# cell 1 ");
+    assert_non_null(one);
+    end = strchr(one + 1, '\n');
+    assert_non_null(end);
+    fp = fopen(p, "w");
+    assert_non_null(fp);
+    fwrite(text, 1, (size_t)(one + 1 - text), fp);
+    zero = strstr(text, "# cell 0 ");
+    assert_non_null(zero);
+    fwrite(zero, 1, (size_t)(strchr(zero, '\n') + 1 - zero), fp);
+    fputs(end + 1, fp);
+    fclose(fp);
+    free(text);
+    assert_int_equal(sweep_merge_read(order, 1, &m, &d), -1);
+    assert_non_null(strstr(d.msg, "cell 1 has no '# cell 1"));
+    assert_string_equal(d.file, p);
+    sweep_merge_free(&m);
+    teardown_grid(&f, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_missing_and_repeated),
+        cmocka_unit_test(test_row_without_outcome),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
