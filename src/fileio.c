@@ -543,3 +543,13 @@ int eva_write_text(const char *path, const char *text, eva_diag *d)
     }
     return eva_atomic_commit(&a, d);
 }
+
+int eva_write_owned(const char *path, char *text, const char *what, eva_diag *d)
+{
+    int rc;
+    if (!text)
+        return eva_diag_set(d, path, 0, 0, "out of memory while formatting %s", what);
+    rc = eva_write_text(path, text, d);
+    free(text);
+    return rc;
+}

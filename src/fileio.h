@@ -47,6 +47,11 @@ int eva_atomic_commit(eva_atomic *a, eva_diag *d);
  * Returns 0 or -1 with diag. */
 int eva_write_text(const char *path, const char *text, eva_diag *d);
 
+/* The same for text a formatter allocated, freed here; NULL text (the
+ * formatter ran out of memory) is an error naming what: "out of memory
+ * while formatting WHAT". */
+int eva_write_owned(const char *path, char *text, const char *what, eva_diag *d);
+
 /* Drop the temporary file; the target is untouched. */
 void eva_atomic_abort(eva_atomic *a);
 

@@ -153,14 +153,6 @@ static void json_key(FILE *out, int indent, const char *key, int first)
     fprintf(out, "%s\n%*s\"%s\": ", first ? "" : ",", indent, "", key);
 }
 
-static void json_num(FILE *out, double v)
-{
-    if (!isfinite(v))
-        fputs("null", out);
-    else
-        fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
-}
-
 /* shape = path: {"shape": "path", "segments": [{"kind": "line", ...}, ...]} */
 static void json_segments(FILE *out, const eva_inputs *s)
 {
@@ -170,29 +162,22 @@ static void json_segments(FILE *out, const eva_inputs *s)
         const eva_segment_cfg *g = &s->seg[i];
         fprintf(out, "%s{\"kind\": \"%s\", \"profile\": \"%s\", \"duration_s\": ", i ? ", " : "",
                 path_kind_name((path_kind)g->kind), path_profile_name((path_profile)g->profile));
-        json_num(out, g->duration);
+        report_json_num(out, g->duration);
         if (g->kind == PATH_LINE) {
-            fputs(", \"to_m\": [", out);
-            json_num(out, g->to[0]);
-            fputs(", ", out);
-            json_num(out, g->to[1]);
+            report_json_put(out, ", \"to_m\": [", g->to[0]);
+            report_json_put(out, ", ", g->to[1]);
             fputc(']', out);
         }
         if (g->kind == PATH_ARC) {
-            fputs(", \"radius_m\": ", out);
-            json_num(out, g->radius);
-            fputs(", \"center_angle_deg\": ", out);
-            json_num(out, g->center_angle);
-            fputs(", \"sweep_deg\": ", out);
-            json_num(out, g->sweep);
+            report_json_put(out, ", \"radius_m\": ", g->radius);
+            report_json_put(out, ", \"center_angle_deg\": ", g->center_angle);
+            report_json_put(out, ", \"sweep_deg\": ", g->sweep);
         }
         if (g->kind != PATH_HOLD) {
-            fputs(", \"turn_deg\": ", out);
-            json_num(out, g->turn);
+            report_json_put(out, ", \"turn_deg\": ", g->turn);
         }
         if (g->profile == PATH_SMOOTH) {
-            fputs(", \"ramp_s\": ", out);
-            json_num(out, g->ramp);
+            report_json_put(out, ", \"ramp_s\": ", g->ramp);
         }
         fputc('}', out);
     }
@@ -219,10 +204,8 @@ void inputs_json(const eva_model *m, const eva_inputs *s, int indent, FILE *out)
     fputc('}', out);
     json_key(out, in, "crew", 0);
     if (m->crew.known) {
-        fputs("{\"stature_m\": ", out);
-        json_num(out, m->crew.stature);
-        fputs(", \"mass_kg\": ", out);
-        json_num(out, m->crew.mass);
+        report_json_put(out, "{\"stature_m\": ", m->crew.stature);
+        report_json_put(out, ", \"mass_kg\": ", m->crew.mass);
         fprintf(out, ", \"sex\": \"%s\", \"segments\": \"de Leva 1996\"}",
                 crew_sex_name(m->crew.sex));
     } else {
@@ -232,20 +215,15 @@ void inputs_json(const eva_model *m, const eva_inputs *s, int indent, FILE *out)
     if (k >= 0) {
         fputs("{\"body\": ", out);
         report_json_string(out, m->body[k].name);
-        fputs(", \"mass_kg\": ", out);
-        json_num(out, p.mass);
-        fputs(", \"izz_kgm2\": ", out);
-        json_num(out, p.izz);
-        fputs(", \"grip_m\": [", out);
-        json_num(out, p.grip[0]);
-        fputs(", ", out);
-        json_num(out, p.grip[1]);
+        report_json_put(out, ", \"mass_kg\": ", p.mass);
+        report_json_put(out, ", \"izz_kgm2\": ", p.izz);
+        report_json_put(out, ", \"grip_m\": [", p.grip[0]);
+        report_json_put(out, ", ", p.grip[1]);
         fputs("], \"size_m\": ", out);
         if (p.size[0] > 0) {
             fputc('[', out);
-            json_num(out, p.size[0]);
-            fputs(", ", out);
-            json_num(out, p.size[1]);
+            report_json_num(out, p.size[0]);
+            report_json_put(out, ", ", p.size[1]);
             fputc(']', out);
         } else {
             fputs("null", out);
@@ -259,17 +237,13 @@ void inputs_json(const eva_model *m, const eva_inputs *s, int indent, FILE *out)
         json_segments(out, s);
     } else if (s) {
         json_key(out, in, "path", 0);
-        fputs("{\"shape\": \"circle\", \"radius_m\": ", out);
-        json_num(out, s->traj.radius);
-        fputs(", \"period_s\": ", out);
-        json_num(out, s->traj.period);
-        fputs(", \"revolutions\": ", out);
-        json_num(out, s->traj.revolutions);
+        report_json_put(out, "{\"shape\": \"circle\", \"radius_m\": ", s->traj.radius);
+        report_json_put(out, ", \"period_s\": ", s->traj.period);
+        report_json_put(out, ", \"revolutions\": ", s->traj.revolutions);
         fprintf(out, ", \"direction\": \"%s\", \"center_angle_deg\": ",
                 scn_direction_name(s->traj.direction));
-        json_num(out, s->traj.center_angle);
-        fputs(", \"ramp_s\": ", out);
-        json_num(out, s->traj.ramp);
+        report_json_num(out, s->traj.center_angle);
+        report_json_put(out, ", \"ramp_s\": ", s->traj.ramp);
         fputc('}', out);
     }
     json_key(out, in, "warnings", 0);

@@ -68,6 +68,14 @@ int report_html(const eva_report_in *in, FILE *out, eva_diag *d);
 /* s as a JSON string, quotes included. */
 void report_json_string(FILE *out, const char *s);
 
+/* v as a JSON number (%.9g; -0 as 0; NaN and infinities as null), and the
+ * same after the text `before` (a key: ", \"mass_kg\": "). */
+void report_json_num(FILE *out, double v);
+void report_json_put(FILE *out, const char *before, double v);
+
+/* "KEY": {"min": MIN, "max": MAX} */
+void report_json_range(FILE *out, const char *key, const eva_range *r);
+
 /* Write one kind of report to a stream (`target` names the file for the
  * gnuplot script's pictures). Returns 0 or -1 with diag (only the HTML page
  * can fail before writing). */

@@ -77,21 +77,25 @@ void report_json_string(FILE *out, const char *s)
     fputc('"', out);
 }
 
-/* A JSON number; NaN and infinities (no samples) as null. */
-static void json_num(FILE *out, double v)
+void report_json_num(FILE *out, double v)
 {
     if (!isfinite(v))
-        fputs("null", out);
+        fputs("null", out); /* no samples */
     else
         fprintf(out, "%.9g", v == 0.0 ? 0.0 : v);
 }
 
-static void json_range(FILE *out, const char *key, const eva_range *r)
+void report_json_put(FILE *out, const char *before, double v)
+{
+    fputs(before, out);
+    report_json_num(out, v);
+}
+
+void report_json_range(FILE *out, const char *key, const eva_range *r)
 {
     fprintf(out, "\"%s\": {\"min\": ", key);
-    json_num(out, r->min);
-    fputs(", \"max\": ", out);
-    json_num(out, r->max);
+    report_json_num(out, r->min);
+    report_json_put(out, ", \"max\": ", r->max);
     fputc('}', out);
 }
 
@@ -103,9 +107,8 @@ static void json_limits(FILE *out, const char *key, int has, const double lim[2]
         return;
     }
     fputc('[', out);
-    json_num(out, lim[0]);
-    fputs(", ", out);
-    json_num(out, lim[1]);
+    report_json_num(out, lim[0]);
+    report_json_put(out, ", ", lim[1]);
     fputc(']', out);
 }
 
@@ -114,13 +117,10 @@ static void json_summary_scope(const eva_summary *sm, FILE *out)
 {
     fprintf(out, ",\n  \"summary\": {\"samples\": %d, \"flagged\": %d, \"valid_until_s\": ",
             sm->samples, sm->flagged);
-    json_num(out, sm->valid_end_s);
-    fputs(", \"flagged_window_s\": ", out);
-    json_num(out, sm->failure_window);
-    fputs("},\n  \"check\": {\"angle_tolerance_deg\": ", out);
-    json_num(out, sm->angle_tol);
-    fputs(", \"torque_tolerance_Nm\": ", out);
-    json_num(out, sm->torque_tol);
+    report_json_num(out, sm->valid_end_s);
+    report_json_put(out, ", \"flagged_window_s\": ", sm->failure_window);
+    report_json_put(out, "},\n  \"check\": {\"angle_tolerance_deg\": ", sm->angle_tol);
+    report_json_put(out, ", \"torque_tolerance_Nm\": ", sm->torque_tol);
     fputc('}', out);
 }
 
@@ -138,10 +138,8 @@ static void json_margins(const eva_joint_summary *js, const eva_task_joint *c, F
             fputs("null", out);
             continue;
         }
-        fputs("{\"value\": ", out);
-        json_num(out, m);
-        fputs(", \"pct\": ", out);
-        json_num(out, pct);
+        report_json_put(out, "{\"value\": ", m);
+        report_json_put(out, ", \"pct\": ", pct);
         fprintf(out, ", \"at_limit\": %s}",
                 (q ? js->torque_at_limit : js->angle_at_limit) ? "true" : "false");
     }
@@ -162,12 +160,11 @@ void report_json(const eva_report_in *in, FILE *out)
     }
     fputs(",\n  \"status\": ", out);
     report_json_string(out, sum_status(sm));
-    fputs(",\n  \"duration_s\": ", out);
-    json_num(out, r->duration);
+    report_json_put(out, ",\n  \"duration_s\": ", r->duration);
     fprintf(out, ",\n  \"samples\": %d", r->n > 0 ? r->n : 0);
     fputs(",\n  \"end_s\": ", out);
     if (r->n > 0)
-        json_num(out, r->t[r->n - 1]);
+        report_json_num(out, r->t[r->n - 1]);
     else
         fputs("null", out);
     json_summary_scope(sm, out);
@@ -190,33 +187,29 @@ void report_json(const eva_report_in *in, FILE *out)
         fputs(", \"status\": ", out);
         report_json_string(out, sum_joint_status(js));
         fputs(",\n     ", out);
-        json_range(out, "angle", &js->angle);
+        report_json_range(out, "angle", &js->angle);
         fputs(", ", out);
-        json_range(out, "velocity", &js->velocity);
+        report_json_range(out, "velocity", &js->velocity);
         fputs(",\n     ", out);
-        json_range(out, "acceleration", &js->acceleration);
+        report_json_range(out, "acceleration", &js->acceleration);
         fputs(", ", out);
-        json_range(out, "torque", &js->torque);
+        report_json_range(out, "torque", &js->torque);
         fputs(",\n     ", out);
         json_limits(out, "angle_limits", has_a, alim);
         fputs(", ", out);
         json_limits(out, "torque_limits", has_t, tlim);
         fputs(",\n     \"violations\": [", out);
         if (js->angle_exceeded) {
-            fputs("{\"quantity\": \"angle\", \"first_s\": ", out);
-            json_num(out, js->angle_first_s);
-            fputs(", \"worst\": ", out);
-            json_num(out, js->angle_worst);
+            report_json_put(out, "{\"quantity\": \"angle\", \"first_s\": ", js->angle_first_s);
+            report_json_put(out, ", \"worst\": ", js->angle_worst);
             fputc('}', out);
             first = 0;
         }
         if (js->torque_exceeded) {
             if (!first)
                 fputs(", ", out);
-            fputs("{\"quantity\": \"torque\", \"first_s\": ", out);
-            json_num(out, js->torque_first_s);
-            fputs(", \"worst\": ", out);
-            json_num(out, js->torque_worst);
+            report_json_put(out, "{\"quantity\": \"torque\", \"first_s\": ", js->torque_first_s);
+            report_json_put(out, ", \"worst\": ", js->torque_worst);
             fputc('}', out);
         }
         fputs("],\n     ", out);
@@ -227,8 +220,7 @@ void report_json(const eva_report_in *in, FILE *out)
     rload_json(in, out);
     fputs("  \"failure\": ", out);
     if (r->failed) {
-        fputs("{\"t_s\": ", out);
-        json_num(out, r->fail_t);
+        report_json_put(out, "{\"t_s\": ", r->fail_t);
         fputs(", \"joint\": ", out);
         if (r->fail_joint >= 0 && r->fail_joint < nq)
             report_json_string(out, jname(in, r->fail_joint));
@@ -255,9 +247,4 @@ void report_json(const eva_report_in *in, FILE *out)
 const char *report_joint_name(const eva_report_in *in, int i)
 {
     return jname(in, i);
-}
-
-void report_json_num(FILE *out, double v)
-{
-    json_num(out, v);
 }

@@ -181,15 +181,6 @@ void rload_csv_row(const eva_report_in *in, FILE *out, int k, char sep)
     }
 }
 
-static void json_range(FILE *out, const char *key, const eva_range *rg)
-{
-    fprintf(out, "\"%s\": {\"min\": ", key);
-    report_json_num(out, rg->min);
-    fputs(", \"max\": ", out);
-    report_json_num(out, rg->max);
-    fputc('}', out);
-}
-
 void rload_json(const eva_report_in *in, FILE *out)
 {
     const eva_task *s = in->task;
@@ -201,8 +192,8 @@ void rload_json(const eva_report_in *in, FILE *out)
     fputs(s && s->bilateral ? "true" : "false", out);
     fputs(", \"suit\": {\"model\": ", out);
     report_json_string(out, suit_model_word(s ? s->suit_model : EVA_SUIT_NONE));
-    fputs(", \"pressure_kpa\": ", out);
-    report_json_num(out, s && s->suit_model != EVA_SUIT_NONE ? s->suit_pressure : NAN);
+    report_json_put(out, ", \"pressure_kpa\": ",
+                    s && s->suit_model != EVA_SUIT_NONE ? s->suit_pressure : NAN);
     fprintf(out, ", \"uncalibrated\": %s, \"note\": ", s && musc_uncalibrated(s) ? "true" : "false");
     rload_suit_line(in, line, sizeof line);
     report_json_string(out, line);
@@ -228,33 +219,23 @@ void rload_json(const eva_report_in *in, FILE *out)
             fputs("null", out);
         } else {
             musc_suit_side(s, i, &sj); /* per side, like the torques */
-            fputs("{\"stiffness_Nm_per_rad\": ", out);
-            report_json_num(out, sj.stiffness);
-            fputs(", \"neutral_deg\": ", out);
-            report_json_num(out, sj.neutral * 180.0 / 3.14159265358979323846);
-            fputs(", \"hysteresis_Nm\": ", out);
-            report_json_num(out, sj.hysteresis);
+            report_json_put(out, "{\"stiffness_Nm_per_rad\": ", sj.stiffness);
+            report_json_put(out, ", \"neutral_deg\": ", sj.neutral * TXT_RAD2DEG);
+            report_json_put(out, ", \"hysteresis_Nm\": ", sj.hysteresis);
             fprintf(out, ", \"uncalibrated\": %s}",
                     tj->suit_uncalibrated ? "true" : "false");
         }
         fputs(",\n     ", out);
-        json_range(out, "suit", &js->suit);
+        report_json_range(out, "suit", &js->suit);
         fputs(", ", out);
-        json_range(out, "muscle", &js->muscle);
-        fputs(",\n     \"work_positive_J\": ", out);
-        report_json_num(out, ld->work_pos);
-        fputs(", \"work_negative_J\": ", out);
-        report_json_num(out, ld->work_neg);
-        fputs(", \"impulse_Nms\": ", out);
-        report_json_num(out, ld->impulse);
-        fputs(", \"rms_Nm\": ", out);
-        report_json_num(out, ld->rms);
-        fputs(",\n     \"peak_strength_pct\": ", out);
-        report_json_num(out, ld->peak_pct);
-        fputs(", \"above_half_strength_s\": ", out);
-        report_json_num(out, ld->above_half_s);
-        fputs(", \"endurance_index_estimate\": ", out);
-        report_json_num(out, ld->endurance);
+        report_json_range(out, "muscle", &js->muscle);
+        report_json_put(out, ",\n     \"work_positive_J\": ", ld->work_pos);
+        report_json_put(out, ", \"work_negative_J\": ", ld->work_neg);
+        report_json_put(out, ", \"impulse_Nms\": ", ld->impulse);
+        report_json_put(out, ", \"rms_Nm\": ", ld->rms);
+        report_json_put(out, ",\n     \"peak_strength_pct\": ", ld->peak_pct);
+        report_json_put(out, ", \"above_half_strength_s\": ", ld->above_half_s);
+        report_json_put(out, ", \"endurance_index_estimate\": ", ld->endurance);
         fprintf(out, ", \"endurance_flag\": %s}", ld->endurance_flag ? "true" : "false");
     }
     fputs(nj(in) ? "\n   ]},\n" : "]},\n", out);

@@ -579,11 +579,5 @@ char *scn_format(const eva_scenario *s, const char *orig_text)
 
 int scn_save(const eva_scenario *s, const char *orig_text, const char *path, eva_diag *d)
 {
-    char *text = scn_format(s, orig_text);
-    int rc;
-    if (!text)
-        return eva_diag_set(d, path, 0, 0, "out of memory while formatting the scenario");
-    rc = eva_write_text(path, text, d);
-    free(text);
-    return rc;
+    return eva_write_owned(path, scn_format(s, orig_text), "the scenario", d);
 }

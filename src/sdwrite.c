@@ -131,11 +131,5 @@ char *sdwrite_format(const eva_model *m, const char *header)
 
 int sdwrite_file(const eva_model *m, const char *header, const char *path, eva_diag *d)
 {
-    char *text = sdwrite_format(m, header);
-    int rc;
-    if (!text)
-        return eva_diag_set(d, path, 0, 0, "out of memory");
-    rc = eva_write_text(path, text, d);
-    free(text);
-    return rc;
+    return eva_write_owned(path, sdwrite_format(m, header), "the model", d);
 }

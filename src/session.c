@@ -189,16 +189,27 @@ static int commit(eva_session *s, eva_scenario *c, eva_diag *d)
     return rc;
 }
 
-int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
+/* A scenario to edit, copied from `from` (the heap: the struct is large);
+ * NULL with d set when nothing is loaded or memory ran out. */
+static eva_scenario *edit_copy(const eva_session *s, const eva_scenario *from, eva_diag *d)
 {
     eva_scenario *c;
-    int rc;
     if (need_loaded(s, d))
-        return -1;
-    c = malloc(sizeof *c);
+        return NULL;
+    if (!(c = malloc(sizeof *c))) {
+        eva_diag_set(d, NULL, 0, 0, "out of memory");
+        return NULL;
+    }
+    *c = *from;
+    return c;
+}
+
+int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
+{
+    eva_scenario *c = edit_copy(s, &s->scn, d);
+    int rc;
     if (!c)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    *c = s->scn;
+        return -1;
     if (scn_set(c, key, value, d) != 0) {
         s->err = *d;
         rc = -1;
@@ -211,14 +222,10 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d)
 
 int ses_replace(eva_session *s, const eva_scenario *next, eva_diag *d)
 {
-    eva_scenario *c;
+    eva_scenario *c = edit_copy(s, next, d);
     int rc;
-    if (need_loaded(s, d))
-        return -1;
-    c = malloc(sizeof *c);
     if (!c)
-        return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    *c = *next;
+        return -1;
     rc = commit(s, c, d);
     free(c);
     return rc;
