@@ -8,24 +8,18 @@
 # the shape row turns a circle scenario into a path (the circle as one arc)
 # in one undo step, and the list fits its pane at 80x24 and 120x36. Skips
 # (exit 0) only when tmux is not installed.
-set -u
-EVADYN=${EVADYN:-../evadyn}
+. "$(dirname "$0")/lib_e2e.sh"
 if ! command -v tmux >/dev/null 2>&1; then
     echo "SKIP e2e_explorer_path: tmux is not installed"
     exit 0
 fi
-here=$(cd "$(dirname "$0")" && pwd)
 case $EVADYN in /*) ;; *) EVADYN=$(cd "$(dirname "$EVADYN")" && pwd)/$(basename "$EVADYN") ;; esac
-tmp=$(mktemp -d)
 TMUX_TMPDIR=$tmp
 export TMUX_TMPDIR
 unset TMUX
 sock=evadyn-path-$$
 T() { tmux -L "$sock" "$@"; }
-trap 'T kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
+trap 'T kill-server >/dev/null 2>&1; e2e_cleanup' EXIT
 check() { if eval "$2"; then ok "$1"; else bad "$1"; echo "---- screen:"; cat "$tmp/screen"; echo "----"; fi; }
 
 cp "$here/../presets/move-15cm-forward.eva" "$here/../presets/sts63-fixed.eva" \
@@ -172,5 +166,4 @@ check "shape: undone to circle" "wait_for 'segments  *0 (p)' && wait_for 'shape 
 T send-keys -t e2e : 'q!' Enter
 check "quit" "wait_shell"
 
-[ "$fails" -eq 0 ] && echo "e2e_explorer_path: all passed"
-[ "$fails" -eq 0 ]
+e2e_end e2e_explorer_path
