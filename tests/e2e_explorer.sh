@@ -5,62 +5,13 @@
 # edits, SIGTERM and Ctrl-C, NO_COLOR, and a sane terminal after every exit.
 # Skips (exit 0) only when tmux is not installed.
 . "$(dirname "$0")/lib_e2e.sh"
-if ! command -v tmux >/dev/null 2>&1; then
-    echo "SKIP e2e_explorer: tmux is not installed"
-    exit 0
-fi
-case $EVADYN in /*) ;; *) EVADYN=$(cd "$(dirname "$EVADYN")" && pwd)/$(basename "$EVADYN") ;; esac
-# a private server (socket name) in a private directory, removed at the end
-TMUX_TMPDIR=$tmp
-export TMUX_TMPDIR
-unset TMUX
-sock=evadyn-test-$$
-T() { tmux -L "$sock" "$@"; }
-trap 'T kill-server >/dev/null 2>&1; e2e_cleanup' EXIT
-check() { if eval "$2"; then ok "$1"; else bad "$1"; echo "---- screen:"; cat "$tmp/screen"; echo "----"; fi; }
+. "$here/lib_tmux.sh"
 
 # the scenario and its model in a scratch directory (the explorer saves and
 # exports there)
 cp "$here/../presets/sts63-fixed.eva" "$here/../presets/astronaut.sd" "$tmp/"
 scn=$tmp/sts63-fixed.eva
 
-lang=C
-if locale -a 2>/dev/null | grep -qi '^c\.utf-\{0,1\}8$'; then lang=C.UTF-8; fi
-
-screen() { T capture-pane -p -t e2e >"$tmp/screen" 2>/dev/null; }
-# wait_for PATTERN [TENTHS]: poll the pane until grep finds PATTERN
-wait_for() {
-    i=0
-    while [ "$i" -lt "${2:-60}" ]; do
-        screen
-        grep -q -- "$1" "$tmp/screen" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-# wait_gone PATTERN [TENTHS]
-wait_gone() {
-    i=0
-    while [ "$i" -lt "${2:-60}" ]; do
-        screen
-        grep -q -- "$1" "$tmp/screen" || return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-# wait until the explorer has exited and the shell is back in front
-wait_shell() {
-    i=0
-    while [ "$i" -lt 100 ]; do
-        c=$(T display-message -p -t e2e '#{pane_current_command}' 2>/dev/null)
-        [ "$c" = sh ] || [ "$c" = dash ] || [ "$c" = bash ] && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
 # the terminal is sane: canonical mode and echo are on again
 tty_sane() {
     rm -f "$tmp/stty"

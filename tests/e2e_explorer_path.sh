@@ -9,47 +9,12 @@
 # in one undo step, and the list fits its pane at 80x24 and 120x36. Skips
 # (exit 0) only when tmux is not installed.
 . "$(dirname "$0")/lib_e2e.sh"
-if ! command -v tmux >/dev/null 2>&1; then
-    echo "SKIP e2e_explorer_path: tmux is not installed"
-    exit 0
-fi
-case $EVADYN in /*) ;; *) EVADYN=$(cd "$(dirname "$EVADYN")" && pwd)/$(basename "$EVADYN") ;; esac
-TMUX_TMPDIR=$tmp
-export TMUX_TMPDIR
-unset TMUX
-sock=evadyn-path-$$
-T() { tmux -L "$sock" "$@"; }
-trap 'T kill-server >/dev/null 2>&1; e2e_cleanup' EXIT
-check() { if eval "$2"; then ok "$1"; else bad "$1"; echo "---- screen:"; cat "$tmp/screen"; echo "----"; fi; }
+. "$here/lib_tmux.sh"
 
 cp "$here/../presets/move-15cm-forward.eva" "$here/../presets/sts63-fixed.eva" \
     "$here/../presets/astronaut.sd" "$tmp/"
 scn=$tmp/move-15cm-forward.eva
 
-lang=C
-if locale -a 2>/dev/null | grep -qi '^c\.utf-\{0,1\}8$'; then lang=C.UTF-8; fi
-
-screen() { T capture-pane -p -t e2e >"$tmp/screen" 2>/dev/null; }
-wait_for() {
-    i=0
-    while [ "$i" -lt "${2:-60}" ]; do
-        screen
-        grep -q -- "$1" "$tmp/screen" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-wait_shell() {
-    i=0
-    while [ "$i" -lt 100 ]; do
-        c=$(T display-message -p -t e2e '#{pane_current_command}' 2>/dev/null)
-        [ "$c" = sh ] || [ "$c" = dash ] || [ "$c" = bash ] && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
 # the list pane: the left 28 columns of the screen
 pane() { cut -c1-28 "$tmp/screen"; }
 # the list stays in its 28 columns: on every line between the header and

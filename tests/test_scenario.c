@@ -23,6 +23,7 @@
 #include "model.h"
 #include "scenario.h"
 #include "testutil.h"
+#include "bad_case.h"
 
 #define FIXED_PRESET "../presets/sts63-fixed.eva"
 #define COMPLIANT_PRESET "../presets/sts63-compliant.eva"
@@ -224,12 +225,6 @@ static void test_preset_compliant(void **state)
 #define TRAJ "[trajectory]\nradius = 0.1\nperiod = 1\n" /* 3 lines */
 #define OK MODEL TRAJ                                   /* lines 1-5 */
 
-typedef struct {
-    const char *text;
-    int line, col;
-    const char *phrase;
-} bad_case;
-
 static const bad_case bad_cases[] = {
     /* unknown key: column of the key */
     {OK "[output]\n  stepp = 0.1\n", 7, 3, "unknown key 'output.stepp'"},
@@ -303,21 +298,15 @@ static const bad_case bad_cases[] = {
     {OK "[scenario]\nname = a\001b\n", 7, 8, "key 'scenario.name'"},
 };
 
+static int read_scn(const char *text, const char *fname, void *s, eva_diag *d)
+{
+    return scn_parse(text, fname, s, d);
+}
+
 static void test_malformed(void **state)
 {
-    size_t i;
     (void)state;
-    for (i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; i++) {
-        const bad_case *c = &bad_cases[i];
-        eva_diag d;
-        eva_diag_clear(&d);
-        if (scn_parse(c->text, "bad.eva", &S, &d) == 0)
-            fail_msg("case %zu parsed:\n%s", i, c->text);
-        if (strcmp(d.file, "bad.eva") != 0 || d.line != c->line || d.col != c->col ||
-            !strstr(d.msg, c->phrase))
-            fail_msg("case %zu: got %s:%d:%d: %s\nwanted line %d col %d with \"%s\"\n%s", i,
-                     d.file, d.line, d.col, d.msg, c->line, c->col, c->phrase, c->text);
-    }
+    bad_cases_check(bad_cases, sizeof bad_cases / sizeof bad_cases[0], "bad.eva", read_scn, &S);
 }
 
 static void test_structure_limits(void **state)

@@ -14,6 +14,7 @@
 
 #include "fileio.h"
 #include "sdfile.h"
+#include "bad_case.h"
 
 static eva_model model; /* large: keep it off the stack */
 static eva_diag diag;
@@ -258,12 +259,6 @@ static void test_numeric_locale(void **state)
 
 #define P "body = a\ninb = $ground\njoint = pin\nmass = 1\n" /* lines 1-4 */
 
-typedef struct {
-    const char *text;
-    int line, col;
-    const char *phrase;
-} bad_case;
-
 static const bad_case bad[] = {
     /* outside the planar subset */
     {"body = a\ninb = $ground\njoint = slider\nmass = 1\n", 3, 9,
@@ -356,20 +351,15 @@ static const bad_case bad[] = {
     {"body = a inb = $ground joint = pin mass == 1", 1, 42, "'mass' takes 1 number (kg): expected a number, found '='"},
 };
 
+static int read_sd(const char *text, const char *fname, void *m, eva_diag *d)
+{
+    return sdfile_parse(text, fname, m, d);
+}
+
 static void test_bad_inputs(void **state)
 {
-    size_t i;
     (void)state;
-    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        const bad_case *c = &bad[i];
-        int r = parse(c->text);
-        if (r != -1 || diag.line != c->line || diag.col != c->col ||
-            !strstr(diag.msg, c->phrase) || strcmp(diag.file, "t.sd") != 0)
-            fail_msg("case %zu: got rc %d at %d:%d \"%s\"\n  expected %d:%d \"%s\"\n"
-                     "--- input ---\n%s",
-                     i, r, diag.line, diag.col, diag.msg, c->line, c->col, c->phrase,
-                     c->text);
-    }
+    bad_cases_check(bad, sizeof bad / sizeof bad[0], "t.sd", read_sd, &model);
 }
 
 /* Errors without a position: about the file as a whole. */
