@@ -5,15 +5,7 @@
 # be solved is solved: a fixed run of a massless or tiny model has its
 # kinematics and torques scaled by the masses (Kane's equations are linear
 # in them). And a .sd number that is not one is reported at the token.
-set -u
-EVADYN=${EVADYN:-../evadyn}
-here=$(cd "$(dirname "$0")" && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+. "$(dirname "$0")/lib_e2e.sh"
 cp "$here/../presets/astronaut.sd" "$here/../presets/sts63-fixed.eva" \
     "$here/../presets/sts63-compliant.eva" "$tmp/"
 cd "$tmp" || exit 1
@@ -88,4 +80,4 @@ check "mass = x: exit 2" "[ \$? -eq 2 ]"
 check "mass = x: at the x ($line:10), a number expected" \
     "grep -q \"^evadyn: x.sd:$line:10: 'mass' takes 1 number (kg): expected a number, found 'x'\" err.txt"
 
-[ "$fails" -eq 0 ]
+e2e_end e2e_degenerate

@@ -5,13 +5,9 @@
 # above it: the scenario and its compiled task, runs, the session, outputs,
 # the front ends and curses. Outside a tree with sources there is nothing
 # to check.
-set -u
-here=$(cd "$(dirname "$0")" && pwd)
+. "$(dirname "$0")/lib_e2e.sh"
 top=$(cd "$here/.." && pwd)
 cc=${CC:-cc}
-fails=0
-ok() { echo "ok   $1"; }
-bad() { echo "FAIL $1"; fails=$((fails + 1)); }
 if [ ! -f "$top/src/path.c" ] || ! command -v "$cc" >/dev/null 2>&1; then
     echo "SKIP no sources or no compiler"
     exit 0
@@ -31,4 +27,4 @@ for m in $pure; do
     done
     if [ -z "$found" ]; then ok "$m.c includes nothing of the scenario, runs or terminal"; else bad "$m.c includes$found"; fi
 done
-[ "$fails" -eq 0 ]
+e2e_end e2e_layers
