@@ -24,25 +24,36 @@
 #include "sweep_out.h"
 #include "text.h"
 
-/* The varied key must name something in the loaded scenario. */
-static int check_key(const eva_scenario *base, const sweep_axis *ax, const char *spec)
+/* The varied key must name something in the loaded scenario: a key it
+ * has, or a joint key of a model pin without a section (a cell then adds
+ * the section, from the key's default). */
+static int check_key(const eva_scenario *base, const eva_model *model, const sweep_axis *ax,
+                     const char *spec)
 {
     char val[EVA_PATH_MAX + 8];
     eva_scenario *t;
+    eva_task *tk;
     eva_diag d;
     if (scn_get(base, ax->key, val, sizeof val) == 0)
         return 0;
     if (strncmp(ax->key, "joint.", 6) == 0 && strchr(ax->key + 6, '.')) {
         const char *nm = ax->key + 6;
+        size_t len = (size_t)(strchr(nm, '.') - nm), used = 0;
         char names[600];
-        size_t used = 0;
-        int i;
+        int i, pin = 0;
         names[0] = '\0';
-        for (i = 0; i < base->njoint && used + 40 < sizeof names; i++)
-            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
-                                     base->joint[i].name);
+        tk = malloc(sizeof *tk);
+        if (tk && scn_compile_joints(base, model, tk, &d) == 0) {
+            pin = scn_task_pin_key(tk, ax->key);
+            for (i = 0; i < tk->nq && used + 40 < sizeof names; i++) /* the file's and the pins */
+                used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                         i ? ", " : "", tk->joint[i].name);
+        }
+        free(tk);
+        if (pin && scn_get_or_default(base, ax->key, val, sizeof val) == 0)
+            return 0;
         fprintf(stderr, "evadyn: --vary %s: no joint '%.*s' in the scenario; joints: %s\n",
-                spec, (int)(strchr(nm, '.') - nm), nm, names);
+                spec, (int)len, nm, names);
         return -1;
     }
     /* scn_set says what is wrong with the key. */
@@ -383,7 +394,7 @@ static int sweep_command(int argc, char **argv)
         rc = EVA_EXIT_INPUT;
     }
     for (i = 0; rc == 0 && i < sp.nax; i++)
-        if (check_key(base, &sp.ax[i], a.vary_spec[i]) != 0)
+        if (check_key(base, model, &sp.ax[i], a.vary_spec[i]) != 0)
             rc = EVA_EXIT_INPUT;
 
     /* Stage 3: the cells and the outputs. */

@@ -274,6 +274,11 @@ int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag
  * compile. Returns 0, or -1 with diag (a body without a pin). */
 int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
 
+/* 1 when key is joint.NAME.KEY and NAME a coordinate of t without a
+ * section (a model pin the file does not name): a key that exists with its
+ * default (scn_get_or_default), and a set adds the section. */
+int scn_task_pin_key(const eva_task *t, const char *key);
+
 /* The part of scn_compile that needs no model: the path (is_path, circle,
  * segments) into t. Returns 0, or -1 with diag. */
 int scn_compile_path(const eva_scenario *s, eva_task *t, eva_diag *d);

@@ -109,6 +109,19 @@ int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, e
     return 0;
 }
 
+int scn_task_pin_key(const eva_task *t, const char *key)
+{
+    const char *nm = key + 6, *dot;
+    int r;
+    if (strncmp(key, "joint.", 6) != 0 || !(dot = strchr(nm, '.')))
+        return 0;
+    for (r = 0; r < t->nq; r++)
+        if (t->joint[r].scn_joint < 0 && strlen(t->joint[r].name) == (size_t)(dot - nm) &&
+            strncmp(t->joint[r].name, nm, (size_t)(dot - nm)) == 0)
+            return 1;
+    return 0;
+}
+
 /* Stage: the path in SI. The centre angle is converted as the circle always
  * was (angle * pi / 180), so runs keep their last bits. */
 int scn_compile_path(const eva_scenario *s, eva_task *t, eva_diag *d)

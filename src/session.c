@@ -746,7 +746,8 @@ static int command(eva_session *s, const char *line, FILE *out, eva_diag *d)
             return -1;
         if (!*arg)
             return eva_diag_set(d, NULL, 0, 0, "get needs a KEY");
-        if (scn_get(&s->scn, arg, v, sizeof v) != 0)
+        if (scn_get(&s->scn, arg, v, sizeof v) != 0 &&
+            !(scn_task_pin_key(&s->task, arg) && scn_get_or_default(&s->scn, arg, v, sizeof v) == 0))
             return eva_diag_set(d, NULL, 0, 0, "unknown key '%s'", arg);
         fprintf(out, "%s = %s\n", arg, v);
         return 0;

@@ -246,4 +246,19 @@ expect2 "merge without files" "needs the shards" merge
 expect2 "merge of a missing file" "nonexistent.csv" merge nonexistent.csv
 expect2 "both to stdout" "cannot both" "$fixed" --vary trajectory.radius=0:1:2 --csv - --gnuplot -
 
+# --- a model pin the scenario has no section for (fixed at 0, named after its
+# body) can be varied: each cell adds the section; an unknown joint is refused
+m=$(cd ../presets && pwd)/astronaut.sd
+printf '[model]\nfile = %s\nendpoint = hand\n[trajectory]\nradius = 0.1\nperiod = 10\n[output]\nstep = 0.1\n[joint.wrist]\nbody = hand\nmode = driven\n[joint.elbow]\nbody = forearm\nstart = 125\nmode = driven\n[joint.shoulder]\nbody = upperarm\nstart = 20\nmode = driven\n' "$m" >"$tmp/pins.eva"
+"$EVADYN" sweep "$tmp/pins.eva" --vary joint.thigh.start=0:10:3 --csv "$tmp/pins.csv" >/dev/null 2>"$tmp/pins.err"
+rc=$?
+check "pin without a section: varied (exit 0, 3 cells)" "[ $rc -eq 0 ] && [ \$(wc -l < '$tmp/pins.csv') -eq 4 ]"
+check "pin without a section: columns are the model's six pins" \
+    "head -n 1 '$tmp/pins.csv' | grep -q 'shank_angle_ratio,shank_torque_ratio,thigh_angle_ratio'"
+check "pin without a section: its values 0 5 10" \
+    "[ \"\$(cut -d, -f2 '$tmp/pins.csv' | tail -n 3 | tr '\n' ' ')\" = '0 5 10 ' ]"
+"$EVADYN" sweep "$tmp/pins.eva" --vary joint.foo.start=0:10:3 >/dev/null 2>"$tmp/pins.err"
+rc=$?
+check "unknown joint: exit 2, the pins listed" "[ $rc -eq 2 ] && grep -q 'joints: shank, thigh, trunk, shoulder, elbow, wrist' '$tmp/pins.err'"
+
 e2e_end e2e_sweep

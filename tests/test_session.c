@@ -445,6 +445,11 @@ static void test_file_order_kept(void **state)
     saved = tu_slurp(path);
     assert_string_equal(saved, text);
     free(saved);
+    /* a pin without a section has its keys at their defaults; others do not exist */
+    out = ok(s, "get joint.shank.start");
+    assert_string_equal(out, "joint.shank.start = 0\n");
+    free(out);
+    fails(s, "get joint.foo.start", "unknown key");
     /* the run's columns are the model's coordinates */
     assert_true(ses_run(s, &d) >= 0);
     assert_int_equal(s->res.nq, 6);
