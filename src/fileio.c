@@ -503,31 +503,36 @@ static int same_id(const file_id *a, const file_id *b)
            (a->kind == 1 || strcmp(a->base, b->base) == 0);
 }
 
+/* The first of p[0..n) that names the file id names; -1 when none does. */
+static int same_file_in(const file_id *id, const eva_named_path *p, int n)
+{
+    int j;
+    for (j = 0; j < n; j++) {
+        file_id x;
+        identify(p[j].path, &x);
+        if (same_id(id, &x))
+            return j;
+    }
+    return -1;
+}
+
 int eva_outputs_check(const eva_named_path *outs, int nout, const eva_named_path *ins, int nin,
                       eva_diag *d)
 {
     int i, j;
     for (i = 0; i < nout; i++) {
-        file_id oi, x;
+        file_id oi;
         if (eva_output_check(outs[i].path, d) != 0)
             return -1;
         identify(outs[i].path, &oi);
-        for (j = 0; j < nin; j++) {
-            identify(ins[j].path, &x);
-            if (same_id(&oi, &x))
-                return eva_diag_set(d, outs[i].path, 0, 0,
-                                    "%s names the same file as %s (%s); refusing to "
-                                    "overwrite an input",
-                                    outs[i].role, ins[j].role, ins[j].path);
-        }
-        for (j = 0; j < i; j++) {
-            identify(outs[j].path, &x);
-            if (same_id(&oi, &x))
-                return eva_diag_set(d, outs[i].path, 0, 0,
-                                    "%s names the same file as %s (%s); give each output "
-                                    "its own file",
-                                    outs[i].role, outs[j].role, outs[j].path);
-        }
+        if ((j = same_file_in(&oi, ins, nin)) >= 0)
+            return eva_diag_set(d, outs[i].path, 0, 0,
+                                "%s names the same file as %s (%s); refusing to overwrite an "
+                                "input", outs[i].role, ins[j].role, ins[j].path);
+        if ((j = same_file_in(&oi, outs, i)) >= 0)
+            return eva_diag_set(d, outs[i].path, 0, 0,
+                                "%s names the same file as %s (%s); give each output its own "
+                                "file", outs[i].role, outs[j].role, outs[j].path);
     }
     return 0;
 }
