@@ -19,11 +19,10 @@ static void rot(double c, double s, const double v[2], double out[2])
     out[1] = s * v[0] + c * v[1];
 }
 
-/* Body k's angle, c.m. and joint point from its parent's (already in kp)
- * and q. The cos and sin of each body's angle are kept in kp, so that a
- * body's children (and a welded body, whose angle is its parent's) need no
- * trigonometry of their own: at most one sincos per pin. */
-static void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
+/* Body k's joint point and c.m. from its parent's (already in kp) and its
+ * own cos and sin (already in kp for a body with a pin; a welded body's
+ * angle is its parent's, copied here, so it needs no trigonometry). */
+static void body_points(const eva_model *m, int k, kin_pos *kp)
 {
     const eva_body *b = &m->body[k];
     double r[2];
@@ -32,26 +31,37 @@ static void body_position(const eva_model *m, const double *q, int k, kin_pos *k
         rot(kp->cs[p][0], kp->cs[p][1], b->itj, r);
         kp->jp[k][0] = kp->com[p][0] + r[0];
         kp->jp[k][1] = kp->com[p][1] + r[1];
-        kp->theta[k] = kp->theta[p];
+        if (b->q < 0) {
+            kp->cs[k][0] = kp->cs[p][0];
+            kp->cs[k][1] = kp->cs[p][1];
+        }
     } else {
         kp->jp[k][0] = b->itj[0];
         kp->jp[k][1] = b->itj[1];
-        kp->theta[k] = 0.0;
-    }
-    if (b->q >= 0) {
-        kp->theta[k] += q[b->q];
-        kp->cs[k][0] = cos(kp->theta[k]);
-        kp->cs[k][1] = sin(kp->theta[k]);
-    } else if (b->parent >= 0) {
-        kp->cs[k][0] = kp->cs[b->parent][0];
-        kp->cs[k][1] = kp->cs[b->parent][1];
-    } else {
-        kp->cs[k][0] = 1.0;
-        kp->cs[k][1] = 0.0;
+        if (b->q < 0) {
+            kp->cs[k][0] = 1.0;
+            kp->cs[k][1] = 0.0;
+        }
     }
     rot(kp->cs[k][0], kp->cs[k][1], b->btj, r);
     kp->com[k][0] = kp->jp[k][0] - r[0];
     kp->com[k][1] = kp->jp[k][1] - r[1];
+}
+
+/* Body k's angle, c.m. and joint point from its parent's (already in kp)
+ * and q. The cos and sin of each body's angle are kept in kp, so that a
+ * body's children (and a welded body, whose angle is its parent's) need no
+ * trigonometry of their own: at most one sincos per pin. */
+static void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
+{
+    const eva_body *b = &m->body[k];
+    kp->theta[k] = (b->parent >= 0 ? kp->theta[b->parent] : 0.0);
+    if (b->q >= 0) {
+        kp->theta[k] += q[b->q];
+        kp->cs[k][0] = cos(kp->theta[k]);
+        kp->cs[k][1] = sin(kp->theta[k]);
+    }
+    body_points(m, k, kp);
 }
 
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
@@ -102,32 +112,8 @@ static void positions_batch(const eva_model *m, const double *q, uint64_t bodies
         kp->cs[idx[i]][0] = cn[i];
         kp->cs[idx[i]][1] = sn[i];
     }
-    for (left = bodies; left; left &= left - 1) {
-        const eva_body *b;
-        double r[2];
-        k = __builtin_ctzll(left);
-        b = &m->body[k];
-        if (b->parent >= 0) {
-            int p = b->parent;
-            rot(kp->cs[p][0], kp->cs[p][1], b->itj, r);
-            kp->jp[k][0] = kp->com[p][0] + r[0];
-            kp->jp[k][1] = kp->com[p][1] + r[1];
-            if (b->q < 0) {
-                kp->cs[k][0] = kp->cs[p][0];
-                kp->cs[k][1] = kp->cs[p][1];
-            }
-        } else {
-            kp->jp[k][0] = b->itj[0];
-            kp->jp[k][1] = b->itj[1];
-            if (b->q < 0) {
-                kp->cs[k][0] = 1.0;
-                kp->cs[k][1] = 0.0;
-            }
-        }
-        rot(kp->cs[k][0], kp->cs[k][1], b->btj, r);
-        kp->com[k][0] = kp->jp[k][0] - r[0];
-        kp->com[k][1] = kp->jp[k][1] - r[1];
-    }
+    for (left = bodies; left; left &= left - 1)
+        body_points(m, __builtin_ctzll(left), kp);
 }
 
 void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
