@@ -226,27 +226,31 @@ void kin_body_pose(const kin_pos *kp, int b, double pose[3])
     pose[2] = kp->theta[b];
 }
 
+/* Column r of body b's Jacobian: zero unless pin r moves b. */
+static void jacobian_col(const eva_model *m, const kin_pos *kp, int b, int r, double *J)
+{
+    int nq = m->nq;
+    if (m->body[b].qmask & ((uint64_t)1 << r)) {
+        int jb = m->q_body[r];
+        /* ez x (c_b - P_r) = (-(dy), dx) */
+        J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
+        J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
+        J[2 * nq + r] = 1.0;
+    } else {
+        J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
+    }
+}
+
 void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
 {
-    int r, nq = m->nq;
-    uint64_t mask = m->body[b].qmask;
-    for (r = 0; r < nq; r++) {
-        if (mask & ((uint64_t)1 << r)) {
-            int jb = m->q_body[r];
-            /* ez x (c_b - P_r) = (-(dy), dx) */
-            J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
-            J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
-            J[2 * nq + r] = 1.0;
-        } else {
-            J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
-        }
-    }
+    int r;
+    for (r = 0; r < m->nq; r++)
+        jacobian_col(m, kp, b, r, J);
 }
 
 void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t cols, double *J)
 {
     int nq = m->nq;
-    uint64_t mask = m->body[b].qmask;
     if (nq < 64 && (cols & (((uint64_t)1 << nq) - 1)) == ((uint64_t)1 << nq) - 1) {
         kin_jacobian(m, kp, b, J); /* all of them */
         return;
@@ -258,14 +262,7 @@ void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t co
         cols &= cols - 1;
         if (r >= nq)
             break;
-        if (mask & ((uint64_t)1 << r)) {
-            int jb = m->q_body[r];
-            J[r] = -(kp->com[b][1] - kp->jp[jb][1]);
-            J[nq + r] = kp->com[b][0] - kp->jp[jb][0];
-            J[2 * nq + r] = 1.0;
-        } else {
-            J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
-        }
+        jacobian_col(m, kp, b, r, J);
     }
 }
 
