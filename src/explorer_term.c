@@ -7,6 +7,7 @@
 
 #include <curses.h>
 #include <term.h>
+#include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@
 #include <wchar.h>
 
 static SCREEN *screen;                    /* non-NULL while curses is active */
+static FILE *term_in;                     /* the terminal keys come from */
 static volatile sig_atomic_t caught;      /* signal number caught, 0 if none */
 static int role_attr[XR_NROLES];          /* attributes of each role */
 static int atexit_done;
@@ -113,6 +115,7 @@ int xt_init_on(xp_state *st, const char *type, FILE *out, FILE *in)
 {
     const char *nc = getenv("NO_COLOR");
     screen = newterm(type, out, in);
+    term_in = in;
     if (!screen) {
         const char *term = getenv("TERM");
         fprintf(stderr, "evadyn: cannot use the terminal (TERM=%s); use 'evadyn run' for "
@@ -280,8 +283,17 @@ int xt_getkey(int *key)
 {
     wint_t wc;
     int rc = get_wch(&wc);
-    if (rc == ERR)
+    if (rc == ERR) {
+        /* No key: a timeout, or a terminal that has gone away (its
+         * window closed without a SIGHUP reaching us, e.g. under make).
+         * A hung-up terminal ends the explorer as SIGHUP would, instead
+         * of polling a dead terminal forever. */
+        struct pollfd pf = { .fd = term_in ? fileno(term_in) : -1, .events = POLLIN };
+        if (pf.fd >= 0 && poll(&pf, 1, 0) == 1 && (pf.revents & (POLLHUP | POLLERR | POLLNVAL))
+            && !caught)
+            caught = SIGHUP;
         return -1;
+    }
     if (rc == KEY_CODE_YES)
         *key = XK((int)wc);
     else

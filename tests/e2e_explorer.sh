@@ -308,4 +308,20 @@ check "NO_COLOR: no colour codes" "! T capture-pane -p -e -t e2e | grep -q \"\$(
 T send-keys -t e2e q
 check "NO_COLOR: quits" "wait_shell"
 
+# --- a terminal that goes away without a SIGHUP reaching the explorer (its
+# parent, like make, ignores the hang-up and waits): the explorer must see
+# the dead terminal and exit, not poll it forever
+T new-session -d -s hup -x 100 -y 30 -c "$tmp" \
+    "sh -c 'trap \"\" HUP; echo \$\$ > $tmp/hup.sh; LANG=$lang \"$EVADYN\" \"$here/../presets/sts63-fixed.eva\"; :'"
+i=0; hpid=
+while [ -z "$hpid" ] && [ $i -lt 50 ]; do
+    [ -s "$tmp/hup.sh" ] && hpid=$(pgrep -P "$(cat "$tmp/hup.sh")" 2>/dev/null | head -n 1)
+    sleep 0.1; i=$((i + 1))
+done
+sleep 0.5
+T kill-session -t hup
+i=0; while [ -n "$hpid" ] && kill -0 "$hpid" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+check "terminal gone without SIGHUP: the explorer exits" "[ -n \"\$hpid\" ] && ! kill -0 \"\$hpid\" 2>/dev/null"
+[ -n "$hpid" ] && kill -KILL "$hpid" 2>/dev/null
+
 e2e_end e2e_explorer
