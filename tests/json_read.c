@@ -169,6 +169,22 @@ static jv *jnumber(jp *s)
     return v;
 }
 
+/* After a member or an element: 1 when a ',' says another follows, 0 at
+ * `close` (consumed) or on anything else (then s->err is set). */
+static int jmore(jp *s, char close)
+{
+    jws(s);
+    if (*s->p == ',') {
+        s->p++;
+        return 1;
+    }
+    if (*s->p == close)
+        s->p++;
+    else
+        s->err = 1;
+    return 0;
+}
+
 static jv *jvalue(jp *s, int depth)
 {
     jv *v;
@@ -202,17 +218,8 @@ static jv *jvalue(jp *s, int depth)
             if (s->err)
                 return v;
             jpush(v, key, item);
-            jws(s);
-            if (*s->p == ',') {
-                s->p++;
-                continue;
-            }
-            if (*s->p == '}') {
-                s->p++;
+            if (!jmore(s, '}'))
                 return v;
-            }
-            s->err = 1;
-            return v;
         }
     }
     if (*s->p == '[') {
@@ -228,17 +235,8 @@ static jv *jvalue(jp *s, int depth)
             if (s->err)
                 return v;
             jpush(v, NULL, item);
-            jws(s);
-            if (*s->p == ',') {
-                s->p++;
-                continue;
-            }
-            if (*s->p == ']') {
-                s->p++;
+            if (!jmore(s, ']'))
                 return v;
-            }
-            s->err = 1;
-            return v;
         }
     }
     if (*s->p == '"') {
