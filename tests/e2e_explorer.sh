@@ -245,7 +245,7 @@ check "quit y: terminal sane" "tty_sane"
 # --- SIGTERM restores the terminal
 launch
 wait_for 'Limits' >/dev/null
-i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+wait_until '[ -s "$tmp/pid" ]' 30 || :
 kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
 check "SIGTERM: exits" "wait_shell"
 check "SIGTERM: terminal sane" "tty_sane"
@@ -256,7 +256,7 @@ launch
 wait_for 'Limits' >/dev/null
 T send-keys -t e2e : 'set trajectory.radius 0.11' Enter
 wait_for 'radius  *0.11 m' >/dev/null
-i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+wait_until '[ -s "$tmp/pid" ]' 30 || :
 kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
 check "SIGTERM unsaved: exits" "wait_shell"
 check "SIGTERM unsaved: says where the edits went" "wait_for 'unsaved edits written to .*sts63-fixed.eva.recover'"
@@ -289,7 +289,7 @@ launch
 wait_for 'Limits' >/dev/null
 T send-keys -t e2e '?'
 wait_for 'evadyn explorer help' >/dev/null
-i=0; while [ ! -s "$tmp/pid" ] && [ $i -lt 30 ]; do sleep 0.1; i=$((i + 1)); done
+wait_until '[ -s "$tmp/pid" ]' 30 || :
 kill -TERM "$(cat "$tmp/pid")" 2>/dev/null
 check "SIGTERM in the help: exits" "wait_shell"
 check "SIGTERM in the help: terminal sane" "tty_sane"
@@ -313,15 +313,12 @@ check "NO_COLOR: quits" "wait_shell"
 # the dead terminal and exit, not poll it forever
 T new-session -d -s hup -x 100 -y 30 -c "$tmp" \
     "sh -c 'trap \"\" HUP; echo \$\$ > $tmp/hup.sh; LANG=$lang \"$EVADYN\" \"$here/../presets/sts63-fixed.eva\"; :'"
-i=0; hpid=
-while [ -z "$hpid" ] && [ $i -lt 50 ]; do
-    [ -s "$tmp/hup.sh" ] && hpid=$(pgrep -P "$(cat "$tmp/hup.sh")" 2>/dev/null | head -n 1)
-    sleep 0.1; i=$((i + 1))
-done
+hpid=
+wait_until '[ -s "$tmp/hup.sh" ] && hpid=$(pgrep -P "$(cat "$tmp/hup.sh")" 2>/dev/null | head -n 1) && [ -n "$hpid" ]' 50 || :
 sleep 0.5
 T kill-session -t hup
-i=0; while [ -n "$hpid" ] && kill -0 "$hpid" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
-check "terminal gone without SIGHUP: the explorer exits" "[ -n \"\$hpid\" ] && ! kill -0 \"\$hpid\" 2>/dev/null"
+check "terminal gone without SIGHUP: the explorer exits" \
+    "[ -n \"\$hpid\" ] && wait_until '! kill -0 \$hpid 2>/dev/null' 50"
 [ -n "$hpid" ] && kill -KILL "$hpid" 2>/dev/null
 
 e2e_end e2e_explorer

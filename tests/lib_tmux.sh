@@ -9,6 +9,7 @@
 #   wait_for PATTERN [TENTHS] poll the pane until grep finds PATTERN
 #   wait_gone PATTERN [TENTHS] ... until it is gone
 #   wait_shell                until the explorer exited and the shell is back
+#   wait_until CMD [TENTHS]   poll until the shell command CMD succeeds
 if ! command -v tmux >/dev/null 2>&1; then
     echo "SKIP $(basename "$0" .sh): tmux is not installed"
     exit 0
@@ -42,6 +43,15 @@ wait_gone() {
     while [ "$i" -lt "${2:-60}" ]; do
         screen
         grep -q -- "$1" "$tmp/screen" || return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+wait_until() {
+    i=0
+    while [ "$i" -lt "${2:-60}" ]; do
+        eval "$1" && return 0
         sleep 0.1
         i=$((i + 1))
     done
