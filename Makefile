@@ -77,16 +77,16 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libevadyn.a $(HELPLIB) $(wildcard tests/*.h
 	@mkdir -p $(BUILD)/tests
 	$(CC) $(CFLAGS) -Isrc -o $@ $< $(HELPLIB) $(BUILD)/libevadyn.a -lcmocka $(LDLIBS)
 
-$(BENCHBIN): bench/bench.c $(BUILD)/libevadyn.a | $(BUILD)
+$(BENCHBIN): bench/bench.c bench/bench_util.h $(BUILD)/libevadyn.a | $(BUILD)
 	@mkdir -p $(BUILD)/bench
 	$(CC) $(CFLAGS) -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
 
 # bench_id.c built twice: on this tree, and on the sources of OLDREV
-$(BUILD)/bench/id-new: bench/bench_id.c $(BUILD)/libevadyn.a | $(BUILD)
+$(BUILD)/bench/id-new: bench/bench_id.c bench/bench_util.h $(BUILD)/libevadyn.a | $(BUILD)
 	@mkdir -p $(BUILD)/bench
 	$(CC) $(CFLAGS) -Isrc -o $@ $< $(BUILD)/libevadyn.a $(LDLIBS)
 
-$(BUILD)/bench/id-old: bench/bench_id.c | $(BUILD)
+$(BUILD)/bench/id-old: bench/bench_id.c bench/bench_util.h | $(BUILD)
 	@rm -rf $(BUILD)/bench/old-src && mkdir -p $(BUILD)/bench/old-src
 	@git archive $(OLDREV) src | tar -x -C $(BUILD)/bench/old-src
 	$(CC) $(OPT) -std=c11 -D_DEFAULT_SOURCE -I$(BUILD)/bench/old-src/src -o $@ $< \

@@ -26,6 +26,7 @@
 
 #include <sundials/sundials_dense.h>
 
+#include "bench_util.h"
 #include "dynamics.h"
 #include "ik.h"
 #include "kinematics.h"
@@ -47,19 +48,6 @@ typedef struct {
     double med;  /* median of the repetitions */
     double best; /* fastest repetition */
 } timing;
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
 
 /* Median and best of n repetitions, each scaled by `scale`. */
 static timing summarise(double *v, int n, double scale)
@@ -92,13 +80,6 @@ static void row(const char *what, timing t, const char *unit, const char *target
         verdict = t.med < strtod(target + 1, NULL) ? "met" : "missed";
     printf("  %-42s %8s %8s %-8s %-7s %-6s %s\n", what, m, b, unit, target, verdict,
            note ? note : "");
-}
-
-/* Deterministic uniform numbers in [lo, hi). */
-static double urand(uint64_t *st, double lo, double hi)
-{
-    *st = *st * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * (double)(*st >> 11) / 9007199254740992.0;
 }
 
 static volatile double sink; /* keeps results alive */

@@ -12,31 +12,12 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_util.h"
 #include "dynamics.h"
 #include "sdfile.h"
 
 #define NSTATE 256
 #define REPS 201
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-/* Deterministic uniform numbers in [lo, hi) (bench.c's generator). */
-static double urand(uint64_t *st, double lo, double hi)
-{
-    *st = *st * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * (double)(*st >> 11) / 9007199254740992.0;
-}
 
 static volatile double sink;
 
