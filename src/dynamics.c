@@ -3,40 +3,110 @@
 
 #include <stdint.h>
 
-void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau)
+/* The inward pass of Kane's equations and of the mass matrix; inlined with
+ * `want_tau` and `want_mass` constant, so that each use compiles without the
+ * work it does not need, and the fused use (dyn_mass_bias_from) walks the
+ * bodies once for both, with the same operations for each quantity as the
+ * separate uses (so the same values).
+ *
+ * Torques (want_tau): Kane's equations, tau_r = -F*_r - (F_r - tau_r),
+ * summed over the bodies whose partial velocities for r are not zero, the
+ * subtree of pin r. With v_kr = ez x d, d = c_k - P_r and
+ * f_k = m_k (a_k - g): f_k.v_kr = d_x f_y - d_y f_x, the moment of f_k
+ * about P_r. So tau_r is the moment about P_r of the subtree's f_k plus its
+ * Izz_k alpha_k, gathered from the tips inward (bodies come after their
+ * inboard body): each body's subtree sum Fs and moment Ns about its own
+ * joint point, moved to the inboard joint point by
+ * Ns_p += Ns_k + (P_k - P_p) x Fs_k.
+ *
+ * Mass matrix (want_mass): M_rs = sum_k m_k v_kr.v_ks + Izz_k over the
+ * bodies k that both pins move. With v_kr = ez x (c_k - P_r),
+ * v_kr.v_ks = (c_k - P_r).(c_k - P_s). When pin r lies inboard of pin s
+ * (or r = s) those bodies are the subtree of s, and writing
+ * c_k - P_r = (c_k - P_s) + (P_s - P_r):
+ *   M_rs = A_s + (P_s - P_r).B_s,
+ *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
+ * sums over the subtree of s. Pins on different branches share no body:
+ * M_rs = 0. A and B of every body's subtree about its own joint point come
+ * from the same pass, a child's moved to its parent's joint point P_p with
+ * d = P_k - P_p:
+ *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
+ * (m_k the subtree mass); mass_fill then makes the nq^2 products. */
+static inline void inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka,
+                               double *tau, double A[EVA_MAX_BODIES],
+                               double B[EVA_MAX_BODIES][2], const int want_tau,
+                               const int want_mass)
 {
     double Fs[EVA_MAX_BODIES][2]; /* N, sum over the body's subtree of m_k (a_k - g) */
     double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */
+    double S[EVA_MAX_BODIES];     /* kg, subtree mass */
     int k;
-
-    /* Kane's equations, tau_r = -F*_r - (F_r - tau_r), summed over the
-     * bodies whose partial velocities for r are not zero, the subtree of
-     * pin r. With v_kr = ez x d, d = c_k - P_r and f_k = m_k (a_k - g):
-     * f_k.v_kr = d_x f_y - d_y f_x, the moment of f_k about P_r. So tau_r is
-     * the moment about P_r of the subtree's f_k plus its Izz_k alpha_k,
-     * gathered in one pass from the tips inward (bodies come after their
-     * inboard body): each body's subtree sum Fs and moment Ns about its own
-     * joint point, moved to the inboard joint point by
-     * Ns_p += Ns_k + (P_k - P_p) x Fs_k. */
     for (k = 0; k < m->nbody; k++) {
         const eva_body *b = &m->body[k];
         double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
-        Fs[k][0] = b->mass * (ka->acc[k][0] - m->gravity[0]);
-        Fs[k][1] = b->mass * (ka->acc[k][1] - m->gravity[1]);
-        Ns[k] = dx * Fs[k][1] - dy * Fs[k][0] + b->izz * ka->alpha[k];
+        if (want_tau) {
+            Fs[k][0] = b->mass * (ka->acc[k][0] - m->gravity[0]);
+            Fs[k][1] = b->mass * (ka->acc[k][1] - m->gravity[1]);
+            Ns[k] = dx * Fs[k][1] - dy * Fs[k][0] + b->izz * ka->alpha[k];
+        }
+        if (want_mass) {
+            S[k] = b->mass;
+            B[k][0] = b->mass * dx;
+            B[k][1] = b->mass * dy;
+            A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
+        }
     }
     for (k = m->nbody - 1; k >= 0; k--) {
         const eva_body *b = &m->body[k];
-        if (b->q >= 0)
+        int p = b->parent;
+        double dx, dy;
+        if (want_tau && b->q >= 0)
             tau[b->q] = Ns[k];
-        if (b->parent >= 0) {
-            int p = b->parent;
-            double dx = kp->jp[k][0] - kp->jp[p][0], dy = kp->jp[k][1] - kp->jp[p][1];
+        if (p < 0)
+            continue;
+        dx = kp->jp[k][0] - kp->jp[p][0];
+        dy = kp->jp[k][1] - kp->jp[p][1];
+        if (want_tau) {
             Ns[p] += Ns[k] + dx * Fs[k][1] - dy * Fs[k][0];
             Fs[p][0] += Fs[k][0];
             Fs[p][1] += Fs[k][1];
         }
+        if (want_mass) {
+            A[p] += A[k] + 2.0 * (dx * B[k][0] + dy * B[k][1]) + (dx * dx + dy * dy) * S[k];
+            B[p][0] += B[k][0] + dx * S[k];
+            B[p][1] += B[k][1] + dy * S[k];
+            S[p] += S[k];
+        }
     }
+}
+
+/* M (nq x nq, row-major) from the subtree sums A and B of inward_pass. */
+static void mass_fill(const eva_model *m, const kin_pos *kp, const double A[EVA_MAX_BODIES],
+                      const double B[EVA_MAX_BODIES][2], double *M)
+{
+    int nq = m->nq, r, s;
+    for (s = 0; s < nq; s++) {
+        int sb = m->q_body[s];
+        uint64_t moves_s = m->body[sb].qmask; /* pins inboard of s, and s */
+        /* in locals: the stores to M could alias kp and m for the compiler */
+        double as = A[sb], bx = B[sb][0], by = B[sb][1];
+        double px = kp->jp[sb][0], py = kp->jp[sb][1];
+        double *Ms = M + (size_t)s * (size_t)nq;
+        Ms[s] = as;
+        for (r = 0; r < s; r++) {
+            double v = 0.0;
+            if (moves_s & ((uint64_t)1 << r)) {
+                int rb = m->q_body[r];
+                v = as + (px - kp->jp[rb][0]) * bx + (py - kp->jp[rb][1]) * by;
+            }
+            M[r * nq + s] = Ms[r] = v;
+        }
+    }
+}
+
+void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau)
+{
+    inward_pass(m, kp, ka, tau, NULL, NULL, 1, 0);
 }
 
 void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
@@ -60,57 +130,17 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
 
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
 {
-    /* M_rs = sum_k m_k v_kr.v_ks + Izz_k over the bodies k that both pins
-     * move. With v_kr = ez x (c_k - P_r), v_kr.v_ks = (c_k - P_r).(c_k - P_s).
-     * When pin r lies inboard of pin s (or r = s) those bodies are the
-     * subtree of s, and writing c_k - P_r = (c_k - P_s) + (P_s - P_r):
-     *   M_rs = A_s + (P_s - P_r).B_s,
-     *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
-     * sums over the subtree of s. Pins on different branches share no body:
-     * M_rs = 0. A and B of every body's subtree about its own joint point
-     * come from one pass from the tips inward, a child's moved to its
-     * parent's joint point P_p with d = P_k - P_p:
-     *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
-     * (m_k the subtree mass); then nq^2 products. */
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], S[EVA_MAX_BODIES];
-    int nq = m->nq, r, s, k;
-    for (k = 0; k < m->nbody; k++) {
-        const eva_body *b = &m->body[k];
-        double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
-        S[k] = b->mass;
-        B[k][0] = b->mass * dx;
-        B[k][1] = b->mass * dy;
-        A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
-    }
-    for (k = m->nbody - 1; k >= 0; k--) {
-        int p = m->body[k].parent;
-        double dx, dy;
-        if (p < 0)
-            continue;
-        dx = kp->jp[k][0] - kp->jp[p][0];
-        dy = kp->jp[k][1] - kp->jp[p][1];
-        A[p] += A[k] + 2.0 * (dx * B[k][0] + dy * B[k][1]) + (dx * dx + dy * dy) * S[k];
-        B[p][0] += B[k][0] + dx * S[k];
-        B[p][1] += B[k][1] + dy * S[k];
-        S[p] += S[k];
-    }
-    for (s = 0; s < nq; s++) {
-        int sb = m->q_body[s];
-        uint64_t moves_s = m->body[sb].qmask; /* pins inboard of s, and s */
-        /* in locals: the stores to M could alias kp and m for the compiler */
-        double as = A[sb], bx = B[sb][0], by = B[sb][1];
-        double px = kp->jp[sb][0], py = kp->jp[sb][1];
-        double *Ms = M + (size_t)s * (size_t)nq;
-        Ms[s] = as;
-        for (r = 0; r < s; r++) {
-            double v = 0.0;
-            if (moves_s & ((uint64_t)1 << r)) {
-                int rb = m->q_body[r];
-                v = as + (px - kp->jp[rb][0]) * bx + (py - kp->jp[rb][1]) * by;
-            }
-            M[r * nq + s] = Ms[r] = v;
-        }
-    }
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
+    inward_pass(m, kp, NULL, NULL, A, B, 0, 1);
+    mass_fill(m, kp, A, B, M);
+}
+
+void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
+                        double *h)
+{
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
+    inward_pass(m, kp, ka, h, A, B, 1, 1); /* one walk from the tips for both */
+    mass_fill(m, kp, A, B, M);
 }
 
 double dyn_kinetic_energy(const eva_model *m, const double *q, const double *qd)

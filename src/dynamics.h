@@ -36,6 +36,14 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
 /* Mass matrix (kg*m^2), nq x nq row-major, at positions kp. */
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M);
 
+/* The mass matrix M (kg*m^2, nq x nq row-major) and the torques h (N*m,
+ * nq) of dyn_inverse_from for the body accelerations ka, at positions kp,
+ * in one pass over the bodies: the same values as dyn_mass_matrix_at and
+ * dyn_inverse_from (for the bias forces of the equations of motion, ka from
+ * kin_motion with qdd = 0). */
+void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
+                        double *h);
+
 /* Kinetic energy (J) at (q, qd). */
 double dyn_kinetic_energy(const eva_model *m, const double *q, const double *qd);
 

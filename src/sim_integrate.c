@@ -45,9 +45,8 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
 
     /* Bias forces h = ID(q, qd, 0) and the mass matrix. The accelerations
      * at qdd = 0 give both h and the endpoint's Jdot qd. */
-    kin_motion(w->m, &w->kp, w->qd, NULL, &kv, &ka);
-    dyn_inverse_from(w->m, &w->kp, &ka, h);
-    dyn_mass_matrix_at(w->m, &w->kp, w->M);
+    kin_motion_acc(w->m, &w->kp, w->qd, NULL, &kv, &ka); /* no c.m. velocity needed */
+    dyn_mass_bias_from(w->m, &w->kp, &ka, w->M, h);       /* one inward pass for both */
 
     /* The constraint: g and G, all with the arm's one factorisation. */
     rhs3[0][0] = a[0] - ka.acc[w->endpoint][0];

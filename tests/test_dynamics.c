@@ -276,6 +276,40 @@ static void test_fast_positions_match(void **state)
     }
 }
 
+/* dyn_mass_bias_from (one inward pass) gives the mass matrix of
+ * dyn_mass_matrix_at and the torques of dyn_inverse_from for the same body
+ * accelerations, to 1e-12 relative, at random states of the branched tree
+ * with gravity, with qdd = 0 (the bias forces of the equations of motion)
+ * and with random qdd. */
+static void test_mass_bias_fused(void **state)
+{
+    eva_model m;
+    uint64_t rng = 17;
+    double q[8], qd[8], qdd[8], M1[64], M2[64], h1[8], h2[8];
+    int trial, k, n;
+    (void)state;
+    build_tree(&m);
+    n = m.nq;
+    for (trial = 0; trial < 100; trial++) {
+        kin_pos kp;
+        kin_vel kv;
+        kin_acc ka;
+        double big = 0.0;
+        random_state(&rng, n, q, qd, qdd);
+        kin_positions(&m, q, &kp);
+        kin_motion(&m, &kp, qd, trial % 2 ? qdd : NULL, &kv, &ka);
+        dyn_mass_matrix_at(&m, &kp, M1);
+        dyn_inverse_from(&m, &kp, &ka, h1);
+        dyn_mass_bias_from(&m, &kp, &ka, M2, h2);
+        for (k = 0; k < n * n; k++)
+            assert_close(M2[k], M1[k], 1e-12 * fabs(M1[k]));
+        for (k = 0; k < n; k++)
+            big = fmax(big, fabs(h1[k]));
+        for (k = 0; k < n; k++)
+            assert_close(h2[k], h1[k], 1e-12 * big);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -286,6 +320,7 @@ int main(void)
         cmocka_unit_test(test_lagrange_consistency),
         cmocka_unit_test(test_linearity_in_acceleration),
         cmocka_unit_test(test_fast_positions_match),
+        cmocka_unit_test(test_mass_bias_fused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
