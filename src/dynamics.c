@@ -31,11 +31,12 @@
  * from the same pass, a child's moved to its parent's joint point P_p with
  * d = P_k - P_p:
  *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
- * (m_k the subtree mass); mass_fill then makes the nq^2 products. */
-static inline void inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka,
-                               double *tau, double A[EVA_MAX_BODIES],
-                               double B[EVA_MAX_BODIES][2], const int want_tau,
-                               const int want_mass)
+ * (m_k the subtree mass); mass_fill then makes the nq^2 products. Always
+ * inlined: GCC would otherwise keep one copy testing the flags at run time. */
+__attribute__((always_inline)) static inline void
+inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
+            double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2], const int want_tau,
+            const int want_mass)
 {
     double Fs[EVA_MAX_BODIES][2]; /* N, sum over the body's subtree of m_k (a_k - g) */
     double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */

@@ -21,8 +21,9 @@ static void rot(double c, double s, const double v[2], double out[2])
 
 /* Body k's joint point and c.m. from its parent's (already in kp) and its
  * own cos and sin (already in kp for a body with a pin; a welded body's
- * angle is its parent's, copied here, so it needs no trigonometry). */
-static void body_points(const eva_model *m, int k, kin_pos *kp)
+ * angle is its parent's, copied here, so it needs no trigonometry). Inlined
+ * into each pass: a call per body cost as much as its arithmetic. */
+static inline void body_points(const eva_model *m, int k, kin_pos *kp)
 {
     const eva_body *b = &m->body[k];
     double r[2];
@@ -48,16 +49,24 @@ static void body_points(const eva_model *m, int k, kin_pos *kp)
     kp->com[k][1] = kp->jp[k][1] - r[1];
 }
 
+/* Body k's absolute angle, the parent's (already in kp) plus its pin's. */
+static inline double body_angle(const eva_model *m, const double *q, int k, const kin_pos *kp)
+{
+    const eva_body *b = &m->body[k];
+    double th = (b->parent >= 0 ? kp->theta[b->parent] : 0.0);
+    if (b->q >= 0)
+        th += q[b->q];
+    return th;
+}
+
 /* Body k's angle, c.m. and joint point from its parent's (already in kp)
  * and q. The cos and sin of each body's angle are kept in kp, so that a
  * body's children (and a welded body, whose angle is its parent's) need no
  * trigonometry of their own: at most one sincos per pin. */
-static void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
+static inline void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
 {
-    const eva_body *b = &m->body[k];
-    kp->theta[k] = (b->parent >= 0 ? kp->theta[b->parent] : 0.0);
-    if (b->q >= 0) {
-        kp->theta[k] += q[b->q];
+    kp->theta[k] = body_angle(m, q, k, kp);
+    if (m->body[k].q >= 0) {
         kp->cs[k][0] = cos(kp->theta[k]);
         kp->cs[k][1] = sin(kp->theta[k]);
     }
@@ -66,60 +75,48 @@ static void body_position(const eva_model *m, const double *q, int k, kin_pos *k
 
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
 {
-    int k;
-    for (k = 0; k < m->nbody; k++)
+    int k, n = m->nbody;
+    for (k = 0; k < n; k++)
         body_position(m, q, k, kp);
 }
 
 void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp)
 {
-    int k;
+    int k, n = m->nbody;
     /* Only the bodies that a changed pin moves: the others' positions, and
      * their cos and sin, are those at q already (Newton moving the arm
      * leaves the legs where they are). */
-    for (k = 0; k < m->nbody; k++)
+    for (k = 0; k < n; k++)
         if (m->body[k].qmask & changed)
             body_position(m, q, k, kp);
 }
 
-/* Positions of the bodies in the bit mask `bodies` (in body order; every
- * other body as kp holds it), with the cos and sin of their angles from
- * SLEEF two at a time: first every angle (a sum of pins), then the
- * trigonometry, then the points, which need the parents' cos and sin. */
-static void positions_batch(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
+void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
 {
     double ang[EVA_MAX_BODIES + 1], sn[EVA_MAX_BODIES + 1], cn[EVA_MAX_BODIES + 1];
-    int idx[EVA_MAX_BODIES], n = 0, i, k;
-    uint64_t left;
-    for (left = bodies; left; left &= left - 1) {
-        const eva_body *b;
-        k = __builtin_ctzll(left);
-        b = &m->body[k];
-        kp->theta[k] = (b->parent >= 0 ? kp->theta[b->parent] : 0.0);
-        if (b->q >= 0) {
-            kp->theta[k] += q[b->q];
-            ang[n] = kp->theta[k];
-            idx[n++] = k;
-        }
+    int n = m->nbody, np = 0, i, k;
+    /* First every angle (a sum of pins), the pins' in body order, then
+     * their cos and sin from SLEEF two at a time, then the points, which
+     * need the parents' cos and sin: the i-th pin in body order takes the
+     * i-th pair. */
+    for (k = 0; k < n; k++) {
+        kp->theta[k] = body_angle(m, q, k, kp);
+        if (m->body[k].q >= 0)
+            ang[np++] = kp->theta[k];
     }
-    ang[n] = 0.0; /* the second lane of an odd count */
-    for (i = 0; i < n; i += 2) {
+    ang[np] = 0.0; /* the second lane of an odd count */
+    for (i = 0; i < np; i += 2) {
         Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(ang + i));
         _mm_storeu_pd(sn + i, r.x);
         _mm_storeu_pd(cn + i, r.y);
     }
-    for (i = 0; i < n; i++) {
-        kp->cs[idx[i]][0] = cn[i];
-        kp->cs[idx[i]][1] = sn[i];
+    for (k = 0, i = 0; k < n; k++) {
+        if (m->body[k].q >= 0) {
+            kp->cs[k][0] = cn[i];
+            kp->cs[k][1] = sn[i++];
+        }
+        body_points(m, k, kp);
     }
-    for (left = bodies; left; left &= left - 1)
-        body_points(m, __builtin_ctzll(left), kp);
-}
-
-void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
-{
-    uint64_t all = m->nbody >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << m->nbody) - 1;
-    positions_batch(m, q, all, kp);
 }
 
 /* The outward pass of kin_motion; inlined with `want_acc` and `want_vel`
