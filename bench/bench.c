@@ -180,6 +180,22 @@ static timing bench_lu3(int written)
     return summarise(t, reps, 1e9 / N);
 }
 
+/* The scenario compiled (scn_compile) and run on sd (NULL: fresh run
+ * data): what a front end does for one run. The outcome, -1 when it does
+ * not compile. */
+static eva_outcome run_scenario(sim_data *sd, const eva_model *m, const eva_scenario *s,
+                                eva_result *r, eva_diag *d)
+{
+    eva_task *t = malloc(sizeof *t); /* too large for the stack */
+    eva_outcome rc = EVA_OUTCOME_INVALID;
+    if (!t)
+        eva_diag_set(d, NULL, 0, 0, "out of memory");
+    else if (scn_compile(s, m, t, d) == 0)
+        rc = sim_run_task(sd, m, t, r, d, NULL, NULL);
+    free(t);
+    return rc;
+}
+
 /* ns per inverse-kinematics solve along the sts63-fixed path, each from
  * the last solved posture as a run does: Newton (ik_solve_at) from the
  * posture predicted with the stored rates and accelerations, or the closed
@@ -195,7 +211,7 @@ static timing bench_ik(const eva_model *m, const eva_scenario *s, int closed)
     int drv[EVA_MAX_BODIES], nd = 0, i, rep, reps = 51, endpoint = eva_model_find_body(m, s->endpoint);
     long k;
     sim_result_init(&r);
-    if (sim_run(m, s, &r, &d) != 0 || endpoint < 0) {
+    if (run_scenario(NULL, m, s, &r, &d) != 0 || endpoint < 0) {
         sim_result_free(&r);
         return none;
     }
@@ -232,9 +248,9 @@ static timing bench_ik(const eva_model *m, const eva_scenario *s, int closed)
     return summarise(t, reps, 1e9 / (double)k);
 }
 
-/* Wall time of a run (s), and the samples of a run: sim_run_data on one
- * sim_data and one result kept across the repetitions, as the session and
- * the sweep workers run. */
+/* Wall time of a run (s), and the samples of a run: the scenario compiled
+ * and run (run_scenario) on one sim_data and one result kept across the
+ * repetitions, as the session and the sweep workers run. */
 static timing bench_run(const eva_model *m, const eva_scenario *s, int reps, long *samples,
                         int *failed)
 {
@@ -251,7 +267,7 @@ static timing bench_run(const eva_model *m, const eva_scenario *s, int reps, lon
     *failed = 0;
     for (rep = 0; rep < reps; rep++) {
         double t0 = now_s();
-        int rc = sim_run_data(sd, m, s, &r, &d, NULL, NULL);
+        int rc = run_scenario(sd, m, s, &r, &d);
         t[rep] = now_s() - t0;
         if (rc < 0) {
             eva_diag_print(&d, stderr);
@@ -420,8 +436,9 @@ static timing bench_long_run(const eva_model *m, const eva_scenario *base, const
     for (rep = 0; rep < reps && ok; rep++) {
         eva_report_in in;
         double t0 = now_s();
-        /* what cli_run does after loading: run, compile, summarise, report */
-        if (sim_run_data(sd, m, s, &r, &d, NULL, NULL) < 0 || scn_compile(s, m, task, &d) != 0) {
+        /* what cli_run does after loading: compile, run, summarise, report */
+        if (scn_compile(s, m, task, &d) != 0 ||
+            sim_run_task(sd, m, task, &r, &d, NULL, NULL) < 0) {
             ok = 0;
             break;
         }

@@ -333,17 +333,16 @@ static inline void ft_check_reports(const eva_report_in *in)
     free(buf);
 }
 
-/* A result as sim_run leaves it, and the reports on it. */
+/* A result as sim_run_task leaves it, and the reports on it (the task it
+ * ran). */
 static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
-                                   const eva_result *r, long want_n)
+                                   const eva_task *task, const eva_result *r, long want_n)
 {
     eva_summary *sum = malloc(sizeof *sum);
-    eva_task *task = malloc(sizeof *task);
     eva_inputs *ins = malloc(sizeof *ins);
     eva_report_in in;
-    eva_diag d;
     int i;
-    if (!sum || !task || !ins)
+    if (!sum || !ins)
         abort();
     FT_REQUIRE(r->n >= 0 && r->n <= r->cap && r->nq == m->nq, "n %d cap %d", r->n, r->cap);
     if (!r->failed)
@@ -353,7 +352,6 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
                    "failure record");
     for (i = 1; i < r->n; i++)
         FT_REQUIRE(r->t[i] > r->t[i - 1], "sample times not increasing at %d", i);
-    FT_REQUIRE(scn_compile(s, m, task, &d) == 0, "a scenario that ran does not compile");
     inputs_of(s, ins);
     sum_compute(task, r, sum);
     in.model = m;
@@ -367,7 +365,6 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
     report_sto(&in, ft.devnull);
     ft_check_reports(&in);
     free(sum);
-    free(task);
     free(ins);
 }
 
@@ -375,27 +372,34 @@ static inline void ft_check_result(const eva_model *m, const eva_scenario *s,
  * joints, nothing compliant) and at most FT_RUN_SAMPLES samples. */
 static inline void ft_short_run(const eva_model *m, const eva_scenario *s)
 {
+    eva_task *task = malloc(sizeof *task);
     eva_result r;
     eva_diag d;
     long n;
     int i, nd = 0, nc = 0, rc;
+    if (!task)
+        abort();
     eva_diag_clear(&d);
-    if (sim_check(m, s, &d) != 0) {
+    if (scn_compile(s, m, task, &d) != 0 || sim_check(m, task, &d) != 0) {
         ft_check_diag(&d, NULL, NULL);
+        free(task);
         return;
     }
     for (i = 0; i < s->njoint; i++) {
         nd += s->joint[i].mode == EVA_MODE_DRIVEN;
         nc += s->joint[i].mode == EVA_MODE_COMPLIANT;
     }
-    n = sim_sample_count(NULL, s, NULL, &d);
-    if (n < 0 || n > FT_RUN_SAMPLES || nc > 0 || nd != 3)
+    n = sim_sample_count(NULL, task, NULL, &d);
+    if (n < 0 || n > FT_RUN_SAMPLES || nc > 0 || nd != 3) {
+        free(task);
         return;
+    }
     sim_result_init(&r);
-    rc = sim_run(m, s, &r, &d);
-    FT_REQUIRE(rc >= 0, "sim_run refused a checked scenario: %s", d.msg);
-    ft_check_result(m, s, &r, n);
+    rc = sim_run_task(NULL, m, task, &r, &d, NULL, NULL);
+    FT_REQUIRE(rc >= 0, "sim_run_task refused a checked task: %s", d.msg);
+    ft_check_result(m, s, task, &r, n);
     sim_result_free(&r);
+    free(task);
 }
 
 /* ---- set-up ----------------------------------------------------------- */
@@ -710,6 +714,20 @@ static inline void ft_map(const char *arg, const char *const *names, int n, char
     snprintf(out, len, "%s/%s", ft.box, pick);
 }
 
+/* Samples a run of the session's scenario would take (compiled as ses_run
+ * compiles it), -1 when it is refused before any work. */
+static inline long ft_sample_count(const eva_session *s, eva_diag *d)
+{
+    eva_task *t = malloc(sizeof *t);
+    long n = -1;
+    if (!t)
+        abort();
+    if (scn_compile(&s->scn, &s->model, t, d) == 0)
+        n = sim_sample_count(NULL, t, NULL, d);
+    free(t);
+    return n;
+}
+
 /* Would this command run a simulation, and may it? */
 static inline int ft_run_allowed(const eva_session *s, const char *cmd, int *runs)
 {
@@ -721,7 +739,7 @@ static inline int ft_run_allowed(const eva_session *s, const char *cmd, int *run
     if (strcmp(cmd, "run") != 0 && s->run_state != EVA_OUTCOME_NONE && s->run_gen == s->gen)
         return 1; /* the last result (or failure) is reused */
     eva_diag_clear(&d);
-    n = sim_sample_count(NULL, &s->scn, NULL, &d);
+    n = ft_sample_count(s, &d);
     if (n < 0)
         return 1; /* refused before any work */
     if (*runs >= FT_MAX_RUNS || n > FT_MAX_SAMPLES)

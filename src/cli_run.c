@@ -171,8 +171,8 @@ int cli_run(int argc, char **argv)
      * nothing is computed for a file that cannot be written. */
     eva_diag_clear(&d);
     if (eva_load(o.scn_path, o.sets, o.nset, &w->scn, NULL, &w->model, &d) != 0 ||
-        sim_check(&w->model, &w->scn, &d) != 0 ||
         scn_compile(&w->scn, &w->model, &w->task, &d) != 0 ||
+        sim_check(&w->model, &w->task, &d) != 0 ||
         open_outputs(&o, &w->scn, w->out, &d) != 0) {
         eva_diag_print(&d, stderr);
         free(w);
@@ -185,11 +185,12 @@ int cli_run(int argc, char **argv)
         if (inputs_warning(&w->model, warn, sizeof warn))
             fprintf(stderr, "evadyn: warning: %s: %s\n", w->scn.path, warn);
     }
-    musc_warnings(&w->scn, stderr); /* keys the joint's mode or the suit ignores */
+    scn_warnings(&w->scn, stderr); /* keys the joint's mode or the suit ignores */
 
     /* Stage 3: run; a numerical failure still reports what was computed. */
     sim_result_init(&w->res);
-    if (sim_run(&w->model, &w->scn, &w->res, &d) == EVA_OUTCOME_INVALID) {
+    if (sim_run_task(NULL, &w->model, &w->task, &w->res, &d, NULL, NULL) ==
+        EVA_OUTCOME_INVALID) {
         eva_diag_print(&d, stderr);
         abort_outputs(w->out, o.nout);
         sim_result_free(&w->res);

@@ -49,17 +49,15 @@ static void figure_plan(xp_state *st)
 {
     const eva_session *s = st->ses;
     const eva_result *r = &s->res;
-    eva_task *t = malloc(sizeof *t); /* the task is too large for the stack */
+    const eva_task *t = &s->res_task; /* what the result ran */
     traj_motion *tm = &st->fig.plan;
-    eva_diag d;
     st->fig.have_plan = 0;
-    if (t && r->n > 0 && scn_compile_path(&s->res_scn, t, &d) == 0) {
+    if (r->n > 0) {
         const double start[3] = { r->target[0], r->target[1], r->target[2] };
         tm->is_path = t->is_path;
         st->fig.have_plan = t->is_path ? path_init(&tm->path, t->seg, t->nseg, start) == 0
                                        : traj_init(&tm->circle, &t->circle, start) == 0;
     }
-    free(t);
 }
 
 /* Point k of n along the plan (the segments' share by their durations),

@@ -19,8 +19,8 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "model.h"
-#include "scenario.h"
 #include "sim.h"
+#include "task.h"
 #include "strength.h"
 #include "suit.h"
 
@@ -44,20 +44,11 @@ int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double
                   double *lo, double *hi);
 
 /* Fill r->suit, r->muscle, r->strength_lo and r->strength_hi for every
- * stored sample (sim_run calls it once, at the end of a run). */
+ * stored sample (sim_run_task calls it once, at the end of a run). */
 void musc_fill(const eva_model *m, const eva_task *t, eva_result *r);
 
 /* Per cent of strength the muscle torque uses at sample k of joint i; NaN
  * when there is no strength data. */
 double musc_strength_pct(const eva_result *r, int k, int i);
-
-/* Check what only the combination of keys can tell: strength = anderson2007
- * on a joint Anderson has no data for. Returns 0 or -1 with diag. */
-int musc_check(const eva_scenario *s, eva_diag *d);
-
-/* Warnings, one a line, "evadyn: warning: FILE: joint.NAME.KEY ...": keys
- * that the joint's mode or the suit model ignores (stiffness on a driven
- * joint, suit_* keys with [suit] model = none). Returns how many. */
-int musc_warnings(const eva_scenario *s, FILE *out);
 
 #endif

@@ -417,41 +417,36 @@ static int check_section(const eva_scenario *s, scn_sec_id sec, eva_diag *d)
  * torques stay within 0.003 N*m of mode = fixed at 1e8 and CVODE fails from
  * 1e9, while damping 1e12 is 1.6 N*m off. */
 #define SCN_SPRING_TORQUE_ERR 1.0 /* N*m per side */
-#define SCN_DEG 0.017453292519943295 /* rad per deg */
 
-void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *kmax,
-                       double *cmax)
+void scn_spring_bounds(const eva_task *t, const eva_task_joint *j, double *kmax, double *cmax)
 {
-    double rest = j->has_rest ? j->rest : j->start;
-    double q = SCN_DEG * (fabs(rest) > fabs(j->start) ? fabs(rest) : fabs(j->start));
-    *kmax = SCN_SPRING_TORQUE_ERR / (s->atol + s->rtol * q);
-    *cmax = SCN_SPRING_TORQUE_ERR / s->atol;
+    double q = fabs(j->rest) > fabs(j->start) ? fabs(j->rest) : fabs(j->start);
+    *kmax = SCN_SPRING_TORQUE_ERR / (t->atol + t->rtol * q);
+    *cmax = SCN_SPRING_TORQUE_ERR / t->atol;
 }
 
-/* One part of a compliant joint's spring (or damper) as the solver sees it:
- * the joint's key or the suit's, with where it was given. */
+/* One part of a compliant joint's spring (or damper) as the solver sees it,
+ * per side: the joint's key or the suit's, with where it was given. */
 typedef struct {
-    double v;          /* N*m/rad (N*m*s/rad for the damper) */
+    double v;          /* N*m/rad (N*m*s/rad for the damper), per side */
     char key[EVA_NAME_MAX + 40]; /* full key that gave it */
-    int line, col;     /* where, 0 when not from the file */
+    eva_src_pos at;    /* where, line 0 when not from the file */
 } spring_part;
 
 /* The suit's part: the joint's suit key when it has one, else the emu
  * value, blamed on suit.pressure (which scales it). */
-static void suit_part(const eva_scenario *s, const eva_joint_cfg *j, int damper, double v,
+static void suit_part(const eva_task *t, const eva_task_joint *j, int damper, double v,
                       spring_part *p)
 {
-    int own = damper ? j->has_suit_hysteresis : j->has_suit_stiffness;
+    int own = damper ? j->own_suit_hysteresis : j->own_suit_stiffness;
     p->v = v;
     if (own) {
         snprintf(p->key, sizeof p->key, "joint.%s.%s", j->name,
                  damper ? "suit_hysteresis" : "suit_stiffness");
-        p->line = damper ? j->suit_hysteresis_line : j->suit_stiffness_line;
-        p->col = damper ? j->suit_hysteresis_col : j->suit_stiffness_col;
+        p->at = damper ? j->suit_hysteresis_at : j->suit_stiffness_at;
     } else {
         snprintf(p->key, sizeof p->key, "suit.pressure");
-        p->line = s->suit_pressure_line;
-        p->col = s->suit_pressure_col;
+        p->at = t->suit_pressure_at;
     }
 }
 
@@ -459,7 +454,7 @@ static void suit_part(const eva_scenario *s, const eva_joint_cfg *j, int damper,
  * larger part's key (its line and column, or no line when --set or an edit
  * gave it: the loader then names the --set). The damper's suit part is the
  * hysteresis's slope at rest, suit_hysteresis / SUIT_OMEGA0. */
-static int spring_error(const eva_scenario *s, const eva_joint_cfg *j, int damper,
+static int spring_error(const eva_task *t, const eva_task_joint *j, int damper,
                         const spring_part *own, const spring_part *suit, double max,
                         eva_diag *d)
 {
@@ -467,7 +462,7 @@ static int spring_error(const eva_scenario *s, const eva_joint_cfg *j, int dampe
     const char *unit = damper ? "N*m*s/rad" : "N*m/rad";
     char what[240], pre[64] = "";
     if (at == suit && !strcmp(at->key, "suit.pressure"))
-        snprintf(pre, sizeof pre, "at %g kPa ", s->suit_pressure);
+        snprintf(pre, sizeof pre, "at %g kPa ", t->suit_pressure);
     if (suit->v > 0.0 && damper)
         snprintf(what, sizeof what,
                  "the damper of joint '%s', %.3g + suit %.3g N*m / %g rad/s = %.3g %s, is",
@@ -477,7 +472,7 @@ static int spring_error(const eva_scenario *s, const eva_joint_cfg *j, int dampe
                  j->name, own->v, pre[0] ? "emu " : "", suit->v, own->v + suit->v, unit);
     else
         snprintf(what, sizeof what, "%.3g %s is", own->v, unit);
-    return eva_diag_set(d, s->path, at->line, at->col,
+    return eva_diag_set(d, t->file, at->at.line, at->at.col,
                         "key '%s': %s%s too %s for the solver; the largest meaningful %s is "
                         "%.3g (torque to %g N*m: %g N*m / %s); use mode = fixed for a rigid "
                         "joint",
@@ -487,39 +482,59 @@ static int spring_error(const eva_scenario *s, const eva_joint_cfg *j, int dampe
                         damper ? "solver.atol" : "(solver.atol + solver.rtol*|angle|)");
 }
 
-/* Every compliant joint's spring and damper, the suit's included (it adds
- * to the joint's in the equations the solver integrates), within
- * scn_spring_bounds. */
-int scn_check_springs(const eva_scenario *s, eva_diag *d)
+/* Joint j's spring and damper, the suit's included (it adds to the
+ * joint's in the equations the solver integrates), within
+ * scn_spring_bounds. The sums are compared per side, as the keys give
+ * them (the task's values on the model times torque_scale, a power of
+ * two: exact). */
+static int check_spring(const eva_task *t, const eva_task_joint *j, eva_diag *d)
 {
-    int i;
-    for (i = 0; i < s->njoint; i++) {
-        const eva_joint_cfg *j = &s->joint[i];
-        spring_part own, suit;
-        suit_joint sj;
-        double kmax, cmax, ks, hs;
-        if (j->mode != EVA_MODE_COMPLIANT)
-            continue;
-        scn_spring_bounds(s, j, &kmax, &cmax);
-        (void)scnc_suit(s, j, &sj);
-        ks = sj.stiffness;
-        hs = sj.hysteresis;
-        own.v = j->stiffness;
-        snprintf(own.key, sizeof own.key, "joint.%s.stiffness", j->name);
-        own.line = j->stiffness_line;
-        own.col = j->stiffness_col;
-        suit_part(s, j, 0, ks, &suit);
-        if (!(own.v + suit.v <= kmax))
-            return spring_error(s, j, 0, &own, &suit, kmax, d);
-        own.v = j->damping;
-        snprintf(own.key, sizeof own.key, "joint.%s.damping", j->name);
-        own.line = j->damping_line;
-        own.col = j->damping_col;
-        suit_part(s, j, 1, hs / SUIT_OMEGA0, &suit);
-        if (!(own.v + suit.v <= cmax))
-            return spring_error(s, j, 1, &own, &suit, cmax, d);
-    }
+    spring_part own, suit;
+    double kmax, cmax, side = t->torque_scale;
+    if (j->mode != EVA_MODE_COMPLIANT)
+        return 0;
+    scn_spring_bounds(t, j, &kmax, &cmax);
+    own.v = j->stiffness * side;
+    snprintf(own.key, sizeof own.key, "joint.%s.stiffness", j->name);
+    own.at = j->stiffness_at;
+    suit_part(t, j, 0, j->suit.stiffness * side, &suit);
+    if (!(own.v + suit.v <= kmax))
+        return spring_error(t, j, 0, &own, &suit, kmax, d);
+    own.v = j->damping * side;
+    snprintf(own.key, sizeof own.key, "joint.%s.damping", j->name);
+    own.at = j->damping_at;
+    suit_part(t, j, 1, j->suit.hysteresis * side / SUIT_OMEGA0, &suit);
+    if (!(own.v + suit.v <= cmax))
+        return spring_error(t, j, 1, &own, &suit, cmax, d);
     return 0;
+}
+
+int scn_check_springs(const eva_task *t, eva_diag *d)
+{
+    int i, r;
+    for (i = 0; (r = scnc_coord_of(t, i)) >= 0; i++) /* file order: the first in the file */
+        if (check_spring(t, &t->joint[r], d) != 0)
+            return -1;
+    return 0;
+}
+
+/* scn_check_springs before the joints are matched to the model (scn_resolve
+ * checks that after the values): each joint compiled by itself. */
+static int check_scenario_springs(const eva_scenario *s, eva_diag *d)
+{
+    eva_task *t = malloc(sizeof *t); /* too large for the stack */
+    eva_task_joint tj;
+    int i, rc = 0;
+    if (!t)
+        return eva_diag_set(d, NULL, 0, 0, "out of memory");
+    memset(t, 0, sizeof *t);
+    scnc_settings(s, t);
+    for (i = 0; i < s->njoint && rc == 0; i++) {
+        scnc_joint(&tj, s, i, s->bilateral ? 2.0 : 1.0);
+        rc = check_spring(t, &tj, d);
+    }
+    free(t);
+    return rc;
 }
 
 static int check_values(const eva_scenario *s, eva_diag *d)
@@ -528,7 +543,7 @@ static int check_values(const eva_scenario *s, eva_diag *d)
     for (sec = 0; sec < SCN_NSEC; sec++)
         if (check_section(s, (scn_sec_id)sec, d))
             return -1;
-    if (scn_check_springs(s, d))
+    if (check_scenario_springs(s, d))
         return -1;
     return scn_path_check(s, d); /* what needs a whole segment (scenario_path.c) */
 }
@@ -583,6 +598,39 @@ int scn_resolve(const eva_scenario *s, const eva_model *m, eva_diag *d)
         of_q[r] = i;
     }
     return 0;
+}
+
+static void warn(FILE *out, const eva_scenario *s, const eva_joint_cfg *j, const char *what)
+{
+    fprintf(out, "evadyn: warning: ");
+    if (s->path[0])
+        fprintf(out, "%s:%d: ", s->path, j->line);
+    fprintf(out, "joint.%s: %s\n", j->name, what);
+}
+
+int scn_warnings(const eva_scenario *s, FILE *out)
+{
+    int i, n = 0;
+    for (i = 0; i < s->njoint; i++) {
+        const eva_joint_cfg *j = &s->joint[i];
+        if (j->mode != EVA_MODE_COMPLIANT && (j->stiffness != 0.0 || j->damping != 0.0)) {
+            warn(out, s, j, j->mode == EVA_MODE_DRIVEN
+                                ? "stiffness and damping are ignored: the joint is driven "
+                                  "(they act on compliant joints; the suit's own stiffness "
+                                  "is suit_stiffness)"
+                                : "stiffness and damping are ignored: the joint is fixed "
+                                  "(they act on compliant joints; the suit's own stiffness "
+                                  "is suit_stiffness)");
+            n++;
+        }
+        if (s->suit_model == EVA_SUIT_NONE &&
+            (j->has_suit_stiffness || j->has_suit_neutral || j->has_suit_hysteresis)) {
+            warn(out, s, j, "suit_stiffness, suit_neutral and suit_hysteresis are ignored: "
+                            "suit.model = none (set it to custom or emu)");
+            n++;
+        }
+    }
+    return n;
 }
 
 void scn_model_path(const eva_scenario *s, char *buf, size_t n)

@@ -12,6 +12,7 @@
 #define EVA_SCENARIO_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "diag.h"
 #include "evadyn.h"
 #include "model.h"
@@ -265,8 +266,12 @@ int scn_differs(const eva_scenario *a, const eva_scenario *b, unsigned flags);
  * named after its body, with a suffix when a joint of the file has that
  * name), angles in radians, stiffness, damping and torque limits on the
  * model (both sides when bilateral), the suit and strength, the path in SI,
- * the check tolerances. Joints are matched to coordinates by body. Returns
- * 0, or -1 with diag (unknown endpoint or body, a bad path). */
+ * the check tolerances, and for messages the file and where it gave the
+ * values a check names. Joints are matched to coordinates by body. Then
+ * what cannot be simulated at all is refused as bad input: strength =
+ * anderson2007 on a joint Anderson has no data for, a spring or damper
+ * over scn_spring_bounds (scn_check_springs). Returns 0, or -1 with diag
+ * (unknown endpoint or body, a bad path, those checks). */
 int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d);
 
 /* The joints part of scn_compile alone (nq, joint[], bilateral,
@@ -312,19 +317,26 @@ int scn_get(const eva_scenario *s, const char *key, char *buf, size_t n);
 int scn_get_or_default(const eva_scenario *s, const char *key, char *buf, size_t n);
 int scn_get_number_or_default(const eva_scenario *s, const char *key, double *v);
 
-/* Largest stiffness (N*m/rad) and damping (N*m*s/rad) of compliant joint j
- * whose torque the solver's tolerances (solver.rtol, solver.atol) still give
- * to within 1 N*m, the suit's part included; scn_check_springs() refuses
- * larger values. */
-void scn_spring_bounds(const eva_scenario *s, const eva_joint_cfg *j, double *kmax,
+/* Largest stiffness (N*m/rad) and damping (N*m*s/rad), per side, of
+ * compliant joint j of task t whose torque the solver's tolerances
+ * (solver.rtol, solver.atol) still give to within 1 N*m, the suit's part
+ * included; scn_check_springs() refuses larger values. */
+void scn_spring_bounds(const eva_task *t, const eva_task_joint *j, double *kmax,
                        double *cmax);
 
-/* Every compliant joint's spring and damper, the suit's part included,
- * within scn_spring_bounds (scn_resolve checks it; sim checks it again for
- * runs whose scenario was edited after resolving, such as a sweep's cells).
- * Returns 0, or -1 with diag at the key's line and column (no line when the
- * value came from --set or an edit). */
-int scn_check_springs(const eva_scenario *s, eva_diag *d);
+/* Every compliant joint's spring and damper in the compiled task, the
+ * suit's part included, within scn_spring_bounds (scn_compile checks it,
+ * so a sweep cell or an edited scenario is checked too; scn_resolve checks
+ * the scenario's joints the same way before it matches them to the
+ * model). The joints in file order. Returns 0, or -1 with diag at the
+ * key's line and column (no line when the value came from --set or an
+ * edit). */
+int scn_check_springs(const eva_task *t, eva_diag *d);
+
+/* Warnings, one a line, "evadyn: warning: FILE:LINE: joint.NAME: ...": keys
+ * that the joint's mode or the suit model ignores (stiffness on a driven
+ * joint, suit_* keys with [suit] model = none). Returns how many. */
+int scn_warnings(const eva_scenario *s, FILE *out);
 
 /* Check the scenario against a model: every joint names a pin body (one
  * joint a pin), the endpoint exists, values in range. The scenario is left

@@ -56,8 +56,13 @@ static void task_suit(eva_task_joint *tj, const eva_scenario *s, const eva_joint
     tj->suit_uncalibrated = how == 2;
 }
 
-/* Joint j of the scenario as coordinate data; side: 2 when bilateral. */
-static void task_joint(eva_task_joint *tj, const eva_scenario *s, int index, double side)
+static eva_src_pos at(int line, int col)
+{
+    eva_src_pos p = {line, col};
+    return p;
+}
+
+void scnc_joint(eva_task_joint *tj, const eva_scenario *s, int index, double side)
 {
     const eva_joint_cfg *j = &s->joint[index];
     memset(tj, 0, sizeof *tj);
@@ -80,7 +85,14 @@ static void task_joint(eva_task_joint *tj, const eva_scenario *s, int index, dou
     task_suit(tj, s, j);
     tj->suit.stiffness *= side; /* on the model, like the spring */
     tj->suit.hysteresis *= side;
+    tj->own_suit_stiffness = j->has_suit_stiffness;
+    tj->own_suit_hysteresis = j->has_suit_hysteresis;
     tj->line = j->line;
+    tj->mode_at = at(j->mode_line, j->mode_col);
+    tj->stiffness_at = at(j->stiffness_line, j->stiffness_col);
+    tj->damping_at = at(j->damping_line, j->damping_col);
+    tj->suit_stiffness_at = at(j->suit_stiffness_line, j->suit_stiffness_col);
+    tj->suit_hysteresis_at = at(j->suit_hysteresis_line, j->suit_hysteresis_col);
 }
 
 /* Stage: every coordinate's joint, matched by body. */
@@ -101,7 +113,7 @@ int scn_compile_joints(const eva_scenario *s, const eva_model *m, eva_task *t, e
             return eva_diag_set(d, s->path, j->line, j->line ? 1 : 0,
                                 "joint '%s': body '%s' has no pin joint in the model", j->name,
                                 body);
-        task_joint(&t->joint[m->body[k].q], s, i, side);
+        scnc_joint(&t->joint[m->body[k].q], s, i, side);
     }
     for (r = 0; r < m->nq; r++)
         if (t->joint[r].scn_joint < 0)
@@ -142,15 +154,10 @@ int scn_compile_path(const eva_scenario *s, eva_task *t, eva_diag *d)
     return 0;
 }
 
-int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
+void scnc_settings(const eva_scenario *s, eva_task *t)
 {
-    memset(t, 0, sizeof *t);
-    t->endpoint = eva_model_find_body(m, s->endpoint);
-    if (t->endpoint < 0)
-        return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
-                            s->endpoint);
-    if (scn_compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
-        return -1;
+    t->bilateral = s->bilateral;
+    t->torque_scale = 1.0 / (s->bilateral ? 2.0 : 1.0);
     t->step = s->step;
     t->rtol = s->rtol;
     t->atol = s->atol;
@@ -159,5 +166,56 @@ int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag
     t->angle_tol = s->check.angle_tolerance * TXT_DEG;
     t->torque_tol = s->check.torque_tolerance / t->torque_scale;
     t->failure_window = s->check.failure_window;
+    snprintf(t->file, sizeof t->file, "%s", s->path);
+    t->revolutions_at = at(s->revolutions_line, s->revolutions_col);
+    t->step_at = at(s->step_line, s->step_col);
+    t->suit_pressure_at = at(s->suit_pressure_line, s->suit_pressure_col);
+}
+
+int scnc_coord_of(const eva_task *t, int index)
+{
+    int r;
+    for (r = 0; r < t->nq; r++)
+        if (t->joint[r].scn_joint == index)
+            return r;
+    return -1;
+}
+
+/* Stage: strength the joints have: strength = anderson2007 only where
+ * Anderson et al. 2007 has data (what only the combination of keys can
+ * tell). The joints in file order. */
+static int check_strength(const eva_task *t, eva_diag *d)
+{
+    int i, r;
+    for (i = 0; (r = scnc_coord_of(t, i)) >= 0; i++) {
+        const eva_task_joint *j = &t->joint[r];
+        if (j->strength == EVA_STRENGTH_ANDERSON2007 && strength_find(j->name) < 0)
+            return eva_diag_set(d, t->file, j->line, 0,
+                                "joint.%s.strength = anderson2007: Anderson et al. 2007 has "
+                                "data for the joints named hip, knee and ankle only (use "
+                                "strength = table with torque_limits)",
+                                j->name);
+    }
+    return 0;
+}
+
+int scn_compile(const eva_scenario *s, const eva_model *m, eva_task *t, eva_diag *d)
+{
+    /* Stage 1: the endpoint, the joints on the model's coordinates, the
+     * path in SI. */
+    memset(t, 0, sizeof *t);
+    t->endpoint = eva_model_find_body(m, s->endpoint);
+    if (t->endpoint < 0)
+        return eva_diag_set(d, s->path, 0, 0, "model.endpoint '%s' is not a body of the model",
+                            s->endpoint);
+    if (scn_compile_joints(s, m, t, d) != 0 || scn_compile_path(s, t, d) != 0)
+        return -1;
+    /* Stage 2: step, tolerances, suit, checks; the file and key positions
+     * for messages. */
+    scnc_settings(s, t);
+    /* Stage 3: refuse what cannot be simulated at all (bad input): strength
+     * data a joint lacks, springs the solver cannot represent. */
+    if (check_strength(t, d) != 0 || scn_check_springs(t, d) != 0)
+        return -1;
     return 0;
 }

@@ -15,6 +15,18 @@
  * the suit from the keys alone, 2 emu values in it (uncalibrated). */
 int scnc_suit(const eva_scenario *s, const eva_joint_cfg *j, suit_joint *out);
 
+/* Scenario joint `index` compiled by itself (side: 2 when bilateral), as
+ * scn_compile puts it at its coordinate. */
+void scnc_joint(eva_task_joint *tj, const eva_scenario *s, int index, double side);
+
+/* The per-run part of the task that needs no model: step, tolerances,
+ * suit, checks, bilateral and torque_scale, the file and key positions. */
+void scnc_settings(const eva_scenario *s, eva_task *t);
+
+/* Coordinate of t that scenario joint `index` compiled to, -1 none (so
+ * t->joint[] can be walked in file order). */
+int scnc_coord_of(const eva_task *t, int index);
+
 /* Number of elements of family section sec in s (1 for a plain section). */
 int scnk_count(const eva_scenario *s, scn_sec_id sec);
 

@@ -250,7 +250,11 @@ int ses_run(eva_session *s, eva_diag *d)
     if (need_loaded(s, d))
         return -1;
     t0 = ses_now_ms();
-    rc = sim_run_data(s->sd, &s->model, &s->scn, &s->work, d, s->stop, s->stop_user);
+    /* the scenario compiled once: the run reads it, and the result kept
+     * is read with it (res_task) */
+    rc = scn_compile(&s->scn, &s->model, &s->run_task, d) != 0
+             ? EVA_OUTCOME_INVALID
+             : sim_run_task(s->sd, &s->model, &s->run_task, &s->work, d, s->stop, s->stop_user);
     s->run_ms = ses_now_ms() - t0;
     s->run_gen = s->gen;
     if (rc == EVA_OUTCOME_INVALID) {
@@ -266,8 +270,7 @@ int ses_run(eva_session *s, eva_diag *d)
     }
     s->res_scn = s->scn;
     s->res_model = s->model;
-    if (scn_compile(&s->res_scn, &s->res_model, &s->res_task, d) != 0)
-        assert(!"a scenario that ran compiles"); /* sim_run compiled it too */
+    s->res_task = s->run_task;
     inputs_of(&s->res_scn, &s->res_inputs);
     s->res_gen = s->gen;
     s->have_result = 1;

@@ -67,7 +67,9 @@ typedef struct {
     unsigned long res_gen;       /* gen of res_scn, 0 when none */
     unsigned long res_serial;    /* bumped every time a result is kept */
     eva_result work;             /* scratch result the next run writes */
-    sim_data *sd;                /* run data reused by every run (sim_run_data) */
+    eva_task run_task;           /* scn compiled for the next run (scratch; res_task
+                                  * when its result is kept) */
+    sim_data *sd;                /* run data reused by every run (sim_run_task) */
 
     eva_outcome run_state;       /* outcome of the last run attempt: NONE, OK, FAILED
                                   * (partial result kept) or INVALID (run_err says why) */
@@ -104,7 +106,7 @@ int ses_set(eva_session *s, const char *key, const char *value, eva_diag *d);
  * error nothing changes. One undo step. Does not run. 0 or -1 with diag. */
 int ses_replace(eva_session *s, const eva_scenario *next, eva_diag *d);
 
-/* Run the current scenario (sim_run + sum_compute). Returns 0 completed, 1
+/* Run the current scenario (scn_compile, sim_run_task, sum_compute). Returns 0 completed, 1
  * failed numerically (result kept, d holds "simulation failed at t=...: ..."),
  * -1 could not start (d set, last good result kept). */
 int ses_run(eva_session *s, eva_diag *d);

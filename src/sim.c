@@ -1,4 +1,4 @@
-/* sim.c — kinematic and compliant runs of a scenario.
+/* sim.c — kinematic and compliant runs of a compiled task.
  *
  * A run is a list of stages: classify the joints, find the start pose and
  * the path, then for each output sample either solve the arm kinematically
@@ -88,92 +88,89 @@ static int result_alloc(eva_result *r, int nq, long n)
 }
 
 /* The segment path of a task from the start pose. */
-static int path_motion(traj_motion *tm, const eva_task *t, const eva_scenario *s,
-                       const double start[3], eva_diag *d)
+static int path_motion(traj_motion *tm, const eva_task *t, const double start[3], eva_diag *d)
 {
     tm->is_path = 1;
     if (path_init(&tm->path, t->seg, t->nseg, start) != 0)
-        return eva_diag_set(d, s->path, 0, 0, "the path's segments cannot be laid out");
+        return eva_diag_set(d, t->file, 0, 0, "the path's segments cannot be laid out");
     return 0;
 }
 
 /* A run longer than EVA_MAX_SAMPLES samples: the exact count, and the key
  * that made it long, at its place in the file when it came from there
  * (revolutions when there are several, else the output step). */
-static int too_many_samples(const eva_scenario *s, double T, double need, eva_diag *d)
+static int too_many_samples(const eva_task *t, double T, double need, eva_diag *d)
 {
     char count[48];
     if (need < 1e15)
         snprintf(count, sizeof count, "%.0f", need);
     else
         snprintf(count, sizeof count, "%.3g", need);
-    if (s->traj.shape != EVA_SHAPE_PATH && s->traj.revolutions > 1)
-        return eva_diag_set(d, s->path, s->revolutions_line, s->revolutions_col,
+    if (!t->is_path && t->circle.revolutions > 1)
+        return eva_diag_set(d, t->file, t->revolutions_at.line, t->revolutions_at.col,
                             "trajectory.revolutions = %g makes a run of %g s, which at "
                             "output.step %g s needs %s samples; the limit is %ld (fewer "
                             "revolutions or a larger output.step)",
-                            s->traj.revolutions, T, s->step, count, (long)EVA_MAX_SAMPLES);
-    return eva_diag_set(d, s->path, s->step_line, s->step_col,
+                            t->circle.revolutions, T, t->step, count, (long)EVA_MAX_SAMPLES);
+    return eva_diag_set(d, t->file, t->step_at.line, t->step_at.col,
                         "a run of %g s at output.step %g s needs %s samples; the limit is %ld "
                         "(raise output.step)",
-                        T, s->step, count, (long)EVA_MAX_SAMPLES);
+                        T, t->step, count, (long)EVA_MAX_SAMPLES);
 }
 
-/* The count, with the path compiled into the workspace w (its task and
- * motion are scratch here: a run rewrites them after counting). */
-static long sample_count(sim_ws *w, const eva_scenario *s, double *duration, eva_diag *d)
+/* The count, with the path laid out in the workspace w's motion (scratch
+ * here: a run rewrites it after counting). */
+static long sample_count(sim_ws *w, const eva_task *t, double *duration, eva_diag *d)
 {
     traj_motion *tm = &w->tr;
     traj_circle *tr = &tm->circle;
     const double zero[3] = {0, 0, 0};
     double T, k, need;
     long n;
-    if (scn_compile_path(s, &w->task, d) != 0)
-        return -1;
-    if (w->task.is_path) {
-        if (!(s->step > 0))
-            return eva_diag_set(d, s->path, 0, 0, "output step must be positive");
-        if (path_motion(tm, &w->task, s, zero, d) != 0)
+    if (t->is_path) {
+        if (!(t->step > 0))
+            return eva_diag_set(d, t->file, 0, 0, "output step must be positive");
+        if (path_motion(tm, t, zero, d) != 0)
             return -1;
-    } else if (!(s->traj.period > 0) || !(s->traj.revolutions > 0) || !(s->step > 0))
-        return eva_diag_set(d, s->path, 0, 0,
+    } else if (!(t->circle.period > 0) || !(t->circle.revolutions > 0) || !(t->step > 0))
+        return eva_diag_set(d, t->file, 0, 0,
                             "period, revolutions and output step must be positive");
-    else if ((tm->is_path = 0, traj_init(tr, &w->task.circle, zero)) != 0)
-        return eva_diag_set(d, s->path, 0, 0,
+    else if ((tm->is_path = 0, traj_init(tr, &t->circle, zero)) != 0)
+        return eva_diag_set(d, t->file, 0, 0,
                             "trajectory.ramp of %g s covers more than the %g revolutions "
                             "(the ramp alone takes ramp/(2*period) revolutions)",
-                            s->traj.ramp, s->traj.revolutions);
+                            t->circle.ramp, t->circle.revolutions);
     T = traj_motion_duration(tm);
-    k = floor(T / s->step + 1e-9);
+    k = floor(T / t->step + 1e-9);
     need = k + 1;
-    if (isfinite(k) && T - k * s->step > 1e-9 * (T > 1 ? T : 1))
+    if (isfinite(k) && T - k * t->step > 1e-9 * (T > 1 ? T : 1))
         need++; /* last sample at the end time itself */
     if (!isfinite(need) || need > (double)EVA_MAX_SAMPLES)
-        return too_many_samples(s, T, need, d);
+        return too_many_samples(t, T, need, d);
     n = (long)need;
     if (duration)
         *duration = T;
     return n;
 }
 
-long sim_sample_count(sim_data *sd, const eva_scenario *s, double *duration, eva_diag *d)
+long sim_sample_count(sim_data *sd, const eva_task *t, double *duration, eva_diag *d)
 {
     long n;
     if (sd)
-        return sample_count(&sd->w, s, duration, d);
-    /* no run data given: a workspace for this call (the path and the
-     * task are too large for a caller's stack) */
+        return sample_count(&sd->w, t, duration, d);
+    /* no run data given: a workspace for this call (the path is too large
+     * for a caller's stack) */
     sd = sim_data_new();
     if (!sd)
         return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    n = sample_count(&sd->w, s, duration, d);
+    n = sample_count(&sd->w, t, duration, d);
     sim_data_free(sd);
     return n;
 }
 
-double sim_sample_time(const eva_scenario *s, double T, long i, long n)
+double sim_sample_time(const eva_task *t, double T, long i, long n)
 {
-    return i == n - 1 ? T : (double)i * s->step;
+    return i == n - 1 ? T : (double)i * t->step;
 }
 
 /* Names of the given coordinates, comma separated. */
@@ -189,29 +186,26 @@ static void joint_list(const eva_task *t, const int *idx, int n, char *buf, size
         snprintf(buf, len, "none");
 }
 
-/* Stage: classify joints and check the scenario can run on the model. */
-static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_diag *d)
+/* Stage: classify joints and check the task can run on the model. */
+static int classify(sim_ws *w, const eva_model *m, const eva_task *t, eva_diag *d)
 {
     char names[512];
     int i;
     memset(w, 0, sizeof *w);
-    if (musc_check(s, d) != 0) /* strength data the joint has */
-        return -1;
     w->m = m;
-    w->s = s;
+    w->task = t;
     w->nq = m->nq;
     w->fail_joint = -1;
-    if (scn_compile(s, m, &w->task, d) != 0 || scn_check_springs(s, d) != 0)
-        return -1;
-    w->endpoint = w->task.endpoint;
+    assert(t->nq == m->nq); /* compiled against this model */
+    w->endpoint = t->endpoint;
     for (i = 0; i < m->nq; i++) {
-        const eva_task_joint *j = &w->task.joint[i];
+        const eva_task_joint *j = &t->joint[i];
         if (j->mode == EVA_MODE_DRIVEN) {
             if (!(m->body[w->endpoint].qmask & ((uint64_t)1 << i)))
-                return eva_diag_set(d, s->path, j->line, 0,
+                return eva_diag_set(d, t->file, j->line, 0,
                                     "joint '%s' is driven but does not move the endpoint '%s'; "
                                     "only joints between ground and the endpoint can drive it",
-                                    j->name, s->endpoint);
+                                    j->name, m->body[w->endpoint].name);
             w->drv[w->nd++] = i;
             w->jmask |= (uint64_t)1 << i;
         } else if (j->mode == EVA_MODE_COMPLIANT) {
@@ -219,13 +213,13 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
             w->jmask |= (uint64_t)1 << i;
         }
     }
-    joint_list(&w->task, w->drv, w->nd, names, sizeof names);
+    joint_list(t, w->drv, w->nd, names, sizeof names);
     if (w->nd < 3)
-        return eva_diag_set(d, s->path, 0, 0,
+        return eva_diag_set(d, t->file, 0, 0,
                             "the endpoint pose (x, y, angle) needs at least three driven joints; "
                             "driven now: %s", names);
     if (w->nc > 0 && w->nd != 3)
-        return eva_diag_set(d, s->path, 0, 0,
+        return eva_diag_set(d, t->file, 0, 0,
                             "a run with compliant joints needs exactly three driven joints "
                             "(the redundant case has no unique motion); driven now: %s", names);
     return 0;
@@ -234,7 +228,7 @@ static int classify(sim_ws *w, const eva_model *m, const eva_scenario *s, eva_di
 /* Stage: start posture, springs and the path. */
 static int prepare(sim_ws *w, eva_diag *d)
 {
-    const eva_task *t = &w->task;
+    const eva_task *t = w->task;
     int i;
     for (i = 0; i < w->nq; i++) {
         const eva_task_joint *j = &t->joint[i];
@@ -251,10 +245,10 @@ static int prepare(sim_ws *w, eva_diag *d)
     kin_body_pose(&w->kp, w->endpoint, w->pose);
     w->tr.is_path = 0;
     if (t->is_path) {
-        if (path_motion(&w->tr, t, w->s, w->pose, d) != 0)
+        if (path_motion(&w->tr, t, w->pose, d) != 0)
             return -1;
     } else if (traj_init(&w->tr.circle, &t->circle, w->pose) != 0) {
-        return eva_diag_set(d, w->s->path, 0, 0, "trajectory.ramp is longer than the run");
+        return eva_diag_set(d, t->file, 0, 0, "trajectory.ramp is longer than the run");
     }
     ik_setup(&w->ik, w->m, w->endpoint, w->drv, w->nd, w->q);
     if (w->nd > 3) {
@@ -284,8 +278,9 @@ static int check_arm_pins(sim_ws *w, eva_diag *d)
     for (i = 0; i < w->nd && rc == 0; i++)
         for (j = i + 1; j < w->nd && rc == 0; j++) {
             int bi = m->q_body[w->drv[i]], bj = m->q_body[w->drv[j]];
-            const eva_task_joint *ji = &w->task.joint[w->drv[i]], *jj = &w->task.joint[w->drv[j]];
-            int line = jj->scn_joint >= 0 ? w->s->joint[jj->scn_joint].line : 0;
+            const eva_task_joint *ji = &w->task->joint[w->drv[i]];
+            const eva_task_joint *jj = &w->task->joint[w->drv[j]];
+            int line = jj->line;
             if (hypot(w->kp.jp[bi][0] - w->kp.jp[bj][0], w->kp.jp[bi][1] - w->kp.jp[bj][1]) >
                 tol)
                 continue;
@@ -297,7 +292,7 @@ static int check_arm_pins(sim_ws *w, eva_diag *d)
                                   "a length or drive other joints", ji->name, jj->name,
                                   m->body[m->body[bj].parent].name);
             else
-                rc = eva_diag_set(d, w->s->path, line, line ? 1 : 0,
+                rc = eva_diag_set(d, w->task->file, line, line ? 1 : 0,
                                   "the start posture puts the pins of driven joints '%s' and "
                                   "'%s' at the same point (the arm folded onto itself), where "
                                   "the arm is singular: change the joints' start angles",
@@ -320,7 +315,7 @@ static void check_reach(sim_ws *w)
     reach_setup(&arm, w->m, w->endpoint, w->drv, w->nd, w->q0);
     if (reach_check_path(&arm, &w->tr.path, 400, &rr) < 0)
         return;
-    joint_list(&w->task, w->drv, w->nd, names, sizeof names);
+    joint_list(w->task, w->drv, w->nd, names, sizeof names);
     w->reach_t = rr.t;
     snprintf(w->reach_reason, sizeof w->reach_reason,
              "segment %d leaves the reach of %.40s at t = %.4g s, by up to %.3g m",
@@ -540,7 +535,7 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
 {
     long i;
     for (i = 0; i < n; i++) {
-        double t = sim_sample_time(w->s, r->duration, i, n);
+        double t = sim_sample_time(w->task, r->duration, i, n);
         if (kinematic_sample(w, t) != 0 || sim_store(w, r, t) != 0)
             return;
         if ((i & 63) == 63 && sim_stop_requested(w, t)) /* the clock, every 64 samples */
@@ -548,14 +543,14 @@ static void run_kinematic(sim_ws *w, eva_result *r, long n)
     }
 }
 
-int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
+int sim_check(const eva_model *m, const eva_task *t, eva_diag *d)
 {
     sim_data *sd = sim_data_new();
     int rc;
     if (!sd)
         return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    rc = classify(&sd->w, m, s, d);
-    if (rc == 0 && sim_sample_count(sd, s, NULL, d) < 0)
+    rc = classify(&sd->w, m, t, d);
+    if (rc == 0 && sim_sample_count(sd, t, NULL, d) < 0)
         rc = -1;
     sim_data_free(sd);
     return rc;
@@ -576,13 +571,9 @@ void sim_data_free(sim_data *sd)
     free(sd);
 }
 
-eva_outcome sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d)
-{
-    return sim_run_stoppable(m, s, r, d, NULL, NULL);
-}
-
-eva_outcome sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
-                      sim_stop_fn stop, void *user)
+/* sim_run_task on fresh run data, released after the run. */
+static eva_outcome run_once(const eva_model *m, const eva_task *t, eva_result *r, eva_diag *d,
+                            sim_stop_fn stop, void *user)
 {
     sim_data *sd = sim_data_new();
     eva_outcome rc;
@@ -590,24 +581,27 @@ eva_outcome sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_res
         eva_diag_set(d, NULL, 0, 0, "out of memory");
         return EVA_OUTCOME_INVALID;
     }
-    rc = sim_run_data(sd, m, s, r, d, stop, user);
+    rc = sim_run_task(sd, m, t, r, d, stop, user);
     sim_data_free(sd);
     return rc;
 }
 
-eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
-                 eva_diag *d, sim_stop_fn stop, void *user)
+eva_outcome sim_run_task(sim_data *sd, const eva_model *m, const eva_task *t, eva_result *r,
+                         eva_diag *d, sim_stop_fn stop, void *user)
 {
-    sim_ws *w = &sd->w;
+    sim_ws *w;
     double T = 0.0;
     long n;
 
+    if (!sd)
+        return run_once(m, t, r, d, stop, user);
+    w = &sd->w;
     /* Stage 1: what kind of run, how many samples; the result's arrays
      * (re)allocated only when they are too small. */
-    n = sim_sample_count(sd, s, &T, d);
+    n = sim_sample_count(sd, t, &T, d);
     if (n < 0)
         return EVA_OUTCOME_INVALID;
-    if (classify(w, m, s, d) != 0 || prepare(w, d) != 0)
+    if (classify(w, m, t, d) != 0 || prepare(w, d) != 0)
         return EVA_OUTCOME_INVALID;
     if (check_arm_pins(w, d) != 0 || (w->nc > 0 && sim_check_inertia(w, d) != 0))
         return EVA_OUTCOME_INVALID;
@@ -658,6 +652,6 @@ eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s
     }
 
     /* Stage 4: suit, muscle and strength of every sample kept. */
-    musc_fill(m, &w->task, r);
+    musc_fill(m, t, r);
     return r->failed ? EVA_OUTCOME_FAILED : EVA_OUTCOME_OK;
 }

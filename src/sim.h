@@ -1,9 +1,12 @@
-/* sim.h — running a scenario on a model: the run state ("mjData").
+/* sim.h — running a compiled task on its model: the run state ("mjData").
  *
- * sim_run() reads a const model and a resolved scenario and writes an
- * eva_result: one row per output sample with every joint's angle, rate,
- * acceleration and torque, and the endpoint pose. Nothing else writes run
- * data; reports and the explorer only read it.
+ * sim_run_task() reads a const model and the const task compiled from the
+ * scenario against it (scn_compile, task.h) and writes an eva_result: one
+ * row per output sample with every joint's angle, rate, acceleration and
+ * torque, and the endpoint pose. Nothing else writes run data; reports and
+ * the explorer only read it. The run knows nothing of the scenario: its
+ * messages about bad input take the file and the keys' positions from the
+ * task.
  *
  * Three outcomes (eva_outcome, sim_fail.h):
  *   EVA_OUTCOME_OK (0)        the run completed;
@@ -18,8 +21,8 @@
 
 #include "diag.h"
 #include "model.h"
-#include "scenario.h"
 #include "sim_fail.h"
+#include "task.h"
 
 typedef struct {
     int nq;              /* joints (model coordinates) per sample */
@@ -56,13 +59,9 @@ void sim_result_init(eva_result *r);
 /* Release the sample arrays. */
 void sim_result_free(eva_result *r);
 
-/* Check that the scenario can run on the model (driven-joint count, modes,
- * endpoint), without running it. Returns 0 or -1 with diag. */
-int sim_check(const eva_model *m, const eva_scenario *s, eva_diag *d);
-
-/* Run the whole scenario (see the outcomes above). The result's arrays are
- * (re)allocated once per run; r may be reused across runs. */
-eva_outcome sim_run(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d);
+/* Check that the task can run on the model (driven-joint count, modes,
+ * endpoint, sample count), without running it. Returns 0 or -1 with diag. */
+int sim_check(const eva_model *m, const eva_task *t, eva_diag *d);
 
 /* Run data ("mjData"): the workspace of a run and the CVODE memory (its
  * context, state vector, dense matrix and linear solver), allocated on
@@ -82,20 +81,19 @@ void sim_data_free(sim_data *sd);
 /* Asked about every 50 ms of a run: nonzero stops it. */
 typedef int (*sim_stop_fn)(void *user);
 
-/* sim_run that `stop` (may be NULL) can end early: the run then stops as
+/* Run the task compiled against m (see the outcomes above) on the run
+ * data sd, or on fresh run data for this run when sd is NULL. The result's
+ * arrays are (re)allocated only when too small; r may be reused across
+ * runs. `stop` (may be NULL) can end the run early: it then stops as
  * failed, "stopped before the end (interrupted)", at the last sample, with
  * the samples so far kept (outcome 1). */
-eva_outcome sim_run_stoppable(const eva_model *m, const eva_scenario *s, eva_result *r, eva_diag *d,
-                      sim_stop_fn stop, void *user);
+eva_outcome sim_run_task(sim_data *sd, const eva_model *m, const eva_task *t, eva_result *r,
+                         eva_diag *d, sim_stop_fn stop, void *user);
 
-/* sim_run_stoppable on run data kept by the caller (see sim_data). */
-eva_outcome sim_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s, eva_result *r,
-                 eva_diag *d, sim_stop_fn stop, void *user);
-
-/* Number of samples and end time the scenario asks for; -1 with diag when
+/* Number of samples and end time the task asks for; -1 with diag when
  * over EVA_MAX_SAMPLES or otherwise impossible. The path is laid out in the
  * workspace of the run data sd (it is scratch there: a run rewrites it);
  * sd NULL allocates a workspace for the call. */
-long sim_sample_count(sim_data *sd, const eva_scenario *s, double *duration, eva_diag *d);
+long sim_sample_count(sim_data *sd, const eva_task *t, double *duration, eva_diag *d);
 
 #endif

@@ -24,11 +24,11 @@
 #define SIM_MAX_STEPS_TEXT "1000000"
 #define SIM_SQRT_EPS 1.4901161193847656e-08 /* sqrt(DBL_EPSILON), difference quotients */
 
-/* Run workspace: what one run needs besides the const model and scenario. */
+/* Run workspace: what one run needs besides the const model and task. */
 typedef struct {
     const eva_model *m;          /* the model */
-    const eva_scenario *s;       /* the resolved scenario (names, file for messages) */
-    eva_task task;               /* what the run reads: the scenario compiled (scn_compile) */
+    const eva_task *task;        /* what the run reads: the scenario compiled (scn_compile);
+                                  * the caller's, for the length of the run */
     int nq;                      /* coordinates */
     int endpoint;                /* endpoint body */
     int nd, nc;                  /* driven, compliant joints */
@@ -71,7 +71,7 @@ typedef struct {
     sim_fail_kind rhs_fail_kind; /* cause */
     char rhs_fail_reason[160];   /* text, "" none */
     char cvode_msg[160];         /* CVODE's last error message, "" none */
-    /* stopping from outside (sim_run_stoppable) */
+    /* stopping from outside (sim_run_task's stop) */
     sim_stop_fn stop;            /* NULL: runs to the end */
     void *stop_user;             /* its argument */
     double next_poll;            /* s (monotonic clock), when to call stop next */
@@ -110,7 +110,7 @@ int sim_store(sim_ws *w, eva_result *r, double t);
 int sim_stop_requested(sim_ws *w, double t);
 
 /* Time of output sample i of n over [0, T]. */
-double sim_sample_time(const eva_scenario *s, double T, long i, long n);
+double sim_sample_time(const eva_task *t, double T, long i, long n);
 
 /* Release the CVODE memory, vectors, matrix and solver (not the context). */
 void sim_cvode_release(sim_data *sd);

@@ -208,8 +208,8 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
             int c = w->cmp[j];
             double q = fmax(fabs(w->q0[c]), fabs(w->rest[c]));
             acc += fabs(inv[j][i]) *
-                   ((w->kk[c] + w->suit[c].stiffness) * (w->task.atol + w->task.rtol * q) +
-                    (w->cc[c] + w->suit[c].hysteresis / SUIT_OMEGA0) * w->task.atol);
+                   ((w->kk[c] + w->suit[c].stiffness) * (w->task->atol + w->task->rtol * q) +
+                    (w->cc[c] + w->suit[c].hysteresis / SUIT_OMEGA0) * w->task->atol);
         }
         if (!isfinite(inv[i][i]) || !(inv[i][i] > 0.0)) {
             bad = w->cmp[i];
@@ -221,21 +221,20 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
         }
     }
     if (bad >= 0) {
-        const eva_task_joint *tj = &w->task.joint[bad];
-        int sj = tj->scn_joint, line = sj >= 0 ? w->s->joint[sj].mode_line : 0;
-        int col = sj >= 0 ? w->s->joint[sj].mode_col : 0, at = -1;
+        const eva_task_joint *tj = &w->task->joint[bad];
+        int line = tj->mode_at.line, col = tj->mode_at.col, at = -1;
         const char *model = w->m->path[0] ? w->m->path : "built from [crew]";
         for (i = 0; i < nc; i++)
             if (w->cmp[i] == bad)
                 at = i;
         if (singular)
-            rc = eva_diag_set(d, w->s->path, line, col,
+            rc = eva_diag_set(d, w->task->file, line, col,
                               "key 'joint.%s.mode': compliant, but what joint '%s' moves has no "
                               "mass or inertia (model %.150s), so its equation of motion has "
                               "no acceleration to solve for; give the bodies mass or use "
                               "mode = fixed", tj->name, tj->name, model);
         else
-            rc = eva_diag_set(d, w->s->path, line, col,
+            rc = eva_diag_set(d, w->task->file, line, col,
                               "key 'joint.%s.mode': compliant, but joint '%s' moves only %.3g "
                               "kg*m^2 (model %.150s), so the solver gives its acceleration "
                               "only to %.2g rad/s^2 (over %g); give the bodies real masses or "
@@ -503,7 +502,7 @@ static int cvode_start(sim_data *sd, double t0, double tend)
         }
         sd->ny = ny;
     }
-    if (CVodeSStolerances(sd->cv, w->task.rtol, w->task.atol) != CV_SUCCESS ||
+    if (CVodeSStolerances(sd->cv, w->task->rtol, w->task->atol) != CV_SUCCESS ||
         CVodeSetStopTime(sd->cv, tend) != CV_SUCCESS) {
         sim_set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE integrator");
         return -1;
@@ -542,7 +541,7 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
     cv = sd->cv;
 
     for (k = 1; k < n; k++) {
-        double t = sim_sample_time(w->s, r->duration, k, n), tret = 0.0;
+        double t = sim_sample_time(w->task, r->duration, k, n), tret = 0.0;
         long used = 0;
         int flag;
         /* The whole run shares one step budget, so that a stiff joint fails

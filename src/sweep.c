@@ -255,7 +255,7 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
     eva_scenario *s = w->scn;
     eva_diag d;
     long rest = index;
-    int a, j, rc;
+    int a, j;
 
     memset(c, 0, sizeof *c);
     c->status = SWEEP_INVALID;
@@ -287,9 +287,9 @@ static void eval_cell(sweep_worker *w, long index, sweep_cell *c, double *ratio)
         return;
     }
 
-    /* Stage 2: the run. */
-    rc = sim_run_data(w->sd, m, s, &w->res, &d, NULL, NULL);
-    if (rc == EVA_OUTCOME_INVALID || scn_compile(s, m, w->task, &d) != 0) {
+    /* Stage 2: the cell compiled once, run and summarised on that task. */
+    if (scn_compile(s, m, w->task, &d) != 0 ||
+        sim_run_task(w->sd, m, w->task, &w->res, &d, NULL, NULL) == EVA_OUTCOME_INVALID) {
         cell_invalid(c, &d);
         return;
     }

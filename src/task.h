@@ -1,7 +1,9 @@
 /* task.h — a scenario compiled against its model (scn_compile in
  * scenario_compile.c), in the manner of MuJoCo's mjSpec -> mjModel: what a
  * run needs, once, in SI units and model coordinates. Degrees and per-side
- * values are converted here and nowhere else; sim reads the task.
+ * values are converted here and nowhere else; sim reads the task and
+ * nothing of the scenario: what its messages about bad input need (the
+ * file, where a key's value was written) is in the task too.
  *
  * Adding an input: a field (with its unit) in eva_task_joint for something
  * per joint (suit, strength, ...) or in eva_task for the run (crew, payload,
@@ -29,6 +31,13 @@ typedef enum {
     EVA_SUIT_CUSTOM = 2     /* only the joints' own suit_* keys */
 } eva_suit_model;
 
+/* Where the scenario file gave a value, for messages about it: the line
+ * and column of the value; 0 when --set, an edit or a default gave it. */
+typedef struct {
+    int line;                 /* line in the scenario file, 0: not from the file */
+    int col;                  /* column of the value there */
+} eva_src_pos;
+
 typedef enum {
     EVA_STRENGTH_TABLE = 0,       /* torque_limits, constant */
     EVA_STRENGTH_ANDERSON2007 = 1 /* Anderson et al. 2007 by angle and rate (strength.h) */
@@ -55,7 +64,16 @@ typedef struct {
     int suit_uncalibrated;    /* 1: some of suit's values are the emu placeholders */
     suit_joint suit;          /* the suit on the model: stiffness N*m/rad and hysteresis
                                * N*m both sides when bilateral, neutral rad */
-    int line;                 /* line of the [joint.NAME] header, 0: none (messages) */
+    int own_suit_stiffness;   /* 1: the joint's suit_stiffness key gave suit.stiffness
+                               * (0: the suit model, scaled by suit.pressure) */
+    int own_suit_hysteresis;  /* 1: likewise for suit_hysteresis */
+    /* for messages only: where the file gave the joint and its values */
+    int line;                 /* line of the [joint.NAME] header, 0: none */
+    eva_src_pos mode_at;      /* joint.NAME.mode */
+    eva_src_pos stiffness_at; /* joint.NAME.stiffness */
+    eva_src_pos damping_at;   /* joint.NAME.damping */
+    eva_src_pos suit_stiffness_at;  /* joint.NAME.suit_stiffness */
+    eva_src_pos suit_hysteresis_at; /* joint.NAME.suit_hysteresis */
 } eva_task_joint;
 
 /* The whole run. */
@@ -79,6 +97,12 @@ typedef struct {
     double torque_tol;                   /* N*m on the model (both sides when bilateral) */
     double failure_window;               /* s: samples this close before a failure are
                                           * flagged (summary.h) */
+    /* for messages only (bad input found by the run's checks): the file
+     * and where it gave the values a message names */
+    char file[EVA_PATH_MAX];             /* scenario file, "" when not from a file */
+    eva_src_pos revolutions_at;          /* trajectory.revolutions */
+    eva_src_pos step_at;                 /* output.step */
+    eva_src_pos suit_pressure_at;        /* suit.pressure */
 } eva_task;
 
 /* Joint j's limits as outputs show them (the one conversion back, at the

@@ -247,7 +247,7 @@ static void run_fixed(const eva_model *m, eva_scenario *s, eva_result *r)
         fail_msg("%s:%d: %s", d.file, d.line, d.msg);
     sim_result_init(r);
     eva_diag_clear(&d);
-    if (sim_run(m, s, r, &d) != 0)
+    if (tu_run(m, s, r, &d) != 0)
         fail_msg("run: %s%s", d.msg, r->fail_reason);
 }
 

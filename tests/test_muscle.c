@@ -66,7 +66,7 @@ static void test_single_pin_closed_form(void **state)
     s.joint[0].start = q0 / D2R;
     set_suit(&s.joint[0], k, qn / D2R, 4.0);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&m, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++) {
         assert_close(r.tau[i * 4], 2.0 * g * 0.3 * sin(q0), 1e-9);
         assert_close(r.suit[i * 4], -k * (q0 - qn), 1e-12);
@@ -102,7 +102,7 @@ static void test_compliant_oscillator(void **state)
     s.rtol = 1e-10;
     s.atol = 1e-12;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&m, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++) {
         double t = r.t[i], x0 = -qs;
         double x = exp(-z * wn * t) * (x0 * cos(wd * t) + z * wn * x0 / wd * sin(wd * t));
@@ -138,7 +138,7 @@ static void test_hysteresis_dissipation(void **state)
     s.rtol = 1e-10;
     s.atol = 1e-12;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&m, &s, &r, &d), 0);
     E0 = 0.5 * k * rest * rest;
     for (i = 0; i + 2 < r.n; i += 2) {
         double h = r.t[i + 1] - r.t[i], p[3], E;
@@ -220,7 +220,7 @@ static void test_power_balance_with_suit(void **state)
         musc_suit_side(t, j, &sj[j]);
     }
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++)
         kmax = fmax(kmax, dyn_kinetic_energy(&astro, r.q + i * 6, r.qd + i * 6));
     for (i = 0; i + 2 < r.n; i += 2) {
@@ -266,9 +266,8 @@ static void test_fill_per_sample(void **state)
     s.joint[WRIST].strength_factor = 0.65; /* a glove */
     for (j = ANKLE; j <= HIP; j++)
         s.joint[j].strength = EVA_STRENGTH_ANDERSON2007;
-    assert_int_equal(musc_check(&s, &d), 0);
     sim_result_init(&r);
-    assert_true(sim_run(&astro, &s, &r, &d) >= 0);
+    assert_true(tu_run(&astro, &s, &r, &d) >= 0);
     t = astro_task(&s);
     for (i = 0; i < r.n; i++)
         for (j = 0; j < 6; j++) {
@@ -297,43 +296,6 @@ static void test_fill_per_sample(void **state)
     sim_result_free(&r);
 }
 
-/* Anderson on a joint without data is an error naming it; ignored keys are
- * warnings. */
-static void test_check_and_warnings(void **state)
-{
-    eva_scenario s;
-    eva_diag d;
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *mem;
-    (void)state;
-    astro_scenario(&s, 0);
-    s.joint[ELBOW].strength = EVA_STRENGTH_ANDERSON2007;
-    assert_int_equal(musc_check(&s, &d), -1);
-    assert_non_null(strstr(d.msg, "joint.elbow.strength"));
-    s.joint[ELBOW].strength = EVA_STRENGTH_TABLE;
-    s.joint[SHOULDER].stiffness = 100;   /* driven: ignored */
-    s.joint[HIP].damping = 3;            /* fixed: ignored */
-    mem = open_memstream(&buf, &len);
-    assert_int_equal(musc_warnings(&s, mem), 2);
-    fclose(mem);
-    assert_non_null(strstr(buf, "joint.shoulder: stiffness and damping are ignored: the joint is "
-                                "driven"));
-    assert_non_null(strstr(buf, "joint.hip: stiffness and damping are ignored: the joint is "
-                                "fixed"));
-    free(buf);
-    s.joint[SHOULDER].stiffness = 0;
-    s.joint[HIP].damping = 0;
-    s.suit_model = EVA_SUIT_NONE;
-    set_suit(&s.joint[KNEE], 1, 2, 3);
-    buf = NULL;
-    mem = open_memstream(&buf, &len);
-    assert_int_equal(musc_warnings(&s, mem), 1);
-    fclose(mem);
-    assert_non_null(strstr(buf, "suit.model = none"));
-    free(buf);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -342,7 +304,6 @@ int main(void)
         cmocka_unit_test(test_hysteresis_dissipation),
         cmocka_unit_test(test_power_balance_with_suit),
         cmocka_unit_test(test_fill_per_sample),
-        cmocka_unit_test(test_check_and_warnings),
     };
     return cmocka_run_group_tests(tests, setup_model, NULL);
 }

@@ -441,7 +441,7 @@ static void test_run_follows_path(void **state)
     four_segments(&s);
     layout(&astro, &s, &p);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_close(r.duration, 10, 1e-12);
     assert_close(r.t[r.n - 1], 10, 1e-12);
     for (i = 0; i < r.n; i++) {
@@ -494,8 +494,8 @@ static void test_run_arc_is_circle(void **state)
     g->sweep = 360;
     sim_result_init(&rc);
     sim_result_init(&rp);
-    assert_int_equal(sim_run(&astro, &sc, &rc, &d), 0);
-    assert_int_equal(sim_run(&astro, &sp, &rp, &d), 0);
+    assert_int_equal(tu_run(&astro, &sc, &rc, &d), 0);
+    assert_int_equal(tu_run(&astro, &sp, &rp, &d), 0);
     assert_int_equal(rc.n, rp.n);
     for (i = 0; i < rc.n; i++) {
         assert_close(rc.t[i], rp.t[i], 0);
@@ -537,7 +537,7 @@ static void test_run_compliant_power(void **state)
     g->to[0] = 0.05;
     add_seg(&s, PATH_HOLD, PATH_MINJERK, 3);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_true(r.compliant);
     for (i = 0; i < r.n; i++)
         kmax = fmax(kmax, kinetic(&astro, &r, i));
@@ -587,7 +587,7 @@ static void test_hold_settles(void **state)
     g->to[0] = 0.1;
     add_seg(&s, PATH_HOLD, PATH_MINJERK, 6);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&m, &s, &r, &d), 0);
     i1 = at(&r, 1.5);
     x0 = r.q[i1 * 4];
     v0 = r.qd[i1 * 4];
@@ -617,7 +617,7 @@ static void test_run_out_of_reach(void **state)
     g = add_seg(&s, PATH_LINE, PATH_MINJERK, 20);
     g->to[0] = 1.0;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 1);
     assert_true(r.failed);
     assert_non_null(strstr(r.fail_reason, "segment 1 leaves the reach of upperarm, forearm, hand at t = 7.8"));
     assert_int_equal(r.fail_kind, SIM_FAIL_OUT_OF_REACH);

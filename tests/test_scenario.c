@@ -22,6 +22,7 @@
 #include "load.h"
 #include "model.h"
 #include "scenario.h"
+#include "sdfile.h"
 #include "testutil.h"
 #include "bad_case.h"
 
@@ -1161,9 +1162,13 @@ static void test_spring_key_places(void **state)
         "suit_stiffness = 2\nsuit_hysteresis = 1\n" TRAJ;
     const char *sets[] = {"joint.hip.mode=compliant", "joint.hip.stiffness=150",
                           "joint.hip.damping=1", "joint.hip.stiffness = 1e50"};
+    static eva_task tk; /* large */
     const eva_joint_cfg *j;
+    const eva_task_joint *tj;
     eva_diag d;
+    int hip;
     (void)state;
+    assert_int_equal(sdfile_read("../presets/astronaut.sd", &M, &d), 0);
     parse_ok(text, &S);
     j = joint(&S, "hip");
     assert_int_equal(j->stiffness_line, 9);
@@ -1174,10 +1179,30 @@ static void test_spring_key_places(void **state)
     assert_int_equal(j->suit_hysteresis_line, 12);
     assert_int_equal(S.suit_pressure_line, 5);
     assert_int_equal(S.suit_pressure_col, 12);
-    assert_int_equal(scn_check_springs(&S, &d), 0);
-    /* over the bound in the file: at the value */
+    /* the compiled task carries the places, and its check points there */
+    assert_int_equal(scn_compile(&S, &M, &tk, &d), 0);
+    hip = M.body[eva_model_find_body(&M, "trunk")].q;
+    tj = &tk.joint[hip];
+    assert_int_equal(tj->stiffness_at.line, 9);
+    assert_int_equal(tj->stiffness_at.col, 15);
+    assert_int_equal(tj->damping_at.line, 10);
+    assert_int_equal(tj->suit_stiffness_at.line, 11);
+    assert_int_equal(tj->suit_hysteresis_at.line, 12);
+    assert_int_equal(tk.suit_pressure_at.line, 5);
+    assert_string_equal(tk.file, "t.eva");
+    assert_int_equal(scn_check_springs(&tk, &d), 0);
+    tk.joint[hip].stiffness = 1e50;
+    assert_int_equal(scn_check_springs(&tk, &d), -1);
+    assert_int_equal(d.line, 9);
+    assert_int_equal(d.col, 15);
+    /* over the bound in the file: at the value (scn_resolve and scn_compile) */
     S.joint[scn_find_joint(&S, "hip")].stiffness = 1e50;
-    assert_int_equal(scn_check_springs(&S, &d), -1);
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_int_equal(d.line, 9);
+    assert_int_equal(d.col, 15);
+    assert_non_null(strstr(d.msg, "key 'joint.hip.stiffness': the spring of joint 'hip', "
+                                  "1e+50 + suit 2 = 1e+50 N*m/rad, is too stiff"));
+    assert_int_equal(scn_compile(&S, &M, &tk, &d), -1);
     assert_int_equal(d.line, 9);
     assert_int_equal(d.col, 15);
     assert_non_null(strstr(d.msg, "key 'joint.hip.stiffness': the spring of joint 'hip', "
@@ -1190,7 +1215,9 @@ static void test_spring_key_places(void **state)
     assert_int_equal(j->stiffness_col, 0);
     assert_int_equal(j->damping_line, 10);
     assert_int_equal(S.suit_pressure_line, 0);
-    assert_int_equal(scn_check_springs(&S, &d), -1);
+    assert_int_equal(scn_resolve(&S, &M, &d), -1);
+    assert_int_equal(d.line, 0);
+    assert_int_equal(scn_compile(&S, &M, &tk, &d), -1);
     assert_int_equal(d.line, 0);
     /* the loader names the (last) --set that gave the value */
     assert_int_equal(eva_load(FIXED_PRESET, sets, 4, &S, NULL, &M, &d), -1);
@@ -1199,6 +1226,40 @@ static void test_spring_key_places(void **state)
                                   "1e+50 N*m/rad is too stiff for the solver; the largest "
                                   "meaningful value is "));
     assert_non_null(strstr(d.msg, "mode = fixed"));
+}
+
+/* Keys the joint's mode or the suit model ignores are warnings, one a
+ * line, at the joint's section. */
+static void test_warnings(void **state)
+{
+    char *buf = NULL, want[160];
+    size_t len = 0;
+    FILE *mem;
+    (void)state;
+    load_ok(FIXED_PRESET, &S, NULL);
+    set_ok(&S, "joint.shoulder.stiffness", "100"); /* driven: ignored */
+    set_ok(&S, "joint.hip.damping", "3");          /* fixed: ignored */
+    mem = open_memstream(&buf, &len);
+    assert_non_null(mem);
+    assert_int_equal(scn_warnings(&S, mem), 2);
+    fclose(mem);
+    snprintf(want, sizeof want, "evadyn: warning: %s:%d: joint.shoulder: stiffness and damping "
+             "are ignored: the joint is driven", FIXED_PRESET, joint(&S, "shoulder")->line);
+    assert_non_null(strstr(buf, want));
+    assert_non_null(strstr(buf, "joint.hip: stiffness and damping are ignored: the joint is "
+                                "fixed"));
+    free(buf);
+    load_ok(FIXED_PRESET, &S, NULL);
+    set_ok(&S, "suit.model", "none");
+    set_ok(&S, "joint.knee.suit_stiffness", "1");
+    buf = NULL;
+    mem = open_memstream(&buf, &len);
+    assert_non_null(mem);
+    assert_int_equal(scn_warnings(&S, mem), 1);
+    fclose(mem);
+    assert_non_null(strstr(buf, "joint.knee: suit_stiffness, suit_neutral and suit_hysteresis "
+                                "are ignored: suit.model = none"));
+    free(buf);
 }
 
 static void test_default_scenario(void **state)
@@ -1304,6 +1365,7 @@ int main(void)
         cmocka_unit_test(test_model_path),
         cmocka_unit_test(test_load_sequence),
         cmocka_unit_test(test_spring_key_places),
+        cmocka_unit_test(test_warnings),
         cmocka_unit_test(test_default_scenario),
         cmocka_unit_test(test_hostile),
     };

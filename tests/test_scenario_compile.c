@@ -195,6 +195,37 @@ static void test_errors(void **state)
     assert_non_null(strstr(d.msg, "payload"));
 }
 
+/* What cannot be simulated is refused by the compiler, at the key: Anderson
+ * et al. 2007 has no elbow; a spring over the solver's bound (the check
+ * reads the task: the place of the value kept from the file). */
+static void test_refused(void **state)
+{
+    const char *anderson[] = {"joint.elbow.strength=anderson2007"};
+    eva_diag d;
+    int elbow, hip;
+    (void)state;
+    load_ok(anderson, 1);
+    elbow = scn_find_joint(&S, "elbow");
+    assert_int_equal(scn_compile(&S, &M, &T, &d), -1);
+    assert_non_null(strstr(d.msg, "joint.elbow.strength = anderson2007"));
+    assert_string_equal(d.file, COMPLIANT_PRESET);
+    assert_int_equal(d.line, S.joint[elbow].line);
+    load_ok(NULL, 0);
+    compile_ok(&S, &T);
+    hip = scn_find_joint(&S, "hip");
+    S.joint[hip].stiffness = 1e50;
+    assert_int_equal(scn_compile(&S, &M, &U, &d), -1);
+    assert_non_null(strstr(d.msg, "key 'joint.hip.stiffness'"));
+    assert_int_equal(d.line, S.joint[hip].stiffness_line);
+    assert_int_equal(d.col, S.joint[hip].stiffness_col);
+    assert_true(d.line > 0);
+    /* the same from the task the scenario compiled to, made too stiff */
+    T.joint[2].stiffness = 2e50; /* the hip, on the model: both sides */
+    assert_int_equal(scn_check_springs(&T, &d), -1);
+    assert_non_null(strstr(d.msg, "key 'joint.hip.stiffness': 1e+50 N*m/rad is too stiff"));
+    assert_int_equal(d.line, S.joint[hip].stiffness_line);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -204,6 +235,7 @@ int main(void)
         cmocka_unit_test(test_by_body),
         cmocka_unit_test(test_check_suit_strength),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -71,7 +71,7 @@ static void test_fixed_follows_circle(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 10, 0.01);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_int_equal(r.n, 1001);
     assert_close(r.t[r.n - 1], 10, 1e-12);
     kin_positions(&astro, r.q, &kp);
@@ -112,7 +112,7 @@ static void test_closed_form_matches_newton_run(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 10, 0.01);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     ik_setup(&pr, &astro, hand, drv, 3, r.q);
     memcpy(q, r.q, sizeof q);
     memset(qd, 0, sizeof qd);
@@ -175,7 +175,7 @@ static void test_fixed_derivatives_consistent(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 10, 0.001);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     for (i = 1; i + 1 < r.n; i += 97)
         for (j = SHOULDER; j <= WRIST; j++) {
             double h = r.t[i + 1] - r.t[i];
@@ -218,11 +218,11 @@ static void test_fixed_power_balance(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 10, 0.002);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     check_power_balance(&astro, &r, 1e-6);
     /* with a ramp too, where the kinetic energy really changes */
     s.traj.ramp = 3;
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_close(kinetic(&astro, &r, 0), 0, 1e-20);
     check_power_balance(&astro, &r, 1e-6);
     sim_result_free(&r);
@@ -241,9 +241,9 @@ static void test_direction_mirror(void **state)
     fixed_scenario(&s, 0.1, 8, 0.02);
     sim_result_init(&a);
     sim_result_init(&b);
-    assert_int_equal(sim_run(&astro, &s, &a, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &a, &d), 0);
     s.traj.direction = EVA_DIR_CW;
-    assert_int_equal(sim_run(&astro, &s, &b, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &b, &d), 0);
     assert_int_equal(a.n, b.n);
     for (i = 0; i < a.n; i++) {
         assert_close(a.target[i * 3] , b.target[i * 3], 1e-12);
@@ -263,11 +263,11 @@ static void test_too_few_driven(void **state)
     fixed_scenario(&s, 0.15, 10, 0.01);
     s.joint[WRIST].mode = EVA_MODE_FIXED;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), -1);
     assert_non_null(strstr(d.msg, "upperarm"));
     assert_non_null(strstr(d.msg, "forearm"));
     assert_null(strstr(d.msg, "hand"));
-    assert_int_equal(sim_check(&astro, &s, &d), -1);
+    assert_int_equal(tu_check(&astro, &s, &d), -1);
     sim_result_free(&r);
 }
 
@@ -284,7 +284,7 @@ static void test_redundant(void **state)
     s.rtol = 1e-11; /* resolved rates are integrated: hold them tight */
     s.atol = 1e-13;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_true(r.integrated);
     assert_true(fabs(r.qd[(r.n / 2) * 6 + HIP]) > 1e-4); /* the hip helps */
     {
@@ -327,7 +327,7 @@ static void test_out_of_reach(void **state)
     (void)state;
     fixed_scenario(&s, 1.0, 10, 0.01);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 1);
     assert_true(r.failed);
     assert_true(r.n > 10 && r.n < 1001);
     assert_true(r.fail_t > 0 && r.fail_t < 10);
@@ -347,7 +347,7 @@ static void test_singular_start(void **state)
     fixed_scenario(&s, 0.15, 10, 0.01);
     s.joint[ELBOW].start = 0; /* straight arm */
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 1);
     assert_int_equal(r.n, 0);
     assert_int_equal(r.fail_joint, ELBOW);
     assert_non_null(strstr(r.fail_reason, "singular"));
@@ -364,13 +364,13 @@ static void test_sample_times(void **state)
     (void)state;
     fixed_scenario(&s, 0.15, 1.05, 0.1);
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_int_equal(r.n, 12);
     assert_close(r.t[10], 1.0, 1e-12);
     assert_close(r.t[11], 1.05, 1e-12);
     s.step = 1e-9;
     s.traj.period = 1e6;
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), -1);
     assert_non_null(strstr(d.msg, "limit"));
     sim_result_free(&r);
 }
@@ -385,9 +385,9 @@ static void test_sample_limit_exact(void **state)
     char want[64];
     (void)state;
     fixed_scenario(&s, 0.15, 1.0, 1.0 / (double)(EVA_MAX_SAMPLES - 1));
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), EVA_MAX_SAMPLES);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), EVA_MAX_SAMPLES);
     s.step = 1.0 / (double)EVA_MAX_SAMPLES;
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), -1);
     snprintf(want, sizeof want, "needs %ld samples; the limit is %ld", EVA_MAX_SAMPLES + 1,
              EVA_MAX_SAMPLES);
     assert_non_null(strstr(d.msg, want));
@@ -403,20 +403,20 @@ static void test_sample_limit_names_revolutions(void **state)
     eva_diag d;
     (void)state;
     assert_int_equal(scn_parse(text, "r.eva", &s, &d), 0);
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), -1);
     assert_string_equal(d.file, "r.eva");
     assert_int_equal(d.line, 5);
     assert_int_equal(d.col, 16);
     assert_non_null(strstr(d.msg, "trajectory.revolutions = 300000"));
     /* set afterwards: no longer the file's place */
     assert_int_equal(scn_set(&s, "trajectory.revolutions", "400000", &d), 0);
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), -1);
     assert_int_equal(d.line, 0);
     /* one revolution at a tiny step: the step is to blame */
     assert_int_equal(scn_set(&s, "trajectory.revolutions", "1", &d), 0);
     assert_int_equal(scn_parse("[model]\nfile = x.sd\n[trajectory]\nradius = 0.1\nperiod = 1\n"
                                "[output]\nstep = 1e-7\n", "t.eva", &s, &d), 0);
-    assert_int_equal(sim_sample_count(NULL, &s, NULL, &d), -1);
+    assert_int_equal(tu_sample_count(&astro, &s, NULL, &d), -1);
     assert_int_equal(d.line, 7);
     assert_int_equal(d.col, 8);
 }
@@ -457,7 +457,7 @@ static void test_spring_damper_closed_form(void **state)
     s.rtol = 1e-10;
     s.atol = 1e-12;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&m, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&m, &s, &r, &d), 0);
     assert_true(r.compliant);
     assert_true(r.steps > 0 && r.rhs_evals >= r.steps);
     for (i = 0; i < r.n; i++) {
@@ -486,7 +486,7 @@ static void test_compliant_energy(void **state)
     s.rtol = 1e-10;
     s.atol = 1e-12;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++)
         kmax = fmax(kmax, kinetic(&astro, &r, i));
     for (i = 0; i + 2 < r.n; i += 2) {
@@ -525,12 +525,12 @@ static void test_stiff_limit(void **state)
     compliant_scenario(&s, 150, 30);
     for (pass = 0; pass < 3; pass++)
         s.joint[pass].mode = EVA_MODE_FIXED;
-    assert_int_equal(sim_run(&astro, &s, &rf, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &rf, &d), 0);
     for (pass = 0; pass < 2; pass++) {
         long i;
         double k = pass == 0 ? 1e4 : 1e6, e = 0;
         compliant_scenario(&s, k, 2 * sqrt(k) * 3);
-        assert_int_equal(sim_run(&astro, &s, &rc, &d), 0);
+        assert_int_equal(tu_run(&astro, &s, &rc, &d), 0);
         assert_int_equal(rc.n, rf.n);
         /* After the first second: at t = 0 the legs are at rest length, so
          * the springs hold nothing yet whatever their stiffness. */
@@ -562,7 +562,7 @@ static void test_zero_path_rest(void **state)
     compliant_scenario(&s, 150, 30);
     s.traj.radius = 0;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     for (i = 0; i < r.n; i++)
         for (j = 0; j < 6; j++) {
             assert_close(r.qd[i * 6 + j], 0, 1e-9);
@@ -586,13 +586,13 @@ static void test_rtol_convergence(void **state)
     compliant_scenario(&s, 150, 30);
     s.rtol = 1e-12;
     s.atol = 1e-14;
-    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &ref, &d), 0);
     for (k = 0; k < 3; k++) {
         long i;
         double e = 0;
         s.rtol = tols[k];
         s.atol = tols[k] * 1e-2;
-        assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+        assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
         for (i = 0; i < r.n; i++)
             e = fmax(e, fabs(r.q[i * 6 + HIP] - ref.q[i * 6 + HIP]));
         err[k] = e;
@@ -624,10 +624,10 @@ static void test_rest_start_tight_atol(void **state)
     s.traj.period = 10;
     s.rtol = 1e-11;
     s.atol = 1e-13;
-    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &ref, &d), 0);
     s.rtol = 1e-8;
     s.atol = 1e-10;
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
     assert_int_equal(r.n, ref.n);
     for (i = 0; i < r.n; i++)
         for (j = ANKLE; j <= HIP; j++)
@@ -662,13 +662,13 @@ static void test_stoppable(void **state)
     s.joint[ANKLE].stiffness = 9e9; /* the bound: 1 / (1e-10 + 1e-12 * 21 deg) = 9.96e9 */
     s.joint[ANKLE].damping = 0;
     s.traj.period = 2; /* keep the unstopped reference short */
-    assert_int_equal(sim_run_stoppable(&astro, &s, &part, &d, stop_at_once, &calls), 1);
+    assert_int_equal(tu_run_data(NULL, &astro, &s, &part, &d, stop_at_once, &calls), 1);
     assert_true(calls == 1);
     assert_true(part.failed);
     assert_non_null(strstr(part.fail_reason, "stopped before the end"));
     assert_int_equal(part.fail_kind, SIM_FAIL_STOPPED);
     assert_true(part.n > 0);
-    rc = sim_run(&astro, &s, &full, &d);
+    rc = tu_run(&astro, &s, &full, &d);
     assert_int_equal(rc, full.failed ? 1 : 0);
     assert_true(part.n < full.n);
     for (i = 0; i < part.n * 6; i++) {
@@ -696,12 +696,12 @@ static void test_near_singular_compliant(void **state)
     s.joint[ANKLE].mode = EVA_MODE_COMPLIANT;
     s.joint[ANKLE].stiffness = 0;
     s.joint[ANKLE].damping = 0;
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 1);
     assert_non_null(strstr(r.fail_reason, "nears a singular posture"));
     assert_int_equal(r.fail_kind, SIM_FAIL_SINGULAR);
     assert_int_equal(r.fail_joint, ELBOW);
     s.step = 0.0001; /* fine samples up to the blow-up, which is abrupt */
-    assert_int_equal(sim_run(&astro, &s, &r, &d), 1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 1);
     assert_true(r.n > 10);
     assert_true(r.q[(r.n - 1) * 6 + ELBOW] < 5.0 * M_PI / 180.0);
     a0 = fabs(r.qdd[ANKLE]);
@@ -719,11 +719,11 @@ static void test_compliant_needs_three(void **state)
     compliant_scenario(&s, 150, 30);
     s.joint[WRIST].mode = EVA_MODE_FIXED;
     sim_result_init(&r);
-    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), -1);
     assert_non_null(strstr(d.msg, "three driven"));
     compliant_scenario(&s, 150, 30);
     s.joint[HIP].mode = EVA_MODE_DRIVEN;
-    assert_int_equal(sim_run(&astro, &s, &r, &d), -1);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), -1);
     assert_non_null(strstr(d.msg, "exactly three"));
     sim_result_free(&r);
 }
@@ -772,28 +772,28 @@ static void test_reused_data(void **state)
     fixed_scenario(&kin, 0.1, 5, 0.01);
     fixed_scenario(&red, 0.1, 5, 0.01);
     red.joint[HIP].mode = EVA_MODE_DRIVEN;
-    assert_int_equal(sim_run_data(fresh, &astro, &a, &ra, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(fresh, &astro, &a, &ra, &d, NULL, NULL), 0);
     assert_true(ra.steps > 10);
 
-    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
     assert_same_run(&ra, &rb);
-    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
     assert_true(rx.steps != ra.steps || rx.q[rx.n * 6 - 6] != ra.q[ra.n * 6 - 6]);
-    assert_int_equal(sim_run_data(sd, &astro, &kin, &rx, &d, NULL, NULL), 0);
-    assert_int_equal(sim_run_data(sd, &astro, &red, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &kin, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &red, &rx, &d, NULL, NULL), 0);
     assert_true(rx.integrated);
-    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
     assert_same_run(&ra, &rb);
     /* and after B directly (same size: CVodeReInit) */
-    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
-    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
     assert_same_run(&ra, &rb);
     /* a run that fails midway leaves nothing behind either */
     b.joint[ANKLE].stiffness = 0;
     b.joint[ANKLE].damping = 0;
     b.traj.radius = 0.15;
-    assert_int_equal(sim_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 1);
-    assert_int_equal(sim_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
+    assert_int_equal(tu_run_data(sd, &astro, &b, &rx, &d, NULL, NULL), 1);
+    assert_int_equal(tu_run_data(sd, &astro, &a, &rb, &d, NULL, NULL), 0);
     assert_same_run(&ra, &rb);
     sim_result_free(&ra);
     sim_result_free(&rb);
@@ -835,11 +835,11 @@ static void test_degenerate_masses(void **state)
     sim_result_init(&ref);
     sim_result_init(&r);
     fixed_scenario(&s, 0.15, 10, 0.05);
-    assert_int_equal(sim_run(&astro, &s, &ref, &d), 0);
+    assert_int_equal(tu_run(&astro, &s, &ref, &d), 0);
     for (k = 0; k < 3; k++) {
         double f = scale[k], peak = 0.0, e = 0.0;
         scaled_model(&light, f);
-        assert_int_equal(sim_run(&light, &s, &r, &d), 0);
+        assert_int_equal(tu_run(&light, &s, &r, &d), 0);
         assert_int_equal(r.n, ref.n);
         for (i = 0; i < r.n * 6; i++) {
             assert_true(r.q[i] == ref.q[i]); /* the kinematics know no mass */
@@ -853,11 +853,11 @@ static void test_degenerate_masses(void **state)
     s.joint[KNEE].mode_line = 7;
     s.joint[KNEE].mode_col = 8;
     scaled_model(&light, 0.0);
-    assert_int_equal(sim_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_int_equal(tu_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
     assert_non_null(strstr(d.msg, "key 'joint.shank.mode': compliant, but what joint 'shank' "
                                   "moves has no mass or inertia"));
     scaled_model(&light, 1e-12);
-    assert_int_equal(sim_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_int_equal(tu_run(&light, &s, &r, &d), EVA_OUTCOME_INVALID);
     assert_non_null(strstr(d.msg, "key 'joint.thigh.mode': compliant, but joint 'thigh' moves "
                                   "only "));
     assert_non_null(strstr(d.msg, "mode = fixed"));
@@ -867,10 +867,10 @@ static void test_degenerate_masses(void **state)
      * to 1 deg/s^2 after the start (at t = 0 the legs are free: at rest,
      * their springs hold nothing yet) */
     scaled_model(&light, 1e-6);
-    assert_int_equal(sim_run(&light, &s, &r, &d), 0);
+    assert_int_equal(tu_run(&light, &s, &r, &d), 0);
     for (k = 0; k < 3; k++)
         s.joint[k].mode = EVA_MODE_FIXED;
-    assert_int_equal(sim_run(&light, &s, &ref, &d), 0);
+    assert_int_equal(tu_run(&light, &s, &ref, &d), 0);
     assert_int_equal(r.n, ref.n);
     for (i = 6; i < r.n * 6; i++) {
         assert_true(fabs(r.q[i] - ref.q[i]) < 1e-4 * TXT_DEG);
@@ -898,7 +898,7 @@ static void test_zero_length_segment(void **state)
     m.body[hand].itj[0] = m.body[hand].itj[1] = 0.0;
     assert_int_equal(eva_model_finish(&m, &d), 0);
     fixed_scenario(&s, 0.15, 10, 0.01);
-    assert_int_equal(sim_run(&m, &s, &r, &d), EVA_OUTCOME_INVALID);
+    assert_int_equal(tu_run(&m, &s, &r, &d), EVA_OUTCOME_INVALID);
     assert_non_null(strstr(d.msg, "driven joints 'forearm' and 'hand' are at the same point in "
                                   "every posture"));
     assert_int_equal(d.line, m.body[hand].line);

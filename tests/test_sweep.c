@@ -227,7 +227,8 @@ static void test_shards_tile(void **state)
 /* ---- sweeps against single runs --------------------------------------- */
 
 /* Run one cell by hand: the base scenario with the keys set as the sweep
- * prints them, sim_run, sum_compute; then check the sweep's cell. */
+ * prints them, scn_compile, sim_run_task, sum_compute; then check the
+ * sweep's cell. */
 static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const sweep_result *r,
                                long index)
 {
@@ -256,12 +257,12 @@ static void check_cell_by_hand(const loaded *l, const sweep_spec *sp, const swee
         }
     }
     sim_result_init(&res);
-    rc = sim_run(l->m, s, &res, &d);
+    rc = scn_compile(s, l->m, t, &d) != 0 ? EVA_OUTCOME_INVALID
+                                           : sim_run_task(NULL, l->m, t, &res, &d, NULL, NULL);
     if (rc < 0) {
         assert_int_equal(c->status, SWEEP_INVALID);
         goto out;
     }
-    assert_int_equal(scn_compile(s, l->m, t, &d), 0);
     sum_compute(t, &res, &sum);
     if (res.failed)
         assert_int_equal(c->status, SWEEP_FAILED);

@@ -44,6 +44,54 @@ static inline void tu_key_element(eva_scenario *s, const scn_key *k)
         assert_true(scn_add(s, k->sec, elem, NULL) >= 0);
 }
 
+/* The scenario compiled against m (scn_compile) and run on the task
+ * (sim_run_task on the run data sd, NULL: fresh run data), as the front
+ * ends do: for tests that state a scenario. EVA_OUTCOME_INVALID with diag
+ * when it does not compile. The task lives for the call only. */
+static inline eva_outcome tu_run_data(sim_data *sd, const eva_model *m, const eva_scenario *s,
+                                      eva_result *r, eva_diag *d, sim_stop_fn stop,
+                                      void *user)
+{
+    eva_task *t = malloc(sizeof *t); /* too large for the stack */
+    eva_outcome rc = EVA_OUTCOME_INVALID;
+    assert_non_null(t);
+    if (scn_compile(s, m, t, d) == 0)
+        rc = sim_run_task(sd, m, t, r, d, stop, user);
+    free(t);
+    return rc;
+}
+
+static inline eva_outcome tu_run(const eva_model *m, const eva_scenario *s, eva_result *r,
+                                 eva_diag *d)
+{
+    return tu_run_data(NULL, m, s, r, d, NULL, NULL);
+}
+
+/* scn_compile, then sim_check (0 or -1 with diag). */
+static inline int tu_check(const eva_model *m, const eva_scenario *s, eva_diag *d)
+{
+    eva_task *t = malloc(sizeof *t);
+    int rc = -1;
+    assert_non_null(t);
+    if (scn_compile(s, m, t, d) == 0)
+        rc = sim_check(m, t, d);
+    free(t);
+    return rc;
+}
+
+/* scn_compile, then sim_sample_count (-1 with diag when either fails). */
+static inline long tu_sample_count(const eva_model *m, const eva_scenario *s, double *duration,
+                                   eva_diag *d)
+{
+    eva_task *t = malloc(sizeof *t);
+    long n = -1;
+    assert_non_null(t);
+    if (scn_compile(s, m, t, d) == 0)
+        n = sim_sample_count(NULL, t, duration, d);
+    free(t);
+    return n;
+}
+
 /* Assert |a - b| <= tol with a readable message. */
 #define assert_close(a, b, tol)                                                          \
     do {                                                                                 \
@@ -133,7 +181,7 @@ static inline char *tu_slurp(const char *path)
 }
 
 /* Free a result whose arrays were each malloc'd by the test (a fixture
- * built by hand, not by sim_run). */
+ * built by hand, not by sim_run_task). */
 static inline void tu_free_result(eva_result *r)
 {
     free(r->t);
