@@ -57,14 +57,29 @@ void effort_begin(effort_acc *a, const effort_et *et, int strength)
     a->have = strength;
 }
 
-void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi)
+/* max(x, 0) and min(x, 0) as fmax(x, 0.0) and fmin(x, 0.0) give them (0
+ * for a NaN x, +0 for -0), without the library call. */
+static inline double pos_part(double x)
+{
+    return x > 0.0 ? x : 0.0;
+}
+
+static inline double neg_part(double x)
+{
+    return x < 0.0 ? x : 0.0;
+}
+
+/* One sample into the measures (effort_add and effort_add_samples); b0
+ * and b1 are a->et's, read once by the caller. */
+static inline void add_one(effort_acc *a, double b0, double b1, double t, double qd, double m,
+                           double lo, double hi)
 {
     effort_joint *out = &a->out;
     double p = m * qd;
     double st = !a->have ? NAN : m >= 0.0 ? hi : -lo;
     double f = fraction(m, st);
     double h = f > 0.5 ? 1.0 : 0.0;     /* above half of strength */
-    double r = f > 0.0 ? 1.0 / effort_endurance_time(a->et, f) : 0.0;
+    double r = f > 0.0 ? 1.0 / (b0 * pow(f, b1)) : 0.0; /* 1 / effort_endurance_time */
     if (isnan(f))
         a->have = 0;
     else if (f > a->peak)
@@ -72,8 +87,8 @@ void effort_add(effort_acc *a, double t, double qd, double m, double lo, double 
     if (a->n > 0) {
         /* trapezoids over [t_prev, t] */
         double dt = t - a->t_prev;
-        out->work_pos += 0.5 * dt * (fmax(a->p0, 0.0) + fmax(p, 0.0));
-        out->work_neg += 0.5 * dt * (fmin(a->p0, 0.0) + fmin(p, 0.0));
+        out->work_pos += 0.5 * dt * (pos_part(a->p0) + pos_part(p));
+        out->work_neg += 0.5 * dt * (neg_part(a->p0) + neg_part(p));
         out->impulse += 0.5 * dt * (a->a0 + fabs(m));
         a->sq += 0.5 * dt * (a->s0 + m * m);
         out->above_half_s += 0.5 * dt * (a->h0 + h);
@@ -89,6 +104,26 @@ void effort_add(effort_acc *a, double t, double qd, double m, double lo, double 
     a->r0 = r;
     a->t_prev = t;
     a->n++;
+}
+
+void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi)
+{
+    add_one(a, a->et->b0, a->et->b1, t, qd, m, lo, hi);
+}
+
+void effort_add_samples(effort_acc *a, const double *t, int n, const double *qd,
+                        const double *muscle, int stride, const double *lo, const double *hi,
+                        int sstride)
+{
+    /* the measures in a local copy while the samples are read: the
+     * compiler keeps them in registers (the arrays cannot alias it) */
+    effort_acc acc = *a;
+    double b0 = acc.et->b0, b1 = acc.et->b1;
+    int i, have = lo != NULL && hi != NULL;
+    for (i = 0; i < n; i++)
+        add_one(&acc, b0, b1, t[i], qd[(long)i * stride], muscle[(long)i * stride],
+                have ? lo[(long)i * sstride] : NAN, have ? hi[(long)i * sstride] : NAN);
+    *a = acc;
 }
 
 void effort_end(const effort_acc *a, effort_joint *out)
@@ -112,10 +147,7 @@ void effort_compute(const double *t, int n, const double *qd, const double *musc
                     effort_joint *out)
 {
     effort_acc a;
-    int i, have = lo != NULL && hi != NULL;
-    effort_begin(&a, et, have);
-    for (i = 0; i < n; i++)
-        effort_add(&a, t[i], qd[(long)i * stride], muscle[(long)i * stride],
-                   have ? lo[(long)i * sstride] : NAN, have ? hi[(long)i * sstride] : NAN);
+    effort_begin(&a, et, lo != NULL && hi != NULL);
+    effort_add_samples(&a, t, n, qd, muscle, stride, lo, hi, sstride);
     effort_end(&a, out);
 }

@@ -76,6 +76,14 @@ void effort_begin(effort_acc *a, const effort_et *et, int strength);
  * strength lo <= 0 and hi >= 0 (N*m, NaN: none). */
 void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi);
 
+/* effort_add for n samples in time order, with effort_compute's arrays
+ * and strides (lo and hi NULL: no strength data): the same operations in
+ * the same order as n calls of effort_add, hence the same measures to the
+ * bit, without a call per sample. Samples may come block by block. */
+void effort_add_samples(effort_acc *a, const double *t, int n, const double *qd,
+                        const double *muscle, int stride, const double *lo, const double *hi,
+                        int sstride);
+
 /* The measures of the samples added. */
 void effort_end(const effort_acc *a, effort_joint *out);
 

@@ -22,12 +22,12 @@ static void range_reset(eva_range *r)
     r->max = -HUGE_VAL;
 }
 
-static void range_add(eva_range *r, double v)
+/* (NaN changes nothing; written as selections the compiler can do
+ * without a branch) */
+static inline void range_add(eva_range *r, double v)
 {
-    if (v < r->min)
-        r->min = v;
-    if (v > r->max)
-        r->max = v;
+    r->min = v < r->min ? v : r->min;
+    r->max = v > r->max ? v : r->max;
 }
 
 /* No samples: the extremes are unknown (NaN; reports print them as such). */
@@ -73,13 +73,25 @@ static void check_init(limit_check *c, int on, const double lim[2], double tol)
     c->margin = HUGE_VAL;
 }
 
-static void check_add(limit_check *c, double v, double t)
+/* fmin(x, y) as the library gives it for the numbers met here, without
+ * the call: the smaller, the other one when one is NaN (x86-64 glibc's
+ * minsd: y for equal numbers, so fmin(+0, -0) is -0). */
+static inline double min_of(double x, double y)
+{
+    if (isnan(x))
+        return y;
+    if (isnan(y))
+        return x;
+    return x < y ? x : y;
+}
+
+static inline void check_add(limit_check *c, double v, double t)
 {
     double e, inside;
     if (!c->on || isnan(v))
         return;
     e = excess(v, c->lim);
-    inside = fmin(v - c->lim[0], c->lim[1] - v);
+    inside = min_of(v - c->lim[0], c->lim[1] - v);
     if (inside < c->margin)
         c->margin = inside;
     if (inside <= c->tol)
@@ -122,17 +134,18 @@ static int valid_samples(const eva_result *r, double window)
     return n;
 }
 
-/* Strength band of sample ix: what the run stored (muscle.h), else the
- * constant torque_limits per side (results built without musc_fill). */
-static int strength_at(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
-                       size_t ix, double lim[2])
+/* Where a joint's strength band comes from for the torque check: what
+ * the run stored for every sample (muscle.h), else the constant
+ * torque_limits per side (results built without musc_fill; tl set), or
+ * none. */
+typedef enum { BAND_NONE, BAND_STORED, BAND_CONST } band_source;
+
+static band_source band_of(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
+                           double tl[2])
 {
-    if (r->strength_lo && r->strength_hi) {
-        lim[0] = r->strength_lo[ix];
-        lim[1] = r->strength_hi[ix];
-        return !isnan(lim[0]) && !isnan(lim[1]);
-    }
-    return task_torque_limits_side(t, jc, lim);
+    if (r->strength_lo && r->strength_hi)
+        return BAND_STORED;
+    return task_torque_limits_side(t, jc, tl) ? BAND_CONST : BAND_NONE;
 }
 
 /* Per cent of the strength in the muscle torque's direction. */
@@ -144,75 +157,107 @@ static double strength_pct(double mu, const double lim[2])
     return st > 0.0 ? 100.0 * fabs(mu) / st : HUGE_VAL;
 }
 
-/* Where joint i's strength for the load measures comes from (effort.h):
- * the stored bands, the constant torque_limits per side (results built
- * without musc_fill; tl set), or none. */
-typedef enum { LOAD_NONE, LOAD_STORED, LOAD_CONST } load_source;
-
-/* Start joint i's load measures; returns the strength's source. */
-static load_source load_begin(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
+/* Start joint i's load measures (effort.h): the stored bands, the
+ * constant torque_limits per side (results built without any band array;
+ * tl set), or none. Returns the source. */
+static band_source load_begin(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
                               effort_acc *ea, double tl[2])
 {
-    load_source src = LOAD_NONE;
+    band_source src = BAND_NONE;
     if (r->strength_lo && r->strength_hi) {
-        src = LOAD_STORED;
+        src = BAND_STORED;
     } else if (!r->strength_lo && task_torque_limits_side(t, jc, tl)) {
-        src = LOAD_CONST;
+        src = BAND_CONST;
     }
-    effort_begin(ea, effort_et_for(jc ? jc->name : ""), src != LOAD_NONE);
+    effort_begin(ea, effort_et_for(jc ? jc->name : ""), src != BAND_NONE);
     return src;
 }
 
-/* Sample ix (at time tk) of joint i into its load measures. */
-static inline void load_add(effort_acc *ea, load_source src, const double tl[2],
-                            const eva_result *r, size_t ix, double tk)
+/* Samples k0..k1-1 of joint i into its load measures. */
+static void load_block(effort_acc *ea, band_source src, const double tl[2], const eva_result *r,
+                       int i, int k0, int k1)
 {
-    double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
-    double lo = src == LOAD_STORED ? r->strength_lo[ix] : src == LOAD_CONST ? tl[0] : NAN;
-    double hi = src == LOAD_STORED ? r->strength_hi[ix] : src == LOAD_CONST ? tl[1] : NAN;
-    effort_add(ea, tk, r->qd[ix], mu, lo, hi);
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
+    const double *mu = r->muscle ? r->muscle : r->tau;
+    const double *lo = src == BAND_STORED ? r->strength_lo + ix : src == BAND_CONST ? &tl[0] : NULL;
+    const double *hi = src == BAND_STORED ? r->strength_hi + ix : src == BAND_CONST ? &tl[1] : NULL;
+    effort_add_samples(ea, r->t + k0, k1 - k0, r->qd + ix, mu + ix, r->nq, lo, hi,
+                       src == BAND_STORED ? r->nq : 0);
 }
 
 #define SUM_BLOCK 512 /* samples a block (with every joint's arrays: some 200 kB) */
 
-/* Sample ix (at time tk) of one joint into its extremes and checks. */
-static inline void sample_add(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
-                              size_t ix, double tk, eva_joint_summary *js, limit_check *ca,
-                              limit_check *ct)
+/* One joint's extremes (as reported: deg, deg/s, deg/s^2, N*m per side,
+ * %) and both checks while its samples are read. */
+typedef struct {
+    eva_range angle, velocity, acceleration, torque, suit, muscle, strength_pct;
+    limit_check ca;  /* angle, rad */
+    limit_check ct;  /* muscle torque against strength, N*m per side */
+} joint_acc;
+
+/* A sample's muscle torque mu (N*m) at time tk (s) against its strength
+ * band: the torque check (on from the first band; strength may vary from
+ * sample to sample, anderson2007) and the per cent used. */
+static inline void band_add(joint_acc *a, double mu, double lo, double hi, double tk)
 {
-    double a = r->q[ix] * TXT_RAD2DEG;
-    double mu = r->muscle ? r->muscle[ix] : r->tau[ix];
-    double lim[2];
-    range_add(&js->angle, a);
-    range_add(&js->velocity, r->qd[ix] * TXT_RAD2DEG);
-    range_add(&js->acceleration, r->qdd[ix] * TXT_RAD2DEG);
-    range_add(&js->torque, r->tau[ix]);
-    range_add(&js->suit, r->suit ? r->suit[ix] : 0.0);
-    range_add(&js->muscle, mu);
-    check_add(ca, r->q[ix], tk);
-    if (strength_at(t, jc, r, ix, lim)) {
-        /* strength may vary from sample to sample (anderson2007) */
-        ct->on = 1;
-        ct->lim[0] = lim[0];
-        ct->lim[1] = lim[1];
-        check_add(ct, mu, tk);
-        range_add(&js->strength_pct, strength_pct(mu, lim));
+    double lim[2] = {lo, hi};
+    a->ct.on = 1;
+    a->ct.lim[0] = lo;
+    a->ct.lim[1] = hi;
+    check_add(&a->ct, mu, tk);
+    range_add(&a->strength_pct, strength_pct(mu, lim));
+}
+
+/* Samples k0..k1-1 of joint i into its extremes and checks; src and tl
+ * say where its strength band comes from (band_of). */
+static void joint_block(joint_acc *acc, band_source src, const double tl[2], const eva_result *r,
+                        int i, int k0, int k1)
+{
+    /* the accumulators in a local copy while the samples are read: the
+     * compiler keeps them in registers (the arrays cannot alias it) */
+    joint_acc a = *acc;
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
+    int k;
+    for (k = k0; k < k1; k++, ix += nq) {
+        double q = r->q[ix], tau = r->tau[ix], tk = r->t[k];
+        double mu = r->muscle ? r->muscle[ix] : tau;
+        range_add(&a.angle, q * TXT_RAD2DEG);
+        range_add(&a.velocity, r->qd[ix] * TXT_RAD2DEG);
+        range_add(&a.acceleration, r->qdd[ix] * TXT_RAD2DEG);
+        range_add(&a.torque, tau);
+        range_add(&a.suit, r->suit ? r->suit[ix] : 0.0);
+        range_add(&a.muscle, mu);
+        check_add(&a.ca, q, tk);
+        if (src == BAND_STORED) {
+            double lo = r->strength_lo[ix], hi = r->strength_hi[ix];
+            if (!isnan(lo) && !isnan(hi))
+                band_add(&a, mu, lo, hi, tk);
+        } else if (src == BAND_CONST) {
+            band_add(&a, mu, tl[0], tl[1], tk);
+        }
     }
+    *acc = a;
 }
 
 /* A joint's extremes and checks finished over n samples. */
-static void joint_finish(eva_joint_summary *js, const limit_check *ca, const limit_check *ct,
-                         int n)
+static void joint_finish(eva_joint_summary *js, const joint_acc *a, int n)
 {
+    js->angle = a->angle;
+    js->velocity = a->velocity;
+    js->acceleration = a->acceleration;
+    js->torque = a->torque;
+    js->suit = a->suit;
+    js->muscle = a->muscle;
+    js->strength_pct = a->strength_pct;
     range_finish(&js->angle, n);
     range_finish(&js->velocity, n);
     range_finish(&js->acceleration, n);
     range_finish(&js->torque, n);
-    check_finish(ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
+    check_finish(&a->ca, n, &js->angle_exceeded, &js->angle_at_limit, &js->angle_first_s,
                  &js->angle_worst, &js->angle_margin, &js->angle_margin_pct);
     js->angle_worst *= TXT_RAD2DEG;
     js->angle_margin *= TXT_RAD2DEG;
-    check_finish(ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
+    check_finish(&a->ct, n, &js->torque_exceeded, &js->torque_at_limit, &js->torque_first_s,
                  &js->torque_worst, &js->torque_margin, &js->torque_margin_pct);
     range_finish(&js->suit, n);
     range_finish(&js->muscle, n);
@@ -223,11 +268,11 @@ static void joint_finish(eva_joint_summary *js, const limit_check *ca, const lim
 /* The summary, with the load measures of every joint when want_load. */
 static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, int want_load)
 {
-    limit_check ca[EVA_MAX_BODIES], ct[EVA_MAX_BODIES];
+    joint_acc acc[EVA_MAX_BODIES];
     effort_acc ea[EVA_MAX_BODIES];
-    load_source src[EVA_MAX_BODIES];
-    double tl[EVA_MAX_BODIES][2];
-    int i, k, k0, k1, nq = r->nq, n;
+    band_source band[EVA_MAX_BODIES], src[EVA_MAX_BODIES];
+    double tb[EVA_MAX_BODIES][2], tl[EVA_MAX_BODIES][2];
+    int i, k0, k1, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
         nq = EVA_MAX_BODIES;
@@ -249,40 +294,36 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
      * memory once, not once per joint (each joint's samples are taken in
      * the same order). */
     for (i = 0; i < nq; i++) {
-        eva_joint_summary *js = &out->joint[i];
         const eva_task_joint *jc = (t && i < t->nq) ? &t->joint[i] : NULL;
+        joint_acc *a = &acc[i];
         /* angles checked in the model's radians, reported in degrees */
-        check_init(&ca[i], jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL,
+        check_init(&a->ca, jc && jc->has_angle_limits, jc ? jc->angle_limits : NULL,
                    t ? t->angle_tol : 0.0);
-        check_init(&ct[i], 0, NULL, out->torque_tol); /* on with the first strength band */
-        range_reset(&js->angle);
-        range_reset(&js->velocity);
-        range_reset(&js->acceleration);
-        range_reset(&js->torque);
-        range_reset(&js->suit);
-        range_reset(&js->muscle);
-        range_reset(&js->strength_pct);
+        check_init(&a->ct, 0, NULL, out->torque_tol); /* on with the first strength band */
+        range_reset(&a->angle);
+        range_reset(&a->velocity);
+        range_reset(&a->acceleration);
+        range_reset(&a->torque);
+        range_reset(&a->suit);
+        range_reset(&a->muscle);
+        range_reset(&a->strength_pct);
+        band[i] = band_of(t, jc, r, tb[i]);
         if (want_load)
             src[i] = load_begin(t, jc, r, &ea[i], tl[i]);
     }
     for (k0 = 0; k0 < n; k0 = k1) {
         k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
         for (i = 0; i < nq; i++) {
-            const eva_task_joint *jc = (t && i < t->nq) ? &t->joint[i] : NULL;
-            eva_joint_summary *js = &out->joint[i];
-            for (k = k0; k < k1; k++) {
-                size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
-                sample_add(t, jc, r, ix, r->t[k], js, &ca[i], &ct[i]);
-                if (want_load)
-                    load_add(&ea[i], src[i], tl[i], r, ix, r->t[k]);
-            }
+            joint_block(&acc[i], band[i], tb[i], r, i, k0, k1);
+            if (want_load)
+                load_block(&ea[i], src[i], tl[i], r, i, k0, k1);
         }
     }
 
     /* Stage 3: per joint, the checks' verdicts and the load measures. */
     for (i = 0; i < nq; i++) {
         eva_joint_summary *js = &out->joint[i];
-        joint_finish(js, &ca[i], &ct[i], n);
+        joint_finish(js, &acc[i], n);
         if (want_load)
             effort_end(&ea[i], &js->load);
         if (js->angle_exceeded || js->torque_exceeded)

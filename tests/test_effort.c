@@ -90,12 +90,65 @@ static void test_stride_and_no_strength(void **state)
     assert_true(isnan(out.peak_pct));
 }
 
+/* effort_add_samples over blocks of uneven sizes, strided and with a
+ * constant band (sstride 0), gives the measures of effort_add called
+ * sample by sample, to the bit: zero torque, zero strength, a band that
+ * turns NaN part way (the joint then has no strength data). */
+static void test_samples_in_blocks(void **state)
+{
+    static double tt[N], a[2 * N], b[2 * N], lo[2 * N], hi[2 * N];
+    const double band[2] = {-20.0, 30.0};
+    const int blocks[] = {1, 2, 511, 512, 513, 1000};
+    const effort_et *e = effort_et_for("elbow");
+    int pass, i, k;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        tt[i] = 0.001 * i;
+        a[2 * i] = 1.5 * cos(0.01 * i);
+        b[2 * i] = i % 97 == 0 ? 0.0 : 25.0 * sin(0.003 * i);
+        hi[2 * i] = i == N - 300 ? NAN : i % 89 == 5 ? 0.0 : 28.0 + sin(0.02 * i);
+        lo[2 * i] = i == N - 300 ? NAN : -22.0 - cos(0.02 * i);
+    }
+    for (pass = 0; pass < 3; pass++) {
+        effort_acc one, blk;
+        effort_joint ro, rb;
+        const double *l = pass == 0 ? lo : pass == 1 ? &band[0] : NULL;
+        const double *h = pass == 0 ? hi : pass == 1 ? &band[1] : NULL;
+        int ss = pass == 0 ? 2 : 0;
+        effort_begin(&one, e, l != NULL);
+        effort_begin(&blk, e, l != NULL);
+        for (i = 0; i < N; i++)
+            effort_add(&one, tt[i], a[2 * i], b[2 * i], l ? l[(long)i * ss] : NAN,
+                       h ? h[(long)i * ss] : NAN);
+        for (i = 0, k = 0; i < N; k++) {
+            int len = blocks[k % 6] < N - i ? blocks[k % 6] : N - i;
+            effort_add_samples(&blk, tt + i, len, a + 2 * i, b + 2 * i, 2,
+                               l ? l + (long)i * ss : NULL, h ? h + (long)i * ss : NULL, ss);
+            i += len;
+        }
+        effort_end(&one, &ro);
+        effort_end(&blk, &rb);
+        assert_true(ro.work_pos == rb.work_pos && ro.work_neg == rb.work_neg);
+        assert_true(ro.impulse == rb.impulse && ro.rms == rb.rms);
+        assert_int_equal(ro.has_strength, rb.has_strength);
+        assert_int_equal(ro.has_strength, pass == 1);
+        assert_int_equal(ro.endurance_flag, rb.endurance_flag);
+        if (pass == 1)
+            assert_true(ro.peak_pct == rb.peak_pct && ro.above_half_s == rb.above_half_s &&
+                        ro.endurance == rb.endurance && ro.endurance > 0.0);
+        else
+            assert_true(isnan(rb.peak_pct) && isnan(rb.endurance));
+        assert_true(ro.work_pos > 0.0 && ro.work_neg < 0.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_constant_load),
         cmocka_unit_test(test_sinusoid),
         cmocka_unit_test(test_stride_and_no_strength),
+        cmocka_unit_test(test_samples_in_blocks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

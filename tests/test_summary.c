@@ -378,6 +378,97 @@ static void test_failure_window_flags_spike(void **state)
     assert_true(sm.joint[1].torque.max == 1e6);
 }
 
+/* Equal, or both NaN. */
+static int same(double a, double b)
+{
+    return a == b || (isnan(a) && isnan(b));
+}
+
+/* Strength bands stored per sample (as musc_fill leaves them), varying,
+ * NaN at some samples of joint 1 (either side) and at every sample of
+ * joint 2: the
+ * torque check, margin and per cent of strength against a reference
+ * taken sample by sample here, and the load measures against
+ * effort_compute over the whole column at once (the summary reads the
+ * samples block by block). */
+static void test_stored_bands(void **state)
+{
+    fixture *f = *state;
+    eva_result *r = &f->r;
+    eva_summary sm;
+    size_t cells = (size_t)NS * 3;
+    int i, k;
+    r->muscle = calloc(cells, sizeof *r->muscle);
+    r->suit = calloc(cells, sizeof *r->suit);
+    r->strength_lo = calloc(cells, sizeof *r->strength_lo);
+    r->strength_hi = calloc(cells, sizeof *r->strength_hi);
+    assert_true(r->muscle && r->suit && r->strength_lo && r->strength_hi);
+    for (k = 0; k < NS; k++)
+        for (i = 0; i < 3; i++) {
+            size_t ix = (size_t)k * 3 + i;
+            double t = r->t[k];
+            r->suit[ix] = 0.1 * i * sin(w() * t);
+            r->muscle[ix] = r->tau[ix] - r->suit[ix];
+            r->strength_hi[ix] = 40.0 + 10.0 * sin(3.0 * w() * t);
+            r->strength_lo[ix] = -(30.0 + 5.0 * cos(w() * t));
+            if ((i == 1 && k % 7 == 3) || i == 2)
+                r->strength_lo[ix] = NAN;
+            if (i == 1 && k % 11 == 5)
+                r->strength_hi[ix] = NAN;
+        }
+    summarise(&f->s, r, &sm);
+    for (i = 0; i < 3; i++) {
+        const eva_joint_summary *js = &sm.joint[i];
+        double margin = HUGE_VAL, worst = 0.0, first = 0.0, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+        double lo = 0.0, hi = 0.0;
+        int on = 0, exceeded = 0;
+        effort_joint load;
+        for (k = 0; k < NS; k++) {
+            size_t ix = (size_t)k * 3 + i;
+            double mu = r->muscle[ix], st, pct, e;
+            if (isnan(r->strength_lo[ix]) || isnan(r->strength_hi[ix]))
+                continue;
+            on = 1;
+            lo = r->strength_lo[ix];
+            hi = r->strength_hi[ix];
+            margin = fmin(margin, fmin(mu - lo, hi - mu));
+            e = mu < lo ? lo - mu : mu > hi ? mu - hi : 0.0;
+            worst = fmax(worst, e);
+            if (e > sm.torque_tol && !exceeded) {
+                exceeded = 1;
+                first = r->t[k];
+            }
+            st = mu >= 0.0 ? hi : -lo;
+            pct = mu == 0.0 ? 0.0 : 100.0 * fabs(mu) / st;
+            pmin = fmin(pmin, pct);
+            pmax = fmax(pmax, pct);
+        }
+        assert_int_equal(js->torque_exceeded, exceeded);
+        if (!on) {
+            assert_true(isnan(js->torque_margin) && isnan(js->strength_pct.min));
+        } else {
+            assert_true(js->torque_margin == margin);
+            assert_true(js->torque_margin_pct == 100.0 * margin / (hi - lo));
+            assert_true(js->strength_pct.min == pmin && js->strength_pct.max == pmax);
+            assert_true(!exceeded || (js->torque_worst == worst && js->torque_first_s == first));
+        }
+        effort_compute(r->t, NS, r->qd + i, r->muscle + i, 3, r->strength_lo + i,
+                       r->strength_hi + i, 3, effort_et_for(f->s.joint[i].name), &load);
+        assert_true(same(js->load.work_pos, load.work_pos) &&
+                    same(js->load.work_neg, load.work_neg) &&
+                    same(js->load.impulse, load.impulse) && same(js->load.rms, load.rms));
+        assert_int_equal(js->load.has_strength, load.has_strength);
+        assert_true(same(js->load.peak_pct, load.peak_pct) &&
+                    same(js->load.above_half_s, load.above_half_s) &&
+                    same(js->load.endurance, load.endurance));
+    }
+    assert_true(sm.joint[0].load.has_strength && !sm.joint[1].load.has_strength);
+    free(r->muscle);
+    free(r->suit);
+    free(r->strength_lo);
+    free(r->strength_hi);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -390,6 +481,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_tolerance_at_limit, setup, teardown),
         cmocka_unit_test_setup_teardown(test_margins, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failure_window_flags_spike, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_stored_bands, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
