@@ -541,9 +541,9 @@ int main(int argc, char **argv)
 
     /* Inverse kinematics along the fixed preset's path. */
     row("  IK solve, Newton from prediction", bench_ik(mf, fixed, 0), "ns", "",
-        "ik_solve_at, as compliant runs do: one step, two position updates, one 3x3 LU");
+        "ik_solve_at, the fallback where the closed form does not apply: one step, two position updates, one 3x3 LU");
     row("  IK solve, closed form", bench_ik(mf, fixed, 1), "ns", "",
-        "ik_solve_closed, as kinematic runs do: one update, no LU (HACKING)");
+        "ik_solve_closed, as kinematic and compliant runs do: one update, no LU (HACKING)");
 
     /* Kinematic run: sts63-fixed. */
     v = bench_run(mf, fixed, 51, &n, &failed);

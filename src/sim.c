@@ -387,14 +387,25 @@ static int ik_outcome(sim_ws *w, double t, ik_status st, int its)
     return -1;
 }
 
-/* Solve the driven joints for the target at t (others as in w->q) by
- * Newton and their rates given the other joints' rates in w->qd; w->kp
- * holds the positions at w->q on entry. Fills kp, target, pose and the
- * arm's factorisation; returns 0 or -1 after sim_set_failure. */
-int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J)
+/* Solve the driven joints for the target at t (others as in w->q) and
+ * their rates given the other joints' rates in w->qd; w->kp holds the
+ * positions at w->q on entry. Three driven pins in closed form from the
+ * posture in w->q (one sincos, two asin or atan2, one position update of
+ * the arm); where that does not apply (more joints, an arm nearly straight
+ * or folded, a target out of reach) Newton, from the posture predicted
+ * with the last rates and accelerations when `predict` says so. Fills kp,
+ * pose and the arm's factorisation; returns 0 or -1 after sim_set_failure. */
+int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict)
 {
     int its = 0;
-    ik_status st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    ik_status st = ik_solve_closed(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    if (st != IK_OK) {
+        if (predict) {
+            sim_predict_driven(w, t);
+            kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
+        }
+        st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    }
     if (ik_outcome(w, t, st, its) != 0)
         return -1;
     return driven_rates(w, t, v, J);
@@ -420,22 +431,11 @@ static int kinematic_sample(sim_ws *w, double t)
     double J[3 * EVA_MAX_BODIES], v[3], a[3], b[3], x[EVA_MAX_BODIES];
     kin_vel kv;
     kin_acc ka;
-    int i, its = 0;
-    ik_status st = IK_NO_CONVERGENCE;
-    /* The arm from the last posture (w->kp holds its positions): three
-     * driven pins in closed form (one sincos, two atan2, one position
-     * update); where that does not apply (more joints, an arm nearly
-     * straight or folded, a target out of reach) Newton from the posture
-     * predicted with the last rates and accelerations. */
+    int i;
+    /* The arm from the last posture (w->kp holds its positions), Newton
+     * from the predicted one where the closed form does not apply. */
     traj_motion_eval(&w->tr, t, w->target, v, a);
-    if (w->nd == 3)
-        st = ik_solve_closed(w->m, &w->ik, w->target, w->q, &w->kp, &its);
-    if (st != IK_OK) {
-        sim_predict_driven(w, t);
-        kin_positions_update(w->m, w->q, w->ik.dmask, &w->kp); /* only the arm moved */
-        st = ik_solve_at(w->m, &w->ik, w->target, w->q, &w->kp, &its);
-    }
-    if (ik_outcome(w, t, st, its) != 0 || driven_rates(w, t, v, J) != 0)
+    if (sim_solve_driven(w, t, v, J, 1) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
      * qdd = 0; then the accelerations again with qdd, for the torques. */

@@ -95,9 +95,10 @@ void sim_set_failure(sim_ws *w, sim_fail_kind kind, double t, int joint, const c
 /* The arm is singular at t: the failure, against the joint responsible. */
 void sim_fail_singular(sim_ws *w, double t);
 
-/* Driven joints for the target at t and their rates (see sim.c); 0 or -1
- * after sim_set_failure. */
-int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J);
+/* Driven joints for the target in w->target at t and their rates:
+ * closed form, else Newton (from the predicted posture when `predict`;
+ * see sim.c); 0 or -1 after sim_set_failure. */
+int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict);
 
 /* Warm start of the next solve at t from the last solved state. */
 void sim_predict_driven(sim_ws *w, double t);

@@ -32,14 +32,16 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
         w->q[w->cmp[i]] = qc[i];
         w->qd[w->cmp[i]] = qdc[i];
     }
-    /* Warm start only while the arm is well conditioned: near a
-     * singularity the rates grow without bound and a prediction could carry
-     * the arm across to the other posture that reaches the same target. */
-    if (w->cond > MIXED_PREDICT_COND)
-        sim_predict_driven(w, t);
+    /* The compliant angles moved every body: positions at the new angles
+     * and the last driven ones, then the arm in closed form from there (it
+     * keeps the side the arm bends to). Where Newton has to take over, it
+     * starts from a prediction only while the arm is well conditioned:
+     * near a singularity the rates grow without bound and a prediction
+     * could carry the arm across to the other posture that reaches the
+     * same target. */
     kin_positions(w->m, w->q, &w->kp);
     traj_motion_eval(&w->tr, t, w->target, v, a);
-    if (sim_solve_driven(w, t, v, J) != 0)
+    if (sim_solve_driven(w, t, v, J, w->cond > MIXED_PREDICT_COND) != 0)
         return -1;
     w->t_prev = t;
 

@@ -164,6 +164,69 @@ static void test_closed_form_matches_newton_run(void **state)
     sim_result_free(&r);
 }
 
+/* Compliant runs solve the arm in closed form too (sim_solve_driven), from
+ * the last posture with the legs moved; before, Newton from the predicted
+ * posture. At every sample of the compliant preset (the legs as the
+ * integrator left them) the driven angles are Newton's solution for that
+ * target, started 0.05 rad away: within 1e-12 rad (Newton stops within its
+ * scaled tolerance 1e-12 and polishes once more; the arm's conditioning,
+ * above 0.05 here, magnifies that by at most 20: 2e-11 would still pass a
+ * correct solve, a wrong branch or an unconverged start is 0.05 away).
+ * The hand c.m. is on the target to 1e-12 m and 1e-12 rad (a residual of
+ * rounding, 1e-16, where Newton's tolerance would allow 6e-13 m), and the
+ * driven rates give the circle's velocity, omega x (hand - centre), to
+ * 1e-12 m/s. The largest differences are printed. */
+static void test_compliant_closed_form_matches_newton(void **state)
+{
+    eva_scenario s;
+    eva_result r;
+    eva_diag d;
+    ik_problem pr;
+    const int drv[3] = {SHOULDER, ELBOW, WRIST};
+    const double w = 2.0 * M_PI / 20.0; /* rad/s, the preset's circle, ccw */
+    double centre[2], dq = 0.0, dpos = 0.0, dvel = 0.0;
+    int hand = eva_model_find_body(&astro, "hand"), i, j;
+    long k;
+    (void)state;
+    compliant_scenario(&s, 150, 30);
+    sim_result_init(&r);
+    assert_int_equal(tu_run(&astro, &s, &r, &d), 0);
+    assert_int_equal(r.n, 2001);
+    ik_setup(&pr, &astro, hand, drv, 3, r.q);
+    centre[0] = r.target[0] + 0.075; /* center_angle 0: anterior of the start */
+    centre[1] = r.target[1];
+    for (k = 0; k < r.n; k++) {
+        const double *qk = r.q + k * 6, *qdk = r.qd + k * 6, *tg = r.target + 3 * k;
+        double q[6], J[18], pose[3], v[3] = {0, 0, 0};
+        kin_pos kp;
+        /* the hand where the run put it, and how fast it moves */
+        kin_positions(&astro, qk, &kp);
+        kin_body_pose(&kp, hand, pose);
+        kin_jacobian(&astro, &kp, hand, J);
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 6; j++)
+                v[i] += J[i * 6 + j] * qdk[j];
+        dpos = fmax(dpos, fmax(hypot(pose[0] - tg[0], pose[1] - tg[1]),
+                               fabs(kin_wrap(pose[2] - tg[2]))));
+        dvel = fmax(dvel, fmax(hypot(v[0] + w * (tg[1] - centre[1]),
+                                     v[1] - w * (tg[0] - centre[0])), fabs(v[2])));
+        /* Newton for the same target, legs as they are, from 0.05 rad off */
+        memcpy(q, qk, sizeof q);
+        for (i = 0; i < 3; i++)
+            q[drv[i]] += 0.05;
+        assert_int_equal(ik_solve(&astro, &pr, tg, q, &kp, NULL), IK_OK);
+        for (i = 0; i < 6; i++)
+            dq = fmax(dq, fabs(q[i] - qk[i]));
+    }
+    print_message("compliant closed form vs Newton over %d samples: angles within %.2g rad; "
+                  "hand on the target within %.2g m, on the circle's velocity within %.2g "
+                  "m/s\n", r.n, dq, dpos, dvel);
+    assert_true(dq < 1e-12);
+    assert_true(dpos < 1e-12);
+    assert_true(dvel < 1e-12);
+    sim_result_free(&r);
+}
+
 /* Rates and accelerations are the derivatives of the angles. */
 static void test_fixed_derivatives_consistent(void **state)
 {
@@ -910,6 +973,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fixed_follows_circle),
         cmocka_unit_test(test_closed_form_matches_newton_run),
+        cmocka_unit_test(test_compliant_closed_form_matches_newton),
         cmocka_unit_test(test_fixed_derivatives_consistent),
         cmocka_unit_test(test_fixed_power_balance),
         cmocka_unit_test(test_direction_mirror),
