@@ -124,9 +124,105 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
 void dyn_inverse(const eva_model *m, const double *q, const double *qd, const double *qdd,
                  double *tau)
 {
-    kin_pos kp;
-    kin_positions_fast(m, q, &kp); /* SLEEF's sincos: within 1 ulp of kin_positions */
-    dyn_inverse_at(m, &kp, qd, qdd, tau);
+    /* Kane's equations as dyn_inverse_at gathers them, from relative
+     * vectors alone (the recursive Newton-Euler form: no body's absolute
+     * position is needed, only each body's two lever arms), in one outward
+     * pass for angles, accelerations and each body's force and one inward
+     * pass for the subtree sums. The same terms as kin_positions_fast,
+     * kin_motion_acc and dyn_inverse_from, with the lever arms taken from
+     * the rotations rather than as differences of points and each body's
+     * terms summed before they meet the parent's, so the torques agree to
+     * rounding (1e-13 of the largest, test_fast_positions_match; against a
+     * long double evaluation on the same angles the error is no larger than
+     * dyn_inverse_at's). Its time is the chain from the ground to the tip
+     * and back, each link waiting on the one before: hence the short
+     * chains. */
+    double th[EVA_MAX_BODIES], cs[EVA_MAX_BODIES][2]; /* rad; cos, sin of each body */
+    double e[EVA_MAX_BODIES][2];  /* m, P_k - c_p: parent's c.m. to the joint point */
+    double f[EVA_MAX_BODIES][2];  /* m, c_k - P_k: joint point to the body's c.m. */
+    double w[EVA_MAX_BODIES];     /* rad/s, angular velocity */
+    double al[EVA_MAX_BODIES];    /* rad/s^2, angular acceleration */
+    double a[EVA_MAX_BODIES][2];  /* m/s^2, c.m. acceleration */
+    double F[EVA_MAX_BODIES][2];  /* N, subtree sum of m_k (a_k - g) */
+    double N[EVA_MAX_BODIES];     /* N*m, subtree moment about the joint point P_k */
+    double gx = m->gravity[0], gy = m->gravity[1];
+    double wp = 0.0, alp = 0.0, apx = 0.0, apy = 0.0; /* the parent's w, alpha, a */
+    double cFx = 0.0, cFy = 0.0, cN = 0.0;             /* a child's F and N for its parent */
+    int n = m->nbody, k, child = -1;                   /* the body cFx, cFy, cN are for */
+
+    kin_angles_fast(m, q, th, cs);
+    /* outward: the parent's state (ground: at rest) is carried in
+     * registers from the body before when that is the parent (a chain), so
+     * each body waits on one addition, not on a store and a load */
+    for (k = 0; k < n; k++) {
+        const eva_body *b = &m->body[k];
+        int p = b->parent;
+        double ck = cs[k][0], sk = cs[k][1], ex = 0.0, ey = 0.0, fx, fy, wk, alk;
+        if (p != k - 1) {
+            wp = p >= 0 ? w[p] : 0.0;
+            alp = p >= 0 ? al[p] : 0.0;
+            apx = p >= 0 ? a[p][0] : 0.0;
+            apy = p >= 0 ? a[p][1] : 0.0;
+        }
+        /* e: itj in the parent's frame (ground's points do not move); f: -btj
+         * in the body's */
+        if (p >= 0) {
+            ex = cs[p][0] * b->itj[0] - cs[p][1] * b->itj[1];
+            ey = cs[p][1] * b->itj[0] + cs[p][0] * b->itj[1];
+        }
+        fx = -(ck * b->btj[0] - sk * b->btj[1]);
+        fy = -(sk * b->btj[0] + ck * b->btj[1]);
+        wk = wp;
+        alk = alp;
+        if (b->q >= 0) {
+            wk += qd[b->q];
+            alk += qdd[b->q];
+        }
+        /* a_P = a_cp + alpha_p x e - w_p^2 e, a_c = a_P + alpha x f - w^2 f:
+         * the terms first, then one addition to the parent's */
+        apx += (-alp * ey - wp * wp * ex) + (-alk * fy - wk * wk * fx);
+        apy += (alp * ex - wp * wp * ey) + (alk * fx - wk * wk * fy);
+        wp = w[k] = wk;
+        alp = al[k] = alk;
+        a[k][0] = apx;
+        a[k][1] = apy;
+        e[k][0] = ex;
+        e[k][1] = ey;
+        f[k][0] = fx;
+        f[k][1] = fy;
+        /* f_k = m_k (a_k - g), its moment about P_k with Izz_k alpha_k */
+        F[k][0] = b->mass * (apx - gx);
+        F[k][1] = b->mass * (apy - gy);
+        N[k] = fx * F[k][1] - fy * F[k][0] + b->izz * alk;
+    }
+    /* tips inward, P_k - P_p = f_p + e_k; the sums of the body after
+     * carried in registers when this one is its parent, as outward */
+    for (k = n - 1; k >= 0; k--) {
+        const eva_body *b = &m->body[k];
+        int p = b->parent;
+        double Fx = F[k][0], Fy = F[k][1], Nk = N[k];
+        if (child == k) {
+            Fx += cFx;
+            Fy += cFy;
+            Nk += cN;
+        }
+        child = -1;
+        if (b->q >= 0)
+            tau[b->q] = Nk;
+        if (p >= 0) {
+            double dx = f[p][0] + e[k][0], dy = f[p][1] + e[k][1];
+            cN = (dx * Fy - dy * Fx) + Nk;
+            cFx = Fx;
+            cFy = Fy;
+            if (p == k - 1) {
+                child = p;
+            } else {
+                N[p] += cN;
+                F[p][0] += cFx;
+                F[p][1] += cFy;
+            }
+        }
+    }
 }
 
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)

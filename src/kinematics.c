@@ -91,18 +91,20 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
             body_position(m, q, k, kp);
 }
 
-void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
+void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2])
 {
     double ang[EVA_MAX_BODIES + 1], sn[EVA_MAX_BODIES + 1], cn[EVA_MAX_BODIES + 1];
     int n = m->nbody, np = 0, i, k;
     /* First every angle (a sum of pins), the pins' in body order, then
-     * their cos and sin from SLEEF two at a time, then the points, which
-     * need the parents' cos and sin: the i-th pin in body order takes the
-     * i-th pair. */
+     * their cos and sin from SLEEF two at a time; the i-th pin in body order
+     * takes the i-th pair, a weld its parent's. */
     for (k = 0; k < n; k++) {
-        kp->theta[k] = body_angle(m, q, k, kp);
-        if (m->body[k].q >= 0)
-            ang[np++] = kp->theta[k];
+        const eva_body *b = &m->body[k];
+        theta[k] = (b->parent >= 0 ? theta[b->parent] : 0.0);
+        if (b->q >= 0) {
+            theta[k] += q[b->q];
+            ang[np++] = theta[k];
+        }
     }
     ang[np] = 0.0; /* the second lane of an odd count */
     for (i = 0; i < np; i += 2) {
@@ -111,12 +113,23 @@ void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
         _mm_storeu_pd(cn + i, r.y);
     }
     for (k = 0, i = 0; k < n; k++) {
+        int p = m->body[k].parent;
         if (m->body[k].q >= 0) {
-            kp->cs[k][0] = cn[i];
-            kp->cs[k][1] = sn[i++];
+            cs[k][0] = cn[i];
+            cs[k][1] = sn[i++];
+        } else {
+            cs[k][0] = p >= 0 ? cs[p][0] : 1.0;
+            cs[k][1] = p >= 0 ? cs[p][1] : 0.0;
         }
-        body_points(m, k, kp);
     }
+}
+
+void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
+{
+    int k, n = m->nbody;
+    kin_angles_fast(m, q, kp->theta, kp->cs); /* then the points, in body order */
+    for (k = 0; k < n; k++)
+        body_points(m, k, kp);
 }
 
 /* The outward pass of kin_motion; inlined with `want_acc` and `want_vel`

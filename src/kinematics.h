@@ -38,10 +38,14 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
 
 /* kin_positions with SLEEF's vectorised sincos (two angles at a time,
  * Debian's libsleef): the same geometry, each cos and sin within 1 ulp of
- * libm's (equal for most angles), the trigonometry in about half the time
- * for a whole body (dyn_inverse). Runs keep kin_positions, bit for bit (for
+ * libm's (equal for most angles). Runs keep kin_positions, bit for bit (for
  * the three bodies an arm moves SLEEF did not win). */
 void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp);
+
+/* The angles of kin_positions_fast alone: theta[k] (rad) and cs[k] (its
+ * cos and sin) of every body k for q[nq], for a caller that needs no point
+ * (dyn_inverse). */
+void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2]);
 
 /* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */
 void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv);

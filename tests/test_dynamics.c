@@ -238,8 +238,9 @@ static void test_linearity_in_acceleration(void **state)
     }
 }
 
-/* dyn_inverse takes its positions from kin_positions_fast (SLEEF's
- * sincos): its torques agree with dyn_inverse_at on kin_positions (libm)
+/* dyn_inverse takes its angles from kin_angles_fast (SLEEF's sincos, the
+ * first stage of kin_positions_fast) and works on relative vectors: its
+ * torques agree with dyn_inverse_at on kin_positions (libm)
  * to 1e-13 of the largest, at random states of a branched tree with
  * gravity (angles up to several turns, where the two differ most), and the
  * positions themselves to 1e-14 m. */
@@ -254,12 +255,17 @@ static void test_fast_positions_match(void **state)
     n = m.nq;
     for (trial = 0; trial < 200; trial++) {
         kin_pos a, b;
-        double big = 0.0;
+        double big = 0.0, th[EVA_MAX_BODIES], cs[EVA_MAX_BODIES][2];
         random_state(&rng, n, q, qd, qdd);
         for (k = 0; k < n; k++)
             q[k] *= 1 + trial % 7; /* up to several turns */
         kin_positions(&m, q, &a);
         kin_positions_fast(&m, q, &b);
+        kin_angles_fast(&m, q, th, cs); /* its first stage: the same bits */
+        for (k = 0; k < m.nbody; k++) {
+            assert_true(th[k] == b.theta[k]);
+            assert_true(cs[k][0] == b.cs[k][0] && cs[k][1] == b.cs[k][1]);
+        }
         for (k = 0; k < m.nbody; k++) {
             assert_close(a.com[k][0], b.com[k][0], 1e-14);
             assert_close(a.com[k][1], b.com[k][1], 1e-14);
