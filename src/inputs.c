@@ -9,6 +9,7 @@
 #include "evadyn.h"
 #include "path.h"
 #include "report.h"
+#include "scenario.h" /* inputs_of, scn_direction_name */
 
 void inputs_of(const eva_scenario *s, eva_inputs *out)
 {

@@ -14,7 +14,11 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "model.h"
-#include "scenario.h"
+#include "path_cfg.h"
+
+/* The scenario (scenario.h) is only named here: inputs_of reads it, the
+ * record and the writers below need nothing of the scenario layer. */
+typedef struct eva_scenario eva_scenario;
 
 /* What the outputs echo of the scenario as the user wrote it: built once
  * from the scenario (inputs_of), read by the reports instead of the whole

@@ -16,34 +16,8 @@
 #include "diag.h"
 #include "evadyn.h"
 #include "model.h"
+#include "path_cfg.h"
 #include "task.h"
-
-typedef enum {
-    EVA_SHAPE_CIRCLE = 0,   /* the circle of SPEC §3 */
-    EVA_SHAPE_PATH = 1      /* the [segment.N] sections (SPEC §9) */
-} eva_shape;
-
-#define EVA_MAX_SEGMENTS 32  /* [segment.N] sections (= PATH_MAX_SEGMENTS) */
-
-/* One [segment.N] section, as written (angles in degrees). */
-typedef struct {
-    int kind;                 /* path_kind: line | rotate | hold | arc */
-    int profile;              /* path_profile: minjerk | constant | smooth */
-    double to[2];             /* m, displacement of the endpoint c.m. (x anterior, y superior) */
-    int has_to;               /* 0: `to =` empty, no displacement */
-    double turn;              /* deg, change of the endpoint's orientation (line, rotate, arc) */
-    double radius;            /* m, arc radius */
-    double center_angle;      /* deg, direction segment start -> arc centre */
-    double sweep;             /* deg along the arc, positive ccw */
-    double duration;          /* s */
-    double ramp;              /* s, each ramp of a smooth profile */
-    int line;                 /* line of the section header, 0 if none */
-} eva_segment_cfg;
-
-typedef enum {
-    EVA_DIR_CCW = 0,        /* counter-clockwise seen from +z */
-    EVA_DIR_CW = 1
-} eva_direction;
 
 typedef struct {
     char name[EVA_NAME_MAX];  /* NAME of the [joint.NAME] section */
@@ -79,16 +53,6 @@ typedef struct {
     int suit_hysteresis_line, suit_hysteresis_col;
 } eva_joint_cfg;
 
-typedef struct {
-    eva_shape shape;          /* path shape */
-    double radius;            /* m */
-    double period;            /* s per revolution */
-    double revolutions;       /* revolutions (> 0) */
-    eva_direction direction;  /* ccw | cw, seen from +z */
-    double center_angle;      /* deg, direction start -> centre, 0 = +x (anterior) */
-    double ramp;              /* s to reach full path speed, 0 = start at full speed */
-} eva_trajectory_cfg;
-
 /* [crew]: the body from anthropometry instead of model.file (SPEC §10). */
 typedef struct {
     int has_stature;          /* 0: not given */
@@ -112,7 +76,7 @@ typedef struct {
     double size[2];           /* m, width and height, figures only */
 } eva_payload_cfg;
 
-typedef struct {
+typedef struct eva_scenario {
     char path[EVA_PATH_MAX];       /* scenario file it was read from, "" if none */
     char name[128];                /* [scenario] name */
     char model_file[EVA_PATH_MAX]; /* [model] file, relative to the scenario file */

@@ -32,8 +32,8 @@ const char *sim_fail_kind_name(sim_fail_kind k);
 /* Default reason text of a kind when a run records no detail. */
 const char *sim_fail_kind_text(sim_fail_kind k);
 
-/* Outcome of a run attempt: sim_run's return, the session's last run and a
- * sweep cell. The values of OK, FAILED and INVALID are sim_run's 0, 1 and
+/* Outcome of a run attempt: sim_run_task's return, the session's last run and a
+ * sweep cell. The values of OK, FAILED and INVALID are sim_run_task's 0, 1 and
  * -1 as before; a sweep adds EXCEEDED and AT_LIMIT from the summary. */
 typedef enum {
     EVA_OUTCOME_INVALID = -1, /* could not run: bad input (diag says why) */

@@ -6,8 +6,9 @@
  * A sweep is a grid: axis 0 (the first --vary, "key1") varies fastest, so
  * combination `index` has key1 value index % n1 and key2 value index / n1.
  * Each combination (a "cell") is the base scenario with the varied keys set
- * (scn_set), run by sim_run and summarised by sum_compute; the cell keeps
- * the outcome and, for every joint, the ratios of its peaks to its limits.
+ * (scn_set), compiled once (scn_compile), run on that task by sim_run_task
+ * and summarised by sum_compute_limits; the cell keeps the outcome and, for
+ * every joint, the ratios of its peaks to its limits.
  *
  * Ratio of a quantity (angle in deg, or reported torque in N*m per side) to
  * its limit band [lo, hi] over a run whose extremes are vmin and vmax, from

@@ -105,7 +105,7 @@ static void test_truncation(void **state)
     assert_string_equal(buf, "singula");
 }
 
-/* The outcome keeps sim_run's old numbers (0 ok, 1 failed, -1 bad input). */
+/* The outcome keeps the numbers sim_run had (0 ok, 1 failed, -1 bad input). */
 static void test_outcome_values(void **state)
 {
     (void)state;
