@@ -153,7 +153,7 @@ out:
  * set it): name that --set, as a --set that cannot be applied is named. */
 static void name_the_set(const char *const *sets, int nset, eva_diag *d)
 {
-    char msg[sizeof d->msg];
+    char msg[sizeof d->msg], e[208];
     int i;
     if (d->line > 0 || strncmp(d->msg, "key '", 5) != 0)
         return;
@@ -169,7 +169,8 @@ static void name_the_set(const char *const *sets, int nset, eva_diag *d)
             n--;
         if (n > 0 && strncmp(d->msg + 5, k, n) == 0 && d->msg[5 + n] == '\'') {
             snprintf(msg, sizeof msg, "%s", d->msg);
-            eva_diag_set(d, NULL, 0, 0, "--set %.200s: %s", sets[i], msg);
+            eva_diag_set(d, NULL, 0, 0, "--set %s: %s",
+                         txt_echo(sets[i], strlen(sets[i]), 200, e, sizeof e), msg);
             return;
         }
     }
@@ -194,9 +195,10 @@ int eva_load(const char *path, const char *const *sets, int nset, eva_scenario *
         goto fail;
     for (i = 0; i < nset; i++) {
         if (scn_set_assign(ns, sets[i], d)) {
-            char msg[sizeof d->msg];
+            char msg[sizeof d->msg], e[208];
             snprintf(msg, sizeof msg, "%s", d->msg);
-            eva_diag_set(d, NULL, 0, 0, "--set %.200s: %s", sets[i], msg);
+            eva_diag_set(d, NULL, 0, 0, "--set %s: %s",
+                         txt_echo(sets[i], strlen(sets[i]), 200, e, sizeof e), msg);
             goto fail;
         }
     }

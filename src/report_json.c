@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "inputs.h"
+#include "text.h"
 
 #include "report_impl.h"
 #include "report_load.h"
@@ -12,51 +13,21 @@
 /* ---------------------------------------------------------------------- */
 /* JSON                                                                    */
 
-/* Bytes of the well-formed UTF-8 sequence at p (RFC 3629: no overlongs, no
- * surrogates, at most U+10FFFF), 0 when it is not one. */
-static int utf8_seq(const unsigned char *p)
-{
-    unsigned char lo = 0x80, hi = 0xBF;
-    int n, i;
-    if (p[0] < 0x80)
-        return 1;
-    if (p[0] >= 0xC2 && p[0] <= 0xDF)
-        n = 2;
-    else if (p[0] >= 0xE0 && p[0] <= 0xEF)
-        n = 3;
-    else if (p[0] >= 0xF0 && p[0] <= 0xF4)
-        n = 4;
-    else
-        return 0;
-    if (p[0] == 0xE0)
-        lo = 0xA0;
-    else if (p[0] == 0xED)
-        hi = 0x9F;
-    else if (p[0] == 0xF0)
-        lo = 0x90;
-    else if (p[0] == 0xF4)
-        hi = 0x8F;
-    if (p[1] < lo || p[1] > hi)
-        return 0;
-    for (i = 2; i < n; i++)
-        if (p[i] < 0x80 || p[i] > 0xBF)
-            return 0;
-    return n;
-}
-
 void report_json_string(FILE *out, const char *s)
 {
     const unsigned char *p = (const unsigned char *)s;
+    size_t left = strlen(s);
     fputc('"', out);
-    for (; *p; p++) {
-        int n = utf8_seq(p);
+    for (; *p; p++, left--) {
+        size_t n = txt_utf8_seq((const char *)p, left);
         if (n == 0) {
             fputs("\\ufffd", out); /* not UTF-8: the replacement character */
             continue;
         }
         if (n > 1) {
-            fwrite(p, 1, (size_t)n, out);
+            fwrite(p, 1, n, out);
             p += n - 1;
+            left -= n - 1;
             continue;
         }
         switch (*p) {

@@ -26,7 +26,7 @@ static int lookup_family(const char *key, const char *nm, scn_sec_id sec, scn_re
     char e[80], names[200];
     const char *dot = strrchr(nm, '.');
     int k;
-    scnk_echo(key, strlen(key), e, sizeof e);
+    txt_echo(key, strlen(key), SCNK_ECHO, e, sizeof e);
     if (!dot || dot == nm)
         return eva_diag_set(d, NULL, 0, 0, "key '%s': expected %s.%s.KEY, e.g. %s", e, S->name,
                             S->kind == SCN_INDEXED ? "N" : "NAME", S->example);
@@ -64,7 +64,7 @@ int scn_lookup(const char *key, scn_ref *r, eva_diag *d)
             key[sl] == '.')
             return lookup_family(key, key + sl + 1, (scn_sec_id)sec, r, d);
     }
-    scnk_echo(key, klen, e, sizeof e);
+    txt_echo(key, klen, SCNK_ECHO, e, sizeof e);
     dot = strchr(key, '.');
     for (sec = 0; dot && sec < SCN_NSEC; sec++) {
         const scn_section *S = &scn_sections[sec];
@@ -162,7 +162,7 @@ int scn_set(eva_scenario *s, const char *key, const char *value, eva_diag *d)
         vlen--;
     if (vlen > EVA_LINE_MAX)
         return eva_diag_set(d, NULL, 0, 0, "key '%s': value is longer than %d characters",
-                            scnk_echo(key, strlen(key), e, sizeof e), EVA_LINE_MAX);
+                            txt_echo(key, strlen(key), SCNK_ECHO, e, sizeof e), EVA_LINE_MAX);
     val = malloc(vlen + 1);
     if (!val)
         return eva_diag_set(d, NULL, 0, 0, "out of memory");
@@ -180,7 +180,7 @@ int scn_set_assign(eva_scenario *s, const char *assign, eva_diag *d)
     size_t a = 0, b;
     if (!eq)
         return eva_diag_set(d, NULL, 0, 0, "expected KEY=VALUE, got '%s'",
-                            scnk_echo(assign, strlen(assign), e, sizeof e));
+                            txt_echo(assign, strlen(assign), SCNK_ECHO, e, sizeof e));
     b = (size_t)(eq - assign);
     while (a < b && txt_blank((unsigned char)assign[a]))
         a++;
@@ -188,12 +188,12 @@ int scn_set_assign(eva_scenario *s, const char *assign, eva_diag *d)
         b--;
     if (b - a >= sizeof key)
         return eva_diag_set(d, NULL, 0, 0, "unknown key '%s'",
-                            scnk_echo(assign + a, b - a, e, sizeof e));
+                            txt_echo(assign + a, b - a, SCNK_ECHO, e, sizeof e));
     memcpy(key, assign + a, b - a);
     key[b - a] = '\0';
     if (!key[0])
         return eva_diag_set(d, NULL, 0, 0, "expected KEY=VALUE, got '%s'",
-                            scnk_echo(assign, strlen(assign), e, sizeof e));
+                            txt_echo(assign, strlen(assign), SCNK_ECHO, e, sizeof e));
     return scn_set(s, key, eq + 1, d);
 }
 

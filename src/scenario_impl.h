@@ -74,8 +74,8 @@ void scnk_section_list(char *buf, size_t n, int brackets);
 /* Full key into buf, "joint.hip.stiffness" (elem "" for plain sections). */
 void scnk_full(const scn_key *k, const char *elem, char *buf, size_t n);
 
-/* Up to 60 bytes of s for a message, control bytes shown as '?'. */
-const char *scnk_echo(const char *s, size_t len, char *buf, size_t n);
+/* Up to SCNK_ECHO bytes of input quoted in a message (txt_echo). */
+#define SCNK_ECHO 60
 
 /* A joint NAME or body name: 1 to EVA_NAME_MAX-1 bytes, none of them
  * blank, control, '#', '=', '[' or ']'. */

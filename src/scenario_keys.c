@@ -109,12 +109,12 @@ static int is_smooth(const void *elem)
 #define G_AT(f) .off = offsetof(eva_segment_cfg, f)
 #define R_TURN .lo = -3600.0, .hi = 3600.0
 
-#define EXPECT_BODY "a body name (1 to 31 characters without spaces, '#', '=', '[' or ']')"
+#define EXPECT_BODY "a body name (1 to 31 bytes of UTF-8 text without spaces, '#', '=', '[' or ']')"
 #define TOP SCN_F_ALWAYS
 
 const scn_key scn_keys[] = {
     {SCN_SEC_SCENARIO, "name", SCN_TEXT, .flags = TOP, S_TEXT(name), .label = "name",
-     .expect = "text of at most 127 characters without '#' or control characters"},
+     .expect = "UTF-8 text of at most 127 bytes without '#' or control characters"},
 
     {SCN_SEC_MODEL, "file", SCN_PATH, .flags = SCN_F_MODEL, .needed = needs_model_file,
      S_TEXT(model_file), .label = "model file",
@@ -425,21 +425,6 @@ int scnk_add_elem(eva_scenario *s, scn_sec_id sec, const char *name, size_t len)
 /* ------------------------------------------------------------------ */
 /* Names and messages                                                  */
 
-const char *scnk_echo(const char *s, size_t len, char *buf, size_t n)
-{
-    size_t i, m = len > 60 ? 60 : len;
-    if (m > n - 4)
-        m = n - 4;
-    for (i = 0; i < m; i++)
-        buf[i] = txt_ctrl((unsigned char)s[i]) ? '?' : s[i];
-    if (m < len) {
-        memcpy(buf + i, "...", 3);
-        i += 3;
-    }
-    buf[i] = '\0';
-    return buf;
-}
-
 int scnk_valid_name(const char *s, size_t len)
 {
     size_t i;
@@ -450,7 +435,7 @@ int scnk_valid_name(const char *s, size_t len)
         if (txt_ctrl(c) || c == ' ' || c == '#' || c == '=' || c == '[' || c == ']')
             return 0;
     }
-    return 1;
+    return txt_utf8_prefix(s, len) == len; /* names reach CSV, JSON and plot titles */
 }
 
 int scnk_find(scn_sec_id sec, const char *name, size_t len)
@@ -591,7 +576,7 @@ static void expected(char *err, size_t errn, const char *expect, const char *v, 
 {
     char e[80];
     if (*v)
-        snprintf(err, errn, "expected %s, got '%s'%s", expect, scnk_echo(v, strlen(v), e, sizeof e),
+        snprintf(err, errn, "expected %s, got '%s'%s", expect, txt_echo(v, strlen(v), SCNK_ECHO, e, sizeof e),
                  why);
     else
         snprintf(err, errn, "expected %s, got nothing", expect);
@@ -666,6 +651,8 @@ static int want_text(const scn_key *k, const char *v, char *dst, char *err, size
         ok = len < k->size && scnk_valid_name(v, len);
     else if (k->kind == SCN_PATH && len == 0)
         ok = 0;
+    else if (k->kind == SCN_TEXT)
+        ok = len < k->size && txt_utf8_prefix(v, len) == len; /* printed in every output */
     for (i = 0; ok && i < len; i++)
         if (txt_ctrl((unsigned char)v[i]) || v[i] == '#')
             ok = 0;

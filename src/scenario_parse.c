@@ -251,13 +251,13 @@ static int start_element(parse_state *ps, scn_sec_id sec, const char *p, const s
     eva_scenario *s = &ps->s;
     char e1[80], nm[EVA_NAME_MAX];
     int i, n = scnk_count(s, sec);
-    scnk_echo(p + ls->name, ls->name_len, e1, sizeof e1);
+    txt_echo(p + ls->name, ls->name_len, SCNK_ECHO, e1, sizeof e1);
     if (!scnk_valid_elem(sec, en, el)) {
         if (S->kind == SCN_INDEXED)
             return fail(ps, ls->name + 1, "bad %s number in [%s]; expected [%s.N] with N = 1, "
                         "2, 3 ... up to %d", S->name, e1, S->name, S->max);
         return fail(ps, ls->name + 1, "bad %s name in [%s]; expected [%s.NAME] with NAME 1 to "
-                    "%d characters without spaces, '#', '=', '[' or ']'", S->name, e1, S->name,
+                    "%d bytes of UTF-8 text without spaces, '#', '=', '[' or ']'", S->name, e1, S->name,
                     EVA_NAME_MAX - 1);
     }
     snprintf(nm, sizeof nm, "%.*s", (int)el, en);
@@ -286,7 +286,7 @@ static int on_section(parse_state *ps, const char *p, const scnp_line *ls)
     if (sec < 0) {
         scnk_section_list(list, sizeof list, 1);
         return fail(ps, ls->name + 1, "unknown section [%s]; expected %s",
-                    scnk_echo(p + ls->name, ls->name_len, e1, sizeof e1), list);
+                    txt_echo(p + ls->name, ls->name_len, SCNK_ECHO, e1, sizeof e1), list);
     }
     ps->cur = sec;
     ps->elem = -1;
@@ -309,12 +309,12 @@ static int on_key(parse_state *ps, const char *p, const scnp_line *ls, char *val
     int k, *seen;
     if (ps->cur < 0)
         return fail(ps, ls->name + 1, "key '%s' comes before any [section] header",
-                    scnk_echo(p + ls->name, ls->name_len, e1, sizeof e1));
+                    txt_echo(p + ls->name, ls->name_len, SCNK_ECHO, e1, sizeof e1));
     scnk_elem_name(s, (scn_sec_id)ps->cur, ps->elem >= 0 ? ps->elem : 0, en, sizeof en);
     k = scnk_find((scn_sec_id)ps->cur, p + ls->name, ls->name_len);
     if (k < 0) {
         scnk_names((scn_sec_id)ps->cur, names, sizeof names);
-        scnk_echo(p + ls->name, ls->name_len, e1, sizeof e1);
+        txt_echo(p + ls->name, ls->name_len, SCNK_ECHO, e1, sizeof e1);
         if (ps->elem >= 0)
             return fail(ps, ls->name + 1, "unknown key '%s.%s.%s'; expected one of: %s",
                         scn_sections[ps->cur].name, en, e1, names);

@@ -45,20 +45,10 @@ int sd_word_eq(const char *s, size_t n, const char *w)
 }
 
 /* A printable, bounded copy of a token for messages. */
+/* Token text for a message (at most 40 bytes, txt_echo). */
 static const char *show(const char *s, size_t n, char buf[64])
 {
-    size_t i, k = 0;
-    for (i = 0; i < n && k < 40; i++) {
-        unsigned char c = (unsigned char)s[i];
-        buf[k++] = (c < 0x20 || c >= 0x7f) ? '?' : (char)c;
-    }
-    if (i < n) {
-        buf[k++] = '.';
-        buf[k++] = '.';
-        buf[k++] = '.';
-    }
-    buf[k] = '\0';
-    return buf;
+    return txt_echo(s, n, 40, buf, 64);
 }
 
 const char *sd_show_tok(const tok *t, char buf[64])

@@ -19,6 +19,75 @@ int txt_ctrl(int c)
     return (c >= 0 && c < 0x20) || c == 0x7f;
 }
 
+size_t txt_utf8_seq(const char *s, size_t avail)
+{
+    const unsigned char *u = (const unsigned char *)s;
+    unsigned lo = 0x80, hi = 0xbf; /* range of the second byte */
+    size_t n, k;
+    if (avail == 0)
+        return 0;
+    if (u[0] < 0x80)
+        return 1;
+    if (u[0] >= 0xc2 && u[0] <= 0xdf)
+        n = 2;
+    else if (u[0] >= 0xe0 && u[0] <= 0xef)
+        n = 3;
+    else if (u[0] >= 0xf0 && u[0] <= 0xf4)
+        n = 4;
+    else
+        return 0; /* a continuation byte, 0xc0/0xc1 (overlong) or 0xf5.. */
+    if (u[0] == 0xe0)
+        lo = 0xa0; /* overlong below U+0800 */
+    else if (u[0] == 0xed)
+        hi = 0x9f; /* surrogates U+D800..DFFF */
+    else if (u[0] == 0xf0)
+        lo = 0x90; /* overlong below U+10000 */
+    else if (u[0] == 0xf4)
+        hi = 0x8f; /* above U+10FFFF */
+    if (avail < n || u[1] < lo || u[1] > hi)
+        return 0;
+    for (k = 2; k < n; k++)
+        if (u[k] < 0x80 || u[k] > 0xbf)
+            return 0;
+    return n;
+}
+
+size_t txt_utf8_prefix(const char *s, size_t len)
+{
+    size_t i = 0, n;
+    while (i < len && (n = txt_utf8_seq(s + i, len - i)) > 0)
+        i += n;
+    return i;
+}
+
+const char *txt_echo(const char *s, size_t len, size_t max, char *buf, size_t n)
+{
+    size_t i = 0, o = 0, m = len > max ? max : len;
+    if (m > n - 4)
+        m = n - 4;
+    /* control bytes and bytes that are not UTF-8 shown as '?'; a character
+     * is copied whole or not at all */
+    while (i < m) {
+        size_t k = txt_utf8_seq(s + i, len - i);
+        if (k == 0 || txt_ctrl((unsigned char)s[i])) {
+            buf[o++] = '?';
+            i++;
+        } else if (i + k > m)
+            break;
+        else {
+            memcpy(buf + o, s + i, k);
+            o += k;
+            i += k;
+        }
+    }
+    if (i < len) {
+        memcpy(buf + o, "...", 3);
+        o += 3;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
 static int ascii_lower(int c)
 {
     return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c;

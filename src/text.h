@@ -24,6 +24,22 @@ int txt_blank(int c);
 /* 1 for a control byte (below 0x20, or DEL). */
 int txt_ctrl(int c);
 
+/* Bytes of the well-formed UTF-8 sequence at s (RFC 3629: no overlong
+ * forms, no surrogates, nothing above U+10FFFF) within avail bytes, 0 when
+ * there is none. */
+size_t txt_utf8_seq(const char *s, size_t avail);
+
+/* Length of the longest prefix of s[0..len) that is well-formed UTF-8
+ * (sequences as txt_utf8_seq); len when all of it is. Names pass through to CSV headers, JSON and
+ * gnuplot titles, which must stay readable text. */
+size_t txt_utf8_prefix(const char *s, size_t len);
+
+/* Input text fit to quote in a message: at most max bytes of s[0..len)
+ * into buf (n bytes, n >= 4), control bytes and bytes that are not UTF-8
+ * shown as '?' (they could move the terminal's cursor or break the
+ * message's encoding), "..." when cut short. Returns buf. */
+const char *txt_echo(const char *s, size_t len, size_t max, char *buf, size_t n);
+
 /* 1 when a and b are the same word ignoring ASCII case ("CCW" = "ccw"). */
 int txt_word_eq(const char *a, const char *b);
 

@@ -268,14 +268,22 @@ printf 'load %s\nfrob\033]0;pwned\007\n' "$F" >esc.script
 check "control bytes from a script are escaped in messages" \
     "[ \$? -eq 2 ] && ! grep -q \"\$(printf '\\033')\" err.txt && grep -q 'frob\\\\x1b]0;pwned\\\\x07' err.txt"
 
-# invalid UTF-8 in a name comes out as U+FFFD: the JSON is valid UTF-8
+# invalid UTF-8 in a name is bad input (names reach CSV, JSON and plot
+# titles), shown as '?' in the message
+sed "s/^name = .*/name = a$(printf '\377')$(printf '\303\251')b/" "$F" >utf.eva
+"$EVADYN" run utf.eva --json utf.json >/dev/null 2>err.txt
+rc=$?
+check "invalid UTF-8 in a name: exit 2 at the value, nothing written" \
+    "[ $rc -eq 2 ] && grep -q \"^evadyn: utf.eva:\$(grep -an '^name = ' utf.eva | cut -d: -f1):8: .*got 'a?\$(printf '\\303\\251')b'\" err.txt && [ ! -e utf.json ]"
+# a file path may hold any bytes: it comes out of the JSON as U+FFFD
 if command -v python3 >/dev/null 2>&1; then
-    sed "s/^name = .*/name = a$(printf '\377')$(printf '\303\251')b$(printf '\355\240\200')z/" "$F" >utf.eva
-    "$EVADYN" run utf.eva --json utf.json >/dev/null 2>err.txt
-    if python3 -c 'import json,sys; d=json.load(open(sys.argv[1], encoding="utf-8")); sys.exit(d["scenario"] != "a\ufffd\u00e9b\ufffd\ufffd\ufffdz")' utf.json; then
-        ok "invalid UTF-8 in a name: valid JSON with U+FFFD"
+    sdname="a$(printf '\377')b$(printf '\355\240\200').sd"
+    cp astronaut.sd "$sdname"
+    "$EVADYN" run "$F" --set "model.file=$PWD/$sdname" --json utf.json >/dev/null 2>err.txt
+    if python3 -c 'import json,sys; d=json.load(open(sys.argv[1], encoding="utf-8")); sys.exit(not d["inputs"]["model"]["path"].endswith("a\ufffdb\ufffd\ufffd\ufffd.sd"))' utf.json; then
+        ok "invalid UTF-8 in a path: valid JSON with U+FFFD"
     else
-        bad "invalid UTF-8 in a name: valid JSON with U+FFFD"
+        bad "invalid UTF-8 in a path: valid JSON with U+FFFD"
     fi
 else
     skip "invalid UTF-8 in JSON (no python3)"

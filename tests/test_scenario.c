@@ -234,6 +234,12 @@ static const bad_case bad_cases[] = {
     {OK "[trajectry]\n", 6, 2, "unknown section [trajectry]"},
     {OK "[joint]\n", 6, 2, "unknown section [joint]"},
     {OK "[joint.]\n", 6, 2, "bad joint name"},
+    /* names and text reach CSV, JSON and plot titles: UTF-8 only (shown as
+     * '?' in the message); a UTF-8 name is fine */
+    {OK "[joint.wr\xffist]\n", 6, 2, "bad joint name in [joint.wr?ist]"},
+    {OK "[joint.ab\xc3]\n", 6, 2, "bad joint name in [joint.ab?]"},
+    {OK "[joint.\xed\xa0\x80]\n", 6, 2, "bad joint name"},
+    {OK "[scenario]\nname = caf\xc3\n", 7, 8, "got 'caf?'"},
     /* bad numbers: column of the value */
     {MODEL "[trajectory]\nradius = abc\nperiod = 1\n", 4, 10,
      "key 'trajectory.radius': expected a length in metres >= 0, got 'abc' (not a number)"},
@@ -379,6 +385,11 @@ static void test_lenient_forms(void **state)
     assert_true(S.atol == 1e-10);
     assert_true(S.joint[0].start == 0);
     assert_true(S.joint[0].stiffness == 0 && S.joint[0].damping == 0);
+    /* UTF-8 names and text are taken as they are */
+    parse_ok("[scenario]\nname = \xc3\xa9paule \xe2\x86\x92 \xf0\x9f\x9a\x80\n[model]\nfile = a.sd\n"
+             "[trajectory]\nradius = 0.1\nperiod = 1\n[joint.\xc3\xa9paule]\nbody = trunk\n", &S);
+    assert_string_equal(S.name, "\xc3\xa9paule \xe2\x86\x92 \xf0\x9f\x9a\x80");
+    assert_string_equal(S.joint[0].name, "\xc3\xa9paule");
 }
 
 /* ------------------------------------------------------------------ */

@@ -27,6 +27,113 @@ static void test_blank_ctrl_words(void **state)
     assert_false(txt_word_eq("\xc3\xa9", "\xc3\x89"));
 }
 
+/* UTF-8 the textbook way (RFC 3629 section 3): the bytes of code point cp,
+ * returns their count. */
+static int utf8_encode(unsigned long cp, unsigned char out[4])
+{
+    if (cp < 0x80) {
+        out[0] = (unsigned char)cp;
+        return 1;
+    }
+    if (cp < 0x800) {
+        out[0] = (unsigned char)(0xc0 | (cp >> 6));
+        out[1] = (unsigned char)(0x80 | (cp & 0x3f));
+        return 2;
+    }
+    if (cp < 0x10000) {
+        out[0] = (unsigned char)(0xe0 | (cp >> 12));
+        out[1] = (unsigned char)(0x80 | ((cp >> 6) & 0x3f));
+        out[2] = (unsigned char)(0x80 | (cp & 0x3f));
+        return 3;
+    }
+    out[0] = (unsigned char)(0xf0 | (cp >> 18));
+    out[1] = (unsigned char)(0x80 | ((cp >> 12) & 0x3f));
+    out[2] = (unsigned char)(0x80 | ((cp >> 6) & 0x3f));
+    out[3] = (unsigned char)(0x80 | (cp & 0x3f));
+    return 4;
+}
+
+/* Is b[0..n) the encoding of a Unicode scalar value? Read the payload bits
+ * whatever the marker bits say, then ask the encoder: the encoding of the
+ * value read must be these very bytes (which rules out overlong forms and
+ * bad markers), and the value must be a scalar value. */
+static int utf8_oracle(const unsigned char *b, int n)
+{
+    static const unsigned char lead_bits[5] = {0, 0x7f, 0x1f, 0x0f, 0x07};
+    unsigned char enc[4];
+    unsigned long cp = b[0] & lead_bits[n];
+    int i;
+    for (i = 1; i < n; i++)
+        cp = (cp << 6) | (b[i] & 0x3f);
+    if (cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+        return 0;
+    return utf8_encode(cp, enc) == n && memcmp(enc, b, (size_t)n) == 0;
+}
+
+/* txt_utf8_seq against the encoder: every code point's bytes are one
+ * sequence of their length (and none when cut short); every byte string
+ * of 1 to 3 bytes, and 4-byte ones over every first two bytes, is
+ * accepted exactly when it is a code point's encoding. */
+static void test_utf8(void **state)
+{
+    unsigned char b[5] = {0};
+    unsigned long cp, x;
+    long accepted[5] = {0};
+    int n;
+    (void)state;
+    for (cp = 0; cp <= 0x10ffff; cp++) {
+        if (cp >= 0xd800 && cp <= 0xdfff)
+            continue;
+        n = utf8_encode(cp, b);
+        assert_int_equal(txt_utf8_seq((const char *)b, (size_t)n), n);
+        assert_int_equal(txt_utf8_seq((const char *)b, (size_t)n - 1), 0); /* cut short */
+    }
+    for (n = 1; n <= 3; n++)
+        for (x = 0; x < (1ul << (8 * n)); x++) {
+            int k;
+            long want;
+            for (k = 0; k < n; k++)
+                b[k] = (unsigned char)(x >> (8 * (n - 1 - k)));
+            want = txt_utf8_seq((const char *)b, (size_t)n) == (size_t)n;
+            assert_int_equal(want, utf8_oracle(b, n));
+            accepted[n] += want;
+        }
+    for (x = 0; x < 65536; x++) {
+        static const unsigned char tail[] = {0x00, 0x7f, 0x80, 0x9f, 0xa0, 0xbf, 0xc0, 0xff};
+        size_t i, j;
+        b[0] = (unsigned char)(x >> 8);
+        b[1] = (unsigned char)x;
+        for (i = 0; i < sizeof tail; i++)
+            for (j = 0; j < sizeof tail; j++) {
+                b[2] = tail[i];
+                b[3] = tail[j];
+                assert_int_equal(txt_utf8_seq((const char *)b, 4) == 4, utf8_oracle(b, 4));
+            }
+    }
+    /* as many 2- and 3-byte sequences as code points of that length */
+    assert_int_equal(accepted[2], 0x800 - 0x80);
+    assert_int_equal(accepted[3], 0x10000 - 0x800 - 0x800);
+    /* the prefix stops at the first bad byte */
+    assert_int_equal(txt_utf8_prefix("wr\xc3\xa9st", 6), 6);
+    assert_int_equal(txt_utf8_prefix("wr\xffist", 6), 2);
+    assert_int_equal(txt_utf8_prefix("ab\xc3", 3), 2);
+    assert_int_equal(txt_utf8_prefix("", 0), 0);
+}
+
+/* txt_echo: control and non-UTF-8 bytes as '?', characters kept whole,
+ * "..." when cut. */
+static void test_echo(void **state)
+{
+    char buf[32];
+    (void)state;
+    assert_string_equal(txt_echo("h\xffnd\x1b[2J", 8, 20, buf, sizeof buf), "h?nd?[2J");
+    assert_string_equal(txt_echo("\xc3\xa9t\xc3\xa9", 5, 20, buf, sizeof buf), "\xc3\xa9t\xc3\xa9");
+    /* max 4 falls inside the second e-acute: it is left out whole */
+    assert_string_equal(txt_echo("\xc3\xa9t\xc3\xa9", 5, 4, buf, sizeof buf), "\xc3\xa9t...");
+    assert_string_equal(txt_echo("abcdef", 6, 3, buf, sizeof buf), "abc...");
+    assert_string_equal(txt_echo("abcdef", 6, 60, buf, 6), "ab...");
+}
+
 static txt_num num(const char *s, double *v)
 {
     return txt_parse_number(s, strlen(s), v, NULL);
@@ -222,6 +329,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_blank_ctrl_words),
+        cmocka_unit_test(test_utf8),
+        cmocka_unit_test(test_echo),
         cmocka_unit_test(test_parse_number),
         cmocka_unit_test(test_parse_number_locale),
         cmocka_unit_test(test_parse_long),
