@@ -53,6 +53,7 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
             pr->chain[j] = pr->chain[j - 1];
         pr->chain[j] = r;
     }
+    pr->base = nd == 3 ? m->body[m->q_body[pr->chain[0]]].parent : -1;
     pr->tol = 1e-12;
     pr->max_iter = 60;
     pr->max_step = 0.3;
@@ -437,21 +438,60 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
     return 0;
 }
 
-ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
-                          double *q, kin_pos *kp, int *iters)
+void ik_base_save(const ik_problem *pr, const kin_pos *kp, ik_base *was)
 {
-    double r[3], save[3], e0, e1;
-    int j;
+    int b = pr->base;
+    assert(b >= 0);
+    was->com[0] = kp->com[b][0];
+    was->com[1] = kp->com[b][1];
+    was->cs[0] = kp->cs[b][0];
+    was->cs[1] = kp->cs[b][1];
+    was->theta = kp->theta[b];
+}
+
+/* The target in the frame the arm's stale positions are in: the base
+ * moved from `was` to kp's pose, so the target is moved back with it,
+ * R(old - new) about the base's c.m. (no trigonometry: the cos and sin of
+ * the difference from those of both angles). */
+static void base_frame_target(const ik_problem *pr, const ik_base *was, const kin_pos *kp,
+                              const double target[3], double local[3])
+{
+    int b = pr->base;
+    double c = was->cs[0] * kp->cs[b][0] + was->cs[1] * kp->cs[b][1];
+    double s = was->cs[1] * kp->cs[b][0] - was->cs[0] * kp->cs[b][1];
+    double dx = target[0] - kp->com[b][0], dy = target[1] - kp->com[b][1];
+    local[0] = was->com[0] + c * dx - s * dy;
+    local[1] = was->com[1] + s * dx + c * dy;
+    local[2] = target[2] + (was->theta - kp->theta[b]);
+}
+
+ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const double target[3],
+                                const ik_base *was, double *q, kin_pos *kp, int *iters)
+{
+    double r[3], save[3], local[3], e0, e1;
+    int j, stale = was != NULL && pr->base >= 0;
     *iters = 0;
-    if (pr->nd != 3)
+    if (pr->nd != 3) {
+        if (stale)
+            kin_positions_update(m, q, pr->dmask, kp);
         return IK_NO_CONVERGENCE;
-    e0 = residual(pr, kp, target, r);
-    if (e0 == 0.0)
+    }
+    /* The residual and the closed form where kp's arm positions hold:
+     * the base's old frame when they are stale (the arm moved with it). */
+    if (stale)
+        base_frame_target(pr, was, kp, target, local);
+    else
+        memcpy(local, target, sizeof local);
+    e0 = residual(pr, kp, local, r);
+    if (e0 == 0.0 && !stale)
         return IK_OK; /* there already */
     for (j = 0; j < 3; j++)
         save[j] = q[pr->chain[j]];
-    if (ik_closed_form(m, pr, target, q, kp) != 0)
+    if (e0 == 0.0 || ik_closed_form(m, pr, local, q, kp) != 0) {
+        if (stale)
+            kin_positions_update(m, q, pr->dmask, kp);
         return e0 < pr->tol ? IK_OK : IK_NO_CONVERGENCE;
+    }
     kin_positions_update(m, q, pr->dmask, kp);
     e1 = residual(pr, kp, target, r);
     /* Accepted within the tolerance; from a start within it already (a
@@ -465,6 +505,12 @@ ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double
         q[pr->chain[j]] = save[j];
     kin_positions_update(m, q, pr->dmask, kp);
     return e0 < pr->tol ? IK_OK : IK_NO_CONVERGENCE;
+}
+
+ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
+                          double *q, kin_pos *kp, int *iters)
+{
+    return ik_solve_closed_moved(m, pr, target, NULL, q, kp, iters);
 }
 
 ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],

@@ -29,6 +29,7 @@ typedef struct {
     int d[EVA_MAX_BODIES]; /* their coordinate indices */
     uint64_t dmask;        /* bit d[i] set for each driven coordinate */
     int chain[3];          /* three driven: their coordinates from ground outward */
+    int base;              /* three driven: the body inboard of chain[0]'s, -1 ground */
     double len;            /* m, length scale: position residuals are divided by it */
     double tol;            /* convergence bound on the scaled residual (dimensionless) */
     int max_iter;          /* Newton iterations per solve */
@@ -114,6 +115,27 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
  * *iters is 0 and IK_NO_CONVERGENCE says to use ik_solve_at. */
 ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
                           double *q, kin_pos *kp, int *iters);
+
+/* Where the arm's base (pr->base) is, kept before the joints inboard of
+ * the arm move it (ik_solve_closed_moved). */
+typedef struct {
+    double com[2]; /* m, the base's c.m. */
+    double cs[2];  /* cos and sin of its angle */
+    double theta;  /* rad, its angle */
+} ik_base;
+
+/* The base's pose from the positions kp (pr->base >= 0). */
+void ik_base_save(const ik_problem *pr, const kin_pos *kp, ik_base *was);
+
+/* ik_solve_closed after joints inboard of the arm moved its base from
+ * `was` (ik_base_save) to where kp has it now: kp holds the positions at
+ * q of every body but the arm's (the bodies the driven joints move), which
+ * are still those from before, so the posture is solved in the base's
+ * frame, where they hold, and the arm's positions are updated after. On
+ * return kp holds the positions at q for every body; otherwise as
+ * ik_solve_closed. With was NULL (the arm's positions current): ik_solve_closed. */
+ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const double target[3],
+                                const ik_base *was, double *q, kin_pos *kp, int *iters);
 
 /* Minimum-norm solution x[nd] of J_D x = b, where J (3 x nq, row-major) is
  * the endpoint Jacobian and J_D its driven columns. *cond (may be NULL)

@@ -91,6 +91,14 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
             body_position(m, q, k, kp);
 }
 
+void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
+{
+    int k, n = m->nbody;
+    for (k = 0; k < n; k++)
+        if (bodies >> k & 1)
+            body_position(m, q, k, kp);
+}
+
 void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2])
 {
     double ang[EVA_MAX_BODIES + 1], sn[EVA_MAX_BODIES + 1], cn[EVA_MAX_BODIES + 1];

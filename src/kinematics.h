@@ -36,6 +36,11 @@ void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
  * hold the positions at q for every other coordinate on entry. */
 void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp);
 
+/* The positions of the bodies in the bit mask `bodies` (bit k for body k)
+ * at q, in body order; every other body is left as kp holds it, so each
+ * listed body's inboard bodies must be current or listed too. */
+void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp);
+
 /* kin_positions with SLEEF's vectorised sincos (two angles at a time,
  * Debian's libsleef): the same geometry, each cos and sin within 1 ulp of
  * libm's (equal for most angles). Runs keep kin_positions, bit for bit (for

@@ -225,6 +225,28 @@ static int classify(sim_ws *w, const eva_model *m, const eva_task *t, eva_diag *
     return 0;
 }
 
+/* Which bodies a change of the compliant angles moves apart from the arm
+ * (w->moved), and whether it moves the arm only with the arm's base (no
+ * compliant joint within the arm): then mixed_system recomputes those
+ * bodies alone and solves the arm in its base's frame, where the arm's
+ * positions from the last evaluation still hold. */
+static void split_bodies(sim_ws *w)
+{
+    const eva_model *m = w->m;
+    uint64_t dmask = w->ik.dmask, cmask = w->jmask & ~dmask;
+    uint64_t base = w->ik.base >= 0 ? m->body[w->ik.base].qmask : 0;
+    int k;
+    w->moved = 0;
+    w->arm_rides = w->nd == 3 && w->nc > 0;
+    for (k = 0; k < m->nbody; k++) {
+        uint64_t qm = m->body[k].qmask;
+        if (qm & dmask)
+            w->arm_rides &= !(qm & cmask & ~base);
+        else if (qm & cmask)
+            w->moved |= (uint64_t)1 << k;
+    }
+}
+
 /* Stage: start posture, springs and the path. */
 static int prepare(sim_ws *w, eva_diag *d)
 {
@@ -257,6 +279,7 @@ static int prepare(sim_ws *w, eva_diag *d)
             wt[i] = t->joint[w->drv[i]].weight;
         ik_set_weights(&w->ik, wt);
     }
+    split_bodies(w);
     return 0;
 }
 
@@ -395,10 +418,11 @@ static int ik_outcome(sim_ws *w, double t, ik_status st, int its)
  * or folded, a target out of reach) Newton, from the posture predicted
  * with the last rates and accelerations when `predict` says so. Fills kp,
  * pose and the arm's factorisation; returns 0 or -1 after sim_set_failure. */
-int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict)
+int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict,
+                     const ik_base *was)
 {
     int its = 0;
-    ik_status st = ik_solve_closed(w->m, &w->ik, w->target, w->q, &w->kp, &its);
+    ik_status st = ik_solve_closed_moved(w->m, &w->ik, w->target, was, w->q, &w->kp, &its);
     if (st != IK_OK) {
         if (predict) {
             sim_predict_driven(w, t);
@@ -435,7 +459,7 @@ static int kinematic_sample(sim_ws *w, double t)
     /* The arm from the last posture (w->kp holds its positions), Newton
      * from the predicted one where the closed form does not apply. */
     traj_motion_eval(&w->tr, t, w->target, v, a);
-    if (sim_solve_driven(w, t, v, J, 1) != 0)
+    if (sim_solve_driven(w, t, v, J, 1, NULL) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
      * qdd = 0; then the accelerations again with qdd, for the torques. */

@@ -42,6 +42,10 @@ typedef struct {
     suit_joint suit[EVA_MAX_BODIES]; /* the suit on the model (lumped; muscle.h) */
     double scale;                /* reported torque / model torque */
     ik_problem ik;               /* endpoint inverse kinematics */
+    uint64_t moved;              /* bodies the compliant joints move and the driven ones do not
+                                  * (bit per body) */
+    int arm_rides;               /* 1: the compliant joints move the arm only with its base
+                                  * (mixed_system updates `moved`, solves the arm in its frame) */
     traj_motion tr;              /* the path: circle or segments */
     double reach_t;              /* s, when the path leaves the arm's reach (HUGE_VAL: never) */
     char reach_reason[128];      /* what the reach check found, "" when all is in reach */
@@ -96,9 +100,12 @@ void sim_set_failure(sim_ws *w, sim_fail_kind kind, double t, int joint, const c
 void sim_fail_singular(sim_ws *w, double t);
 
 /* Driven joints for the target in w->target at t and their rates:
- * closed form, else Newton (from the predicted posture when `predict`;
- * see sim.c); 0 or -1 after sim_set_failure. */
-int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict);
+ * closed form (in the arm's base frame when `was` is not NULL: the arm's
+ * positions in w->kp are from before its base left `was`), else Newton
+ * (from the predicted posture when `predict`; see sim.c); 0 or -1 after
+ * sim_set_failure. */
+int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int predict,
+                     const ik_base *was);
 
 /* Warm start of the next solve at t from the last solved state. */
 void sim_predict_driven(sim_ws *w, double t);

@@ -22,26 +22,38 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3];
     double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
+    ik_base was;                                   /* the arm's base before the move */
+    const ik_base *moved = NULL;
     kin_vel kv;
     kin_acc ka;
     int i, j, k, nq = w->nq, nc = w->nc;
     const double *g = gG[0];
 
     assert(w->nd == 3); /* classify(): compliant runs have three driven joints */
+    if (w->arm_rides && w->ik.base >= 0) {
+        ik_base_save(&w->ik, &w->kp, &was);
+        moved = &was;
+    }
     for (i = 0; i < nc; i++) {
         w->q[w->cmp[i]] = qc[i];
         w->qd[w->cmp[i]] = qdc[i];
     }
-    /* The compliant angles moved every body: positions at the new angles
-     * and the last driven ones, then the arm in closed form from there (it
-     * keeps the side the arm bends to). Where Newton has to take over, it
-     * starts from a prediction only while the arm is well conditioned:
-     * near a singularity the rates grow without bound and a prediction
-     * could carry the arm across to the other posture that reaches the
-     * same target. */
-    kin_positions(w->m, w->q, &w->kp);
+    /* The compliant angles moved the legs and the arm's base. The arm
+     * rides on its base: the legs' positions anew, then the arm in closed
+     * form in its base's frame, where its positions from the last
+     * evaluation still hold (it keeps the side the arm bends to), and its
+     * positions once, at the solution: one sincos per pin in all. (A
+     * compliant joint within the arm: every body anew, then the arm.)
+     * Where Newton has to take over, it starts from a prediction only
+     * while the arm is well conditioned: near a singularity the rates grow
+     * without bound and a prediction could carry the arm across to the
+     * other posture that reaches the same target. */
+    if (w->arm_rides)
+        kin_positions_bodies(w->m, w->q, w->moved, &w->kp);
+    else
+        kin_positions(w->m, w->q, &w->kp);
     traj_motion_eval(&w->tr, t, w->target, v, a);
-    if (sim_solve_driven(w, t, v, J, w->cond > MIXED_PREDICT_COND) != 0)
+    if (sim_solve_driven(w, t, v, J, w->cond > MIXED_PREDICT_COND, moved) != 0)
         return -1;
     w->t_prev = t;
 

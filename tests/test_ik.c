@@ -309,6 +309,73 @@ static void test_closed_form_matches_newton(void **state)
     }
 }
 
+/* The arm's base (the trunk) turns under the arm, which rides on it:
+ * ik_solve_closed_moved from the positions before the turn (the arm's) and
+ * after it (the trunk's) gives ik_solve_closed's angles from the positions
+ * after the turn to rounding (the target moved into the base's old frame:
+ * 1e-14 rad is some fifty roundings), as one iteration, and leaves kp as
+ * kin_positions gives it bit for bit; out of reach it declines with q as
+ * it was, kp current all the same. */
+static void test_closed_form_moved_base(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    kin_pos kp, ref;
+    ik_base was;
+    uint64_t rng = 23;
+    int d[3] = {1, 2, 3}, trial, i, k, its;
+    (void)state;
+    build_arm(&m, 0);
+    for (trial = 0; trial < 400; trial++) {
+        double bend = tu_rand(&rng, 0.3, 2.5) * (trial % 2 ? -1.0 : 1.0);
+        double qt[4] = {tu_rand(&rng, -0.5, 0.5), tu_rand(&rng, -1, 2.5), bend,
+                        tu_rand(&rng, -0.8, 0.8)};
+        double q[4], qm[4], target[3];
+        kin_positions(&m, qt, &kp);
+        kin_body_pose(&kp, 3, target);
+        for (i = 1; i < 4; i++)
+            q[i] = qt[i] + tu_rand(&rng, -0.2, 0.2);
+        q[0] = qt[0] + tu_rand(&rng, -0.3, 0.3); /* the trunk before the turn */
+        ik_setup(&pr, &m, 3, d, 3, q);
+        assert_int_equal(pr.base, 0);
+        kin_positions(&m, q, &kp);
+        ik_base_save(&pr, &kp, &was);
+        q[0] = qt[0]; /* the turn: the trunk's positions anew, the arm's as they were */
+        kin_positions_bodies(&m, q, 1, &kp);
+        memcpy(qm, q, sizeof q);
+        assert_int_equal(ik_solve_closed_moved(&m, &pr, target, &was, qm, &kp, &its), IK_OK);
+        assert_int_equal(its, 1);
+        kin_positions(&m, q, &ref);
+        assert_int_equal(ik_solve_closed(&m, &pr, target, q, &ref, &its), IK_OK);
+        for (i = 0; i < 4; i++)
+            assert_close(qm[i], q[i], 1e-14);
+        kin_positions(&m, qm, &ref);
+        for (k = 0; k < m.nbody; k++) {
+            assert_true(kp.theta[k] == ref.theta[k]);
+            for (i = 0; i < 2; i++) {
+                assert_true(kp.com[k][i] == ref.com[k][i]);
+                assert_true(kp.jp[k][i] == ref.jp[k][i]);
+                assert_true(kp.cs[k][i] == ref.cs[k][i]);
+            }
+        }
+    }
+    {
+        double q[4] = {0.1, 0.5, 1.0, 0.2}, q0[4], far[3] = {5, 5, 0};
+        kin_positions(&m, q, &kp);
+        ik_base_save(&pr, &kp, &was);
+        q[0] = -0.2;
+        kin_positions_bodies(&m, q, 1, &kp);
+        memcpy(q0, q, sizeof q);
+        assert_int_equal(ik_solve_closed_moved(&m, &pr, far, &was, q, &kp, &its),
+                         IK_NO_CONVERGENCE);
+        assert_int_equal(its, 0);
+        assert_memory_equal(q, q0, sizeof q);
+        kin_positions(&m, q, &ref);
+        for (k = 0; k < m.nbody; k++)
+            assert_true(kp.com[k][0] == ref.com[k][0] && kp.com[k][1] == ref.com[k][1]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -319,6 +386,7 @@ int main(void)
         cmocka_unit_test(test_weighted_minimum_norm),
         cmocka_unit_test(test_lu3_matches_sundials),
         cmocka_unit_test(test_closed_form_matches_newton),
+        cmocka_unit_test(test_closed_form_moved_base),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -183,8 +183,9 @@ static void test_wrap(void **state)
 }
 
 /* kin_positions_update after some pins moved gives kin_positions' values
- * bit for bit; kin_accelerations gives kin_motion's accelerations bit for
- * bit from its velocities. */
+ * bit for bit, and so does kin_positions_bodies for the bodies they move;
+ * kin_accelerations gives kin_motion's accelerations bit for bit from its
+ * velocities. */
 static void test_update_and_accelerations_exact(void **state)
 {
     eva_model m;
@@ -194,8 +195,8 @@ static void test_update_and_accelerations_exact(void **state)
     build_chain(&m);
     for (trial = 0; trial < 200; trial++) {
         double q[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES];
-        uint64_t changed = 0;
-        kin_pos full, upd;
+        uint64_t changed = 0, bodies = 0;
+        kin_pos full, upd, byb;
         kin_vel kv, kv2;
         kin_acc ka, ka2;
         for (i = 0; i < m.nq; i++) {
@@ -204,6 +205,7 @@ static void test_update_and_accelerations_exact(void **state)
             qdd[i] = tu_rand(&rng, -5, 5);
         }
         kin_positions(&m, q, &upd);
+        byb = upd;
         for (i = 0; i < m.nq; i++)
             if (tu_rand(&rng, 0, 1) < 0.5) {
                 q[i] += tu_rand(&rng, -0.5, 0.5);
@@ -211,12 +213,20 @@ static void test_update_and_accelerations_exact(void **state)
             }
         kin_positions_update(&m, q, changed, &upd);
         kin_positions(&m, q, &full);
+        for (k = 0; k < m.nbody; k++)
+            if (m.body[k].qmask & changed)
+                bodies |= (uint64_t)1 << k;
+        kin_positions_bodies(&m, q, bodies, &byb);
         for (k = 0; k < m.nbody; k++) {
             assert_true(upd.theta[k] == full.theta[k]);
+            assert_true(byb.theta[k] == full.theta[k]);
             for (i = 0; i < 2; i++) {
                 assert_true(upd.com[k][i] == full.com[k][i]);
                 assert_true(upd.jp[k][i] == full.jp[k][i]);
                 assert_true(upd.cs[k][i] == full.cs[k][i]);
+                assert_true(byb.com[k][i] == full.com[k][i]);
+                assert_true(byb.jp[k][i] == full.jp[k][i]);
+                assert_true(byb.cs[k][i] == full.cs[k][i]);
             }
         }
         kin_motion(&m, &full, qd, qdd, &kv, &ka);
