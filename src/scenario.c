@@ -485,12 +485,13 @@ static int spring_error(const eva_task *t, const eva_task_joint *j, int damper,
 /* Joint j's spring and damper, the suit's included (it adds to the
  * joint's in the equations the solver integrates), within
  * scn_spring_bounds. The sums are compared per side, as the keys give
- * them (the task's values on the model times torque_scale, a power of
- * two: exact). */
-static int check_spring(const eva_task *t, const eva_task_joint *j, eva_diag *d)
+ * them: j's values times `side` (the task's torque_scale for values on the
+ * model, a power of two: exact unless the lumped value overflowed; 1 for a
+ * joint compiled per side). */
+static int check_spring(const eva_task *t, const eva_task_joint *j, double side, eva_diag *d)
 {
     spring_part own, suit;
-    double kmax, cmax, side = t->torque_scale;
+    double kmax, cmax;
     if (j->mode != EVA_MODE_COMPLIANT)
         return 0;
     scn_spring_bounds(t, j, &kmax, &cmax);
@@ -513,13 +514,14 @@ int scn_check_springs(const eva_task *t, eva_diag *d)
 {
     int i, r;
     for (i = 0; (r = scnc_coord_of(t, i)) >= 0; i++) /* file order: the first in the file */
-        if (check_spring(t, &t->joint[r], d) != 0)
+        if (check_spring(t, &t->joint[r], t->torque_scale, d) != 0)
             return -1;
     return 0;
 }
 
 /* scn_check_springs before the joints are matched to the model (scn_resolve
- * checks that after the values): each joint compiled by itself. */
+ * checks that after the values): each joint compiled by itself, per side
+ * (the values exactly as the keys give them, however large). */
 static int check_scenario_springs(const eva_scenario *s, eva_diag *d)
 {
     eva_task *t = malloc(sizeof *t); /* too large for the stack */
@@ -530,8 +532,8 @@ static int check_scenario_springs(const eva_scenario *s, eva_diag *d)
     memset(t, 0, sizeof *t);
     scnc_settings(s, t);
     for (i = 0; i < s->njoint && rc == 0; i++) {
-        scnc_joint(&tj, s, i, s->bilateral ? 2.0 : 1.0);
-        rc = check_spring(t, &tj, d);
+        scnc_joint(&tj, s, i, 1.0);
+        rc = check_spring(t, &tj, 1.0, d);
     }
     free(t);
     return rc;

@@ -34,6 +34,10 @@ for k in 1.1e8 1e13 1e50 1e300; do
         "grep -q \"^evadyn: --set joint.hip.stiffness=$k: key 'joint.hip.stiffness'.*largest meaningful value is $kmax.*mode = fixed\" err.txt"
     check "stiffness $k: nothing written" "[ ! -e out.csv ]"
 done
+# per side as written even where both sides together overflow a double
+"$EVADYN" run "$C" --set joint.hip.stiffness=1.5e308 >/dev/null 2>err.txt
+check "stiffness 1.5e308 (both sides: over DBL_MAX): the value as given" \
+    "grep -q \"key 'joint.hip.stiffness': 1.5e+308 N\*m/rad is too stiff\" err.txt"
 "$EVADYN" run "$C" --set joint.hip.damping=1e11 >/dev/null 2>err.txt
 check "damping 1e11 (above 1 N*m / atol = 1e10): exit 2" "[ \$? -eq 2 ]"
 check "damping 1e11: message with the bound" \
