@@ -57,43 +57,54 @@ void musc_suit_side(const eva_task *t, int i, suit_joint *out)
     out->hysteresis *= t->torque_scale;
 }
 
-#define MUSC_BLOCK 512 /* samples a block: a long run's arrays are read from memory once */
+void musc_prepare(musc_plan *p, const eva_model *m, const eva_task *t, int nq)
+{
+    int i;
+    p->nq = nq > EVA_MAX_BODIES ? EVA_MAX_BODIES : nq;
+    musc_crew(m, &p->mass, &p->stature, &p->sex);
+    for (i = 0; i < p->nq; i++) {
+        const eva_task_joint *j = i < t->nq ? &t->joint[i] : NULL;
+        /* a joint the task does not have: no suit, no strength data */
+        p->has_suit[i] = j && j->has_suit;
+        if (p->has_suit[i])
+            musc_suit_side(t, i, &p->suit[i]);
+        /* strength by angle and rate (anderson2007) at every sample; a
+         * table's band (or none) is the same at every sample: once */
+        p->anderson[i] = j && j->strength == EVA_STRENGTH_ANDERSON2007 ? strength_find(j->name) : -1;
+        p->factor[i] = j ? j->strength_factor : 0.0;
+        p->lo[i] = p->hi[i] = NAN;
+        if (j && j->strength != EVA_STRENGTH_ANDERSON2007)
+            musc_strength(m, t, i, 0.0, 0.0, &p->lo[i], &p->hi[i]);
+    }
+}
+
+void musc_sample(const musc_plan *p, eva_result *r, long k)
+{
+    size_t base = (size_t)k * (size_t)r->nq;
+    int i;
+    for (i = 0; i < p->nq; i++) {
+        size_t ix = base + (size_t)i;
+        double q = r->q[ix], qd = r->qd[ix];
+        double st = p->has_suit[i] ? suit_torque(&p->suit[i], q, qd) : 0.0;
+        r->suit[ix] = st;
+        r->muscle[ix] = r->tau[ix] - st;
+        if (p->anderson[i] >= 0) {
+            strength_limits((strength_joint)p->anderson[i], p->sex, p->mass, p->stature,
+                            p->factor[i], q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
+        } else {
+            r->strength_lo[ix] = p->lo[i];
+            r->strength_hi[ix] = p->hi[i];
+        }
+    }
+}
 
 void musc_fill(const eva_model *m, const eva_task *t, eva_result *r)
 {
-    suit_joint sj[EVA_MAX_BODIES];
-    int has_suit[EVA_MAX_BODIES], varies[EVA_MAX_BODIES];
-    double lo[EVA_MAX_BODIES], hi[EVA_MAX_BODIES];
-    int i, k, k0, k1, nq = r->nq > EVA_MAX_BODIES ? EVA_MAX_BODIES : r->nq;
-    for (i = 0; i < nq; i++) {
-        int in_task = i < t->nq;
-        has_suit[i] = in_task && t->joint[i].has_suit;
-        /* strength by angle and rate (anderson2007) per sample; a table's
-         * band (or none) is the same at every sample: once */
-        varies[i] = in_task && t->joint[i].strength == EVA_STRENGTH_ANDERSON2007;
-        lo[i] = hi[i] = NAN;
-        if (has_suit[i])
-            musc_suit_side(t, i, &sj[i]);
-        if (in_task && !varies[i])
-            musc_strength(m, t, i, 0.0, 0.0, &lo[i], &hi[i]);
-    }
-    for (k0 = 0; k0 < r->n; k0 = k1) {
-        k1 = r->n - k0 > MUSC_BLOCK ? k0 + MUSC_BLOCK : r->n;
-        for (i = 0; i < nq; i++)
-            for (k = k0; k < k1; k++) {
-                size_t ix = (size_t)k * (size_t)r->nq + (size_t)i;
-                double q = r->q[ix], qd = r->qd[ix];
-                double st = has_suit[i] ? suit_torque(&sj[i], q, qd) : 0.0;
-                r->suit[ix] = st;
-                r->muscle[ix] = r->tau[ix] - st;
-                if (varies[i]) {
-                    musc_strength(m, t, i, q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
-                } else {
-                    r->strength_lo[ix] = lo[i];
-                    r->strength_hi[ix] = hi[i];
-                }
-            }
-    }
+    musc_plan p;
+    long k;
+    musc_prepare(&p, m, t, r->nq);
+    for (k = 0; k < r->n; k++)
+        musc_sample(&p, r, k);
 }
 
 double musc_strength_pct(const eva_result *r, int k, int i)

@@ -43,8 +43,31 @@ void musc_crew(const eva_model *m, double *mass, double *stature, strength_sex *
 int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double qd,
                   double *lo, double *hi);
 
-/* Fill r->suit, r->muscle, r->strength_lo and r->strength_hi for every
- * stored sample (sim_run_task calls it once, at the end of a run). */
+/* What a sample's suit, muscle and strength take from the task and the
+ * model, read once (musc_prepare) instead of at every sample. */
+typedef struct {
+    int nq;                          /* joints of a sample (the result's, at most EVA_MAX_BODIES) */
+    int has_suit[EVA_MAX_BODIES];    /* 1: the suit acts on the joint */
+    suit_joint suit[EVA_MAX_BODIES]; /* the suit per side (musc_suit_side) */
+    int anderson[EVA_MAX_BODIES];    /* strength_joint of anderson2007, -1: the band below */
+    double factor[EVA_MAX_BODIES];   /* strength_factor of anderson2007 joints */
+    double lo[EVA_MAX_BODIES];       /* N*m per side (<= 0), the constant band; NaN: none */
+    double hi[EVA_MAX_BODIES];       /* N*m per side (>= 0) */
+    double mass, stature;            /* kg, m: the crew Anderson is scaled to (musc_crew) */
+    strength_sex sex;                /* its sex */
+} musc_plan;
+
+/* The plan for results of nq joints of task t on model m (joints past
+ * the task's have no suit and no strength data). */
+void musc_prepare(musc_plan *p, const eva_model *m, const eva_task *t, int nq);
+
+/* Fill sample k's r->suit, r->muscle, r->strength_lo and r->strength_hi
+ * from its angles, rates and torques, the same numbers musc_strength and
+ * musc_suit_side give (sim_store calls it as it stores the sample, while
+ * the sample is in the cache). */
+void musc_sample(const musc_plan *p, eva_result *r, long k);
+
+/* musc_sample for every stored sample of r. */
 void musc_fill(const eva_model *m, const eva_task *t, eva_result *r);
 
 /* Per cent of strength the muscle torque uses at sample k of joint i; NaN

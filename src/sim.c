@@ -263,6 +263,7 @@ static int prepare(sim_ws *w, eva_diag *d)
         w->qd[i] = w->qdd[i] = 0.0;
     }
     w->scale = t->torque_scale;
+    musc_prepare(&w->musc, w->m, t, w->nq);
     kin_positions(w->m, w->q, &w->kp);
     kin_body_pose(&w->kp, w->endpoint, w->pose);
     w->tr.is_path = 0;
@@ -532,6 +533,7 @@ int sim_store(sim_ws *w, eva_result *r, double t)
         }
     }
     r->t[k] = t;
+    musc_sample(&w->musc, r, k); /* suit, muscle, strength while the sample is hot */
     r->n++; /* the sample is kept only now */
     return 0;
 }
@@ -675,7 +677,5 @@ eva_outcome sim_run_task(sim_data *sd, const eva_model *m, const eva_task *t, ev
         }
     }
 
-    /* Stage 4: suit, muscle and strength of every sample kept. */
-    musc_fill(m, t, r);
     return r->failed ? EVA_OUTCOME_FAILED : EVA_OUTCOME_OK;
 }

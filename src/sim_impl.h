@@ -41,6 +41,7 @@ typedef struct {
     double cc[EVA_MAX_BODIES];   /* N*m*s/rad, damping on the model (lumped) */
     suit_joint suit[EVA_MAX_BODIES]; /* the suit on the model (lumped; muscle.h) */
     double scale;                /* reported torque / model torque */
+    musc_plan musc;              /* suit, muscle and strength of each stored sample */
     ik_problem ik;               /* endpoint inverse kinematics */
     uint64_t moved;              /* bodies the compliant joints move and the driven ones do not
                                   * (bit per body) */

@@ -290,6 +290,27 @@ static void test_fill_per_sample(void **state)
                 assert_true(isnan(r.strength_lo[ix]) && isnan(r.strength_hi[ix]));
             }
         }
+    /* the run fills each sample as it stores it; musc_fill over the whole
+     * result afterwards gives the same arrays to the bit */
+    {
+        size_t cells = (size_t)r.n * 6, bytes = cells * sizeof(double);
+        double *keep = malloc(4 * bytes);
+        assert_non_null(keep);
+        memcpy(keep, r.suit, bytes);
+        memcpy(keep + cells, r.muscle, bytes);
+        memcpy(keep + 2 * cells, r.strength_lo, bytes);
+        memcpy(keep + 3 * cells, r.strength_hi, bytes);
+        memset(r.suit, 0, bytes);
+        memset(r.muscle, 0, bytes);
+        memset(r.strength_lo, 0, bytes);
+        memset(r.strength_hi, 0, bytes);
+        musc_fill(&astro, t, &r);
+        assert_memory_equal(keep, r.suit, bytes);
+        assert_memory_equal(keep + cells, r.muscle, bytes);
+        assert_memory_equal(keep + 2 * cells, r.strength_lo, bytes);
+        assert_memory_equal(keep + 3 * cells, r.strength_hi, bytes);
+        free(keep);
+    }
     assert_true(musc_uncalibrated(astro_task(&s)));
     s.suit_model = EVA_SUIT_NONE;
     assert_false(musc_uncalibrated(astro_task(&s)));
