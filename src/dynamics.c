@@ -41,8 +41,9 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
     double Fs[EVA_MAX_BODIES][2]; /* N, sum over the body's subtree of m_k (a_k - g) */
     double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */
     double S[EVA_MAX_BODIES];     /* kg, subtree mass */
-    int k;
-    for (k = 0; k < m->nbody; k++) {
+    double cN = 0.0, cF[2] = {0.0, 0.0}, cA = 0.0, cB[2] = {0.0, 0.0}, cS = 0.0;
+    int k, n = m->nbody, child = -1; /* cN..cS: the sums of a child for `child` */
+    for (k = 0; k < n; k++) {
         const eva_body *b = &m->body[k];
         double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
         if (want_tau) {
@@ -57,10 +58,29 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
             A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
         }
     }
-    for (k = m->nbody - 1; k >= 0; k--) {
+    /* tips inward; the sums of the body before carried in registers when
+     * this one is its parent (a chain), so each body waits on the
+     * arithmetic, not also on a store and a load. A body's child just
+     * after it is always its last (children come after their parent), so
+     * the sums add up in the same order either way: the same values. */
+    for (k = n - 1; k >= 0; k--) {
         const eva_body *b = &m->body[k];
         int p = b->parent;
         double dx, dy;
+        if (child == k) {
+            if (want_tau) {
+                Ns[k] += cN;
+                Fs[k][0] += cF[0];
+                Fs[k][1] += cF[1];
+            }
+            if (want_mass) {
+                A[k] += cA;
+                B[k][0] += cB[0];
+                B[k][1] += cB[1];
+                S[k] += cS;
+            }
+        }
+        child = -1;
         if (want_tau && b->q >= 0)
             tau[b->q] = Ns[k];
         if (p < 0)
@@ -68,15 +88,30 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
         dx = kp->jp[k][0] - kp->jp[p][0];
         dy = kp->jp[k][1] - kp->jp[p][1];
         if (want_tau) {
-            Ns[p] += Ns[k] + dx * Fs[k][1] - dy * Fs[k][0];
-            Fs[p][0] += Fs[k][0];
-            Fs[p][1] += Fs[k][1];
+            cN = Ns[k] + dx * Fs[k][1] - dy * Fs[k][0];
+            cF[0] = Fs[k][0];
+            cF[1] = Fs[k][1];
         }
         if (want_mass) {
-            A[p] += A[k] + 2.0 * (dx * B[k][0] + dy * B[k][1]) + (dx * dx + dy * dy) * S[k];
-            B[p][0] += B[k][0] + dx * S[k];
-            B[p][1] += B[k][1] + dy * S[k];
-            S[p] += S[k];
+            cA = A[k] + 2.0 * (dx * B[k][0] + dy * B[k][1]) + (dx * dx + dy * dy) * S[k];
+            cB[0] = B[k][0] + dx * S[k];
+            cB[1] = B[k][1] + dy * S[k];
+            cS = S[k];
+        }
+        if (p == k - 1) {
+            child = p;
+            continue;
+        }
+        if (want_tau) {
+            Ns[p] += cN;
+            Fs[p][0] += cF[0];
+            Fs[p][1] += cF[1];
+        }
+        if (want_mass) {
+            A[p] += cA;
+            B[p][0] += cB[0];
+            B[p][1] += cB[1];
+            S[p] += cS;
         }
     }
 }

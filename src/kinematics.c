@@ -59,44 +59,53 @@ static inline double body_angle(const eva_model *m, const double *q, int k, cons
     return th;
 }
 
-/* Body k's angle, c.m. and joint point from its parent's (already in kp)
- * and q. The cos and sin of each body's angle are kept in kp, so that a
- * body's children (and a welded body, whose angle is its parent's) need no
- * trigonometry of their own: at most one sincos per pin. */
-static inline void body_position(const eva_model *m, const double *q, int k, kin_pos *kp)
-{
-    kp->theta[k] = body_angle(m, q, k, kp);
-    if (m->body[k].q >= 0) {
-        kp->cs[k][0] = cos(kp->theta[k]);
-        kp->cs[k][1] = sin(kp->theta[k]);
-    }
-    body_points(m, k, kp);
-}
-
-void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
-{
-    int k, n = m->nbody;
-    for (k = 0; k < n; k++)
-        body_position(m, q, k, kp);
-}
-
-void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp)
-{
-    int k, n = m->nbody;
-    /* Only the bodies that a changed pin moves: the others' positions, and
-     * their cos and sin, are those at q already (Newton moving the arm
-     * leaves the legs where they are). */
-    for (k = 0; k < n; k++)
-        if (m->body[k].qmask & changed)
-            body_position(m, q, k, kp);
-}
-
-void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
+/* Positions of the bodies in the bit mask `bodies` (every other body as kp
+ * holds it), in three stages: every angle (a sum of pins), then the cos
+ * and sin of the pins' (libm), then the points, which need the parents' cos
+ * and sin. Apart, the trigonometric calls do not wait on each other's
+ * points, so they overlap: the same values as body by body, in less time.
+ * The cos and sin of each body's angle are kept in kp, so that a body's
+ * children (and a welded body, whose angle is its parent's) need no
+ * trigonometry of their own: at most one sincos per pin. Always inlined,
+ * so that kin_positions tests no mask. */
+__attribute__((always_inline)) static inline void
+positions_of(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
 {
     int k, n = m->nbody;
     for (k = 0; k < n; k++)
         if (bodies >> k & 1)
-            body_position(m, q, k, kp);
+            kp->theta[k] = body_angle(m, q, k, kp);
+    for (k = 0; k < n; k++)
+        if ((bodies >> k & 1) && m->body[k].q >= 0) {
+            kp->cs[k][0] = cos(kp->theta[k]);
+            kp->cs[k][1] = sin(kp->theta[k]);
+        }
+    for (k = 0; k < n; k++)
+        if (bodies >> k & 1)
+            body_points(m, k, kp);
+}
+
+void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
+{
+    positions_of(m, q, ~(uint64_t)0, kp);
+}
+
+void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp)
+{
+    uint64_t bodies = 0;
+    int k;
+    /* Only the bodies that a changed pin moves: the others' positions, and
+     * their cos and sin, are those at q already (Newton moving the arm
+     * leaves the legs where they are). */
+    for (k = 0; k < m->nbody; k++)
+        if (m->body[k].qmask & changed)
+            bodies |= (uint64_t)1 << k;
+    positions_of(m, q, bodies, kp);
+}
+
+void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
+{
+    positions_of(m, q, bodies, kp);
 }
 
 void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2])
@@ -147,25 +156,41 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
                                const double *qdd, kin_vel *kv, kin_acc *ka, const int want_acc,
                                const int want_vel)
 {
-    int k;
-    for (k = 0; k < m->nbody; k++) {
+    /* the body before's results, carried in registers for its child (a
+     * chain): each body then waits on its parent's arithmetic, not also on
+     * a store and a load (the same values) */
+    double pw = 0.0, pal = 0.0, pv[2] = {0.0, 0.0}, pa[2] = {0.0, 0.0};
+    int k, n = m->nbody;
+    for (k = 0; k < n; k++) {
         const eva_body *b = &m->body[k];
         double vj[2] = {0.0, 0.0}, aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
         if (b->parent >= 0) {
             /* the joint point P, fixed in the parent (d = P - c_p):
              * v_P = v_cp + w_p x d,  a_P = a_cp + alpha_p x d - w_p^2 d */
             int p = b->parent;
-            w = kv->omega[p];
+            if (p != k - 1) {
+                pw = kv->omega[p];
+                if (want_vel) {
+                    pv[0] = kv->vel[p][0];
+                    pv[1] = kv->vel[p][1];
+                }
+                if (want_acc) {
+                    pal = ka->alpha[p];
+                    pa[0] = ka->acc[p][0];
+                    pa[1] = ka->acc[p][1];
+                }
+            }
+            w = pw;
             dx = kp->jp[k][0] - kp->com[p][0];
             dy = kp->jp[k][1] - kp->com[p][1];
             if (want_vel) {
-                vj[0] = kv->vel[p][0] - w * dy;
-                vj[1] = kv->vel[p][1] + w * dx;
+                vj[0] = pv[0] - w * dy;
+                vj[1] = pv[1] + w * dx;
             }
             if (want_acc) {
-                al = ka->alpha[p];
-                aj[0] = ka->acc[p][0] - al * dy - w * w * dx;
-                aj[1] = ka->acc[p][1] + al * dx - w * w * dy;
+                al = pal;
+                aj[0] = pa[0] - al * dy - w * w * dx;
+                aj[1] = pa[1] + al * dx - w * w * dy;
             }
         }
         if (b->q >= 0) {
@@ -174,17 +199,17 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
                 al += qdd[b->q];
         }
         /* then the c.m. from P, d = c - P, with the body's own w and alpha */
-        kv->omega[k] = w;
+        kv->omega[k] = pw = w;
         dx = kp->com[k][0] - kp->jp[k][0];
         dy = kp->com[k][1] - kp->jp[k][1];
         if (want_vel) {
-            kv->vel[k][0] = vj[0] - w * dy;
-            kv->vel[k][1] = vj[1] + w * dx;
+            kv->vel[k][0] = pv[0] = vj[0] - w * dy;
+            kv->vel[k][1] = pv[1] = vj[1] + w * dx;
         }
         if (want_acc) {
-            ka->alpha[k] = al;
-            ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
-            ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
+            ka->alpha[k] = pal = al;
+            ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
+            ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
         }
     }
 }
@@ -207,28 +232,34 @@ void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, con
 void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
                        const double *qdd, kin_acc *ka)
 {
-    int k;
+    double pal = 0.0, pa[2] = {0.0, 0.0}; /* the body before's, as in motion_pass */
+    int k, n = m->nbody;
     /* kin_motion's acceleration terms alone, the angular velocities read
      * from kv: the same operations, so the same values. */
-    for (k = 0; k < m->nbody; k++) {
+    for (k = 0; k < n; k++) {
         const eva_body *b = &m->body[k];
         double aj[2] = {0.0, 0.0}, w = kv->omega[k], al = 0.0, dx, dy;
         if (b->parent >= 0) {
             int p = b->parent;
             double wp = kv->omega[p];
-            al = ka->alpha[p];
+            if (p != k - 1) {
+                pal = ka->alpha[p];
+                pa[0] = ka->acc[p][0];
+                pa[1] = ka->acc[p][1];
+            }
+            al = pal;
             dx = kp->jp[k][0] - kp->com[p][0];
             dy = kp->jp[k][1] - kp->com[p][1];
-            aj[0] = ka->acc[p][0] - al * dy - wp * wp * dx;
-            aj[1] = ka->acc[p][1] + al * dx - wp * wp * dy;
+            aj[0] = pa[0] - al * dy - wp * wp * dx;
+            aj[1] = pa[1] + al * dx - wp * wp * dy;
         }
         if (b->q >= 0)
             al += qdd[b->q];
-        ka->alpha[k] = al;
+        ka->alpha[k] = pal = al;
         dx = kp->com[k][0] - kp->jp[k][0];
         dy = kp->com[k][1] - kp->jp[k][1];
-        ka->acc[k][0] = aj[0] - al * dy - w * w * dx;
-        ka->acc[k][1] = aj[1] + al * dx - w * w * dy;
+        ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
+        ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
     }
 }
 
