@@ -275,8 +275,9 @@ void kin_body_pose(const kin_pos *kp, int b, double pose[3])
     pose[2] = kp->theta[b];
 }
 
-/* Column r of body b's Jacobian: zero unless pin r moves b. */
-static void jacobian_col(const eva_model *m, const kin_pos *kp, int b, int r, double *J)
+/* Column r of body b's Jacobian: zero unless pin r moves b. Inlined into
+ * both callers, the column loop being most of their cost. */
+static inline void jacobian_col(const eva_model *m, const kin_pos *kp, int b, int r, double *J)
 {
     int nq = m->nq;
     if (m->body[b].qmask & ((uint64_t)1 << r)) {
@@ -292,25 +293,21 @@ static void jacobian_col(const eva_model *m, const kin_pos *kp, int b, int r, do
 
 void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
 {
-    int r;
-    for (r = 0; r < m->nq; r++)
+    int r, nq = m->nq;
+    for (r = 0; r < nq; r++)
         jacobian_col(m, kp, b, r, J);
 }
 
 void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t cols, double *J)
 {
     int nq = m->nq;
-    if (nq < 64 && (cols & (((uint64_t)1 << nq) - 1)) == ((uint64_t)1 << nq) - 1) {
-        kin_jacobian(m, kp, b, J); /* all of them */
-        return;
-    }
+    if (nq < 64)
+        cols &= ((uint64_t)1 << nq) - 1;
     /* kin_jacobian's columns one by one, only those asked for (a Newton
      * step needs the driven joints', a kinematic sample no others) */
     while (cols) {
         int r = __builtin_ctzll(cols);
         cols &= cols - 1;
-        if (r >= nq)
-            break;
         jacobian_col(m, kp, b, r, J);
     }
 }
