@@ -158,7 +158,9 @@ double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
     return f->cond = umax > 0.0 ? umin / umax : 0.0;
 }
 
-void ik_lu3_solve(const ik_lu3 *f, double b[3])
+/* ik_lu3_solve, inlined into the loop over right-hand sides of
+ * ik_fsolve_n. */
+static inline void lu3_solve(const ik_lu3 *f, double b[3])
 {
     /* denseGETRS for n = 3: permute, forward with the unit lower factor,
      * back with the upper one, in the library's order. */
@@ -183,6 +185,11 @@ void ik_lu3_solve(const ik_lu3 *f, double b[3])
             b[i] += bk * lu[k][i];
     }
     b[0] /= lu[0][0];
+}
+
+void ik_lu3_solve(const ik_lu3 *f, double b[3])
+{
+    lu3_solve(f, b);
 }
 
 /* Wide (or damped) system by Cholesky: x = A^T ys, ys = (A A^T + lambda I)^-1 bs.
@@ -260,6 +267,30 @@ int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)
         f->cond = solve_gram(pr, f->cols, bs, 0.0, x, NULL);
     }
     unweight(pr, x);
+    return f->cond < pr->sing_tol ? -1 : 0;
+}
+
+int ik_fsolve_n(const ik_problem *pr, ik_factor *f, int nrhs, const double (*b)[3],
+                double (*x)[EVA_MAX_BODIES])
+{
+    int j, k;
+    if (pr->nd != 3) {
+        for (k = 0; k < nrhs; k++)
+            if (ik_fsolve(pr, f, b[k], x[k]) != 0)
+                return -1;
+        return 0;
+    }
+    if (f->cond == 0.0)
+        return -1;
+    /* ik_fsolve's operations for each right-hand side, in one loop */
+    for (k = 0; k < nrhs; k++) {
+        x[k][0] = b[k][0] / pr->len;
+        x[k][1] = b[k][1] / pr->len;
+        x[k][2] = b[k][2];
+        lu3_solve(&f->lu, x[k]);
+        for (j = 0; j < 3; j++)
+            x[k][j] *= pr->wscale[j];
+    }
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 

@@ -76,6 +76,12 @@ int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f);
  * -1 when singular (a wide arm's f->cond is updated by each solve). */
 int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x);
 
+/* ik_fsolve for nrhs right-hand sides b[k] with the one factorisation:
+ * x[k] the solution for b[k], the same values. Returns 0, or -1 when
+ * singular. */
+int ik_fsolve_n(const ik_problem *pr, ik_factor *f, int nrhs, const double (*b)[3],
+                double (*x)[EVA_MAX_BODIES]);
+
 /* Fill the problem for `endpoint` and driven coordinates d[nd]; the length
  * scale is taken from the geometry at q (rad). */
 void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, int nd,

@@ -69,9 +69,8 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     for (i = 0; i < nc; i++)
         for (k = 0; k < 3; k++)
             rhs3[1 + i][k] = -J[k * nq + w->cmp[i]];
-    for (i = 0; i < 1 + nc; i++)
-        if (ik_fsolve(&w->ik, &w->fac, rhs3[i], gG[i]) != 0)
-            goto singular;
+    if (ik_fsolve_n(&w->ik, &w->fac, 1 + nc, (const double(*)[3])rhs3, gG) != 0)
+        goto singular;
 
     /* The compliant rows, reduced (column-major: sys[j][i] is row i). */
     for (i = 0; i < nc; i++) {
