@@ -9,6 +9,8 @@
  */
 #include "sim_impl.h"
 
+#include "cvvec.h"
+
 #include <assert.h>
 #include <math.h>
 #include <stdlib.h>
@@ -471,10 +473,12 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
         return sd->y;
     sim_cvode_release(sd);
     sd->y = N_VNew_Serial(ny, sd->ctx);
-    if (!sd->y)
+    if (!sd->y) {
         sim_set_failure(&sd->w, SIM_FAIL_SETUP, 0.0, -1, "out of memory");
-    else
-        N_VEnableFusedOps_Serial(sd->y, SUNTRUE);
+        return NULL;
+    }
+    N_VEnableFusedOps_Serial(sd->y, SUNTRUE);
+    cvv_install(sd->y); /* each sample's interpolation, compiled here (cvvec.h) */
     return sd->y;
 }
 

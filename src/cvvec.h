@@ -1,0 +1,29 @@
+/* cvvec.h — a vector kernel for the CVODE state vectors, compiled with the
+ * program.
+ *
+ * Debian's SUNDIALS 6.4.1 is built without optimisation (its serial vector
+ * kernels keep every operand on the stack: N_VLinearCombination_Serial
+ * takes some 1,000 instructions for six vectors of six numbers). CVODE
+ * calls it through the vector's operation table once for every output
+ * sample (CVodeGetDky, the interpolation at the sample's time), so a run
+ * pays it per sample. cvv_install() puts the same kernel, compiled here,
+ * into a serial vector's table; the vectors CVODE clones from it inherit
+ * it. It does the same operations in the same order (the results are equal
+ * to the bit); the integration itself stays SUNDIALS'. Knows CVODE's
+ * vectors only. */
+#ifndef EVA_CVVEC_H
+#define EVA_CVVEC_H
+
+#include <nvector/nvector_serial.h>
+
+/* z = sum c[i] X[i] over nvec serial vectors, as N_VLinearCombination_Serial
+ * computes it (element by element: c[0] X[0] first, or z itself when
+ * X[0] is z, then c[i] X[i] added for i = 1, 2, ...; one and two vectors
+ * through N_VScale_Serial and N_VLinearSum_Serial). Returns 0, or -1 for
+ * nvec < 1. */
+int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z);
+
+/* Use cvv_linear_combination for y and the vectors cloned from it. */
+void cvv_install(N_Vector y);
+
+#endif
