@@ -1,6 +1,8 @@
 /* cvvec.c — a vector kernel for the CVODE state vectors (see cvvec.h). */
 #include "cvvec.h"
 
+#include <math.h>
+
 int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
 {
     sunindextype j, n;
@@ -9,11 +11,11 @@ int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     if (nvec < 1)
         return -1;
     if (nvec == 1) {
-        N_VScale_Serial(c[0], X[0], z);
+        cvv_scale(c[0], X[0], z);
         return 0;
     }
     if (nvec == 2) {
-        N_VLinearSum_Serial(c[0], X[0], c[1], X[1], z);
+        cvv_linear_sum(c[0], X[0], c[1], X[1], z);
         return 0;
     }
     for (i = 1; i < nvec; i++)
@@ -33,7 +35,95 @@ int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     return 0;
 }
 
+void cvv_linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
+{
+    const sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y);
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(x);
+    /* the library's cases in its order of tests; element by element, so
+     * z may be x or y */
+    if ((b == 1.0 && z == y) || (a == 1.0 && z == x)) {
+        /* z += c w: one of them is added to z in place */
+        const sunrealtype *wd = z == y && b == 1.0 ? xd : yd;
+        sunrealtype c = z == y && b == 1.0 ? a : b;
+        if (c == 1.0)
+            for (j = 0; j < n; j++)
+                zd[j] += wd[j];
+        else if (c == -1.0)
+            for (j = 0; j < n; j++)
+                zd[j] -= wd[j];
+        else
+            for (j = 0; j < n; j++)
+                zd[j] += c * wd[j];
+    } else if (a == 1.0 && b == 1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = xd[j] + yd[j];
+    } else if (a == 1.0 && b == -1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = xd[j] - yd[j];
+    } else if (a == -1.0 && b == 1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = yd[j] - xd[j];
+    } else if (a == 1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = b * yd[j] + xd[j];
+    } else if (b == 1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = a * xd[j] + yd[j];
+    } else if (a == -1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = b * yd[j] - xd[j];
+    } else if (b == -1.0) {
+        for (j = 0; j < n; j++)
+            zd[j] = a * xd[j] - yd[j];
+    } else if (a == b) {
+        for (j = 0; j < n; j++)
+            zd[j] = a * (xd[j] + yd[j]);
+    } else if (a == -b) {
+        for (j = 0; j < n; j++)
+            zd[j] = a * (xd[j] - yd[j]);
+    } else {
+        for (j = 0; j < n; j++)
+            zd[j] = a * xd[j] + b * yd[j];
+    }
+}
+
+void cvv_scale(sunrealtype c, N_Vector x, N_Vector z)
+{
+    const sunrealtype *xd = NV_DATA_S(x);
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(x);
+    if (z == x)
+        for (j = 0; j < n; j++)
+            zd[j] *= c;
+    else if (c == 1.0)
+        for (j = 0; j < n; j++)
+            zd[j] = xd[j];
+    else if (c == -1.0)
+        for (j = 0; j < n; j++)
+            zd[j] = -xd[j];
+    else
+        for (j = 0; j < n; j++)
+            zd[j] = c * xd[j];
+}
+
+sunrealtype cvv_wrms_norm(N_Vector x, N_Vector w)
+{
+    const sunrealtype *xd = NV_DATA_S(x), *wd = NV_DATA_S(w);
+    sunindextype j, n = NV_LENGTH_S(x);
+    sunrealtype sum = 0.0;
+    for (j = 0; j < n; j++) {
+        sunrealtype p = xd[j] * wd[j];
+        sum += p * p;
+    }
+    sum /= (sunrealtype)n;
+    return sum <= 0.0 ? 0.0 : sqrt(sum);
+}
+
 void cvv_install(N_Vector y)
 {
     y->ops->nvlinearcombination = cvv_linear_combination;
+    y->ops->nvlinearsum = cvv_linear_sum;
+    y->ops->nvscale = cvv_scale;
+    y->ops->nvwrmsnorm = cvv_wrms_norm;
 }

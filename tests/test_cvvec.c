@@ -1,7 +1,7 @@
-/* test_cvvec.c — the compiled linear combination against SUNDIALS' own
- * serial kernel: the same numbers to the bit in every case the kernel
- * distinguishes (z among the inputs or not, c[0] one or not, one and two
- * vectors), and the vectors CVODE clones carry it. */
+/* test_cvvec.c — the compiled vector kernels against SUNDIALS' own serial
+ * ones: the same numbers to the bit in every case each distinguishes (z
+ * among the inputs or not, coefficients of one, minus one, equal or
+ * opposite), and the vectors CVODE clones carry them. */
 #include "testutil.h"
 
 #include <sundials/sundials_context.h>
@@ -83,9 +83,67 @@ static void test_install_reaches_clones(void **state)
     k = N_VClone(y);
     assert_ptr_equal(y->ops->nvlinearcombination, cvv_linear_combination);
     assert_ptr_equal(k->ops->nvlinearcombination, cvv_linear_combination);
-    assert_ptr_equal(k->ops->nvlinearsum, N_VLinearSum_Serial); /* the rest stays SUNDIALS' */
+    assert_ptr_equal(k->ops->nvlinearsum, cvv_linear_sum);
+    assert_ptr_equal(k->ops->nvscale, cvv_scale);
+    assert_ptr_equal(k->ops->nvwrmsnorm, cvv_wrms_norm);
+    assert_ptr_equal(k->ops->nvprod, N_VProd_Serial); /* the rest stays SUNDIALS' */
     N_VDestroy(k);
     N_VDestroy(y);
+    SUNContext_Free(&ctx);
+}
+
+/* The linear sum in each of the library's cases (a, b of 1, -1, 0, equal,
+ * opposite or neither; z apart, z = x, z = y, all three the same), the
+ * scaling (c of 1, -1, 0 or other; in place or not) and the norm, against
+ * N_VLinearSum_Serial, N_VScale_Serial and N_VWrmsNorm_Serial to the bit. */
+static void test_sum_scale_norm_as_library(void **state)
+{
+    SUNContext ctx;
+    N_Vector x, y, xm, ym, zm, xl, yl, zl;
+    unsigned long seed = 777;
+    const double r1 = 0.37, r2 = -2.5;
+    const double as[] = {1.0, -1.0, 0.0, r1, r2, -r1}, bs[] = {1.0, -1.0, 0.0, r1, r2};
+    int n, ia, ib, alias, j;
+    (void)state;
+    assert_int_equal(SUNContext_Create(NULL, &ctx), 0);
+    for (n = 1; n <= LEN; n += 4) {
+        x = N_VNew_Serial(n, ctx);
+        y = N_VNew_Serial(n, ctx);
+        xm = N_VNew_Serial(n, ctx), ym = N_VNew_Serial(n, ctx), zm = N_VNew_Serial(n, ctx);
+        xl = N_VNew_Serial(n, ctx), yl = N_VNew_Serial(n, ctx), zl = N_VNew_Serial(n, ctx);
+        for (ia = 0; ia < 6; ia++)
+            for (ib = 0; ib < 5; ib++)
+                for (alias = 0; alias < 4; alias++) {
+                    /* alias 0: z apart; 1: z is x; 2: z is y; 3: x, y, z one */
+                    N_Vector am = xm, bm = alias == 3 ? xm : ym, cm = zm;
+                    N_Vector al = xl, bl = alias == 3 ? xl : yl, cl = zl;
+                    for (j = 0; j < n; j++) {
+                        NV_Ith_S(x, j) = next(&seed);
+                        NV_Ith_S(y, j) = next(&seed);
+                    }
+                    N_VScale_Serial(1.0, x, xm), N_VScale_Serial(1.0, x, xl);
+                    N_VScale_Serial(1.0, y, ym), N_VScale_Serial(1.0, y, yl);
+                    if (alias == 1 || alias == 3)
+                        cm = am, cl = al;
+                    if (alias == 2)
+                        cm = bm, cl = bl;
+                    cvv_linear_sum(as[ia], am, bs[ib], bm, cm);
+                    N_VLinearSum_Serial(as[ia], al, bs[ib], bl, cl);
+                    assert_memory_equal(NV_DATA_S(cm), NV_DATA_S(cl), sizeof(double) * n);
+                    if (ib < 4) {
+                        cvv_scale(as[ia], am, alias ? am : cm);
+                        N_VScale_Serial(as[ia], al, alias ? al : cl);
+                        assert_memory_equal(NV_DATA_S(alias ? am : cm), NV_DATA_S(alias ? al : cl),
+                                            sizeof(double) * n);
+                    }
+                    assert_true(cvv_wrms_norm(am, bm) == N_VWrmsNorm_Serial(al, bl));
+                }
+        N_VConst_Serial(0.0, x);
+        assert_true(cvv_wrms_norm(x, y) == N_VWrmsNorm_Serial(x, y) && cvv_wrms_norm(x, y) == 0.0);
+        N_VDestroy(x), N_VDestroy(y);
+        N_VDestroy(xm), N_VDestroy(ym), N_VDestroy(zm);
+        N_VDestroy(xl), N_VDestroy(yl), N_VDestroy(zl);
+    }
     SUNContext_Free(&ctx);
 }
 
@@ -93,6 +151,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_same_as_library),
+        cmocka_unit_test(test_sum_scale_norm_as_library),
         cmocka_unit_test(test_install_reaches_clones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
