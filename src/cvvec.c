@@ -120,8 +120,33 @@ sunrealtype cvv_wrms_norm(N_Vector x, N_Vector w)
     return sum <= 0.0 ? 0.0 : sqrt(sum);
 }
 
+int cvv_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z)
+{
+    const sunrealtype *xd = NV_DATA_S(x);
+    sunindextype j, n = NV_LENGTH_S(x);
+    int i;
+    if (nvec < 1)
+        return -1;
+    if (nvec == 1) {
+        cvv_linear_sum(a[0], x, 1.0, Y[0], Z[0]);
+        return 0;
+    }
+    for (i = 0; i < nvec; i++) {
+        const sunrealtype *yd = NV_DATA_S(Y[i]);
+        sunrealtype *zd = NV_DATA_S(Z[i]);
+        if (Y == Z) /* the library's in-place form, y += a x */
+            for (j = 0; j < n; j++)
+                zd[j] += a[i] * xd[j];
+        else
+            for (j = 0; j < n; j++)
+                zd[j] = a[i] * xd[j] + yd[j];
+    }
+    return 0;
+}
+
 void cvv_install(N_Vector y)
 {
+    y->ops->nvscaleaddmulti = cvv_scale_add_multi;
     y->ops->nvlinearcombination = cvv_linear_combination;
     y->ops->nvlinearsum = cvv_linear_sum;
     y->ops->nvscale = cvv_scale;

@@ -6,11 +6,11 @@
  * takes some 1,000 instructions for six vectors of six numbers). CVODE
  * calls it through the vector's operation table once for every output
  * sample (CVodeGetDky, the interpolation at the sample's time), and the
- * linear sums, scalings and norms of every step the same way.
- * cvv_install() puts the same kernels, compiled here, into a serial
- * vector's table; the vectors CVODE clones from it inherit them. They do
- * the same operations in the same order (the results are equal to the
- * bit); the integration itself stays SUNDIALS'. Knows CVODE's vectors
+ * linear sums, scaled additions, scalings and norms of every step the
+ * same way. cvv_install() puts the same kernels, compiled here, into a
+ * serial vector's table; the vectors CVODE clones from it inherit them.
+ * They do the same operations in the same order (the results are equal to
+ * the bit); the integration itself stays SUNDIALS'. Knows CVODE's vectors
  * only. */
 #ifndef EVA_CVVEC_H
 #define EVA_CVVEC_H
@@ -35,7 +35,11 @@ void cvv_scale(sunrealtype c, N_Vector x, N_Vector z);
  * it (squares summed in order, then the root of the mean). */
 sunrealtype cvv_wrms_norm(N_Vector x, N_Vector w);
 
-/* Use these four for y and the vectors cloned from it. */
+/* Z[i] = a[i] x + Y[i] for nvec vectors, as N_VScaleAddMulti_Serial
+ * computes it (Y[i] += a[i] x when Y is Z). Returns 0, or -1 for nvec < 1. */
+int cvv_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z);
+
+/* Use these five for y and the vectors cloned from it. */
 void cvv_install(N_Vector y);
 
 #endif

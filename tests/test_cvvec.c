@@ -86,6 +86,7 @@ static void test_install_reaches_clones(void **state)
     assert_ptr_equal(k->ops->nvlinearsum, cvv_linear_sum);
     assert_ptr_equal(k->ops->nvscale, cvv_scale);
     assert_ptr_equal(k->ops->nvwrmsnorm, cvv_wrms_norm);
+    assert_ptr_equal(k->ops->nvscaleaddmulti, cvv_scale_add_multi);
     assert_ptr_equal(k->ops->nvprod, N_VProd_Serial); /* the rest stays SUNDIALS' */
     N_VDestroy(k);
     N_VDestroy(y);
@@ -147,11 +148,54 @@ static void test_sum_scale_norm_as_library(void **state)
     SUNContext_Free(&ctx);
 }
 
+/* Scaled additions to several vectors, in place (Y is Z) or not, and for
+ * one vector, against N_VScaleAddMulti_Serial to the bit. */
+static void test_scale_add_multi_as_library(void **state)
+{
+    SUNContext ctx;
+    N_Vector x, y[NV], ym[NV], yl[NV], zm[NV], zl[NV];
+    unsigned long seed = 4242;
+    sunrealtype a[NV];
+    int nvec, inplace, i, j, n = 6;
+    (void)state;
+    assert_int_equal(SUNContext_Create(NULL, &ctx), 0);
+    x = N_VNew_Serial(n, ctx);
+    for (i = 0; i < NV; i++) {
+        y[i] = N_VNew_Serial(n, ctx), ym[i] = N_VNew_Serial(n, ctx), yl[i] = N_VNew_Serial(n, ctx);
+        zm[i] = N_VNew_Serial(n, ctx), zl[i] = N_VNew_Serial(n, ctx);
+    }
+    for (nvec = 1; nvec < NV; nvec++)
+        for (inplace = 0; inplace < 2; inplace++) {
+            for (j = 0; j < n; j++)
+                NV_Ith_S(x, j) = next(&seed);
+            for (i = 0; i < NV; i++) {
+                a[i] = i == 1 ? 1.0 : i == 2 ? -1.0 : next(&seed);
+                for (j = 0; j < n; j++)
+                    NV_Ith_S(y[i], j) = next(&seed);
+                N_VScale_Serial(1.0, y[i], ym[i]);
+                N_VScale_Serial(1.0, y[i], yl[i]);
+            }
+            assert_int_equal(cvv_scale_add_multi(nvec, a, x, ym, inplace ? ym : zm),
+                             N_VScaleAddMulti_Serial(nvec, a, x, yl, inplace ? yl : zl));
+            for (i = 0; i < nvec; i++)
+                assert_memory_equal(NV_DATA_S(inplace ? ym[i] : zm[i]),
+                                    NV_DATA_S(inplace ? yl[i] : zl[i]), sizeof(double) * n);
+        }
+    assert_int_equal(cvv_scale_add_multi(0, a, x, ym, zm), -1);
+    N_VDestroy(x);
+    for (i = 0; i < NV; i++) {
+        N_VDestroy(y[i]), N_VDestroy(ym[i]), N_VDestroy(yl[i]);
+        N_VDestroy(zm[i]), N_VDestroy(zl[i]);
+    }
+    SUNContext_Free(&ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_same_as_library),
         cmocka_unit_test(test_sum_scale_norm_as_library),
+        cmocka_unit_test(test_scale_add_multi_as_library),
         cmocka_unit_test(test_install_reaches_clones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
