@@ -353,6 +353,44 @@ static void gp_posture_data(const eva_report_in *in, FILE *out, int *ninst)
     fprintf(out, "EOD\n\n");
 }
 
+/* Joins closer than this (m) are drawn as one point with one label: a
+ * hold starts where the segment before it ends, and a path that comes back
+ * ends where it started; two labels there print over each other. */
+#define JOIN_SAME_M 1e-3
+
+static int join_same(const path_plan *p, int i, int j)
+{
+    return hypot(p->p0[i][0] - p->p0[j][0], p->p0[i][1] - p->p0[j][1]) < JOIN_SAME_M;
+}
+
+/* Join i is the first of the joins at its point. */
+static int join_first(const path_plan *p, int i)
+{
+    int j;
+    for (j = 0; j < i; j++)
+        if (join_same(p, i, j))
+            return 0;
+    return 1;
+}
+
+/* One $joins row: the point of join i, and every join there in one label,
+ * "2 (20 s), end (25 s)" (join n is the end of the path). */
+static void join_label(const path_plan *p, int i, FILE *out)
+{
+    const char *sep = "";
+    int j;
+    fprintf(out, "%.9g %.9g \"", p->p0[i][0], p->p0[i][1]);
+    for (j = i; j <= p->n; j++)
+        if (join_same(p, i, j)) {
+            if (j < p->n)
+                fprintf(out, "%s%d (%.4g s)", sep, j + 1, p->t0[j]);
+            else
+                fprintf(out, "%send (%.4g s)", sep, p->t0[j]);
+            sep = ", ";
+        }
+    fprintf(out, "\"\n");
+}
+
 /* shape = path: the whole planned path ($plan, every segment, also past a
  * failure) and its joins ($joins: x, y, segment number starting there),
  * laid out from the prescribed start pose. Returns 1 when written. */
@@ -373,8 +411,8 @@ static int gp_path_data(const eva_report_in *in, FILE *out)
         }
     fprintf(out, "EOD\n$joins << EOD\n");
     for (i = 0; i <= p.n; i++)
-        fprintf(out, "%.9g %.9g \"%s%d (%.4g s)\"\n", p.p0[i][0], p.p0[i][1],
-                i < p.n ? "" : "end ", i < p.n ? i + 1 : p.n, p.t0[i]);
+        if (join_first(&p, i))
+            join_label(&p, i, out);
     fprintf(out, "EOD\n\n");
     return 1;
 }

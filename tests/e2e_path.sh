@@ -26,6 +26,18 @@ check "--set segment.1.to: 0.2 m leaves the reach" "[ $? -eq 3 ] && grep -q 'seg
 "$EVADYN" sweep ../presets/move-15cm-forward.eva --vary segment.1.duration=10:20:3 --csv "$tmp/sw.csv" >/dev/null 2>&1
 check "sweep over segment.1.duration: 3 cells" "[ \$(grep -c '^[0-9]' '$tmp/sw.csv') -eq 3 ]"
 
+# --- the posture figure labels each join point once: out, hold, back
+# gives two points, "1 (0 s), end (45 s)" where it started and
+# "2 (20 s), 3 (25 s)" where it turned (two labels at one point overlapped)
+"$EVADYN" run ../presets/move-15cm-forward.eva --set segment.1.duration=20 \
+    --set segment.2.duration=5 --set segment.3.kind=line --set 'segment.3.to=-0.15 0' \
+    --set segment.3.duration=20 --gnuplot "$tmp/back.gp" >/dev/null 2>"$tmp/err"
+check "out and back: runs" "[ $? -eq 0 ]"
+sed -n '/^\$joins << EOD/,/^EOD/p' "$tmp/back.gp" >"$tmp/joins"
+check "out and back: two join rows" "[ \$(grep -c '\"' '$tmp/joins') -eq 2 ]"
+check "out and back: start and end share a label" "grep -q '\"1 (0 s), end (45 s)\"' '$tmp/joins'"
+check "out and back: the turn's two joins share a label" "grep -q '\"2 (20 s), 3 (25 s)\"' '$tmp/joins'"
+
 # --- bad input: FILE:LINE:COL, exit 2
 base="$tmp/base.eva"
 sed -n '1,/^\[trajectory\]/p' ../presets/move-15cm-forward.eva | sed 's|^file = astronaut.sd|file = '"$(cd .. && pwd)"'/presets/astronaut.sd|' >"$base"
