@@ -24,6 +24,17 @@ static void build_arm(eva_model *m, int four)
     assert_int_equal(eva_model_finish(m, NULL), 0);
 }
 
+/* A random posture of build_arm's arm, bent clear of straight and folded
+ * (to one side or, with flip, the other). */
+static void arm_posture(uint64_t *rng, int flip, double qt[4])
+{
+    double bend = tu_rand(rng, 0.3, 2.5) * (flip ? -1.0 : 1.0);
+    qt[0] = tu_rand(rng, -0.5, 0.5);
+    qt[1] = tu_rand(rng, -1, 2.5);
+    qt[2] = bend;
+    qt[3] = tu_rand(rng, -0.8, 0.8);
+}
+
 static void test_round_trip(void **state)
 {
     eva_model m;
@@ -255,9 +266,8 @@ static void test_closed_form_matches_newton(void **state)
     (void)state;
     build_arm(&m, 0);
     for (trial = 0; trial < 400; trial++) {
-        double bend = tu_rand(&rng, 0.3, 2.5) * (trial % 2 ? -1.0 : 1.0);
-        double qt[4] = {tu_rand(&rng, -0.5, 0.5), tu_rand(&rng, -1, 2.5), bend,
-                        tu_rand(&rng, -0.8, 0.8)};
+        double qt[4];
+        arm_posture(&rng, trial % 2, qt);
         double q[4], qc[4], qn[4], target[3], pose[3];
         kin_positions(&m, qt, &kp);
         kin_body_pose(&kp, 3, target);
@@ -327,9 +337,8 @@ static void test_closed_form_moved_base(void **state)
     (void)state;
     build_arm(&m, 0);
     for (trial = 0; trial < 400; trial++) {
-        double bend = tu_rand(&rng, 0.3, 2.5) * (trial % 2 ? -1.0 : 1.0);
-        double qt[4] = {tu_rand(&rng, -0.5, 0.5), tu_rand(&rng, -1, 2.5), bend,
-                        tu_rand(&rng, -0.8, 0.8)};
+        double qt[4];
+        arm_posture(&rng, trial % 2, qt);
         double q[4], qm[4], target[3];
         kin_positions(&m, qt, &kp);
         kin_body_pose(&kp, 3, target);
