@@ -120,6 +120,7 @@ sunrealtype cvv_wrms_norm(N_Vector x, N_Vector w)
     return sum <= 0.0 ? 0.0 : sqrt(sum);
 }
 
+/* Z[k] = a[k] x + Y[k] (Y[k] += a[k] x when Z is Y: the same sum). */
 int cvv_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z)
 {
     const sunrealtype *xd = NV_DATA_S(x);
@@ -144,6 +145,52 @@ int cvv_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vec
     return 0;
 }
 
+/* Z[k] = c[k] X[k]. */
+int cvv_scale_vector_array(int nvec, sunrealtype *c, N_Vector *X, N_Vector *Z)
+{
+    int k;
+    if (nvec < 1)
+        return -1;
+    for (k = 0; k < nvec; k++)
+        cvv_scale(c[k], X[k], Z[k]);
+    return 0;
+}
+
+void cvv_const(sunrealtype c, N_Vector z)
+{
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(z);
+    for (j = 0; j < n; j++)
+        zd[j] = c;
+}
+
+void cvv_abs(N_Vector x, N_Vector z)
+{
+    const sunrealtype *xd = NV_DATA_S(x);
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(x);
+    for (j = 0; j < n; j++)
+        zd[j] = fabs(xd[j]);
+}
+
+void cvv_inv(N_Vector x, N_Vector z)
+{
+    const sunrealtype *xd = NV_DATA_S(x);
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(x);
+    for (j = 0; j < n; j++)
+        zd[j] = 1.0 / xd[j];
+}
+
+void cvv_add_const(N_Vector x, sunrealtype b, N_Vector z)
+{
+    const sunrealtype *xd = NV_DATA_S(x);
+    sunrealtype *zd = NV_DATA_S(z);
+    sunindextype j, n = NV_LENGTH_S(x);
+    for (j = 0; j < n; j++)
+        zd[j] = xd[j] + b;
+}
+
 void cvv_install(N_Vector y)
 {
     y->ops->nvscaleaddmulti = cvv_scale_add_multi;
@@ -151,4 +198,10 @@ void cvv_install(N_Vector y)
     y->ops->nvlinearsum = cvv_linear_sum;
     y->ops->nvscale = cvv_scale;
     y->ops->nvwrmsnorm = cvv_wrms_norm;
+    y->ops->nvscaleaddmulti = cvv_scale_add_multi;
+    y->ops->nvscalevectorarray = cvv_scale_vector_array;
+    y->ops->nvconst = cvv_const;
+    y->ops->nvabs = cvv_abs;
+    y->ops->nvinv = cvv_inv;
+    y->ops->nvaddconst = cvv_add_const;
 }

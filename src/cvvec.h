@@ -6,11 +6,11 @@
  * takes some 1,000 instructions for six vectors of six numbers). CVODE
  * calls it through the vector's operation table once for every output
  * sample (CVodeGetDky, the interpolation at the sample's time), and the
- * linear sums, scaled additions, scalings and norms of every step the
- * same way. cvv_install() puts the same kernels, compiled here, into a
- * serial vector's table; the vectors CVODE clones from it inherit them.
- * They do the same operations in the same order (the results are equal to
- * the bit); the integration itself stays SUNDIALS'. Knows CVODE's vectors
+ * linear sums, scaled additions, scalings, norms and error weights of every
+ * step the same way. cvv_install() puts the same kernels, compiled here,
+ * into a serial vector's table; the vectors CVODE clones from it inherit
+ * them. They do the same operations in the same order (the results are
+ * equal to the bit); the integration itself stays SUNDIALS'. Knows CVODE's vectors
  * only. */
 #ifndef EVA_CVVEC_H
 #define EVA_CVVEC_H
@@ -39,7 +39,17 @@ sunrealtype cvv_wrms_norm(N_Vector x, N_Vector w);
  * computes it (Y[i] += a[i] x when Y is Z). Returns 0, or -1 for nvec < 1. */
 int cvv_scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z);
 
-/* Use these five for y and the vectors cloned from it. */
+/* Z[k] = c[k] X[k] for k < nvec, as N_VScaleVectorArray_Serial. Returns
+ * 0, or -1 for nvec < 1. */
+int cvv_scale_vector_array(int nvec, sunrealtype *c, N_Vector *X, N_Vector *Z);
+
+/* z = c, |x|, 1/x and x + b, element by element (the error weights). */
+void cvv_const(sunrealtype c, N_Vector z);
+void cvv_abs(N_Vector x, N_Vector z);
+void cvv_inv(N_Vector x, N_Vector z);
+void cvv_add_const(N_Vector x, sunrealtype b, N_Vector z);
+
+/* Use these for y and the vectors cloned from it. */
 void cvv_install(N_Vector y);
 
 #endif

@@ -190,12 +190,76 @@ static void test_scale_add_multi_as_library(void **state)
     SUNContext_Free(&ctx);
 }
 
+/* The step's other kernels against the library to the bit: the scaled
+ * arrays of 1 to 6 vectors (in place or not), and the element-wise
+ * constant, absolute value, inverse and added constant (in place or
+ * not). */
+static void test_array_and_elementwise_as_library(void **state)
+{
+    enum { NM = 6 };
+    SUNContext ctx;
+    N_Vector xm, xl, Ym[NM], Yl[NM], Zm[NM], Zl[NM];
+    sunrealtype a[NM];
+    unsigned long seed = 4242;
+    const double cs[] = {1.0, -1.0, 0.0, 0.37, -2.5};
+    int n, nvec, inplace, k, j, ic;
+    (void)state;
+    assert_int_equal(SUNContext_Create(NULL, &ctx), 0);
+    for (n = 1; n <= LEN; n += 4) {
+        xm = N_VNew_Serial(n, ctx), xl = N_VNew_Serial(n, ctx);
+        for (k = 0; k < NM; k++) {
+            Ym[k] = N_VNew_Serial(n, ctx), Yl[k] = N_VNew_Serial(n, ctx);
+            Zm[k] = N_VNew_Serial(n, ctx), Zl[k] = N_VNew_Serial(n, ctx);
+        }
+        for (nvec = 1; nvec <= NM; nvec++)
+            for (inplace = 0; inplace < 2; inplace++) {
+                for (j = 0; j < n; j++)
+                    NV_Ith_S(xm, j) = NV_Ith_S(xl, j) = next(&seed);
+                for (k = 0; k < nvec; k++) {
+                    a[k] = cs[(k + nvec) % 5] * (k + 1);
+                    for (j = 0; j < n; j++)
+                        NV_Ith_S(Ym[k], j) = NV_Ith_S(Yl[k], j) = next(&seed);
+                }
+                assert_int_equal(cvv_scale_vector_array(nvec, a, Ym, inplace ? Ym : Zm), 0);
+                assert_int_equal(N_VScaleVectorArray_Serial(nvec, a, Yl, inplace ? Yl : Zl), 0);
+                for (k = 0; k < nvec; k++)
+                    assert_memory_equal(NV_DATA_S(inplace ? Ym[k] : Zm[k]),
+                                        NV_DATA_S(inplace ? Yl[k] : Zl[k]), sizeof(double) * n);
+            }
+        for (inplace = 0; inplace < 2; inplace++)
+            for (ic = 0; ic < 5; ic++) {
+                N_Vector om = inplace ? xm : Zm[0], ol = inplace ? xl : Zl[0];
+                for (j = 0; j < n; j++)
+                    NV_Ith_S(xm, j) = NV_Ith_S(xl, j) = next(&seed);
+                cvv_add_const(xm, cs[ic], om);
+                N_VAddConst_Serial(xl, cs[ic], ol);
+                assert_memory_equal(NV_DATA_S(om), NV_DATA_S(ol), sizeof(double) * n);
+                cvv_abs(xm, om);
+                N_VAbs_Serial(xl, ol);
+                assert_memory_equal(NV_DATA_S(om), NV_DATA_S(ol), sizeof(double) * n);
+                cvv_inv(xm, om);
+                N_VInv_Serial(xl, ol);
+                assert_memory_equal(NV_DATA_S(om), NV_DATA_S(ol), sizeof(double) * n);
+                cvv_const(cs[ic], om);
+                N_VConst_Serial(cs[ic], ol);
+                assert_memory_equal(NV_DATA_S(om), NV_DATA_S(ol), sizeof(double) * n);
+            }
+        N_VDestroy(xm), N_VDestroy(xl);
+        for (k = 0; k < NM; k++) {
+            N_VDestroy(Ym[k]), N_VDestroy(Yl[k]);
+            N_VDestroy(Zm[k]), N_VDestroy(Zl[k]);
+        }
+    }
+    SUNContext_Free(&ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_same_as_library),
         cmocka_unit_test(test_sum_scale_norm_as_library),
         cmocka_unit_test(test_scale_add_multi_as_library),
+        cmocka_unit_test(test_array_and_elementwise_as_library),
         cmocka_unit_test(test_install_reaches_clones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
