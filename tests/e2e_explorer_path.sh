@@ -38,8 +38,8 @@ T send-keys -t e2e "cd $tmp && \"$EVADYN\" \"$scn\"" Enter
 check "opens: segments row" "wait_for 'segments  *2 (p)'"
 T send-keys -t e2e p
 check "list: title counts segments and time" "wait_for 'Path  2 segments, 25 s'"
-check "list: segment 1 is the line" "pane | grep -q '^ 1 line 0.15 0 m  *20s'"
-check "list: segment 2 is the hold" "pane | grep -q '^ 2 hold  *5s'"
+check "list: segment 1 is the line" "wait_for '^ 1 line 0.15 0 m  *20s'"
+check "list: segment 2 is the hold" "wait_for '^ 2 hold  *5s'"
 check "list: keys of segment 1 below" "pane | grep -q '^segment.1  0-20 s' && pane | grep -q '^ to  *0.15 0 m'"
 check "list: footer from the key table" "grep -q 'a add  d del' '$tmp/screen'"
 check "list: 80x24 fits its pane" "fits 24"
@@ -50,8 +50,8 @@ fi
 # --- a adds a line of 1 s after segment 1: segment.2, the hold becomes 3
 T send-keys -t e2e a
 check "add: three segments, 26 s" "wait_for 'Path  3 segments, 26 s'"
-check "add: new segment.2 at the defaults" "pane | grep -q '^ 2 line 0 0 m  *1s'"
-check "add: the hold renumbered to 3" "pane | grep -q '^ 3 hold  *5s'"
+check "add: new segment.2 at the defaults" "wait_for '^ 2 line 0 0 m  *1s'"
+check "add: the hold renumbered to 3" "wait_for '^ 3 hold  *5s'"
 check "add: status says so" "grep -q 'added segment.2' '$tmp/screen'"
 
 # --- its duration: Enter (to its keys), down to duration, Enter, type 3
@@ -63,7 +63,7 @@ T send-keys -t e2e Enter
 sleep 0.2
 T send-keys -t e2e C-u 3 Enter
 check "edit: duration 3 s" "wait_for 'Path  3 segments, 28 s'"
-check "edit: the list shows it" "pane | grep -q '^ 2 line 0 0 m  *3s'"
+check "edit: the list shows it" "wait_for '^ 2 line 0 0 m  *3s'"
 check "edit: status names the key" "grep -q 'segment.2.duration = 3' '$tmp/screen'"
 
 # --- v marks the key as a sweep key (its number in the margin), v again unmarks
@@ -75,8 +75,8 @@ check "sweep key: unmarked" "wait_for 'no sweep keys marked' && pane | grep -q '
 # --- J moves it below the hold
 T send-keys -t e2e J
 check "move: status" "wait_for 'segment.2 is now segment.3'"
-check "move: hold is segment 2" "pane | grep -q '^ 2 hold  *5s'"
-check "move: the line is segment 3" "pane | grep -q '^ 3 line 0 0 m  *3s'"
+check "move: hold is segment 2" "wait_for '^ 2 hold  *5s'"
+check "move: the line is segment 3" "wait_for '^ 3 line 0 0 m  *3s'"
 
 # --- select the hold (up from the keys to the segment rows) and delete it
 T send-keys -t e2e k k k k k
