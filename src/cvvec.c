@@ -1,4 +1,4 @@
-/* cvvec.c — a vector kernel for the CVODE state vectors (see cvvec.h). */
+/* cvvec.c — the vector kernels for the CVODE state vectors (see cvvec.h). */
 #include "cvvec.h"
 
 #include <math.h>
@@ -193,7 +193,6 @@ void cvv_add_const(N_Vector x, sunrealtype b, N_Vector z)
 
 void cvv_install(N_Vector y)
 {
-    y->ops->nvscaleaddmulti = cvv_scale_add_multi;
     y->ops->nvlinearcombination = cvv_linear_combination;
     y->ops->nvlinearsum = cvv_linear_sum;
     y->ops->nvscale = cvv_scale;

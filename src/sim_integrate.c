@@ -478,7 +478,7 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
         return NULL;
     }
     N_VEnableFusedOps_Serial(sd->y, SUNTRUE);
-    cvv_install(sd->y); /* each sample's interpolation, compiled here (cvvec.h) */
+    cvv_install(sd->y); /* the hot vector kernels, compiled here (cvvec.h) */
     return sd->y;
 }
 
