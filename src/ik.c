@@ -253,27 +253,35 @@ int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f)
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 
+/* One right-hand side of a square arm (three driven) on its LU: scaled
+ * as the residuals are, solved, unweighted. */
+static inline void fsolve3(const ik_problem *pr, const ik_factor *f, const double b[3], double *x)
+{
+    x[0] = b[0] / pr->len;
+    x[1] = b[1] / pr->len;
+    x[2] = b[2];
+    lu3_solve(&f->lu, x);
+    unweight(pr, x);
+}
+
 int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)
 {
-    double bs[3] = {b[0] / pr->len, b[1] / pr->len, b[2]};
-    int j;
     if (pr->nd == 3) {
         if (f->cond == 0.0)
             return -1;
-        for (j = 0; j < 3; j++)
-            x[j] = bs[j];
-        ik_lu3_solve(&f->lu, x);
+        fsolve3(pr, f, b, x);
     } else {
+        double bs[3] = {b[0] / pr->len, b[1] / pr->len, b[2]};
         f->cond = solve_gram(pr, f->cols, bs, 0.0, x, NULL);
+        unweight(pr, x);
     }
-    unweight(pr, x);
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 
 int ik_fsolve_n(const ik_problem *pr, ik_factor *f, int nrhs, const double (*b)[3],
                 double (*x)[EVA_MAX_BODIES])
 {
-    int j, k;
+    int k;
     if (pr->nd != 3) {
         for (k = 0; k < nrhs; k++)
             if (ik_fsolve(pr, f, b[k], x[k]) != 0)
@@ -283,14 +291,8 @@ int ik_fsolve_n(const ik_problem *pr, ik_factor *f, int nrhs, const double (*b)[
     if (f->cond == 0.0)
         return -1;
     /* ik_fsolve's operations for each right-hand side, in one loop */
-    for (k = 0; k < nrhs; k++) {
-        x[k][0] = b[k][0] / pr->len;
-        x[k][1] = b[k][1] / pr->len;
-        x[k][2] = b[k][2];
-        lu3_solve(&f->lu, x[k]);
-        for (j = 0; j < 3; j++)
-            x[k][j] *= pr->wscale[j];
-    }
+    for (k = 0; k < nrhs; k++)
+        fsolve3(pr, f, b[k], x[k]);
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 
