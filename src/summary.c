@@ -134,10 +134,10 @@ static int valid_samples(const eva_result *r, double window)
     return n;
 }
 
-/* Where a joint's strength band comes from for the torque check: what
- * the run stored for every sample (muscle.h), else the constant
- * torque_limits per side (results built without musc_fill; tl set), or
- * none. */
+/* Where a joint's strength band comes from for the torque check and the
+ * load measures: what the run stored for every sample (muscle.h), else
+ * the constant torque_limits per side (results built without musc_fill;
+ * tl set), or none. */
 typedef enum { BAND_NONE, BAND_STORED, BAND_CONST } band_source;
 
 static band_source band_of(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
@@ -157,20 +157,11 @@ static double strength_pct(double mu, const double lim[2])
     return st > 0.0 ? 100.0 * fabs(mu) / st : HUGE_VAL;
 }
 
-/* Start joint i's load measures (effort.h): the stored bands, the
- * constant torque_limits per side (results built without any band array;
- * tl set), or none. Returns the source. */
-static band_source load_begin(const eva_task *t, const eva_task_joint *jc, const eva_result *r,
-                              effort_acc *ea, double tl[2])
+/* Start joint i's load measures (effort.h) on the strength band src
+ * (band_of) says the torque check uses. */
+static void load_begin(const eva_task_joint *jc, band_source src, effort_acc *ea)
 {
-    band_source src = BAND_NONE;
-    if (r->strength_lo && r->strength_hi) {
-        src = BAND_STORED;
-    } else if (!r->strength_lo && task_torque_limits_side(t, jc, tl)) {
-        src = BAND_CONST;
-    }
     effort_begin(ea, effort_et_for(jc ? jc->name : ""), src != BAND_NONE);
-    return src;
 }
 
 /* Samples k0..k1-1 of joint i into its load measures. */
@@ -270,8 +261,8 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
 {
     joint_acc acc[EVA_MAX_BODIES];
     effort_acc ea[EVA_MAX_BODIES];
-    band_source band[EVA_MAX_BODIES], src[EVA_MAX_BODIES];
-    double tb[EVA_MAX_BODIES][2], tl[EVA_MAX_BODIES][2];
+    band_source band[EVA_MAX_BODIES];
+    double tb[EVA_MAX_BODIES][2];
     int i, k0, k1, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
@@ -309,14 +300,14 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
         range_reset(&a->strength_pct);
         band[i] = band_of(t, jc, r, tb[i]);
         if (want_load)
-            src[i] = load_begin(t, jc, r, &ea[i], tl[i]);
+            load_begin(jc, band[i], &ea[i]);
     }
     for (k0 = 0; k0 < n; k0 = k1) {
         k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
         for (i = 0; i < nq; i++) {
             joint_block(&acc[i], band[i], tb[i], r, i, k0, k1);
             if (want_load)
-                load_block(&ea[i], src[i], tl[i], r, i, k0, k1);
+                load_block(&ea[i], band[i], tb[i], r, i, k0, k1);
         }
     }
 
