@@ -185,6 +185,19 @@ static int jmore(jp *s, char close)
     return 0;
 }
 
+/* An object or array opened at s->p: the new value in *v, past the
+ * bracket; 1 when it closes at once (empty, past the close too). */
+static int jopen(jp *s, jtype kind, char close, jv **v)
+{
+    *v = jnew(kind);
+    s->p++;
+    jws(s);
+    if (*s->p != close)
+        return 0;
+    s->p++;
+    return 1;
+}
+
 static jv *jvalue(jp *s, int depth)
 {
     jv *v;
@@ -194,13 +207,8 @@ static jv *jvalue(jp *s, int depth)
         return NULL;
     }
     if (*s->p == '{') {
-        v = jnew(J_OBJ);
-        s->p++;
-        jws(s);
-        if (*s->p == '}') {
-            s->p++;
+        if (jopen(s, J_OBJ, '}', &v))
             return v;
-        }
         for (;;) {
             char *key;
             jv *item;
@@ -223,13 +231,8 @@ static jv *jvalue(jp *s, int depth)
         }
     }
     if (*s->p == '[') {
-        v = jnew(J_ARR);
-        s->p++;
-        jws(s);
-        if (*s->p == ']') {
-            s->p++;
+        if (jopen(s, J_ARR, ']', &v))
             return v;
-        }
         for (;;) {
             jv *item = jvalue(s, depth + 1);
             if (s->err)

@@ -28,26 +28,6 @@ lang=C
 if locale -a 2>/dev/null | grep -qi '^c\.utf-\{0,1\}8$'; then lang=C.UTF-8; fi
 
 screen() { T capture-pane -p -t e2e >"$tmp/screen" 2>/dev/null; }
-wait_for() {
-    i=0
-    while [ "$i" -lt "${2:-60}" ]; do
-        screen
-        grep -q -- "$1" "$tmp/screen" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
-wait_gone() {
-    i=0
-    while [ "$i" -lt "${2:-60}" ]; do
-        screen
-        grep -q -- "$1" "$tmp/screen" || return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
 wait_until() {
     i=0
     while [ "$i" -lt "${2:-60}" ]; do
@@ -57,13 +37,9 @@ wait_until() {
     done
     return 1
 }
+wait_for() { wait_pat=$1; wait_until 'screen; grep -q -- "$wait_pat" "$tmp/screen"' "${2:-60}"; }
+wait_gone() { wait_pat=$1; wait_until 'screen; ! grep -q -- "$wait_pat" "$tmp/screen"' "${2:-60}"; }
 wait_shell() {
-    i=0
-    while [ "$i" -lt 100 ]; do
-        c=$(T display-message -p -t e2e '#{pane_current_command}' 2>/dev/null)
-        [ "$c" = sh ] || [ "$c" = dash ] || [ "$c" = bash ] && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
+    wait_until 'c=$(T display-message -p -t e2e "#{pane_current_command}" 2>/dev/null)
+                [ "$c" = sh ] || [ "$c" = dash ] || [ "$c" = bash ]' 100
 }
