@@ -194,7 +194,7 @@ void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name
     snprintf(title, sizeof title, "a %s", fig);
     gp_preamble(out, target, title, "every cell", suffix, what, 1, 1200, y ? 900 : 700);
     fprintf(out, "# every cell: %s%s, the worst ratio of a peak to its limit (1 at a limit),\n"
-                 "# the status (0 ok, 1 exceeded, 2 failed, 3 invalid)\n$cells << EOD\n",
+                 "# the status (0 ok, 1 exceeded, 2 failed, 3 invalid, 4 at a limit)\n$cells << EOD\n",
             x->key, y ? " and the second key" : "");
     for (i2 = 0; i2 < ny; i2++) {
         for (i1 = 0; i1 < x->n; i1++) {
@@ -207,7 +207,7 @@ void sweep_gnuplot(const sweep_spec *sp, const sweep_result *r, const char *name
                 sweep_value_text(y, i2, v2, sizeof v2);
             fprintf(out, "%s %s ", v1, y ? v2 : "0");
             gp_num(out, c->status == SWEEP_INVALID ? NAN : c->worst);
-            fprintf(out, " %d\n", (int)c->status);
+            fprintf(out, " %d\n", sweep_status_index(c->status)); /* the codes above */
         }
         if (y)
             fputc('\n', out); /* a blank line between rows: a grid for gnuplot */

@@ -189,6 +189,14 @@ awk -F, 'NR > 1 { w = ($7 == "" ? "NaN" : $7); print $2 "," $3 "," w }' "$tmp/gc
 check "gnuplot: 12 cells in the datablock" "[ \$(wc -l < '$tmp/gcells') -eq 12 ]"
 check "gnuplot: cells agree with the CSV" \
     "awk -F, 'NR == FNR { a[FNR] = \$0; next } { split(a[FNR], x, \",\"); if (x[1] != \$1 || x[2] != \$2 || (x[3] != \$3 && (x[3] - \$3 > 1e-5 * (1 + \$3) || \$3 - x[3] > 1e-5 * (1 + \$3)))) bad = 1 } END { exit bad }' '$tmp/gcells' '$tmp/ccells'"
+# the status codes are the ones the script's comment gives and its plot
+# tests ($4 == 2 marks the failed cells), whatever the enum's values
+check "gnuplot: the comment gives the status codes" \
+    "grep -q '^# the status (0 ok, 1 exceeded, 2 failed, 3 invalid, 4 at a limit)' '$tmp/map.gp' && grep -q '(\$4 == 2 ? \$2 : NaN).*failed' '$tmp/map.gp'"
+awk '/^\$cells << EOD/ { on = 1; next } /^EOD/ { on = 0 } on && NF == 4 { print $4 }' "$tmp/map.gp" >"$tmp/gstat"
+awk -F, 'NR > 1 { print ($4 == "ok" ? 0 : $4 == "exceeded" ? 1 : $4 == "failed" ? 2 : $4 == "invalid" ? 3 : $4 == "at_limit" ? 4 : "?") }' "$tmp/gcsv" >"$tmp/cstat"
+check "gnuplot: each cell's status code is its CSV status (ok, exceeded and failed cells)" \
+    "cmp -s '$tmp/gstat' '$tmp/cstat' && grep -q 0 '$tmp/cstat' && grep -q 1 '$tmp/cstat' && grep -q 2 '$tmp/cstat'"
 if command -v gnuplot >/dev/null 2>&1; then
     (cd "$tmp" && gnuplot map.gp >/dev/null 2>"$tmp/gperr")
     check "gnuplot: renders map.png" "[ -s '$tmp/map.png' ] && [ \"\$(od -An -c -N4 '$tmp/map.png' | tr -d ' ')\" = '211PNG' ] && [ ! -s '$tmp/gperr' ]"
