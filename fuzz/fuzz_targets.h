@@ -842,8 +842,12 @@ static inline void ft_check_session(const eva_session *s)
     if (s->have_result) {
         FT_REQUIRE(s->res.n >= 0 && s->res.n <= s->res.cap && s->res.nq == s->res_model.nq,
                    "result %d of %d", s->res.n, s->res.cap);
-        FT_REQUIRE(s->sum.samples == s->res.n, "summary of %d samples, result %d",
-                   s->sum.samples, s->res.n);
+        /* every sample summarised or flagged (those in the failure window
+         * before a failure, summary.h), none twice */
+        FT_REQUIRE(s->sum.samples >= 0 && s->sum.flagged >= 0 &&
+                       s->sum.samples + s->sum.flagged == s->res.n,
+                   "summary of %d samples and %d flagged, result %d", s->sum.samples,
+                   s->sum.flagged, s->res.n);
     }
 }
 
