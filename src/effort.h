@@ -58,7 +58,8 @@ void effort_compute(const double *t, int n, const double *qd, const double *musc
  * for a caller reading many joints' samples in one pass. */
 typedef struct {
     const effort_et *et;   /* the joint's endurance row */
-    effort_joint out;      /* the integrals so far (J, N*m*s, s, D) */
+    effort_joint out;      /* the integrals so far (J, N*m*s, s, D; above_half_s and
+                            * endurance only while `have`) */
     int have;              /* 1 while every sample had strength data */
     long n;                /* samples added */
     double peak;           /* largest fraction of strength so far */
@@ -77,9 +78,12 @@ void effort_begin(effort_acc *a, const effort_et *et, int strength);
 void effort_add(effort_acc *a, double t, double qd, double m, double lo, double hi);
 
 /* effort_add for n samples in time order, with effort_compute's arrays
- * and strides (lo and hi NULL: no strength data): the same operations in
- * the same order as n calls of effort_add, hence the same measures to the
- * bit, without a call per sample. Samples may come block by block. */
+ * and strides (lo and hi NULL: no strength data): the same measures to
+ * the bit as n calls of effort_add (each integral's operations in the
+ * same order; the endurance powers taken a chunk at a time before the
+ * integrals; once a sample lacks strength data, the time above half and
+ * the endurance index, NaN at the end, are no longer summed), without a
+ * call per sample. Samples may come block by block. */
 void effort_add_samples(effort_acc *a, const double *t, int n, const double *qd,
                         const double *muscle, int stride, const double *lo, const double *hi,
                         int sstride);

@@ -176,27 +176,96 @@ static void load_block(effort_acc *ea, band_source src, const double tl[2], cons
                        src == BAND_STORED ? r->nq : 0);
 }
 
-#define SUM_BLOCK 512 /* samples a block (with every joint's arrays: some 200 kB) */
+#define SUM_BLOCK 256 /* samples a block (with every joint's arrays: some 110 kB) */
 
-/* One joint's extremes (as reported: deg, deg/s, deg/s^2, N*m per side,
- * %) and both checks while its samples are read. */
+/* One joint's extremes (angle, velocity and acceleration in the model's
+ * rad, rad/s, rad/s^2 until joint_finish; torques in N*m per side; %) and
+ * both checks while its samples are read. */
 typedef struct {
     eva_range angle, velocity, acceleration, torque, suit, muscle, strength_pct;
     limit_check ca;  /* angle, rad */
     limit_check ct;  /* muscle torque against strength, N*m per side */
 } joint_acc;
 
+/* Samples k0..k1-1 of joint i into its extremes. The angles and rates
+ * stay in radians here: a product with the positive RAD2DEG keeps the
+ * order of any two numbers (rounding is monotonic) and their signs, so
+ * the extreme of the products is the product of the extreme (joint_finish
+ * takes it). The extremes in locals: the compiler keeps them in registers
+ * (the arrays cannot alias them). */
+static void extremes_block(joint_acc *acc, const eva_result *r, int i, int k0, int k1)
+{
+    static const double zero = 0.0; /* the suit of a result without one */
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i, n = (size_t)(k1 - k0), k;
+    const double *q = r->q + ix, *qd = r->qd + ix, *qdd = r->qdd + ix, *tau = r->tau + ix;
+    const double *mu = (r->muscle ? r->muscle : r->tau) + ix;
+    const double *su = r->suit ? r->suit + ix : &zero;
+    size_t ss = r->suit ? nq : 0;
+    eva_range a = acc->angle, v = acc->velocity, ac = acc->acceleration, tq = acc->torque;
+    eva_range sr = acc->suit, mr = acc->muscle;
+    for (k = 0; k < n; k++) {
+        range_add(&a, q[k * nq]);
+        range_add(&v, qd[k * nq]);
+        range_add(&ac, qdd[k * nq]);
+        range_add(&tq, tau[k * nq]);
+        range_add(&sr, su[k * ss]);
+        range_add(&mr, mu[k * nq]);
+    }
+    acc->angle = a;
+    acc->velocity = v;
+    acc->acceleration = ac;
+    acc->torque = tq;
+    acc->suit = sr;
+    acc->muscle = mr;
+}
+
+/* Samples k0..k1-1 of joint i against its angle limits (rad). */
+static void angle_block(limit_check *ca, const eva_result *r, int i, int k0, int k1)
+{
+    limit_check c = *ca;
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
+    int k;
+    for (k = k0; k < k1; k++, ix += nq)
+        check_add(&c, r->q[ix], r->t[k]);
+    *ca = c;
+}
+
 /* A sample's muscle torque mu (N*m) at time tk (s) against its strength
- * band: the torque check (on from the first band; strength may vary from
- * sample to sample, anderson2007) and the per cent used. */
-static inline void band_add(joint_acc *a, double mu, double lo, double hi, double tk)
+ * band [lo, hi]: the torque check (on from the first band; strength may
+ * vary from sample to sample, anderson2007) and the per cent used. */
+static inline void band_add(limit_check *ct, eva_range *pct, double mu, double lo, double hi,
+                            double tk)
 {
     double lim[2] = {lo, hi};
-    a->ct.on = 1;
-    a->ct.lim[0] = lo;
-    a->ct.lim[1] = hi;
-    check_add(&a->ct, mu, tk);
-    range_add(&a->strength_pct, strength_pct(mu, lim));
+    ct->on = 1;
+    ct->lim[0] = lo;
+    ct->lim[1] = hi;
+    check_add(ct, mu, tk);
+    range_add(pct, strength_pct(mu, lim));
+}
+
+/* Samples k0..k1-1 of joint i's muscle torque against its strength band;
+ * src and tl say where that comes from (band_of). */
+static void band_block(joint_acc *acc, band_source src, const double tl[2], const eva_result *r,
+                       int i, int k0, int k1)
+{
+    limit_check c = acc->ct;
+    eva_range pct = acc->strength_pct;
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
+    const double *mu = r->muscle ? r->muscle : r->tau;
+    int k;
+    if (src == BAND_STORED) {
+        for (k = k0; k < k1; k++, ix += nq) {
+            double lo = r->strength_lo[ix], hi = r->strength_hi[ix];
+            if (!isnan(lo) && !isnan(hi))
+                band_add(&c, &pct, mu[ix], lo, hi, r->t[k]);
+        }
+    } else if (src == BAND_CONST) {
+        for (k = k0; k < k1; k++, ix += nq)
+            band_add(&c, &pct, mu[ix], tl[0], tl[1], r->t[k]);
+    }
+    acc->ct = c;
+    acc->strength_pct = pct;
 }
 
 /* Samples k0..k1-1 of joint i into its extremes and checks; src and tl
@@ -204,30 +273,10 @@ static inline void band_add(joint_acc *a, double mu, double lo, double hi, doubl
 static void joint_block(joint_acc *acc, band_source src, const double tl[2], const eva_result *r,
                         int i, int k0, int k1)
 {
-    /* the accumulators in a local copy while the samples are read: the
-     * compiler keeps them in registers (the arrays cannot alias it) */
-    joint_acc a = *acc;
-    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
-    int k;
-    for (k = k0; k < k1; k++, ix += nq) {
-        double q = r->q[ix], tau = r->tau[ix], tk = r->t[k];
-        double mu = r->muscle ? r->muscle[ix] : tau;
-        range_add(&a.angle, q * TXT_RAD2DEG);
-        range_add(&a.velocity, r->qd[ix] * TXT_RAD2DEG);
-        range_add(&a.acceleration, r->qdd[ix] * TXT_RAD2DEG);
-        range_add(&a.torque, tau);
-        range_add(&a.suit, r->suit ? r->suit[ix] : 0.0);
-        range_add(&a.muscle, mu);
-        check_add(&a.ca, q, tk);
-        if (src == BAND_STORED) {
-            double lo = r->strength_lo[ix], hi = r->strength_hi[ix];
-            if (!isnan(lo) && !isnan(hi))
-                band_add(&a, mu, lo, hi, tk);
-        } else if (src == BAND_CONST) {
-            band_add(&a, mu, tl[0], tl[1], tk);
-        }
-    }
-    *acc = a;
+    extremes_block(acc, r, i, k0, k1);
+    if (acc->ca.on)
+        angle_block(&acc->ca, r, i, k0, k1);
+    band_block(acc, src, tl, r, i, k0, k1);
 }
 
 /* A joint's extremes and checks finished over n samples. */
@@ -236,6 +285,12 @@ static void joint_finish(eva_joint_summary *js, const joint_acc *a, int n)
     js->angle = a->angle;
     js->velocity = a->velocity;
     js->acceleration = a->acceleration;
+    js->angle.min *= TXT_RAD2DEG; /* extremes_block: the extreme of the products */
+    js->angle.max *= TXT_RAD2DEG;
+    js->velocity.min *= TXT_RAD2DEG;
+    js->velocity.max *= TXT_RAD2DEG;
+    js->acceleration.min *= TXT_RAD2DEG;
+    js->acceleration.max *= TXT_RAD2DEG;
     js->torque = a->torque;
     js->suit = a->suit;
     js->muscle = a->muscle;

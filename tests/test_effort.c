@@ -93,7 +93,8 @@ static void test_stride_and_no_strength(void **state)
 /* effort_add_samples over blocks of uneven sizes, strided and with a
  * constant band (sstride 0), gives the measures of effort_add called
  * sample by sample, to the bit: zero torque, zero strength, a band that
- * turns NaN part way (the joint then has no strength data). */
+ * turns NaN part way (the joint then has no strength data), a hold (the
+ * same fraction over many samples). */
 static void test_samples_in_blocks(void **state)
 {
     static double tt[N], a[2 * N], b[2 * N], lo[2 * N], hi[2 * N];
@@ -105,7 +106,7 @@ static void test_samples_in_blocks(void **state)
     for (i = 0; i < N; i++) {
         tt[i] = 0.001 * i;
         a[2 * i] = 1.5 * cos(0.01 * i);
-        b[2 * i] = i % 97 == 0 ? 0.0 : 25.0 * sin(0.003 * i);
+        b[2 * i] = i % 97 == 0 ? 0.0 : i >= 3000 && i < 3400 ? 12.5 : 25.0 * sin(0.003 * i);
         hi[2 * i] = i == N - 300 ? NAN : i % 89 == 5 ? 0.0 : 28.0 + sin(0.02 * i);
         lo[2 * i] = i == N - 300 ? NAN : -22.0 - cos(0.02 * i);
     }

@@ -178,6 +178,50 @@ static void test_extremes(void **state)
     assert_true(fabs(sm.joint[2].torque.max) < tol);
 }
 
+/* Every extreme equals a brute-force scan of the samples in the reported
+ * unit (each angle, rate and acceleration times 180/pi before comparing),
+ * to the bit, over more samples than one block and with a suit array
+ * (the summary takes extremes in radians and converts them once). */
+static void test_extremes_brute_force(void **state)
+{
+    fixture *f = *state;
+    eva_result *r = &f->r;
+    eva_summary sm;
+    size_t cells = (size_t)NS * 3;
+    int i, k, q;
+    r->suit = calloc(cells, sizeof *r->suit);
+    r->muscle = calloc(cells, sizeof *r->muscle);
+    assert_true(r->suit && r->muscle);
+    for (k = 0; k < NS; k++)
+        for (i = 0; i < 3; i++) {
+            size_t ix = (size_t)k * 3 + i;
+            r->suit[ix] = (i + 1) * 0.37 * cos(1.7 * w() * r->t[k]);
+            r->muscle[ix] = r->tau[ix] - r->suit[ix];
+        }
+    r->qd[5 * 3 + 1] = -0.0; /* a signed zero among the rates */
+    summarise(&f->s, r, &sm);
+    for (i = 0; i < 3; i++) {
+        const double *col[6] = {r->q, r->qd, r->qdd, r->tau, r->suit, r->muscle};
+        const eva_range *got[6] = {&sm.joint[i].angle, &sm.joint[i].velocity,
+                                   &sm.joint[i].acceleration, &sm.joint[i].torque,
+                                   &sm.joint[i].suit, &sm.joint[i].muscle};
+        for (q = 0; q < 6; q++) {
+            double lo = HUGE_VAL, hi = -HUGE_VAL;
+            for (k = 0; k < NS; k++) {
+                double v = col[q][(size_t)k * 3 + i] * (q < 3 ? 180.0 / PI : 1.0);
+                lo = v < lo ? v : lo;
+                hi = v > hi ? v : hi;
+            }
+            assert_true(got[q]->min == lo && got[q]->max == hi);
+            assert_true(signbit(got[q]->min) == signbit(lo) &&
+                        signbit(got[q]->max) == signbit(hi));
+        }
+    }
+    free(r->suit);
+    free(r->muscle);
+    r->suit = r->muscle = NULL;
+}
+
 static void test_violations(void **state)
 {
     fixture *f = *state;
@@ -473,6 +517,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_extremes, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_extremes_brute_force, setup, teardown),
         cmocka_unit_test_setup_teardown(test_violations, setup, teardown),
         cmocka_unit_test_setup_teardown(test_ok_when_within, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failed_partial, setup, teardown),
