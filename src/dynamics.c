@@ -163,7 +163,7 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
      * vectors alone (the recursive Newton-Euler form: no body's absolute
      * position is needed, only each body's two lever arms), in one outward
      * pass for angles, accelerations and each body's force and one inward
-     * pass for the subtree sums. The same terms as kin_positions_fast,
+     * pass for the subtree sums. The same terms as kin_positions,
      * kin_motion_acc and dyn_inverse_from, with the lever arms taken from
      * the rotations rather than as differences of points and each body's
      * terms summed before they meet the parent's, so the torques agree to

@@ -27,8 +27,8 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
  * that already have the accelerations. */
 void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau);
 
-/* Same as dyn_inverse_at, from q: the angles from kin_angles_fast (SLEEF's
- * vectorised sincos), then one pass outward and one inward on relative
+/* Same as dyn_inverse_at, from q: the angles from kin_angles_fast (those of
+ * kin_positions), then one pass outward and one inward on relative
  * vectors (no body's position), so torques within about 1e-14 of the
  * largest of dyn_inverse_at on kin_positions. For a caller with q alone
  * (runs have the positions already and use dyn_inverse_at/_from). */

@@ -8,9 +8,55 @@
  */
 #include "kinematics.h"
 
-#include <emmintrin.h>
+#include <immintrin.h>
 #include <math.h>
+
+/* SLEEF declares its 256-bit functions only for a compilation that may use
+ * AVX; this file may not (it must run on any x86-64), so its header is read
+ * with AVX2 enabled and the 256-bit call is made only where the processor
+ * has AVX2 and FMA (pins_sincos). */
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
 #include <sleef.h>
+
+/* The cos and sin of four angles (rad), SLEEF's AVX2 code. */
+static void sincos4(const double *ang, double *cn, double *sn)
+{
+    Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(_mm256_loadu_pd(ang));
+    _mm256_storeu_pd(sn, r.x);
+    _mm256_storeu_pd(cn, r.y);
+}
+#pragma GCC pop_options
+
+#define KIN_LANES 4 /* angles pins_sincos reads at a time */
+
+/* The cos and sin of np angles (rad) from SLEEF's vectorised sincos
+ * (Debian's libsleef; within 1 ulp of the exact values, lane by lane, so a
+ * value does not depend on which angles share its call): four at a time
+ * with AVX2 and FMA, else two at a time (SSE2, any x86-64; where the
+ * processor has FMA SLEEF's two-lane code uses it, and gives the four-lane
+ * code's bits). ang, cn and sn hold np + KIN_LANES - 1 (the last call's
+ * lanes past np are padded). Three angles take one call instead of three
+ * libm sincos: a third of the time. */
+static void pins_sincos(double *ang, int np, double *cn, double *sn)
+{
+    static int wide = -1; /* AVX2 and FMA: 1, no: 0, not asked yet: -1 */
+    int i;
+    if (wide < 0)
+        wide = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    for (i = np; i < np + KIN_LANES - 1; i++)
+        ang[i] = 0.0;
+    if (wide) {
+        for (i = 0; i < np; i += 4)
+            sincos4(ang + i, cn + i, sn + i);
+        return;
+    }
+    for (i = 0; i < np; i += 2) {
+        Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(ang + i));
+        _mm_storeu_pd(sn + i, r.x);
+        _mm_storeu_pd(cn + i, r.y);
+    }
+}
 
 /* Rotate v by angle (cos c, sin s). */
 static void rot(double c, double s, const double v[2], double out[2])
@@ -61,25 +107,30 @@ static inline double body_angle(const eva_model *m, const double *q, int k, cons
 
 /* Positions of the bodies in the bit mask `bodies` (every other body as kp
  * holds it), in three stages: every angle (a sum of pins), then the cos
- * and sin of the pins' (libm), then the points, which need the parents' cos
- * and sin. Apart, the trigonometric calls do not wait on each other's
- * points, so they overlap: the same values as body by body, in less time.
- * The cos and sin of each body's angle are kept in kp, so that a body's
- * children (and a welded body, whose angle is its parent's) need no
- * trigonometry of their own: at most one sincos per pin. Always inlined,
- * so that kin_positions tests no mask. */
+ * and sin of the pins' (pins_sincos, all in one go), then the points, which
+ * need the parents' cos and sin. The cos and sin of each body's angle are
+ * kept in kp, so that a body's children (and a welded body, whose angle is
+ * its parent's) need no trigonometry of their own: at most one sincos per
+ * pin. Always inlined, so that kin_positions tests no mask. */
 __attribute__((always_inline)) static inline void
 positions_of(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
 {
-    int k, n = m->nbody;
+    double ang[EVA_MAX_BODIES + KIN_LANES], cn[EVA_MAX_BODIES + KIN_LANES],
+        sn[EVA_MAX_BODIES + KIN_LANES];
+    int pin[EVA_MAX_BODIES], k, i, np = 0, n = m->nbody;
     for (k = 0; k < n; k++)
-        if (bodies >> k & 1)
+        if (bodies >> k & 1) {
             kp->theta[k] = body_angle(m, q, k, kp);
-    for (k = 0; k < n; k++)
-        if ((bodies >> k & 1) && m->body[k].q >= 0) {
-            kp->cs[k][0] = cos(kp->theta[k]);
-            kp->cs[k][1] = sin(kp->theta[k]);
+            if (m->body[k].q >= 0) {
+                pin[np] = k;
+                ang[np++] = kp->theta[k];
+            }
         }
+    pins_sincos(ang, np, cn, sn);
+    for (i = 0; i < np; i++) {
+        kp->cs[pin[i]][0] = cn[i];
+        kp->cs[pin[i]][1] = sn[i];
+    }
     for (k = 0; k < n; k++)
         if (bodies >> k & 1)
             body_points(m, k, kp);
@@ -110,11 +161,12 @@ void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, 
 
 void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2])
 {
-    double ang[EVA_MAX_BODIES + 1], sn[EVA_MAX_BODIES + 1], cn[EVA_MAX_BODIES + 1];
+    double ang[EVA_MAX_BODIES + KIN_LANES], sn[EVA_MAX_BODIES + KIN_LANES],
+        cn[EVA_MAX_BODIES + KIN_LANES];
     int n = m->nbody, np = 0, i, k;
     /* First every angle (a sum of pins), the pins' in body order, then
-     * their cos and sin from SLEEF two at a time; the i-th pin in body order
-     * takes the i-th pair, a weld its parent's. */
+     * their cos and sin (pins_sincos); the i-th pin in body order takes
+     * the i-th pair, a weld its parent's. */
     for (k = 0; k < n; k++) {
         const eva_body *b = &m->body[k];
         theta[k] = (b->parent >= 0 ? theta[b->parent] : 0.0);
@@ -123,12 +175,7 @@ void kin_angles_fast(const eva_model *m, const double *q, double *theta, double 
             ang[np++] = theta[k];
         }
     }
-    ang[np] = 0.0; /* the second lane of an odd count */
-    for (i = 0; i < np; i += 2) {
-        Sleef___m128d_2 r = Sleef_sincosd2_u10(_mm_loadu_pd(ang + i));
-        _mm_storeu_pd(sn + i, r.x);
-        _mm_storeu_pd(cn + i, r.y);
-    }
+    pins_sincos(ang, np, cn, sn);
     for (k = 0, i = 0; k < n; k++) {
         int p = m->body[k].parent;
         if (m->body[k].q >= 0) {
@@ -139,14 +186,6 @@ void kin_angles_fast(const eva_model *m, const double *q, double *theta, double 
             cs[k][1] = p >= 0 ? cs[p][1] : 0.0;
         }
     }
-}
-
-void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp)
-{
-    int k, n = m->nbody;
-    kin_angles_fast(m, q, kp->theta, kp->cs); /* then the points, in body order */
-    for (k = 0; k < n; k++)
-        body_points(m, k, kp);
 }
 
 /* The outward pass of kin_motion; inlined with `want_acc` and `want_vel`

@@ -28,7 +28,10 @@ typedef struct {
     double acc[EVA_MAX_BODIES][2];  /* m/s^2, c.m. acceleration */
 } kin_acc;
 
-/* Body angles, c.m. and joint points for q[nq] (rad). */
+/* Body angles, c.m. and joint points for q[nq] (rad). The cos and sin of
+ * the pins' angles come from SLEEF's vectorised sincos (Debian's libsleef,
+ * each within 1 ulp; four angles a call with AVX2, else two), here and in
+ * every function below that computes positions. */
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
 
 /* The same after the coordinates in the bit mask `changed` (bit r for
@@ -41,15 +44,9 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
  * listed body's inboard bodies must be current or listed too. */
 void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp);
 
-/* kin_positions with SLEEF's vectorised sincos (two angles at a time,
- * Debian's libsleef): the same geometry, each cos and sin within 1 ulp of
- * libm's (equal for most angles). Runs keep kin_positions, bit for bit (for
- * the three bodies an arm moves SLEEF did not win). */
-void kin_positions_fast(const eva_model *m, const double *q, kin_pos *kp);
-
-/* The angles of kin_positions_fast alone: theta[k] (rad) and cs[k] (its
- * cos and sin) of every body k for q[nq], for a caller that needs no point
- * (dyn_inverse). */
+/* The angles of kin_positions alone, the same bits: theta[k] (rad) and
+ * cs[k] (its cos and sin) of every body k for q[nq], for a caller that
+ * needs no point (dyn_inverse). */
 void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2]);
 
 /* Angular and c.m. velocities for qd[nq] (rad/s) at positions kp. */

@@ -238,12 +238,12 @@ static void test_linearity_in_acceleration(void **state)
     }
 }
 
-/* dyn_inverse takes its angles from kin_angles_fast (SLEEF's sincos, the
- * first stage of kin_positions_fast) and works on relative vectors: its
- * torques agree with dyn_inverse_at on kin_positions (libm)
- * to 1e-13 of the largest, at random states of a branched tree with
- * gravity (angles up to several turns, where the two differ most), and the
- * positions themselves to 1e-14 m. */
+/* kin_positions takes each pin's cos and sin from SLEEF: within 1 ulp of
+ * libm's (an independent implementation) at random states of a branched
+ * tree with gravity, angles up to several turns; kin_angles_fast gives its
+ * angles bit for bit. dyn_inverse works on relative vectors from those
+ * angles: its torques agree with dyn_inverse_at on kin_positions to 1e-13
+ * of the largest. */
 static void test_fast_positions_match(void **state)
 {
     eva_model m;
@@ -254,24 +254,18 @@ static void test_fast_positions_match(void **state)
     build_tree(&m);
     n = m.nq;
     for (trial = 0; trial < 200; trial++) {
-        kin_pos a, b;
+        kin_pos a;
         double big = 0.0, th[EVA_MAX_BODIES], cs[EVA_MAX_BODIES][2];
         random_state(&rng, n, q, qd, qdd);
         for (k = 0; k < n; k++)
             q[k] *= 1 + trial % 7; /* up to several turns */
         kin_positions(&m, q, &a);
-        kin_positions_fast(&m, q, &b);
-        kin_angles_fast(&m, q, th, cs); /* its first stage: the same bits */
+        kin_angles_fast(&m, q, th, cs);
         for (k = 0; k < m.nbody; k++) {
-            assert_true(th[k] == b.theta[k]);
-            assert_true(cs[k][0] == b.cs[k][0] && cs[k][1] == b.cs[k][1]);
-        }
-        for (k = 0; k < m.nbody; k++) {
-            assert_close(a.com[k][0], b.com[k][0], 1e-14);
-            assert_close(a.com[k][1], b.com[k][1], 1e-14);
-            assert_close(a.cs[k][0], b.cs[k][0], 4e-16);
-            assert_close(a.cs[k][1], b.cs[k][1], 4e-16);
-            assert_true(a.theta[k] == b.theta[k]);
+            assert_true(th[k] == a.theta[k]);
+            assert_true(cs[k][0] == a.cs[k][0] && cs[k][1] == a.cs[k][1]);
+            assert_close(a.cs[k][0], cos(a.theta[k]), 2.3e-16);
+            assert_close(a.cs[k][1], sin(a.theta[k]), 2.3e-16);
         }
         dyn_inverse_at(&m, &a, qd, qdd, t1);
         dyn_inverse(&m, q, qd, qdd, t2);
