@@ -38,12 +38,20 @@ static void sincos4(const double *ang, double *cn, double *sn)
  * code's bits). ang, cn and sn hold np + KIN_LANES - 1 (the last call's
  * lanes past np are padded). Three angles take one call instead of three
  * libm sincos: a third of the time. */
+static int kin_wide = -1; /* four lanes: 1, two: 0, not decided yet: -1 */
+
+void kin_set_lanes(int lanes)
+{
+    int avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    kin_wide = lanes == 2 ? 0 : avx2;
+}
+
 static void pins_sincos(double *ang, int np, double *cn, double *sn)
 {
-    static int wide = -1; /* AVX2 and FMA: 1, no: 0, not asked yet: -1 */
-    int i;
-    if (wide < 0)
-        wide = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    int i, wide;
+    if (kin_wide < 0)
+        kin_set_lanes(0);
+    wide = kin_wide;
     for (i = np; i < np + KIN_LANES - 1; i++)
         ang[i] = 0.0;
     if (wide) {

@@ -34,6 +34,12 @@ typedef struct {
  * every function below that computes positions. */
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
 
+/* SLEEF calls of two lanes (lanes = 2) or the widest the processor has
+ * (0: four with AVX2 and FMA, the default), for tests and benchmarks; the
+ * values are the same within 1 ulp either way. Not thread-safe: call it
+ * before runs start. */
+void kin_set_lanes(int lanes);
+
 /* The same after the coordinates in the bit mask `changed` (bit r for
  * coordinate r) moved: only the bodies they move are recomputed, so kp must
  * hold the positions at q for every other coordinate on entry. */

@@ -240,8 +240,8 @@ static void test_linearity_in_acceleration(void **state)
 
 /* kin_positions takes each pin's cos and sin from SLEEF: within 1 ulp of
  * libm's (an independent implementation) at random states of a branched
- * tree with gravity, angles up to several turns; kin_angles_fast gives its
- * angles bit for bit. dyn_inverse works on relative vectors from those
+ * tree with gravity, angles up to several turns, with two and four lanes;
+ * kin_angles_fast gives its angles bit for bit. dyn_inverse works on relative vectors from those
  * angles: its torques agree with dyn_inverse_at on kin_positions to 1e-13
  * of the largest. */
 static void test_fast_positions_match(void **state)
@@ -259,6 +259,7 @@ static void test_fast_positions_match(void **state)
         random_state(&rng, n, q, qd, qdd);
         for (k = 0; k < n; k++)
             q[k] *= 1 + trial % 7; /* up to several turns */
+        kin_set_lanes(trial % 2 ? 2 : 0); /* both SLEEF paths */
         kin_positions(&m, q, &a);
         kin_angles_fast(&m, q, th, cs);
         for (k = 0; k < m.nbody; k++) {
@@ -274,6 +275,7 @@ static void test_fast_positions_match(void **state)
         for (k = 0; k < n; k++)
             assert_close(t2[k], t1[k], 1e-13 * big);
     }
+    kin_set_lanes(0);
 }
 
 /* dyn_mass_bias_from (one inward pass) gives the mass matrix of
