@@ -10,6 +10,7 @@
  */
 #include "summary.h"
 
+#include <emmintrin.h>
 #include <math.h>
 #include <string.h>
 
@@ -219,6 +220,75 @@ static void extremes_block(joint_acc *acc, const eva_result *r, int i, int k0, i
     acc->muscle = mr;
 }
 
+/* One quantity of two neighbouring joints (a sample's pair of numbers at
+ * p) into their extremes, one SSE2 lane each: _mm_min_pd(v, m) is
+ * v < m ? v : m and _mm_max_pd(v, m) is v > m ? v : m in every lane
+ * (the second operand where either is NaN), range_add's selections. */
+static inline void pair_add(__m128d *mn, __m128d *mx, const double *p)
+{
+    __m128d v = _mm_loadu_pd(p);
+    *mn = _mm_min_pd(v, *mn);
+    *mx = _mm_max_pd(v, *mx);
+}
+
+/* extremes_block for joints i and i + 1 at once (a sample's joints are
+ * neighbours in memory): the same selections in the same order for
+ * each. */
+static void extremes_pair(joint_acc *acc, const eva_result *r, int i, int k0, int k1)
+{
+    static const double zero[2] = {0.0, 0.0}; /* the suit of a result without one */
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i, n = (size_t)(k1 - k0), k;
+    const double *q = r->q + ix, *qd = r->qd + ix, *qdd = r->qdd + ix, *tau = r->tau + ix;
+    const double *mu = (r->muscle ? r->muscle : r->tau) + ix;
+    const double *su = r->suit ? r->suit + ix : zero;
+    size_t ss = r->suit ? nq : 0;
+    joint_acc *b = acc + 1;
+    __m128d an = _mm_set_pd(b->angle.min, acc->angle.min);
+    __m128d ax = _mm_set_pd(b->angle.max, acc->angle.max);
+    __m128d vn = _mm_set_pd(b->velocity.min, acc->velocity.min);
+    __m128d vx = _mm_set_pd(b->velocity.max, acc->velocity.max);
+    __m128d cn = _mm_set_pd(b->acceleration.min, acc->acceleration.min);
+    __m128d cx = _mm_set_pd(b->acceleration.max, acc->acceleration.max);
+    __m128d tn = _mm_set_pd(b->torque.min, acc->torque.min);
+    __m128d tx = _mm_set_pd(b->torque.max, acc->torque.max);
+    __m128d sn = _mm_set_pd(b->suit.min, acc->suit.min);
+    __m128d sx = _mm_set_pd(b->suit.max, acc->suit.max);
+    __m128d mn = _mm_set_pd(b->muscle.min, acc->muscle.min);
+    __m128d mx = _mm_set_pd(b->muscle.max, acc->muscle.max);
+    for (k = 0; k < n; k++) {
+        pair_add(&an, &ax, q + k * nq);
+        pair_add(&vn, &vx, qd + k * nq);
+        pair_add(&cn, &cx, qdd + k * nq);
+        pair_add(&tn, &tx, tau + k * nq);
+        pair_add(&sn, &sx, su + k * ss);
+        pair_add(&mn, &mx, mu + k * nq);
+    }
+    _mm_storel_pd(&acc->angle.min, an);
+    _mm_storeh_pd(&b->angle.min, an);
+    _mm_storel_pd(&acc->angle.max, ax);
+    _mm_storeh_pd(&b->angle.max, ax);
+    _mm_storel_pd(&acc->velocity.min, vn);
+    _mm_storeh_pd(&b->velocity.min, vn);
+    _mm_storel_pd(&acc->velocity.max, vx);
+    _mm_storeh_pd(&b->velocity.max, vx);
+    _mm_storel_pd(&acc->acceleration.min, cn);
+    _mm_storeh_pd(&b->acceleration.min, cn);
+    _mm_storel_pd(&acc->acceleration.max, cx);
+    _mm_storeh_pd(&b->acceleration.max, cx);
+    _mm_storel_pd(&acc->torque.min, tn);
+    _mm_storeh_pd(&b->torque.min, tn);
+    _mm_storel_pd(&acc->torque.max, tx);
+    _mm_storeh_pd(&b->torque.max, tx);
+    _mm_storel_pd(&acc->suit.min, sn);
+    _mm_storeh_pd(&b->suit.min, sn);
+    _mm_storel_pd(&acc->suit.max, sx);
+    _mm_storeh_pd(&b->suit.max, sx);
+    _mm_storel_pd(&acc->muscle.min, mn);
+    _mm_storeh_pd(&b->muscle.min, mn);
+    _mm_storel_pd(&acc->muscle.max, mx);
+    _mm_storeh_pd(&b->muscle.max, mx);
+}
+
 /* Samples k0..k1-1 of joint i against its angle limits (rad). */
 static void angle_block(limit_check *ca, const eva_result *r, int i, int k0, int k1)
 {
@@ -268,12 +338,11 @@ static void band_block(joint_acc *acc, band_source src, const double tl[2], cons
     acc->strength_pct = pct;
 }
 
-/* Samples k0..k1-1 of joint i into its extremes and checks; src and tl
- * say where its strength band comes from (band_of). */
+/* Samples k0..k1-1 of joint i into its checks; src and tl say where its
+ * strength band comes from (band_of). */
 static void joint_block(joint_acc *acc, band_source src, const double tl[2], const eva_result *r,
                         int i, int k0, int k1)
 {
-    extremes_block(acc, r, i, k0, k1);
     if (acc->ca.on)
         angle_block(&acc->ca, r, i, k0, k1);
     band_block(acc, src, tl, r, i, k0, k1);
@@ -359,6 +428,10 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
     }
     for (k0 = 0; k0 < n; k0 = k1) {
         k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
+        for (i = 0; i + 1 < nq; i += 2) /* the extremes two joints at a time */
+            extremes_pair(&acc[i], r, i, k0, k1);
+        if (i < nq)
+            extremes_block(&acc[i], r, i, k0, k1);
         for (i = 0; i < nq; i++) {
             joint_block(&acc[i], band[i], tb[i], r, i, k0, k1);
             if (want_load)
