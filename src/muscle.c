@@ -61,16 +61,21 @@ void musc_prepare(musc_plan *p, const eva_model *m, const eva_task *t, int nq)
 {
     int i;
     p->nq = nq > EVA_MAX_BODIES ? EVA_MAX_BODIES : nq;
+    p->nsuited = p->nanderson = 0;
     musc_crew(m, &p->mass, &p->stature, &p->sex);
     for (i = 0; i < p->nq; i++) {
         const eva_task_joint *j = i < t->nq ? &t->joint[i] : NULL;
         /* a joint the task does not have: no suit, no strength data */
         p->has_suit[i] = j && j->has_suit;
-        if (p->has_suit[i])
+        if (p->has_suit[i]) {
             musc_suit_side(t, i, &p->suit[i]);
+            p->suited[p->nsuited++] = i;
+        }
         /* strength by angle and rate (anderson2007) at every sample; a
          * table's band (or none) is the same at every sample: once */
         p->anderson[i] = j && j->strength == EVA_STRENGTH_ANDERSON2007 ? strength_find(j->name) : -1;
+        if (p->anderson[i] >= 0)
+            p->by_angle[p->nanderson++] = i;
         p->factor[i] = j ? j->strength_factor : 0.0;
         p->lo[i] = p->hi[i] = NAN;
         if (j && j->strength != EVA_STRENGTH_ANDERSON2007)
@@ -81,20 +86,32 @@ void musc_prepare(musc_plan *p, const eva_model *m, const eva_task *t, int nq)
 void musc_sample(const musc_plan *p, eva_result *r, long k)
 {
     size_t base = (size_t)k * (size_t)r->nq;
-    int i;
+    const double *q = r->q + base, *qd = r->qd + base, *tau = r->tau + base;
+    double *su = r->suit + base, *mu = r->muscle + base;
+    double *lo = r->strength_lo + base, *hi = r->strength_hi + base;
+    int i, j;
+    /* Every joint first as one without a suit and with its constant band
+     * (NaN: none): the suit's 0 leaves the torque as it is (tau - 0 is
+     * tau, to the bit), */
     for (i = 0; i < p->nq; i++) {
-        size_t ix = base + (size_t)i;
-        double q = r->q[ix], qd = r->qd[ix];
-        double st = p->has_suit[i] ? suit_torque(&p->suit[i], q, qd) : 0.0;
-        r->suit[ix] = st;
-        r->muscle[ix] = r->tau[ix] - st;
-        if (p->anderson[i] >= 0) {
-            strength_limits((strength_joint)p->anderson[i], p->sex, p->mass, p->stature,
-                            p->factor[i], q, qd, &r->strength_lo[ix], &r->strength_hi[ix]);
-        } else {
-            r->strength_lo[ix] = p->lo[i];
-            r->strength_hi[ix] = p->hi[i];
-        }
+        su[i] = 0.0;
+        mu[i] = tau[i];
+        lo[i] = p->lo[i];
+        hi[i] = p->hi[i];
+    }
+    /* then the suited joints' suit and muscle, */
+    for (j = 0; j < p->nsuited; j++) {
+        double st;
+        i = p->suited[j];
+        st = suit_torque(&p->suit[i], q[i], qd[i]);
+        su[i] = st;
+        mu[i] = tau[i] - st;
+    }
+    /* and the strength of the joints whose strength follows angle and rate. */
+    for (j = 0; j < p->nanderson; j++) {
+        i = p->by_angle[j];
+        strength_limits((strength_joint)p->anderson[i], p->sex, p->mass, p->stature,
+                        p->factor[i], q[i], qd[i], &lo[i], &hi[i]);
     }
 }
 

@@ -17,6 +17,7 @@
 #include "sim_impl.h"
 
 #include <assert.h>
+#include <emmintrin.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -500,37 +501,53 @@ int sim_store(sim_ws *w, eva_result *r, double t)
 {
     int i, nq = w->nq;
     long k = r->n;
+    const double *q = w->q, *qd = w->qd, *qdd = w->qdd, *tau = w->tau, *pose = w->pose;
+    double *rq = r->q + k * nq, *rqd = r->qd + k * nq, *rqdd = r->qdd + k * nq;
+    double *rtau = r->tau + k * nq, *rp = r->pose + k * 3, *rt = r->target + k * 3;
+    double bad = 0.0, sc = w->scale;
     if (t >= w->reach_t) { /* the path leaves the reach here (check_reach) */
         sim_set_failure(w, SIM_FAIL_OUT_OF_REACH, w->reach_t, -1, w->reach_reason);
         return -1;
     }
     /* Overflow (e.g. an absurdly fast path) is numerical trouble, not a
      * result: stop before a non-finite sample gets into the output. One
-     * test for all: x - x is 0 for a finite x and NaN otherwise. */
-    {
-        const double *q = w->q, *qd = w->qd, *qdd = w->qdd, *tau = w->tau;
-        double *rq = r->q + k * nq, *rqd = r->qd + k * nq, *rqdd = r->qdd + k * nq;
-        double *rtau = r->tau + k * nq, *rp = r->pose + k * 3, *rt = r->target + k * 3;
-        double bad = 0.0, sc = w->scale;
-        for (i = 0; i < nq; i++) {
-            double tq = tau[i] * sc;
-            bad += (q[i] - q[i]) + (qd[i] - qd[i]) + (qdd[i] - qdd[i]) + (tq - tq);
-            rq[i] = q[i];
-            rqd[i] = qd[i];
-            rqdd[i] = qdd[i];
-            rtau[i] = tq;
+     * test for all, joints and pose: x - x is 0 for a finite x and NaN
+     * otherwise (the sample is kept only once r->n counts it). */
+    {   /* two joints at a time in SSE2 lanes (the same operations) */
+        __m128d bad2 = _mm_setzero_pd(), sc2 = _mm_set1_pd(sc);
+        for (i = 0; i + 1 < nq; i += 2) {
+            __m128d a = _mm_loadu_pd(q + i), b = _mm_loadu_pd(qd + i);
+            __m128d c = _mm_loadu_pd(qdd + i), d = _mm_mul_pd(_mm_loadu_pd(tau + i), sc2);
+            bad2 = _mm_add_pd(bad2, _mm_add_pd(_mm_add_pd(_mm_sub_pd(a, a), _mm_sub_pd(b, b)),
+                                               _mm_add_pd(_mm_sub_pd(c, c), _mm_sub_pd(d, d))));
+            _mm_storeu_pd(rq + i, a);
+            _mm_storeu_pd(rqd + i, b);
+            _mm_storeu_pd(rqdd + i, c);
+            _mm_storeu_pd(rtau + i, d);
         }
-        if (bad != bad)
-            return store_overflow(w, t);
-        if (!isfinite(w->pose[0]) || !isfinite(w->pose[1]) || !isfinite(w->pose[2])) {
-            sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is "
-                                                         "too large for double precision)");
-            return -1;
-        }
-        for (i = 0; i < 3; i++) {
-            rp[i] = w->pose[i];
-            rt[i] = w->target[i];
-        }
+        bad += _mm_cvtsd_f64(_mm_add_sd(bad2, _mm_unpackhi_pd(bad2, bad2)));
+    }
+    for (; i < nq; i++) {
+        double tq = tau[i] * sc;
+        bad += (q[i] - q[i]) + (qd[i] - qd[i]) + (qdd[i] - qdd[i]) + (tq - tq);
+        rq[i] = q[i];
+        rqd[i] = qd[i];
+        rqdd[i] = qdd[i];
+        rtau[i] = tq;
+    }
+    for (i = 0; i < 3; i++) {
+        bad += pose[i] - pose[i];
+        rp[i] = pose[i];
+        rt[i] = w->target[i];
+    }
+    if (bad != bad) { /* which: a joint first, else the pose */
+        for (i = 0; i < nq; i++)
+            if (!isfinite(q[i]) || !isfinite(qd[i]) || !isfinite(qdd[i]) ||
+                !isfinite(tau[i] * sc))
+                return store_overflow(w, t);
+        sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is "
+                                                     "too large for double precision)");
+        return -1;
     }
     r->t[k] = t;
     musc_sample(&w->musc, r, k); /* suit, muscle, strength while the sample is hot */
