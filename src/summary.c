@@ -300,6 +300,85 @@ static void angle_block(limit_check *ca, const eva_result *r, int i, int k0, int
     *ca = c;
 }
 
+/* Two limit checks (neighbouring joints, both on) in SSE2 lanes while a
+ * block is read: limit_check's fields, a lane each. */
+typedef struct {
+    __m128d lo, hi, tol;       /* the bands and tolerances */
+    __m128d margin, worst;     /* least distance inside, largest outside */
+    __m128d touched, exceeded; /* all-ones lanes where set */
+    double first_s[2];         /* s, first sample past by more than tol */
+} check_pair;
+
+static void pair_load(check_pair *c, const limit_check *a, const limit_check *b)
+{
+    c->lo = _mm_set_pd(b->lim[0], a->lim[0]);
+    c->hi = _mm_set_pd(b->lim[1], a->lim[1]);
+    c->tol = _mm_set_pd(b->tol, a->tol);
+    c->margin = _mm_set_pd(b->margin, a->margin);
+    c->worst = _mm_set_pd(b->worst, a->worst);
+    c->touched = _mm_castsi128_pd(_mm_set_epi64x(-(long long)b->touched, -(long long)a->touched));
+    c->exceeded = _mm_castsi128_pd(_mm_set_epi64x(-(long long)b->exceeded, -(long long)a->exceeded));
+    c->first_s[0] = a->first_s;
+    c->first_s[1] = b->first_s;
+}
+
+static void pair_store(const check_pair *c, limit_check *a, limit_check *b)
+{
+    int t = _mm_movemask_pd(c->touched), x = _mm_movemask_pd(c->exceeded);
+    _mm_storel_pd(&a->margin, c->margin);
+    _mm_storeh_pd(&b->margin, c->margin);
+    _mm_storel_pd(&a->worst, c->worst);
+    _mm_storeh_pd(&b->worst, c->worst);
+    a->touched = t & 1;
+    b->touched = (t >> 1) & 1;
+    a->exceeded = x & 1;
+    b->exceeded = (x >> 1) & 1;
+    a->first_s = c->first_s[0];
+    b->first_s = c->first_s[1];
+}
+
+/* check_add in both lanes at time tk: the same numbers, selections and
+ * comparisons, written as masks (a NaN lane, which check_add skips,
+ * changes nothing: its distances are NaN and its excess 0, and it cannot
+ * be past the band). */
+static inline void pair_check(check_pair *c, __m128d v, double tk)
+{
+    __m128d dlo = _mm_sub_pd(v, c->lo), dhi = _mm_sub_pd(c->hi, v);
+    __m128d below = _mm_cmplt_pd(v, c->lo), above = _mm_cmpgt_pd(v, c->hi);
+    /* excess(): lo - v below, v - hi above, else 0 */
+    __m128d e = _mm_or_pd(_mm_and_pd(below, _mm_sub_pd(c->lo, v)),
+                          _mm_andnot_pd(below, _mm_and_pd(above, _mm_sub_pd(v, c->hi))));
+    /* min_of(dlo, dhi): _mm_min_pd gives dhi where either is NaN; dlo
+     * where only dhi is */
+    __m128d hnan = _mm_cmpunord_pd(dhi, dhi);
+    __m128d inside = _mm_or_pd(_mm_and_pd(hnan, dlo), _mm_andnot_pd(hnan, _mm_min_pd(dlo, dhi)));
+    __m128d past = _mm_andnot_pd(c->exceeded,
+                                 _mm_and_pd(_mm_cmpgt_pd(e, c->tol), _mm_cmpord_pd(v, v)));
+    c->margin = _mm_min_pd(inside, c->margin); /* inside < margin ? inside : margin */
+    c->touched = _mm_or_pd(c->touched, _mm_cmple_pd(inside, c->tol));
+    c->worst = _mm_max_pd(e, c->worst);        /* e > worst ? e : worst */
+    if (_mm_movemask_pd(past)) {               /* rare: the first sample past */
+        int m = _mm_movemask_pd(past);
+        if (m & 1)
+            c->first_s[0] = tk;
+        if (m & 2)
+            c->first_s[1] = tk;
+        c->exceeded = _mm_or_pd(c->exceeded, past);
+    }
+}
+
+/* angle_block for joints i and i + 1 at once (both have angle limits). */
+static void angle_pair(limit_check *a, limit_check *b, const eva_result *r, int i, int k0, int k1)
+{
+    check_pair c;
+    size_t nq = (size_t)r->nq, ix = (size_t)k0 * nq + (size_t)i;
+    int k;
+    pair_load(&c, a, b);
+    for (k = k0; k < k1; k++, ix += nq)
+        pair_check(&c, _mm_loadu_pd(r->q + ix), r->t[k]);
+    pair_store(&c, a, b);
+}
+
 /* A sample's muscle torque mu (N*m) at time tk (s) against its strength
  * band [lo, hi]: the torque check (on from the first band; strength may
  * vary from sample to sample, anderson2007) and the per cent used. */
@@ -338,14 +417,27 @@ static void band_block(joint_acc *acc, band_source src, const double tl[2], cons
     acc->strength_pct = pct;
 }
 
-/* Samples k0..k1-1 of joint i into its checks; src and tl say where its
- * strength band comes from (band_of). */
-static void joint_block(joint_acc *acc, band_source src, const double tl[2], const eva_result *r,
-                        int i, int k0, int k1)
+/* Samples k0..k1-1 of every joint into its extremes and checks; band[i]
+ * and tb[i] say where joint i's strength band comes from (band_of).
+ * Neighbouring joints two at a time where both take the same path. */
+static void joints_block(joint_acc *acc, const band_source *band, const double (*tb)[2],
+                         const eva_result *r, int nq, int k0, int k1)
 {
-    if (acc->ca.on)
-        angle_block(&acc->ca, r, i, k0, k1);
-    band_block(acc, src, tl, r, i, k0, k1);
+    int i;
+    for (i = 0; i + 1 < nq; i += 2)
+        extremes_pair(&acc[i], r, i, k0, k1);
+    if (i < nq)
+        extremes_block(&acc[i], r, i, k0, k1);
+    for (i = 0; i < nq; i++) {
+        if (i + 1 < nq && acc[i].ca.on && acc[i + 1].ca.on) {
+            angle_pair(&acc[i].ca, &acc[i + 1].ca, r, i, k0, k1);
+            i++;
+        } else if (acc[i].ca.on) {
+            angle_block(&acc[i].ca, r, i, k0, k1);
+        }
+    }
+    for (i = 0; i < nq; i++)
+        band_block(&acc[i], band[i], tb[i], r, i, k0, k1);
 }
 
 /* A joint's extremes and checks finished over n samples. */
@@ -428,15 +520,9 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
     }
     for (k0 = 0; k0 < n; k0 = k1) {
         k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
-        for (i = 0; i + 1 < nq; i += 2) /* the extremes two joints at a time */
-            extremes_pair(&acc[i], r, i, k0, k1);
-        if (i < nq)
-            extremes_block(&acc[i], r, i, k0, k1);
-        for (i = 0; i < nq; i++) {
-            joint_block(&acc[i], band[i], tb[i], r, i, k0, k1);
-            if (want_load)
-                load_block(&ea[i], band[i], tb[i], r, i, k0, k1);
-        }
+        joints_block(acc, band, (const double(*)[2])tb, r, nq, k0, k1);
+        for (i = 0; i < nq && want_load; i++)
+            load_block(&ea[i], band[i], tb[i], r, i, k0, k1);
     }
 
     /* Stage 3: per joint, the checks' verdicts and the load measures. */

@@ -11,6 +11,7 @@
 
 #include "summary.h"
 #include "testutil.h"
+#include "text.h"
 
 #define PI 3.14159265358979323846
 #define D2R (PI / 180.0)
@@ -220,6 +221,56 @@ static void test_extremes_brute_force(void **state)
     free(r->suit);
     free(r->muscle);
     r->suit = r->muscle = NULL;
+}
+
+/* Angle checks of neighbouring joints that both have limits (the summary
+ * takes such pairs together) against a scan of each joint alone: margin,
+ * worst distance, first time past, at limit and exceeded to the bit;
+ * joint 0 crosses its upper limit, joint 1 its lower, joint 2 both, one
+ * sample of joint 1 is NaN (skipped), and a tolerance applies. */
+static void test_angle_pairs_brute_force(void **state)
+{
+    fixture *f = *state;
+    eva_scenario s = f->s;
+    eva_result *r = &f->r;
+    eva_summary sm;
+    int i, k;
+    s.check.angle_tolerance = 0.3;
+    s.joint[1].has_angle_limits = 1;
+    s.joint[1].angle_limits[0] = C1 - A1 + 0.8;
+    s.joint[1].angle_limits[1] = C1 + A1 + 0.2; /* within the tolerance: touched */
+    r->q[(size_t)7 * 3 + 1] = NAN;
+    summarise(&s, r, &sm);
+    for (i = 0; i < 3; i++) {
+        const eva_joint_summary *js = &sm.joint[i];
+        double lo = s.joint[i].angle_limits[0] * TXT_DEG, hi = s.joint[i].angle_limits[1] * TXT_DEG;
+        double tol = 0.3 * TXT_DEG, margin = HUGE_VAL, worst = 0.0, first = 0.0;
+        int touched = 0, exceeded = 0;
+        for (k = 0; k < NS; k++) {
+            double v = r->q[(size_t)k * 3 + i], e, in;
+            if (isnan(v))
+                continue;
+            e = v < lo ? lo - v : v > hi ? v - hi : 0.0;
+            in = fmin(v - lo, hi - v);
+            margin = in < margin ? in : margin;
+            touched |= in <= tol;
+            worst = e > worst ? e : worst;
+            if (e > tol && !exceeded) {
+                exceeded = 1;
+                first = r->t[k];
+            }
+        }
+        assert_int_equal(js->angle_exceeded, exceeded);
+        assert_int_equal(js->angle_at_limit, !exceeded && touched);
+        assert_true(js->angle_margin == margin * TXT_RAD2DEG);
+        assert_true(js->angle_margin_pct == 100.0 * margin / (hi - lo));
+        assert_true(js->angle_first_s == first);
+        assert_true(js->angle_worst == (exceeded ? worst : 0.0) * TXT_RAD2DEG);
+    }
+    assert_true(sm.joint[0].angle_exceeded && sm.joint[1].angle_exceeded &&
+                sm.joint[2].angle_exceeded);
+    assert_true(sm.joint[0].angle_first_s != sm.joint[1].angle_first_s);
+    r->q[(size_t)7 * 3 + 1] = (C1 + A1 * sin(w() * 7 * H)) * D2R;
 }
 
 static void test_violations(void **state)
@@ -518,6 +569,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_extremes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_extremes_brute_force, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_angle_pairs_brute_force, setup, teardown),
         cmocka_unit_test_setup_teardown(test_violations, setup, teardown),
         cmocka_unit_test_setup_teardown(test_ok_when_within, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failed_partial, setup, teardown),
