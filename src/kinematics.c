@@ -310,6 +310,26 @@ void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
     }
 }
 
+void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,
+                           uint64_t coords, kin_acc *ka)
+{
+    int k, n = m->nbody;
+    for (k = 0; k < n; k++) {
+        uint64_t moves = m->body[k].qmask & coords;
+        double al = 0.0, ax = 0.0, ay = 0.0;
+        while (moves) {
+            int r = __builtin_ctzll(moves), jb = m->q_body[r];
+            moves &= moves - 1;
+            al += qdd[r];
+            ax -= qdd[r] * (kp->com[k][1] - kp->jp[jb][1]);
+            ay += qdd[r] * (kp->com[k][0] - kp->jp[jb][0]);
+        }
+        ka->alpha[k] += al;
+        ka->acc[k][0] += ax;
+        ka->acc[k][1] += ay;
+    }
+}
+
 void kin_velocities(const eva_model *m, const kin_pos *kp, const double *qd, kin_vel *kv)
 {
     kin_motion(m, kp, qd, NULL, kv, NULL);

@@ -77,6 +77,14 @@ void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, con
 void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
                        const double *qdd, kin_acc *ka);
 
+/* Adds to accelerations ka, found with qdd[r] = 0 for the coordinates r in
+ * the bit mask `coords`, what their qdd[r] (rad/s^2) contribute: for each
+ * body k they move, alpha_k += qdd_r and a_k += qdd_r ez x (c_k - P_r)
+ * (accelerations are linear in qdd). Each body on its own, not waiting on
+ * its parent as kin_accelerations does; the same values to rounding. */
+void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,
+                           uint64_t coords, kin_acc *ka);
+
 /* Pose of body b's c.m.: x (m), y (m), angle (rad). */
 void kin_body_pose(const kin_pos *kp, int b, double pose[3]);
 

@@ -475,7 +475,9 @@ static int kinematic_sample(sim_ws *w, double t)
     }
     for (i = 0; i < w->nd; i++)
         w->qdd[w->drv[i]] = x[i];
-    kin_accelerations(w->m, &w->kp, &kv, w->qdd, &ka); /* the same kv */
+    /* the driven joints' qdd added to the accelerations at qdd = 0 (the
+     * other joints are held: qdd = 0) */
+    kin_accelerations_add(w->m, &w->kp, w->qdd, w->ik.dmask, &ka);
     dyn_inverse_from(w->m, &w->kp, &ka, w->tau);
     w->t_prev = t;
     return 0;

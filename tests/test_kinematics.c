@@ -240,6 +240,44 @@ static void test_update_and_accelerations_exact(void **state)
     }
 }
 
+/* kin_accelerations_add: the accelerations with qdd zero for some pins,
+ * plus what those pins' qdd add, are kin_motion's with every qdd (to
+ * rounding), at random states of the chain. */
+static void test_accelerations_add(void **state)
+{
+    eva_model m;
+    uint64_t rng = 47;
+    int trial, i, k;
+    (void)state;
+    build_chain(&m);
+    for (trial = 0; trial < 200; trial++) {
+        double q[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES],
+            part[EVA_MAX_BODIES];
+        uint64_t coords = 0;
+        kin_pos kp;
+        kin_vel kv;
+        kin_acc ka, kb;
+        for (i = 0; i < m.nq; i++) {
+            q[i] = tu_rand(&rng, -3, 3);
+            qd[i] = tu_rand(&rng, -2, 2);
+            qdd[i] = part[i] = tu_rand(&rng, -5, 5);
+            if (tu_rand(&rng, 0, 1) < 0.5) {
+                coords |= (uint64_t)1 << i;
+                part[i] = 0.0;
+            }
+        }
+        kin_positions(&m, q, &kp);
+        kin_motion(&m, &kp, qd, qdd, &kv, &ka);
+        kin_motion(&m, &kp, qd, part, &kv, &kb);
+        kin_accelerations_add(&m, &kp, qdd, coords, &kb);
+        for (k = 0; k < m.nbody; k++) {
+            assert_close(kb.alpha[k], ka.alpha[k], 1e-12 * (1 + fabs(ka.alpha[k])));
+            assert_close(kb.acc[k][0], ka.acc[k][0], 1e-12 * (1 + fabs(ka.acc[k][0])));
+            assert_close(kb.acc[k][1], ka.acc[k][1], 1e-12 * (1 + fabs(ka.acc[k][1])));
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -250,6 +288,7 @@ int main(void)
         cmocka_unit_test(test_jacobian_dot_fd),
         cmocka_unit_test(test_wrap),
         cmocka_unit_test(test_update_and_accelerations_exact),
+        cmocka_unit_test(test_accelerations_add),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
