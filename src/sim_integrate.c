@@ -16,6 +16,36 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The compliant rows of the equations of motion with the constraint put in
+ * (mixed_eval): the right-hand side z and the nc x nc matrix in w->sys
+ * (column-major: sys[j][i] is row i), from M, h, g and G. Always inlined,
+ * so that nc is a constant where the caller makes it one. */
+__attribute__((always_inline)) static inline void
+reduce_rows(sim_ws *w, const int nc, double *z, double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES],
+            const double *h)
+{
+    int i, j, k, nq = w->nq;
+    const double *g = gG[0];
+    for (i = 0; i < nc; i++) {
+        int r = w->cmp[i];
+        const double *Mr = &w->M[r * nq];
+        double mrd[3], zi; /* row r's driven entries, looked up once */
+        for (k = 0; k < 3; k++)
+            mrd[k] = Mr[w->drv[k]];
+        zi = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
+             suit_torque(&w->suit[r], w->q[r], w->qd[r]);
+        for (k = 0; k < 3; k++)
+            zi -= mrd[k] * g[k];
+        z[i] = zi;
+        for (j = 0; j < nc; j++) {
+            double sij = Mr[w->cmp[j]];
+            for (k = 0; k < 3; k++)
+                sij += mrd[k] * gG[1 + j][k];
+            w->sys[j][i] = sij;
+        }
+    }
+}
+
 /* The reduced system of the mixed problem at t (mixed_eval): the driven
  * joints solved, the nc x nc matrix in w->sys, its right-hand side in z, g
  * and G in gG, the bias forces in h. Returns 0 or -1 after sim_set_failure. */
@@ -28,8 +58,7 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     const ik_base *moved = NULL;
     kin_vel kv;
     kin_acc ka;
-    int i, j, k, nq = w->nq, nc = w->nc;
-    const double *g = gG[0];
+    int i, k, nq = w->nq, nc = w->nc;
 
     assert(w->nd == 3); /* classify(): compliant runs have three driven joints */
     if (w->arm_rides && w->ik.base >= 0) {
@@ -74,21 +103,13 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     if (ik_fsolve_n(&w->ik, &w->fac, 1 + nc, (const double(*)[3])rhs3, gG) != 0)
         goto singular;
 
-    /* The compliant rows, reduced (column-major: sys[j][i] is row i). */
-    for (i = 0; i < nc; i++) {
-        int r = w->cmp[i];
-        const double *Mr = &w->M[r * nq];
-        z[i] = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
-               suit_torque(&w->suit[r], w->q[r], w->qd[r]);
-        for (k = 0; k < 3; k++)
-            z[i] -= Mr[w->drv[k]] * g[k];
-        for (j = 0; j < nc; j++) {
-            double sij = Mr[w->cmp[j]];
-            for (k = 0; k < 3; k++)
-                sij += Mr[w->drv[k]] * gG[1 + j][k];
-            w->sys[j][i] = sij;
-        }
-    }
+    /* The compliant rows, reduced: three compliant joints (the legs) with
+     * the loops' sizes known, so that they unroll; any other count the
+     * same operations with its own. */
+    if (nc == 3)
+        reduce_rows(w, 3, z, gG, h);
+    else
+        reduce_rows(w, nc, z, gG, h);
     return 0;
 
 singular:
