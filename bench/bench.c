@@ -24,9 +24,14 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
 #include <sundials/sundials_dense.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include "bench_util.h"
+#include "cvlin.h"
 #include "dynamics.h"
 #include "ik.h"
 #include "kinematics.h"
@@ -177,6 +182,69 @@ static timing bench_lu3(int written)
         t[rep] = now_s() - t0;
     }
     sink = acc;
+    return summarise(t, reps, 1e9 / N);
+}
+
+/* ns per setup (with the copy of the matrix CVODE makes before it) or per
+ * solve of a compliant run's 6x6 Newton system I - gamma J, J = [[0, I],
+ * [Jq, Jv]], through the SUNLinearSolver interface as CVODE calls it:
+ * SUNLinSol_Dense (`mine` 0) or cvlin's Schur complement (1). Different
+ * matrices and right-hand sides each time. */
+static timing bench_newton(int mine, int solve)
+{
+    enum { N = 256, NY = 6 };
+    static double a[N][NY * NY], b[N][NY];
+    double t[MAX_REPS], acc = 0.0;
+    uint64_t st = 1212;
+    int i, j, k, rep, reps = 101;
+    SUNContext ctx;
+    N_Vector x, bv;
+    SUNMatrix A;
+    SUNLinearSolver ls;
+    if (SUNContext_Create(NULL, &ctx) != 0)
+        return (timing){0.0, 0.0};
+    x = N_VNew_Serial(NY, ctx);
+    bv = N_VClone(x);
+    A = SUNDenseMatrix(NY, NY, ctx);
+    ls = mine ? cvlin_new(x, A, ctx) : SUNLinSol_Dense(x, A, ctx);
+    for (i = 0; i < N; i++) {
+        double g = urand(&st, 1e-3, 0.05);
+        memset(a[i], 0, sizeof a[i]);
+        for (j = 0; j < 3; j++) { /* column j, column 3 + j */
+            a[i][j * NY + j] = 1.0;
+            a[i][(3 + j) * NY + j] = -g;
+            for (k = 0; k < 3; k++) {
+                a[i][j * NY + 3 + k] = -g * (urand(&st, -50.0, 50.0) - (j == k ? 500.0 : 0.0));
+                a[i][(3 + j) * NY + 3 + k] =
+                    (j == k ? 1.0 : 0.0) - g * (urand(&st, -5.0, 5.0) - (j == k ? 20.0 : 0.0));
+            }
+        }
+        for (k = 0; k < NY; k++)
+            b[i][k] = urand(&st, -1.0, 1.0);
+    }
+    SUNLinSolInitialize(ls);
+    memcpy(SM_DATA_D(A), a[0], sizeof a[0]);
+    SUNLinSolSetup(ls, A);
+    for (rep = 0; rep < reps; rep++) {
+        double t0 = now_s();
+        for (i = 0; i < N; i++) {
+            if (solve) {
+                memcpy(NV_DATA_S(bv), b[i], sizeof b[i]);
+                SUNLinSolSolve(ls, A, x, bv, 0.0);
+            } else {
+                memcpy(SM_DATA_D(A), a[i], sizeof a[i]);
+                SUNLinSolSetup(ls, A);
+            }
+            acc += SM_DATA_D(A)[7] + NV_Ith_S(x, 0);
+        }
+        t[rep] = now_s() - t0;
+    }
+    sink = acc;
+    SUNLinSolFree(ls);
+    SUNMatDestroy(A);
+    N_VDestroy(x);
+    N_VDestroy(bv);
+    SUNContext_Free(&ctx);
     return summarise(t, reps, 1e9 / N);
 }
 
@@ -538,6 +606,14 @@ int main(int argc, char **argv)
         "denseGETRF + denseGETRS, as Debian builds them");
     row("  3x3 LU + solve written out (ik_lu3)", bench_lu3(1), "ns", "",
         "the same operations for n = 3: two per kinematic sample");
+    row("  SUNLinSol_Dense 6x6 Newton setup", bench_newton(0, 0), "ns", "",
+        "denseGETRF on I - gamma J of a compliant run (copy included)");
+    row("  cvlin Newton setup (Schur, 3x3 LU)", bench_newton(1, 0), "ns", "",
+        "what compliant runs use (cvlin.h): structure check, S, ik_lu3_factor");
+    row("  SUNLinSol_Dense 6x6 Newton solve", bench_newton(0, 1), "ns", "",
+        "denseGETRS, once per Newton iteration (sts63-compliant: 11 per setup)");
+    row("  cvlin Newton solve (Schur, 3x3 LU)", bench_newton(1, 1), "ns", "",
+        "b2 - A21 b1, ik_lu3_solve, x1 = b1 + gamma x2");
 
     /* Inverse kinematics along the fixed preset's path. */
     row("  IK solve, Newton from prediction", bench_ik(mf, fixed, 0), "ns", "",

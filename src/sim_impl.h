@@ -88,7 +88,7 @@ struct sim_data {
     SUNContext ctx;        /* SUNDIALS context, NULL until the first integrated run */
     N_Vector y;            /* integrator state, ny entries */
     SUNMatrix A;           /* dense ny x ny iteration matrix */
-    SUNLinearSolver ls;    /* dense LU on A */
+    SUNLinearSolver ls;    /* the Newton systems on A (cvlin.h) */
     void *cv;              /* CVODE memory */
     int ny;                /* length the vectors above were made for, 0 when none */
 };

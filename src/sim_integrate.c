@@ -9,6 +9,7 @@
  */
 #include "sim_impl.h"
 
+#include "cvlin.h"
 #include "cvvec.h"
 
 #include <assert.h>
@@ -505,7 +506,7 @@ static N_Vector cvode_vector(sim_data *sd, int ny)
 
 /* CVODE at t0 from the state in sd->y: CVodeReInit of the memory kept from
  * the last run of the same size (counters, history and step size start
- * afresh, the allocations stay), or a new memory with its dense linear
+ * afresh, the allocations stay), or a new memory with its linear
  * solver. Then this run's tolerances and end. Returns 0 or -1 after
  * set_failure. */
 static int cvode_start(sim_data *sd, double t0, double tend)
@@ -532,7 +533,9 @@ static int cvode_start(sim_data *sd, double t0, double tend)
             return -1;
         }
         sd->A = SUNDenseMatrix(ny, ny, sd->ctx);
-        sd->ls = sd->A ? SUNLinSol_Dense(sd->y, sd->A, sd->ctx) : NULL;
+        /* The Newton systems by their Schur complement (cvlin.h), any
+         * other matrix by SUNDIALS' dense LU. */
+        sd->ls = sd->A ? cvlin_new(sd->y, sd->A, sd->ctx) : NULL;
         if (!sd->ls || CVodeSetLinearSolver(sd->cv, sd->ls, sd->A) != CV_SUCCESS ||
             CVodeSetJacFn(sd->cv, fd_jacobian) != CV_SUCCESS) {
             sim_set_failure(w, SIM_FAIL_SETUP, 0.0, -1, "cannot set up the CVODE linear solver");
