@@ -48,12 +48,13 @@ double suit_spring_torque(const suit_joint *j, double q)
 
 double suit_hysteresis_torque(const suit_joint *j, double qd)
 {
-    double x = qd / SUIT_OMEGA0;
     /* No hysteresis (no suit, or none on this joint): the zero without the
-     * tanh, with the same sign (tanh keeps the sign of a finite x). */
-    if (j->hysteresis == 0.0 && isfinite(x))
-        return -j->hysteresis * x;
-    return -j->hysteresis * tanh(x);
+     * tanh and the division, with the same sign (qd / omega0 has qd's sign,
+     * and tanh keeps it, +-1 where the quotient overflows; an infinite qd
+     * takes the formula: 0 * inf would be NaN). */
+    if (j->hysteresis == 0.0 && isfinite(qd))
+        return -j->hysteresis * qd;
+    return -j->hysteresis * tanh(qd / SUIT_OMEGA0);
 }
 
 double suit_torque(const suit_joint *j, double q, double qd)

@@ -21,6 +21,28 @@ static void test_closed_form(void **state)
                  suit_torque(&j, j.neutral - 0.25, 2.0), 1e-15);
 }
 
+/* Without hysteresis the torque's rate part is the formula's signed zero,
+ * -tau_h * tanh(qd / omega0) to the bit (sign included), for tau_h = +0
+ * and -0 and rates from zero to past where qd / omega0 overflows; NaN
+ * stays NaN. */
+static void test_no_hysteresis_sign(void **state)
+{
+    const double qd[] = {0.0, -0.0, 1e-300, -1e-300, 3.0, -3.0, 1e308, -1e308, INFINITY, -INFINITY};
+    const double th[] = {0.0, -0.0};
+    size_t i, k;
+    (void)state;
+    for (k = 0; k < 2; k++)
+        for (i = 0; i < sizeof qd / sizeof qd[0]; i++) {
+            suit_joint j = {12.0, 0.3, th[k]};
+            double want = -th[k] * tanh(qd[i] / SUIT_OMEGA0), got = suit_hysteresis_torque(&j, qd[i]);
+            assert_true(got == want && signbit(got) == signbit(want));
+        }
+    {
+        suit_joint j = {12.0, 0.3, 0.0};
+        assert_true(isnan(suit_hysteresis_torque(&j, NAN)));
+    }
+}
+
 /* The numbers literature.md quotes for 29.6 kPa and the assumed diameters
  * (wrist 4.0, ankle 11.6, elbow 15.5, shoulder 39, knee 48 N*m). */
 static void test_cylinder_bound(void **state)
@@ -91,6 +113,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_closed_form),
+        cmocka_unit_test(test_no_hysteresis_sign),
         cmocka_unit_test(test_cylinder_bound),
         cmocka_unit_test(test_emu_bounded),
         cmocka_unit_test(test_cycle_work),
