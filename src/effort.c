@@ -1,6 +1,7 @@
 /* effort.c — cumulative load on a joint (see effort.h). */
 #include "effort.h"
 
+#include <emmintrin.h>
 #include <math.h>
 #include <string.h>
 
@@ -115,7 +116,7 @@ void effort_add(effort_acc *a, double t, double qd, double m, double lo, double 
  * integrals (effort_add_samples); some 2 kB of stack. */
 #define EFFORT_CHUNK 128
 
-/* add_one's above-half flag h[i] and endurance rate r[i] = 1/ET(f) of
+/* add_one's above-half flag h = hr[2i] and endurance rate r = hr[2i + 1] = 1/ET(f) of
  * samples 0..n-1 while each has strength data, the peak fraction kept in
  * a; returns the samples rated: n, or the first without strength data
  * (a->have is then 0, and the measures that need strength are NaN
@@ -123,7 +124,7 @@ void effort_add(effort_acc *a, double t, double qd, double m, double lo, double 
  * here, apart from the integrals, they do not force those out of
  * registers at every sample. */
 static int rate_chunk(effort_acc *a, const double *muscle, int stride, const double *lo,
-                      const double *hi, int sstride, int n, double *h, double *r)
+                      const double *hi, int sstride, int n, double *hr)
 {
     double b0 = a->et->b0, b1 = a->et->b1, peak = a->peak, f_was = 0.0, r_was = 0.0;
     int i;
@@ -135,114 +136,119 @@ static int rate_chunk(effort_acc *a, const double *muscle, int stride, const dou
             break;
         }
         peak = f > peak ? f : peak;
-        h[i] = f > 0.5 ? 1.0 : 0.0;
+        hr[2 * i] = f > 0.5 ? 1.0 : 0.0;
         /* the same power again (a hold) is the same number: no call */
         if (f != f_was) {
             f_was = f;
             r_was = f > 0.0 ? 1.0 / (b0 * pow(f, b1)) : 0.0;
         }
-        r[i] = r_was;
+        hr[2 * i + 1] = r_was;
     }
     a->peak = peak;
     return i;
 }
 
-/* The state of add_one's integrals in locals while a chunk is summed:
- * the compiler keeps them in registers (the arrays cannot alias them). */
+/* The state of add_one's integrals while a chunk is summed, the six sums
+ * and the last sample's terms in pairs of SSE2 lanes: each lane takes
+ * add_one's operations for its sum in the same order. */
 typedef struct {
-    double work_pos, work_neg, impulse, sq, above, endurance; /* the sums (effort_acc) */
-    double tp;             /* s, the last sample's time */
-    double pp0, pn0;       /* W, max and min of its power and 0 */
-    double a0, s0, h0, r0; /* its |muscle|, muscle^2, above-half flag, 1/ET */
+    __m128d work;      /* J: work_pos, work_neg */
+    __m128d sq;        /* N*m*s, N^2*m^2*s: impulse, the integral of muscle^2 */
+    __m128d dose;      /* s, 1: above_half_s, endurance */
+    __m128d p0;        /* W: max and min of the last power and 0 */
+    __m128d a0;        /* N*m, N^2*m^2: the last |muscle|, muscle^2 */
+    __m128d h0;        /* 1, 1/s: the last above-half flag, 1/ET */
+    double tp;         /* s, the last sample's time */
 } sums;
 
-/* Samples 0..n-1 into the sums, those that need strength (h, r) too
- * when `rated`; always inlined with a constant `rated`: two loops. */
+/* A sample's (max(p, 0), min(p, 0)) for its power p: pos_part and
+ * neg_part, _mm_max_pd(x, 0) being x > 0 ? x : 0 and _mm_min_pd x < 0 ? x : 0. */
+static inline __m128d power_parts(double p)
+{
+    __m128d v = _mm_set1_pd(p), z = _mm_setzero_pd();
+    return _mm_move_sd(_mm_min_pd(v, z), _mm_max_pd(v, z));
+}
+
+/* A sample's (|m|, m^2) (fabs clears the sign bit). */
+static inline __m128d muscle_parts(double m)
+{
+    __m128d v = _mm_set1_pd(m);
+    __m128d abs = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+    return _mm_move_sd(_mm_mul_pd(v, v), _mm_and_pd(v, abs));
+}
+
+/* Samples i..n-1 into the sums, the time above half and the endurance
+ * index too (flags and rates interleaved in hr) when `rated`; always
+ * inlined with a constant `rated`: two loops. */
 static inline void sum_samples(sums *z, const double *t, const double *qd, const double *muscle,
-                               int stride, int i, int n, const double *h, const double *r,
-                               int rated)
+                               int stride, int i, int n, const double *hr, int rated)
 {
     sums s = *z;
     for (; i < n; i++) {
-        double m = muscle[(long)i * stride], p = m * qd[(long)i * stride];
-        double am = fabs(m), sq = m * m, pp = pos_part(p), pn = neg_part(p);
-        double hdt = 0.5 * (t[i] - s.tp); /* 0.5 * dt, as add_one's products */
-        s.work_pos += hdt * (s.pp0 + pp);
-        s.work_neg += hdt * (s.pn0 + pn);
-        s.impulse += hdt * (s.a0 + am);
-        s.sq += hdt * (s.s0 + sq);
+        double m = muscle[(long)i * stride];
+        __m128d p = power_parts(m * qd[(long)i * stride]), a = muscle_parts(m);
+        __m128d hdt = _mm_set1_pd(0.5 * (t[i] - s.tp)); /* 0.5 * dt, as add_one's products */
+        s.work = _mm_add_pd(s.work, _mm_mul_pd(hdt, _mm_add_pd(s.p0, p)));
+        s.sq = _mm_add_pd(s.sq, _mm_mul_pd(hdt, _mm_add_pd(s.a0, a)));
         if (rated) {
-            s.above += hdt * (s.h0 + h[i]);
-            s.endurance += hdt * (s.r0 + r[i]);
-            s.h0 = h[i];
-            s.r0 = r[i];
+            __m128d h = _mm_loadu_pd(hr + 2 * i);
+            s.dose = _mm_add_pd(s.dose, _mm_mul_pd(hdt, _mm_add_pd(s.h0, h)));
+            s.h0 = h;
         }
-        s.pp0 = pp;
-        s.pn0 = pn;
-        s.a0 = am;
-        s.s0 = sq;
+        s.p0 = p;
+        s.a0 = a;
         s.tp = t[i];
     }
     *z = s;
 }
 
 /* add_one's integrals over samples 0..n-1, in time order, with their
- * flags h and rates r from rate_chunk; h and r NULL when the joint has no
+ * flags and rates hr from rate_chunk; hr NULL when the joint has no
  * strength data (a->have 0): the time above half and the endurance index
  * are NaN then (effort_end), so they are not summed. */
 static void integrate_chunk(effort_acc *a, const double *t, const double *qd,
-                            const double *muscle, int stride, int n, const double *h,
-                            const double *r)
+                            const double *muscle, int stride, int n, const double *hr)
 {
     sums s;
     int i = 0;
     if (n <= 0)
         return;
-    s.work_pos = a->out.work_pos;
-    s.work_neg = a->out.work_neg;
-    s.impulse = a->out.impulse;
-    s.sq = a->sq;
-    s.above = a->out.above_half_s;
-    s.endurance = a->out.endurance;
+    s.work = _mm_set_pd(a->out.work_neg, a->out.work_pos);
+    s.sq = _mm_set_pd(a->sq, a->out.impulse);
+    s.dose = _mm_set_pd(a->out.endurance, a->out.above_half_s);
+    s.p0 = power_parts(a->p0);
+    s.a0 = _mm_set_pd(a->s0, a->a0);
+    s.h0 = _mm_set_pd(a->r0, a->h0);
     s.tp = a->t_prev;
-    s.pp0 = pos_part(a->p0);
-    s.pn0 = neg_part(a->p0);
-    s.a0 = a->a0;
-    s.s0 = a->s0;
-    s.h0 = a->h0;
-    s.r0 = a->r0;
     if (a->n == 0) { /* the first sample: no trapezoid yet */
-        double m = muscle[0], p = m * qd[0];
+        double m = muscle[0];
         a->t_first = t[0];
         a->m_first = m;
-        s.pp0 = pos_part(p);
-        s.pn0 = neg_part(p);
-        s.a0 = fabs(m);
-        s.s0 = m * m;
-        s.h0 = h ? h[0] : 0.0;
-        s.r0 = r ? r[0] : 0.0;
+        s.p0 = power_parts(m * qd[0]);
+        s.a0 = muscle_parts(m);
+        s.h0 = hr ? _mm_loadu_pd(hr) : _mm_setzero_pd();
         s.tp = t[0];
         i = 1;
     }
-    if (h) {
-        sum_samples(&s, t, qd, muscle, stride, i, n, h, r, 1);
+    if (hr) {
+        sum_samples(&s, t, qd, muscle, stride, i, n, hr, 1);
     } else {
-        sum_samples(&s, t, qd, muscle, stride, i, n, NULL, NULL, 0);
-        s.h0 = s.r0 = 0.0; /* add_one's, without strength data */
+        sum_samples(&s, t, qd, muscle, stride, i, n, NULL, 0);
+        s.h0 = _mm_setzero_pd(); /* add_one's, without strength data */
     }
-    a->out.work_pos = s.work_pos;
-    a->out.work_neg = s.work_neg;
-    a->out.impulse = s.impulse;
-    a->sq = s.sq;
-    a->out.above_half_s = s.above;
-    a->out.endurance = s.endurance;
-    a->t_prev = s.tp;
+    _mm_storel_pd(&a->out.work_pos, s.work);
+    _mm_storeh_pd(&a->out.work_neg, s.work);
+    _mm_storel_pd(&a->out.impulse, s.sq);
+    _mm_storeh_pd(&a->sq, s.sq);
+    _mm_storel_pd(&a->out.above_half_s, s.dose);
+    _mm_storeh_pd(&a->out.endurance, s.dose);
     /* the last power itself: muscle * qdot again, the same product */
     a->p0 = muscle[(long)(n - 1) * stride] * qd[(long)(n - 1) * stride];
-    a->a0 = s.a0;
-    a->s0 = s.s0;
-    a->h0 = s.h0;
-    a->r0 = s.r0;
+    _mm_storel_pd(&a->a0, s.a0);
+    _mm_storeh_pd(&a->s0, s.a0);
+    _mm_storel_pd(&a->h0, s.h0);
+    _mm_storeh_pd(&a->r0, s.h0);
+    a->t_prev = s.tp;
     a->n += n;
 }
 
@@ -250,7 +256,7 @@ void effort_add_samples(effort_acc *a, const double *t, int n, const double *qd,
                         const double *muscle, int stride, const double *lo, const double *hi,
                         int sstride)
 {
-    double h[EFFORT_CHUNK], r[EFFORT_CHUNK];
+    double hr[2 * EFFORT_CHUNK];
     int i0, len;
     if (n > 0 && (!lo || !hi))
         a->have = 0; /* add_one's NaN strength at the first sample */
@@ -261,10 +267,10 @@ void effort_add_samples(effort_acc *a, const double *t, int n, const double *qd,
         len = n - i0 < EFFORT_CHUNK ? n - i0 : EFFORT_CHUNK;
         if (a->have)
             rated = rate_chunk(a, muscle + o, stride, lo + (long)i0 * sstride,
-                               hi + (long)i0 * sstride, sstride, len, h, r);
-        integrate_chunk(a, t + i0, qd + o, muscle + o, stride, rated, h, r);
+                               hi + (long)i0 * sstride, sstride, len, hr);
+        integrate_chunk(a, t + i0, qd + o, muscle + o, stride, rated, hr);
         integrate_chunk(a, t + i0 + rated, qd + o + (long)rated * stride,
-                        muscle + o + (long)rated * stride, stride, len - rated, NULL, NULL);
+                        muscle + o + (long)rated * stride, stride, len - rated, NULL);
     }
 }
 
