@@ -451,16 +451,18 @@ void sim_predict_driven(sim_ws *w, double t)
     }
 }
 
-/* One sample of a kinematic run at time t. */
-static int kinematic_sample(sim_ws *w, double t)
+/* One sample of a kinematic run at time t, for the target pose tg[3] and
+ * its rates v[3] and accelerations a[3]. */
+static int kinematic_sample(sim_ws *w, double t, const double tg[3], const double v[3],
+                            const double a[3])
 {
-    double J[3 * EVA_MAX_BODIES], v[3], a[3], b[3], x[EVA_MAX_BODIES];
+    double J[3 * EVA_MAX_BODIES], b[3], x[EVA_MAX_BODIES];
     kin_vel kv;
     kin_acc ka;
     int i;
     /* The arm from the last posture (w->kp holds its positions), Newton
      * from the predicted one where the closed form does not apply. */
-    traj_motion_eval(&w->tr, t, w->target, v, a);
+    memcpy(w->target, tg, sizeof w->target);
     if (sim_solve_driven(w, t, v, J, 1, NULL) != 0)
         return -1;
     /* J_D qdd_D = a - Jdot qd, Jdot qd being the endpoint acceleration at
@@ -575,15 +577,26 @@ int sim_stop_requested(sim_ws *w, double t)
     return 1;
 }
 
-/* Stage: the kinematic run, sample by sample. */
+#define SIM_PATH_BLOCK 64 /* samples whose targets a kinematic run evaluates together */
+
+/* Stage: the kinematic run, sample by sample. The path's targets of a
+ * block of samples first (they do not depend on the arm): their
+ * trigonometry then overlaps, instead of starting each sample's chain of
+ * dependent work (the closed form waits on the target). */
 static void run_kinematic(sim_ws *w, eva_result *r, long n)
 {
-    long i;
-    for (i = 0; i < n; i++) {
-        double t = sim_sample_time(w->task, r->duration, i, n);
-        if (kinematic_sample(w, t) != 0 || sim_store(w, r, t) != 0)
-            return;
-        if ((i & 63) == 63 && sim_stop_requested(w, t)) /* the clock, every 64 samples */
+    double t[SIM_PATH_BLOCK], tg[SIM_PATH_BLOCK][3], v[SIM_PATH_BLOCK][3], a[SIM_PATH_BLOCK][3];
+    long i0, i;
+    for (i0 = 0; i0 < n; i0 += SIM_PATH_BLOCK) {
+        long nb = n - i0 < SIM_PATH_BLOCK ? n - i0 : SIM_PATH_BLOCK;
+        for (i = 0; i < nb; i++) {
+            t[i] = sim_sample_time(w->task, r->duration, i0 + i, n);
+            traj_motion_eval(&w->tr, t[i], tg[i], v[i], a[i]);
+        }
+        for (i = 0; i < nb; i++)
+            if (kinematic_sample(w, t[i], tg[i], v[i], a[i]) != 0 || sim_store(w, r, t[i]) != 0)
+                return;
+        if (sim_stop_requested(w, t[nb - 1])) /* the clock, every block */
             return;
     }
 }
