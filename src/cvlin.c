@@ -86,25 +86,29 @@ static int cvlin_setup(SUNLinearSolver S, SUNMatrix A)
 
 static int cvlin_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
-    cvlin_content *c = CONTENT(S);
-    double *xx = NV_DATA_S(x), **a = SM_COLS_D(A), g = c->gamma;
+    const cvlin_content *c = CONTENT(S);
+    double *xx = NV_DATA_S(x), *const *a = SM_COLS_D(A), b1[3], x2[3];
     const double *bb = NV_DATA_S(b);
-    int i, j;
+    int i;
     (void)tol;
-    if (xx != bb)
-        memcpy(xx, bb, sizeof *xx * (size_t)c->ny);
     if (!c->structured) {
-        SUNDlsMat_denseGETRS(a, c->ny, c->piv, xx);
-        return (int)(c->last = SUNLS_SUCCESS);
+        if (xx != bb)
+            memcpy(xx, bb, sizeof *xx * (size_t)c->ny);
+        SUNDlsMat_denseGETRS(SM_COLS_D(A), c->ny, c->piv, xx);
+        return SUNLS_SUCCESS;
     }
-    /* x2 = S^-1 (b2 - A21 b1), then x1 = b1 + gamma x2. */
-    for (j = 0; j < 3; j++)
-        for (i = 0; i < 3; i++)
-            xx[3 + i] -= a[j][3 + i] * xx[j];
-    ik_lu3_solve(&c->lu3, xx + 3);
+    /* x2 = S^-1 (b2 - A21 b1), then x1 = b1 + gamma x2; b read whole
+     * before x is written (they may be one vector). */
     for (i = 0; i < 3; i++)
-        xx[i] += g * xx[3 + i];
-    return (int)(c->last = SUNLS_SUCCESS);
+        b1[i] = bb[i];
+    for (i = 0; i < 3; i++)
+        x2[i] = bb[3 + i] - a[0][3 + i] * b1[0] - a[1][3 + i] * b1[1] - a[2][3 + i] * b1[2];
+    ik_lu3_solve(&c->lu3, x2);
+    for (i = 0; i < 3; i++) {
+        xx[i] = b1[i] + c->gamma * x2[i];
+        xx[3 + i] = x2[i];
+    }
+    return SUNLS_SUCCESS;
 }
 
 static sunindextype cvlin_lastflag(SUNLinearSolver S)
