@@ -50,10 +50,10 @@ typedef struct {
     int has_suit[EVA_MAX_BODIES];    /* 1: the suit acts on the joint */
     suit_joint suit[EVA_MAX_BODIES]; /* the suit per side (musc_suit_side) */
     int suited[EVA_MAX_BODIES];      /* the joints with has_suit, nsuited of them */
-    int nsuited;
+    int nsuited;                     /* entries of suited[] */
     int anderson[EVA_MAX_BODIES];    /* strength_joint of anderson2007, -1: the band below */
     int by_angle[EVA_MAX_BODIES];    /* the joints with anderson >= 0, nanderson of them */
-    int nanderson;
+    int nanderson;                   /* entries of by_angle[] */
     double factor[EVA_MAX_BODIES];   /* strength_factor of anderson2007 joints */
     double lo[EVA_MAX_BODIES];       /* N*m per side (<= 0), the constant band; NaN: none */
     double hi[EVA_MAX_BODIES];       /* N*m per side (>= 0) */
