@@ -605,7 +605,7 @@ int main(int argc, char **argv)
     row("  SUNDIALS 3x3 LU + solve", bench_lu3(0), "ns", "",
         "denseGETRF + denseGETRS, as Debian builds them");
     row("  3x3 LU + solve written out (ik_lu3)", bench_lu3(1), "ns", "",
-        "the same operations for n = 3: two per kinematic sample");
+        "GETRF's pivots and factors, the solve by 1/pivot: two per kinematic sample");
     row("  SUNLinSol_Dense 6x6 Newton setup", bench_newton(0, 0), "ns", "",
         "denseGETRF on I - gamma J of a compliant run (copy included)");
     row("  cvlin Newton setup (Schur, 3x3 LU)", bench_newton(1, 0), "ns", "",

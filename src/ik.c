@@ -45,6 +45,7 @@ void ik_setup(ik_problem *pr, const eva_model *m, int endpoint, const int *d, in
             len = l;
     }
     pr->len = len > 1e-6 ? len : 1.0;
+    pr->inv_len = 1.0 / pr->len;
     /* The driven pins in order from ground outward (by body: a body comes
      * after its inboard body), for the closed form. */
     for (i = 0; i < nd && nd == 3; i++) {
@@ -78,9 +79,9 @@ static void scaled_columns(const ik_problem *pr, const double *J, int nq,
     int j;
     for (j = 0; j < pr->nd; j++) {
         int r = pr->d[j];
-        double c = pr->wscale[j];
-        cols[j][0] = J[r] / pr->len * c;
-        cols[j][1] = J[nq + r] / pr->len * c;
+        double c = pr->wscale[j], cl = pr->inv_len * c;
+        cols[j][0] = J[r] * cl;
+        cols[j][1] = J[nq + r] * cl;
         cols[j][2] = J[2 * nq + r] * c;
     }
 }
@@ -105,91 +106,126 @@ static void gram(const ik_problem *pr, double cols[][3], double lambda, double g
         }
 }
 
-/* Step k of the elimination (see ik_lu3_factor); 0 on a zero pivot. Inlined
- * with k constant, so that every loop has a known trip count. */
-static inline int lu3_step(double lu[3][3], int piv[3], const int k)
-{
-    int l = k, i, j;
-    double mult;
-    for (i = k + 1; i < 3; i++)
-        if (fabs(lu[k][i]) > fabs(lu[k][l]))
-            l = i;
-    piv[k] = l;
-    if (lu[k][l] == 0.0)
-        return 0;
-    if (l != k)
-        for (j = 0; j < 3; j++) {
-            double t = lu[j][l];
-            lu[j][l] = lu[j][k];
-            lu[j][k] = t;
-        }
-    mult = 1.0 / lu[k][k];
-    for (i = k + 1; i < 3; i++)
-        lu[k][i] *= mult;
-    for (j = k + 1; j < 3; j++) {
-        double akj = lu[j][k];
-        if (akj != 0.0)
-            for (i = k + 1; i < 3; i++)
-                lu[j][i] -= akj * lu[k][i];
-    }
-    return 1;
-}
-
 double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
 {
     /* SUNDIALS' denseGETRF for n = 3, written out: for each column k the
      * pivot is the first entry of largest magnitude on or below the
      * diagonal, rows are swapped across all columns, the column below the
-     * diagonal is scaled by 1/pivot and the columns to the right are
-     * updated. The same operations in the same order, so the factors (and
-     * the pivots' conditioning measure) are those of the library call. */
-    double u0, u1, u2, umin, umax;
-    memcpy(f->lu, a, sizeof f->lu);
-    if (!lu3_step(f->lu, f->piv, 0) || !lu3_step(f->lu, f->piv, 1) ||
-        !lu3_step(f->lu, f->piv, 2))
+     * diagonal is scaled by mult = 1/pivot and the columns to the right
+     * are updated. The same pivots and operations in the same order, so
+     * the factors are the library call's; the mults are kept (f->rpiv)
+     * for the solves. Row swaps are selects on the pivot comparisons and
+     * loads at the pivot's index rather than branches (which row wins
+     * depends on the data and mispredicts), and the library's skip of a
+     * zero a_kj is gone (subtracting 0 * m is exact). */
+    double p0, r0, m1, m2, u01, u02, b11, b21, b12, b22, p1, r1, m21, p2, r2;
+    double umin, rmin;
+    int l0, i1, i2, s1;
+
+    /* Step 0: the pivot row l0 of column 0 (the first largest), and
+     * rows 1 and 2 after swapping rows 0 and l0 (i1, i2: where they come
+     * from), read at those indices. */
+    {
+        double c0 = fabs(a[0][0]), c1 = fabs(a[0][1]), c2 = fabs(a[0][2]);
+        int t1 = c1 > c0, t2 = c2 > (c1 > c0 ? c1 : c0); /* maxsd */
+        l0 = t1 + ((2 - t1) & -t2); /* t2 ? 2 : t1, in integer arithmetic */
+        i1 = l0 != 1;
+        i2 = 2 * (l0 != 2);
+    }
+    f->piv[0] = l0;
+    p0 = a[0][l0];
+    if (p0 == 0.0)
         return f->cond = 0.0;
-    u0 = fabs(f->lu[0][0]);
-    u1 = fabs(f->lu[1][1]);
-    u2 = fabs(f->lu[2][2]);
-    umin = u1 < u0 ? u1 : u0;
-    umax = u1 > u0 ? u1 : u0;
-    umin = u2 < umin ? u2 : umin;
-    umax = u2 > umax ? u2 : umax;
-    return f->cond = umax > 0.0 ? umin / umax : 0.0;
+    r0 = 1.0 / p0;
+    m1 = a[0][i1] * r0;
+    m2 = a[0][i2] * r0;
+    u01 = a[1][l0];
+    u02 = a[2][l0];
+    b11 = a[1][i1] - u01 * m1;
+    b21 = a[1][i2] - u01 * m2;
+    b12 = a[2][i1] - u02 * m1;
+    b22 = a[2][i2] - u02 * m2;
+
+    /* Step 1: rows 1 and 2 swapped (all columns, the multipliers too)
+     * when row 2's entry is larger: both rows read back at the pivot's
+     * index (the compiler turns selects on doubles into branches). */
+    s1 = fabs(b21) > fabs(b11);
+    f->piv[1] = 1 + s1;
+    {
+        const double rows[2][3] = {{m1, b11, b12}, {m2, b21, b22}};
+        const double *top = rows[s1], *bot = rows[1 - s1];
+        m1 = top[0];
+        p1 = top[1];
+        b12 = top[2];
+        m2 = bot[0];
+        b21 = bot[1];
+        b22 = bot[2];
+    }
+    if (p1 == 0.0)
+        return f->cond = 0.0;
+    r1 = 1.0 / p1;
+    m21 = b21 * r1;
+    b22 -= b12 * m21;
+
+    /* Step 2: the last pivot. */
+    f->piv[2] = 2;
+    p2 = b22;
+    if (p2 == 0.0)
+        return f->cond = 0.0;
+    r2 = 1.0 / p2;
+
+    f->lu[0][0] = p0;
+    f->lu[0][1] = m1;
+    f->lu[0][2] = m2;
+    f->lu[1][0] = u01;
+    f->lu[1][1] = p1;
+    f->lu[1][2] = m21;
+    f->lu[2][0] = u02;
+    f->lu[2][1] = b12;
+    f->lu[2][2] = p2;
+    f->rpiv[0] = r0;
+    f->rpiv[1] = r1;
+    f->rpiv[2] = r2;
+    /* The two swaps as one gather: the rows that ended up first, second
+     * and third. */
+    f->perm[0] = l0;
+    f->perm[1] = i1 ^ ((i1 ^ i2) & -s1); /* s1 ? i2 : i1, without a branch */
+    f->perm[2] = i1 ^ i2 ^ f->perm[1];
+    /* Conditioning: smallest over largest |pivot|, as the smallest |pivot|
+     * times the smallest |1/pivot| (1/largest, rounded the same). */
+    umin = fabs(p1) < fabs(p0) ? fabs(p1) : fabs(p0);
+    umin = fabs(p2) < umin ? fabs(p2) : umin;
+    rmin = fabs(r1) < fabs(r0) ? fabs(r1) : fabs(r0);
+    rmin = fabs(r2) < rmin ? fabs(r2) : rmin;
+    return f->cond = umin * rmin;
 }
 
-/* ik_lu3_solve, inlined into the loop over right-hand sides of
- * ik_fsolve_n. */
-static inline void lu3_solve(const ik_lu3 *f, double b[3])
+/* ik_lu3_solve from b into x (may be b), inlined into fsolve3. */
+static inline void lu3_solve(const ik_lu3 *f, const double b[3], double x[3])
 {
-    /* denseGETRS for n = 3: permute, forward with the unit lower factor,
-     * back with the upper one, in the library's order. */
+    /* denseGETRS for n = 3 in the library's order: permute (one gather),
+     * forward with the unit lower factor, back with the upper one,
+     * multiplying by the reciprocal pivots where the library divides by
+     * the pivots. */
     const double (*lu)[3] = f->lu;
-    int k, i;
-    for (k = 0; k < 3; k++) {
-        int l = f->piv[k];
-        if (l != k) {
-            double t = b[l];
-            b[l] = b[k];
-            b[k] = t;
-        }
-    }
-    for (k = 0; k < 2; k++)
-        for (i = k + 1; i < 3; i++)
-            b[i] -= b[k] * lu[k][i];
-    for (k = 2; k > 0; k--) {
-        double bk;
-        b[k] /= lu[k][k];
-        bk = -b[k];
-        for (i = 0; i < k; i++)
-            b[i] += bk * lu[k][i];
-    }
-    b[0] /= lu[0][0];
+    double y0 = b[f->perm[0]], y1 = b[f->perm[1]], y2 = b[f->perm[2]];
+    y1 -= y0 * lu[0][1];
+    y2 -= y0 * lu[0][2];
+    y2 -= y1 * lu[1][2];
+    y2 *= f->rpiv[2];
+    y0 -= y2 * lu[2][0];
+    y1 -= y2 * lu[2][1];
+    y1 *= f->rpiv[1];
+    y0 -= y1 * lu[1][0];
+    y0 *= f->rpiv[0];
+    x[0] = y0;
+    x[1] = y1;
+    x[2] = y2;
 }
 
 void ik_lu3_solve(const ik_lu3 *f, double b[3])
 {
-    lu3_solve(f, b);
+    lu3_solve(f, b, b);
 }
 
 /* Wide (or damped) system by Cholesky: x = A^T ys, ys = (A A^T + lambda I)^-1 bs.
@@ -257,10 +293,8 @@ int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f)
  * as the residuals are, solved, unweighted. */
 static inline void fsolve3(const ik_problem *pr, const ik_factor *f, const double b[3], double *x)
 {
-    x[0] = b[0] / pr->len;
-    x[1] = b[1] / pr->len;
-    x[2] = b[2];
-    lu3_solve(&f->lu, x);
+    double bs[3] = {b[0] * pr->inv_len, b[1] * pr->inv_len, b[2]};
+    lu3_solve(&f->lu, bs, x);
     unweight(pr, x);
 }
 
@@ -271,7 +305,7 @@ int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)
             return -1;
         fsolve3(pr, f, b, x);
     } else {
-        double bs[3] = {b[0] / pr->len, b[1] / pr->len, b[2]};
+        double bs[3] = {b[0] * pr->inv_len, b[1] * pr->inv_len, b[2]};
         f->cond = solve_gram(pr, f->cols, bs, 0.0, x, NULL);
         unweight(pr, x);
     }
@@ -326,15 +360,15 @@ int ik_lsolve_dual(const ik_problem *pr, const double *J, int nq, const double b
 {
     double cols[EVA_MAX_BODIES][3], bs[3], ys[3];
     scaled_columns(pr, J, nq, cols);
-    bs[0] = b[0] / pr->len;
-    bs[1] = b[1] / pr->len;
+    bs[0] = b[0] * pr->inv_len;
+    bs[1] = b[1] * pr->inv_len;
     bs[2] = b[2];
     if (solve_gram(pr, cols, bs, 0.0, x, ys) < pr->sing_tol)
         return -1;
     unweight(pr, x);
     /* A_s = S J with S = diag(1/len, 1/len, 1): x = A_s^T ys, y = S ys. */
-    y[0] = ys[0] / pr->len;
-    y[1] = ys[1] / pr->len;
+    y[0] = ys[0] * pr->inv_len;
+    y[1] = ys[1] * pr->inv_len;
     y[2] = ys[2];
     return 0;
 }
@@ -348,12 +382,12 @@ static double residual(const ik_problem *pr, const kin_pos *kp, const double tar
     r[0] = target[0] - kp->com[b][0];
     r[1] = target[1] - kp->com[b][1];
     r[2] = kin_wrap(target[2] - kp->theta[b]);
-    e = fabs(r[0]) / pr->len;
-    if (fabs(r[1]) / pr->len > e)
-        e = fabs(r[1]) / pr->len;
-    if (fabs(r[2]) > e)
-        e = fabs(r[2]);
-    return e;
+    /* max(|r0|, |r1|) / len as max(|r0|, |r1|) * (1/len): multiplying by
+     * a positive number keeps the order, so it is the larger of the two
+     * scaled ones; selects (maxsd), no branches */
+    e = fabs(r[1]) > fabs(r[0]) ? fabs(r[1]) : fabs(r[0]);
+    e *= pr->inv_len;
+    return fabs(r[2]) > e ? fabs(r[2]) : e;
 }
 
 /* det(A A^T) of the scaled driven Jacobian at q: smooth in q, zero where
@@ -419,7 +453,7 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
                    const kin_pos *kp)
 {
     const double *P1, *P2, *P3, *C;
-    double u[2], v[2], e[2], d[2], w[2], a2, b2, ab, c0, s0, cg, sg, c2, s2, dt, ct, st;
+    double u[2], v[2], e[2], d[2], w[2], a2, b2, ab, rab, c0, s0, cg, sg, c2, s2, dt, ct, st;
     double d1, d2;
     if (pr->nd != 3)
         return -1;
@@ -450,9 +484,10 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
     ab = sqrt(a2 * b2);
     if (!(ab > 0.0))
         return -1;
-    c0 = (u[0] * v[0] + u[1] * v[1]) / ab; /* the bend now, cos and sin */
-    s0 = (u[0] * v[1] - u[1] * v[0]) / ab;
-    cg = (d[0] * d[0] + d[1] * d[1] - a2 - b2) / (2.0 * ab); /* the bend wanted */
+    rab = 1.0 / ab; /* one division; the three quotients multiply by it */
+    c0 = (u[0] * v[0] + u[1] * v[1]) * rab; /* the bend now, cos and sin */
+    s0 = (u[0] * v[1] - u[1] * v[0]) * rab;
+    cg = (d[0] * d[0] + d[1] * d[1] - a2 - b2) * (0.5 * rab); /* the bend wanted */
     /* Out of reach, or (nearly) straight or folded: which side to bend to
      * is not given by the posture; Newton's step control decides. */
     if (!(cg > -1.0 && cg < 1.0) || fabs(s0) < 1e-6)
@@ -502,7 +537,7 @@ ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const 
                                 const ik_base *was, double *q, kin_pos *kp, int *iters)
 {
     double r[3], save[3], local[3], e0, e1;
-    int j, stale = was != NULL && pr->base >= 0;
+    int j, stale = (was != NULL) & (pr->base >= 0); /* & : no branch */
     *iters = 0;
     if (pr->nd != 3) {
         if (stale)
@@ -606,8 +641,8 @@ ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double tar
         /* Newton step on the analytic Jacobian; damped where singular. */
         kin_jacobian_cols(m, kp, pr->endpoint, pr->dmask, J); /* the driven columns */
         scaled_columns(pr, J, nq, cols);
-        bs[0] = r[0] / pr->len;
-        bs[1] = r[1] / pr->len;
+        bs[0] = r[0] * pr->inv_len;
+        bs[1] = r[1] * pr->inv_len;
         bs[2] = r[2];
         cond = solve_scaled(pr, cols, bs, 0.0, dx);
         if (cond < pr->sing_tol) {

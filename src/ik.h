@@ -30,7 +30,8 @@ typedef struct {
     uint64_t dmask;        /* bit d[i] set for each driven coordinate */
     int chain[3];          /* three driven: their coordinates from ground outward */
     int base;              /* three driven: the body inboard of chain[0]'s, -1 ground */
-    double len;            /* m, length scale: position residuals are divided by it */
+    double len;            /* m, length scale: position residuals are scaled by 1/len */
+    double inv_len;        /* 1/m, 1 / len: the scaling multiplies by it (no division) */
     double tol;            /* convergence bound on the scaled residual (dimensionless) */
     int max_iter;          /* Newton iterations per solve */
     double max_step;       /* rad, largest change of one joint per iteration */
@@ -43,18 +44,24 @@ typedef struct {
  * SUNDIALS' dense routines keep them (lu[j] is column j). */
 typedef struct {
     double lu[3][3];  /* unit-lower and upper factors, column-major */
+    double rpiv[3];   /* 1 / lu[k][k], the reciprocal pivots (1/units of a) */
     int piv[3];       /* row swapped with row k at step k */
+    int perm[3];      /* the swaps in one: row i of P b is b[perm[i]] */
     double cond;      /* smallest over largest |pivot|, 0 when singular (1) */
 } ik_lu3;
 
 /* Factorise the 3x3 matrix with columns a[j]: SUNDIALS' denseGETRF for
- * n = 3 written out (the same operations in the same order, so the same
- * factors; the bench's "3x3 LU + solve" rows compare the two). Returns the
- * conditioning measure f->cond (0 when a pivot is zero). */
+ * n = 3 written out (the same pivots, the same operations in the same
+ * order, so the same factors; the bench's "3x3 LU + solve" rows compare
+ * the two), without branches on the data but the zero-pivot check.
+ * Keeps the reciprocal pivots the elimination computes (f->rpiv) for the
+ * solves. Returns the conditioning measure f->cond (0 when a pivot is
+ * zero). */
 double ik_lu3_factor(const double a[3][3], ik_lu3 *f);
 
-/* Solve with the factors in place: b (3) becomes the solution
- * (denseGETRS for n = 3). */
+/* Solve with the factors in place: b (3) becomes the solution. denseGETRS
+ * for n = 3 in its order, but multiplying by the reciprocal pivots where
+ * it divides by the pivots: within a rounding of it, not bit for bit. */
 void ik_lu3_solve(const ik_lu3 *f, double b[3]);
 
 /* The factorisation of the arm's scaled driven Jacobian J_D at one posture,

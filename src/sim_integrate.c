@@ -146,8 +146,8 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
     if (mixed_system(w, t, qc, qdc, z, gG, h) != 0)
         return -1;
     if (nc == 3) {
-        /* three compliant joints (the legs): the written-out 3x3 LU, the
-         * same operations as the library's */
+        /* three compliant joints (the legs): the written-out 3x3 LU (the
+         * library's pivots and factors; its solve multiplies by 1/pivot) */
         double a3[3][3];
         ik_lu3 f;
         for (j = 0; j < 3; j++)

@@ -201,52 +201,158 @@ static void test_weighted_minimum_norm(void **state)
 }
 
 /* The written-out 3x3 LU agrees with SUNDIALS' denseGETRF/GETRS on random
- * well-conditioned systems (diagonally dominated, and with a pivot forced
- * away from the diagonal), and the solution solves the system. */
+ * systems: diagonally dominated (pivot rows as given), with a pivot forced
+ * away from the diagonal, unstructured, and small integers (ties in the
+ * pivot search: the first largest wins, and exact zeros). The same pivots
+ * and, being the same operations, the same factors bit for bit; the
+ * reciprocal pivots are the factorisation's 1/pivot; the solve (multiplying
+ * by them where GETRS divides) is within rounding of GETRS's and solves
+ * the system. Every pivot pattern (the row of step 0, a swap at step 1 or
+ * not) occurs. */
 static void test_lu3_matches_sundials(void **state)
 {
     uint64_t rng = 99;
-    int trial, i, j;
+    int trial, i, j, seen[3][2] = {{0}}, singular = 0;
     (void)state;
-    for (trial = 0; trial < 2000; trial++) {
+    for (trial = 0; trial < 4000; trial++) {
         double a[3][3], lu[3][3], *cols[3] = {lu[0], lu[1], lu[2]}, b[3], x[3], y[3];
         sunindextype piv[3];
         ik_lu3 f;
+        int rc, perm[3] = {0, 1, 2};
         for (j = 0; j < 3; j++) {
             for (i = 0; i < 3; i++)
-                a[j][i] = tu_rand(&rng, -1.0, 1.0);
+                a[j][i] = trial % 4 == 3 ? (double)(int)tu_rand(&rng, -2.99, 2.99)
+                                         : tu_rand(&rng, -1.0, 1.0);
             b[j] = tu_rand(&rng, -5.0, 5.0);
         }
-        if (trial % 2)
+        if (trial % 4 == 1)
             for (j = 0; j < 3; j++)
                 a[j][j] += j == 0 ? 0.0 : 2.5; /* dominant, pivot rows as given */
-        else
+        else if (trial % 4 == 0)
             a[0][0] = 1e-3 * a[0][0]; /* the first pivot must come from below */
         memcpy(lu, a, sizeof lu);
-        assert_int_equal(SUNDlsMat_denseGETRF(cols, 3, 3, piv), 0);
+        rc = SUNDlsMat_denseGETRF(cols, 3, 3, piv);
+        if (rc != 0) { /* a zero pivot: singular for both */
+            assert_true(ik_lu3_factor((const double(*)[3])a, &f) == 0.0);
+            singular++;
+            continue;
+        }
         assert_true(ik_lu3_factor((const double(*)[3])a, &f) > 0.0);
         for (j = 0; j < 3; j++) {
+            int t;
             assert_int_equal(f.piv[j], (int)piv[j]);
             for (i = 0; i < 3; i++)
-                assert_close(f.lu[j][i], lu[j][i], 1e-14 * (1.0 + fabs(lu[j][i])));
+                assert_true(f.lu[j][i] == lu[j][i]);
+            assert_true(f.rpiv[j] == 1.0 / lu[j][j]);
+            t = perm[j]; /* the swaps one after the other */
+            perm[j] = perm[piv[j]];
+            perm[piv[j]] = t;
         }
+        for (j = 0; j < 3; j++)
+            assert_int_equal(f.perm[j], perm[j]);
+        seen[piv[0]][piv[1] == 2]++;
         memcpy(x, b, sizeof x);
         memcpy(y, b, sizeof y);
         SUNDlsMat_denseGETRS(cols, 3, piv, x);
         ik_lu3_solve(&f, y);
         for (i = 0; i < 3; i++) {
-            double r = -b[i];
+            double r = -b[i], scale = fabs(b[i]);
             assert_close(y[i], x[i], 1e-12 * (1.0 + fabs(x[i])));
-            for (j = 0; j < 3; j++)
+            for (j = 0; j < 3; j++) {
                 r += a[j][i] * y[j];
-            assert_close(r, 0.0, 1e-12);
+                scale += fabs(a[j][i] * y[j]);
+            }
+            assert_close(r, 0.0, 1e-14 * scale);
         }
     }
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 2; j++)
+            assert_true(seen[i][j] > 0);
+    assert_true(singular > 0); /* the integer matrices include singular ones */
     {
         /* an exactly singular matrix is reported as such */
         double a[3][3] = {{1, 2, 3}, {2, 4, 6}, {0, 1, 1}};
         ik_lu3 f;
         assert_true(ik_lu3_factor((const double(*)[3])a, &f) == 0.0);
+    }
+}
+
+/* A known inverse: A (det 1, integer inverse) pivots off the diagonal at
+ * both steps (rows 0 and 2 swapped, then 1 and 2) and none of its pivots
+ * (-5, -11/5, 1/11) has an exact reciprocal. Solving for the unit vectors
+ * gives the columns of A^-1 to rounding; any reciprocal pivot taken from
+ * the wrong entry, or before the swap, or not the reciprocal, misses by
+ * far more. Column-major: a[j] is column j of A. */
+static void test_lu3_known_inverse(void **state)
+{
+    const double A[3][3] = {{-4, 1, -2}, {-2, 1, -1}, {-5, 4, -3}}; /* rows */
+    const double inv[3][3] = {{1, -5, 1}, {-1, 2, 0}, {-3, 11, -2}}; /* rows */
+    double a[3][3];
+    ik_lu3 f;
+    int i, j, k;
+    (void)state;
+    for (j = 0; j < 3; j++)
+        for (i = 0; i < 3; i++)
+            a[j][i] = A[i][j];
+    assert_true(ik_lu3_factor((const double(*)[3])a, &f) > 0.0);
+    assert_int_equal(f.piv[0], 2);
+    assert_int_equal(f.piv[1], 2);
+    assert_close(f.lu[0][0], -5.0, 0);
+    assert_close(f.lu[1][1], -11.0 / 5.0, 1e-15);
+    assert_close(f.lu[2][2], 1.0 / 11.0, 1e-15);
+    for (k = 0; k < 3; k++)
+        assert_close(f.rpiv[k] * f.lu[k][k], 1.0, 2.3e-16);
+    assert_close(f.cond, (1.0 / 11.0) / 5.0, 1e-15); /* smallest over largest |pivot| */
+    for (k = 0; k < 3; k++) {
+        double e[3] = {0, 0, 0};
+        e[k] = 1.0;
+        ik_lu3_solve(&f, e);
+        for (i = 0; i < 3; i++)
+            assert_close(e[i], inv[i][k], 1e-13);
+    }
+}
+
+/* The arm's factorisation solves its system: ik_fsolve's rates satisfy
+ * J_D x = b (the unscaled Jacobian, an independent check of the scaling
+ * by 1/len and the weights), ik_fsolve_n gives ik_fsolve's values bit for
+ * bit for each right-hand side, and 1/len is the reciprocal of len. */
+static void test_fsolve_residual(void **state)
+{
+    eva_model m;
+    ik_problem pr;
+    ik_factor fac;
+    kin_pos kp;
+    uint64_t rng = 31;
+    int d[3] = {1, 2, 3}, trial, i, k, r;
+    const double wt[3] = {4.0, 1.0, 0.25};
+    (void)state;
+    build_arm(&m, 0);
+    for (trial = 0; trial < 200; trial++) {
+        double q[4], J[12], b[4][3], x[4][EVA_MAX_BODIES], xn[4][EVA_MAX_BODIES];
+        arm_posture(&rng, trial % 2, q);
+        ik_setup(&pr, &m, 3, d, 3, q);
+        assert_true(pr.inv_len == 1.0 / pr.len);
+        if (trial % 3 == 2)
+            ik_set_weights(&pr, wt);
+        kin_positions(&m, q, &kp);
+        kin_jacobian(&m, &kp, 3, J);
+        assert_int_equal(ik_factorise(&pr, J, 4, &fac), 0);
+        for (k = 0; k < 4; k++) {
+            for (r = 0; r < 3; r++)
+                b[k][r] = tu_rand(&rng, -2.0, 2.0);
+            assert_int_equal(ik_fsolve(&pr, &fac, b[k], x[k]), 0);
+            for (r = 0; r < 3; r++) {
+                double s = -b[k][r], scale = fabs(b[k][r]);
+                for (i = 0; i < 3; i++) {
+                    s += J[r * 4 + d[i]] * x[k][i];
+                    scale += fabs(J[r * 4 + d[i]] * x[k][i]);
+                }
+                assert_close(s, 0.0, 1e-14 * scale);
+            }
+        }
+        assert_int_equal(ik_fsolve_n(&pr, &fac, 4, (const double(*)[3])b, xn), 0);
+        for (k = 0; k < 4; k++)
+            assert_memory_equal(xn[k], x[k], 3 * sizeof(double));
     }
 }
 
@@ -394,6 +500,8 @@ int main(void)
         cmocka_unit_test(test_minimum_norm),
         cmocka_unit_test(test_weighted_minimum_norm),
         cmocka_unit_test(test_lu3_matches_sundials),
+        cmocka_unit_test(test_lu3_known_inverse),
+        cmocka_unit_test(test_fsolve_residual),
         cmocka_unit_test(test_closed_form_matches_newton),
         cmocka_unit_test(test_closed_form_moved_base),
     };
