@@ -127,7 +127,8 @@ static int rate_chunk(effort_acc *a, const double *muscle, int stride, const dou
                       const double *hi, int sstride, int n, double *hr)
 {
     double b0 = a->et->b0, b1 = a->et->b1, peak = a->peak, f_was = 0.0, r_was = 0.0;
-    int i;
+    int i, rated;
+    /* the fractions first (hr[2i + 1] holds f until its rate replaces it), */
     for (i = 0; i < n; i++) {
         double m = muscle[(long)i * stride];
         double f = fraction(m, m >= 0.0 ? hi[(long)i * sstride] : -lo[(long)i * sstride]);
@@ -137,15 +138,20 @@ static int rate_chunk(effort_acc *a, const double *muscle, int stride, const dou
         }
         peak = f > peak ? f : peak;
         hr[2 * i] = f > 0.5 ? 1.0 : 0.0;
-        /* the same power again (a hold) is the same number: no call */
-        if (f != f_was) {
+        hr[2 * i + 1] = f;
+    }
+    a->peak = peak;
+    rated = i;
+    /* then their rates, in a loop of little else around the library call */
+    for (i = 0; i < rated; i++) {
+        double f = hr[2 * i + 1];
+        if (f != f_was) { /* the same power again (a hold) is the same number */
             f_was = f;
             r_was = f > 0.0 ? 1.0 / (b0 * pow(f, b1)) : 0.0;
         }
         hr[2 * i + 1] = r_was;
     }
-    a->peak = peak;
-    return i;
+    return rated;
 }
 
 /* The state of add_one's integrals while a chunk is summed, the six sums
