@@ -449,8 +449,8 @@ static double small_angle(double y, double x, double r)
     return atan2(y, x);
 }
 
-int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3], double *q,
-                   const kin_pos *kp)
+int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3],
+                   const double tcs[2], double *q, const kin_pos *kp)
 {
     const double *P1, *P2, *P3, *C;
     double u[2], v[2], e[2], d[2], w[2], a2, b2, ab, rab, c0, s0, cg, sg, c2, s2, dt, ct, st;
@@ -475,8 +475,16 @@ int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target
     e[0] = C[0] - P3[0];
     e[1] = C[1] - P3[1];
     dt = kin_wrap(target[2] - kp->theta[pr->endpoint]);
-    ct = cos(dt);
-    st = sin(dt);
+    if (tcs) {
+        /* R(dt) = R(target) R(endpoint now)^T, from cos and sin at hand:
+         * no trigonometry on the way to the solution */
+        const double *ce = kp->cs[pr->endpoint];
+        ct = tcs[0] * ce[0] + tcs[1] * ce[1];
+        st = tcs[1] * ce[0] - tcs[0] * ce[1];
+    } else {
+        ct = cos(dt);
+        st = sin(dt);
+    }
     d[0] = target[0] - (ct * e[0] - st * e[1]) - P1[0];
     d[1] = target[1] - (st * e[0] + ct * e[1]) - P1[1];
     a2 = u[0] * u[0] + u[1] * u[1];
@@ -522,7 +530,8 @@ void ik_base_save(const ik_problem *pr, const kin_pos *kp, ik_base *was)
  * R(old - new) about the base's c.m. (no trigonometry: the cos and sin of
  * the difference from those of both angles). */
 static void base_frame_target(const ik_problem *pr, const ik_base *was, const kin_pos *kp,
-                              const double target[3], double local[3])
+                              const double target[3], const double tcs[2], double local[3],
+                              double lcs[2])
 {
     int b = pr->base;
     double c = was->cs[0] * kp->cs[b][0] + was->cs[1] * kp->cs[b][1];
@@ -531,12 +540,18 @@ static void base_frame_target(const ik_problem *pr, const ik_base *was, const ki
     local[0] = was->com[0] + c * dx - s * dy;
     local[1] = was->com[1] + s * dx + c * dy;
     local[2] = target[2] + (was->theta - kp->theta[b]);
+    if (tcs) { /* the cos and sin of local[2]: the target's turned by (c, s) */
+        lcs[0] = c * tcs[0] - s * tcs[1];
+        lcs[1] = s * tcs[0] + c * tcs[1];
+    }
 }
 
 ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const double target[3],
-                                const ik_base *was, double *q, kin_pos *kp, int *iters)
+                                const double tcs[2], const ik_base *was, double *q, kin_pos *kp,
+                                int *iters)
 {
-    double r[3], save[3], local[3], e0, e1;
+    double r[3], save[3], local[3], lcs[2], e0, e1;
+    const double *ltcs = tcs; /* cos and sin of local[2], NULL if not given */
     int j, stale = (was != NULL) & (pr->base >= 0); /* & : no branch */
     *iters = 0;
     if (pr->nd != 3) {
@@ -546,16 +561,18 @@ ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const 
     }
     /* The residual and the closed form where kp's arm positions hold:
      * the base's old frame when they are stale (the arm moved with it). */
-    if (stale)
-        base_frame_target(pr, was, kp, target, local);
-    else
+    if (stale) {
+        base_frame_target(pr, was, kp, target, tcs, local, lcs);
+        ltcs = tcs ? lcs : NULL;
+    } else {
         memcpy(local, target, sizeof local);
+    }
     e0 = residual(pr, kp, local, r);
     if (e0 == 0.0 && !stale)
         return IK_OK; /* there already */
     for (j = 0; j < 3; j++)
         save[j] = q[pr->chain[j]];
-    if (e0 == 0.0 || ik_closed_form(m, pr, local, q, kp) != 0) {
+    if (e0 == 0.0 || ik_closed_form(m, pr, local, ltcs, q, kp) != 0) {
         if (stale)
             kin_positions_update(m, q, pr->dmask, kp);
         return e0 < pr->tol ? IK_OK : IK_NO_CONVERGENCE;
@@ -578,7 +595,7 @@ ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const 
 ik_status ik_solve_closed(const eva_model *m, const ik_problem *pr, const double target[3],
                           double *q, kin_pos *kp, int *iters)
 {
-    return ik_solve_closed_moved(m, pr, target, NULL, q, kp, iters);
+    return ik_solve_closed_moved(m, pr, target, NULL, NULL, q, kp, iters);
 }
 
 ik_status ik_solve(const eva_model *m, const ik_problem *pr, const double target[3],

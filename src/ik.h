@@ -114,13 +114,14 @@ ik_status ik_solve_at(const eva_model *m, const ik_problem *pr, const double tar
 /* Closed form for exactly three driven pins (all between ground and the
  * endpoint, as the problem requires): the driven entries of q (rad) moved
  * so that the endpoint reaches target, from the positions kp at q, keeping
- * the side the arm bends to now. One sincos and two atan2 (asin for a small
- * turn), no iteration.
+ * the side the arm bends to now. Two atan2 (asin for a small turn), no
+ * iteration; tcs, the cos and sin of target[2], saves the one sincos
+ * (NULL: computed here, from the turn the endpoint has to make).
  * Returns 0, or -1 (q untouched) when it does not apply: not three driven
  * joints, target out of reach, or the arm (nearly) straight or folded,
  * where the side to bend to is Newton's to find. kp is not updated. */
-int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3], double *q,
-                   const kin_pos *kp);
+int ik_closed_form(const eva_model *m, const ik_problem *pr, const double target[3],
+                   const double tcs[2], double *q, const kin_pos *kp);
 
 /* ik_closed_form checked: kp (the positions at q on entry) is updated and
  * the residual must be within the tolerance. IK_OK then, with *iters 1 (0
@@ -146,9 +147,11 @@ void ik_base_save(const ik_problem *pr, const kin_pos *kp, ik_base *was);
  * are still those from before, so the posture is solved in the base's
  * frame, where they hold, and the arm's positions are updated after. On
  * return kp holds the positions at q for every body; otherwise as
- * ik_solve_closed. With was NULL (the arm's positions current): ik_solve_closed. */
+ * ik_solve_closed. With was NULL (the arm's positions current): ik_solve_closed.
+ * tcs (may be NULL) holds the cos and sin of target[2] (ik_closed_form). */
 ik_status ik_solve_closed_moved(const eva_model *m, const ik_problem *pr, const double target[3],
-                                const ik_base *was, double *q, kin_pos *kp, int *iters);
+                                const double tcs[2], const ik_base *was, double *q, kin_pos *kp,
+                                int *iters);
 
 /* Minimum-norm solution x[nd] of J_D x = b, where J (3 x nq, row-major) is
  * the endpoint Jacobian and J_D its driven columns. *cond (may be NULL)

@@ -264,6 +264,7 @@ static int prepare(sim_ws *w, eva_diag *d)
         w->qd[i] = w->qdd[i] = 0.0;
     }
     w->scale = t->torque_scale;
+    w->tcs_of = NAN; /* no target angle's cos and sin yet */
     musc_prepare(&w->musc, w->m, t, w->nq);
     kin_positions(w->m, w->q, &w->kp);
     kin_body_pose(&w->kp, w->endpoint, w->pose);
@@ -424,7 +425,13 @@ int sim_solve_driven(sim_ws *w, double t, const double v[3], double *J, int pred
                      const ik_base *was)
 {
     int its = 0;
-    ik_status st = ik_solve_closed_moved(w->m, &w->ik, w->target, was, w->q, &w->kp, &its);
+    ik_status st;
+    if (w->target[2] != w->tcs_of) { /* a new target angle (a circle keeps one) */
+        w->tcs_of = w->target[2];
+        w->tcs[0] = cos(w->tcs_of);
+        w->tcs[1] = sin(w->tcs_of);
+    }
+    st = ik_solve_closed_moved(w->m, &w->ik, w->target, w->tcs, was, w->q, &w->kp, &its);
     if (st != IK_OK) {
         if (predict) {
             sim_predict_driven(w, t);

@@ -57,6 +57,8 @@ typedef struct {
     double tau[EVA_MAX_BODIES];  /* N*m, model torques */
     double pose[3];              /* endpoint pose reached */
     double target[3];            /* endpoint pose prescribed */
+    double tcs_of;               /* rad, the target angle tcs is for (NaN: none) */
+    double tcs[2];               /* its cos and sin, for the closed form */
     kin_pos kp;                  /* positions at q */
     double t_prev;               /* s, time of the last accepted state */
     double cond;                 /* conditioning of the arm there, 0..1 (ik_factorise) */

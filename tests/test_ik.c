@@ -383,7 +383,7 @@ static void test_closed_form_matches_newton(void **state)
         memcpy(qc, q, sizeof q);
         memcpy(qn, q, sizeof q);
         kin_positions(&m, qc, &kp);
-        assert_int_equal(ik_closed_form(&m, &pr, target, qc, &kp), 0);
+        assert_int_equal(ik_closed_form(&m, &pr, target, NULL, qc, &kp), 0);
         assert_int_equal(ik_solve(&m, &pr, target, qn, &kp, NULL), IK_OK);
         /* Newton stops within its tolerance (1e-12 of the scaled residual);
          * a second call polishes its answer to rounding level */
@@ -391,6 +391,15 @@ static void test_closed_form_matches_newton(void **state)
         for (i = 0; i < 4; i++)
             assert_close(qc[i], qn[i], 1e-12);
         assert_true(qc[0] == q[0]); /* the held joint is untouched */
+        {
+            /* given the target angle's cos and sin (what runs pass) */
+            double qs[4], tcs[2] = {cos(target[2]), sin(target[2])};
+            memcpy(qs, q, sizeof q);
+            kin_positions(&m, qs, &kp);
+            assert_int_equal(ik_closed_form(&m, &pr, target, tcs, qs, &kp), 0);
+            for (i = 0; i < 4; i++)
+                assert_close(qs[i], qn[i], 1e-12);
+        }
         kin_positions(&m, qc, &kp);
         kin_body_pose(&kp, 3, pose);
         assert_close(pose[0], target[0], 1e-12);
@@ -412,7 +421,7 @@ static void test_closed_form_matches_newton(void **state)
         double q[4] = {0, 0.5, 1.0, 0.2}, q0[4], far[3] = {5, 5, 0};
         memcpy(q0, q, sizeof q);
         kin_positions(&m, q, &kp);
-        assert_int_equal(ik_closed_form(&m, &pr, far, q, &kp), -1);
+        assert_int_equal(ik_closed_form(&m, &pr, far, NULL, q, &kp), -1);
         assert_memory_equal(q, q0, sizeof q);
         /* straight elbow: which side to bend to is Newton's business */
         q[2] = 0.0;
@@ -420,7 +429,7 @@ static void test_closed_form_matches_newton(void **state)
         kin_body_pose(&kp, 3, far);
         far[0] -= 0.05;
         memcpy(q0, q, sizeof q);
-        assert_int_equal(ik_closed_form(&m, &pr, far, q, &kp), -1);
+        assert_int_equal(ik_closed_form(&m, &pr, far, NULL, q, &kp), -1);
         assert_memory_equal(q, q0, sizeof q);
     }
 }
@@ -458,7 +467,19 @@ static void test_closed_form_moved_base(void **state)
         q[0] = qt[0]; /* the turn: the trunk's positions anew, the arm's as they were */
         kin_positions_bodies(&m, q, 1, &kp);
         memcpy(qm, q, sizeof q);
-        assert_int_equal(ik_solve_closed_moved(&m, &pr, target, &was, qm, &kp, &its), IK_OK);
+        {
+            /* with the target angle's cos and sin given (turned into the
+             * base's old frame as the target is): the same angles */
+            double qs[4], tcs[2] = {cos(target[2]), sin(target[2])};
+            kin_pos ks = kp;
+            memcpy(qs, q, sizeof q);
+            assert_int_equal(ik_solve_closed_moved(&m, &pr, target, tcs, &was, qs, &ks, &its),
+                             IK_OK);
+            assert_int_equal(ik_solve_closed_moved(&m, &pr, target, NULL, &was, qm, &kp, &its),
+                             IK_OK);
+            for (i = 0; i < 4; i++)
+                assert_close(qs[i], qm[i], 1e-14);
+        }
         assert_int_equal(its, 1);
         kin_positions(&m, q, &ref);
         assert_int_equal(ik_solve_closed(&m, &pr, target, q, &ref, &its), IK_OK);
@@ -481,7 +502,7 @@ static void test_closed_form_moved_base(void **state)
         q[0] = -0.2;
         kin_positions_bodies(&m, q, 1, &kp);
         memcpy(q0, q, sizeof q);
-        assert_int_equal(ik_solve_closed_moved(&m, &pr, far, &was, q, &kp, &its),
+        assert_int_equal(ik_solve_closed_moved(&m, &pr, far, NULL, &was, q, &kp, &its),
                          IK_NO_CONVERGENCE);
         assert_int_equal(its, 0);
         assert_memory_equal(q, q0, sizeof q);
