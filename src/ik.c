@@ -192,7 +192,8 @@ double ik_lu3_factor(const double a[3][3], ik_lu3 *f)
     f->perm[1] = i1 ^ ((i1 ^ i2) & -s1); /* s1 ? i2 : i1, without a branch */
     f->perm[2] = i1 ^ i2 ^ f->perm[1];
     /* Conditioning: smallest over largest |pivot|, as the smallest |pivot|
-     * times the smallest |1/pivot| (1/largest, rounded the same). */
+     * times the smallest |1/pivot| (which is the rounded 1/largest:
+     * rounding keeps the order), within a rounding of the quotient. */
     umin = fabs(p1) < fabs(p0) ? fabs(p1) : fabs(p0);
     umin = fabs(p2) < umin ? fabs(p2) : umin;
     rmin = fabs(r1) < fabs(r0) ? fabs(r1) : fabs(r0);
