@@ -58,7 +58,10 @@ static void *block_alloc(size_t bytes)
     return p;
 }
 
-/* Allocate the result for n samples of nq joints (one block). */
+/* Allocate the result for n samples of nq joints (one block). A result
+ * that is too small for the next run grows to twice its size at least: a
+ * sweep whose cells get longer (a period axis) would otherwise make a new
+ * block, and fault in its pages anew, at every step of that axis. */
 static int result_alloc(eva_result *r, int nq, long n)
 {
     size_t per = (size_t)(1 + 8 * nq + 6);
@@ -66,6 +69,8 @@ static int result_alloc(eva_result *r, int nq, long n)
         r->n = 0;
         return 0;
     }
+    if (r->t && r->nq == nq && n < 2L * r->cap)
+        n = 2L * r->cap < (long)EVA_MAX_SAMPLES ? 2L * r->cap : (long)EVA_MAX_SAMPLES;
     free(r->t);
     r->t = block_alloc(sizeof(double) * per * (size_t)n);
     if (!r->t) {
