@@ -197,7 +197,7 @@ static int classify(sim_ws *w, const eva_model *m, const eva_task *t, eva_diag *
 {
     char names[512];
     int i;
-    memset(w, 0, sizeof *w);
+    memset(w, 0, SIM_WS_STATE); /* the scratch is written before it is read */
     w->m = m;
     w->task = t;
     w->nq = m->nq;

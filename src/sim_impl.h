@@ -6,6 +6,8 @@
 
 #include "sim.h"
 
+#include <stddef.h>
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_dense.h>
@@ -63,9 +65,6 @@ typedef struct {
     double t_prev;               /* s, time of the last accepted state */
     double cond;                 /* conditioning of the arm there, 0..1 (ik_factorise) */
     ik_factor fac;               /* the arm's factorisation at q (rates, accelerations) */
-    /* compliant runs: the reduced system of the compliant rows */
-    double sys[EVA_MAX_BODIES][EVA_MAX_BODIES];
-    double M[EVA_MAX_BODIES * EVA_MAX_BODIES];
     long ik_iters;               /* Newton iterations so far */
     /* the first failure */
     int fail_joint;              /* coordinate, -1 none */
@@ -82,7 +81,16 @@ typedef struct {
     sim_stop_fn stop;            /* NULL: runs to the end */
     void *stop_user;             /* its argument */
     double next_poll;            /* s (monotonic clock), when to call stop next */
+    /* Scratch of each evaluation of a compliant run (mixed_system writes
+     * both before anything reads them), last so that the state above can
+     * be cleared and saved without their 64 kB (SIM_WS_STATE). */
+    double sys[EVA_MAX_BODIES][EVA_MAX_BODIES]; /* the reduced system of the compliant rows
+                                                 * (kg*m^2, column-major) */
+    double M[EVA_MAX_BODIES * EVA_MAX_BODIES];  /* kg*m^2, the mass matrix, nq x nq */
 } sim_ws;
+
+/* Bytes of sim_ws that hold state: everything before the scratch. */
+#define SIM_WS_STATE offsetof(sim_ws, sys)
 
 /* Run data: the workspace and the CVODE memory, kept from run to run. */
 struct sim_data {

@@ -214,11 +214,11 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
     double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], inv[EVA_MAX_BODIES][EVA_MAX_BODIES];
     double *cols[EVA_MAX_BODIES], worst = 0.0;
     sunindextype piv[EVA_MAX_BODIES];
-    sim_ws *save = malloc(sizeof *save);
+    void *save = malloc(SIM_WS_STATE); /* the state; the scratch need not be kept */
     int i, j, nc = w->nc, bad = -1, singular = 0, rc = 0;
     if (!save)
         return eva_diag_set(d, NULL, 0, 0, "out of memory");
-    *save = *w;
+    memcpy(save, w, SIM_WS_STATE);
     for (i = 0; i < nc; i++)
         qc[i] = w->q0[w->cmp[i]];
     if (mixed_system(w, 0.0, qc, qdc, z, gG, h) != 0)
@@ -277,7 +277,7 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
                               1.0 / inv[at][at], model, worst, SIM_ACC_ERR_MAX);
     }
 out:
-    *w = *save;
+    memcpy(w, save, SIM_WS_STATE);
     free(save);
     return rc;
 }
