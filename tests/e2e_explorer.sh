@@ -89,8 +89,10 @@ check "sweep: keys marked" "wait_for 'radius across, trajectory.period down'"
 check "sweep: marks in the margin" "grep -q '^1radius' '$tmp/screen' && grep -q '^2period' '$tmp/screen'"
 T send-keys -t e2e S
 check "sweep: map shown" "wait_for 'Sweep: trajectory.radius across' && wait_for '[0-9]* cells, [0-9]* jobs'"
-check "sweep: map has cells" "grep -Eq '^ +[0-9.]+  ([.XF?] )+' '$tmp/screen'"
-check "sweep: the cursor's cell described" "grep -q 'trajectory.radius = .*, trajectory.period = .*: ' '$tmp/screen'"
+# the cells and the cursor's description come as the cells are computed:
+# waited for (a loaded machine takes longer), not read off the first screen
+check "sweep: map has cells" "wait_until 'screen; grep -Eq \"^ +[0-9.]+  ([.XF?] )+\" \"\$tmp/screen\"' 200"
+check "sweep: the cursor's cell described" "wait_for 'trajectory.radius = .*, trajectory.period = .*: ' 200"
 T send-keys -t e2e '?'
 check "sweep: ? lists the sweep view's keys" "wait_for 'Sweep view (S)' && grep -q 'edit the ranges' '$tmp/screen'"
 T send-keys -t e2e q
