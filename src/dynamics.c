@@ -3,44 +3,61 @@
 
 #include <stdint.h>
 
-/* The subtree sums inward_pass gathers, per body (N, N*m, kg, kg*m, kg*m^2). */
-typedef struct {
+/* The inward pass of Kane's equations and of the mass matrix; inlined with
+ * `want_tau` and `want_mass` constant, so that each use compiles without the
+ * work it does not need, and the fused use (dyn_mass_bias_from) walks the
+ * bodies once for both, with the same operations for each quantity as the
+ * separate uses (so the same values).
+ *
+ * Torques (want_tau): Kane's equations, tau_r = -F*_r - (F_r - tau_r),
+ * summed over the bodies whose partial velocities for r are not zero, the
+ * subtree of pin r. With v_kr = ez x d, d = c_k - P_r and
+ * f_k = m_k (a_k - g): f_k.v_kr = d_x f_y - d_y f_x, the moment of f_k
+ * about P_r. So tau_r is the moment about P_r of the subtree's f_k plus its
+ * Izz_k alpha_k, gathered from the tips inward (bodies come after their
+ * inboard body): each body's subtree sum Fs and moment Ns about its own
+ * joint point, moved to the inboard joint point by
+ * Ns_p += Ns_k + (P_k - P_p) x Fs_k.
+ *
+ * Mass matrix (want_mass): M_rs = sum_k m_k v_kr.v_ks + Izz_k over the
+ * bodies k that both pins move. With v_kr = ez x (c_k - P_r),
+ * v_kr.v_ks = (c_k - P_r).(c_k - P_s). When pin r lies inboard of pin s
+ * (or r = s) those bodies are the subtree of s, and writing
+ * c_k - P_r = (c_k - P_s) + (P_s - P_r):
+ *   M_rs = A_s + (P_s - P_r).B_s,
+ *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
+ * sums over the subtree of s. Pins on different branches share no body:
+ * M_rs = 0. A and B of every body's subtree about its own joint point come
+ * from the same pass, a child's moved to its parent's joint point P_p with
+ * d = P_k - P_p:
+ *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
+ * (m_k the subtree mass); mass_fill then makes the nq^2 products. Always
+ * inlined: GCC would otherwise keep one copy testing the flags at run time. */
+__attribute__((always_inline)) static inline void
+inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
+            double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2], const int want_tau,
+            const int want_mass)
+{
     double Fs[EVA_MAX_BODIES][2]; /* N, sum over the body's subtree of m_k (a_k - g) */
     double Ns[EVA_MAX_BODIES];    /* N*m, subtree moment about the body's joint point */
     double S[EVA_MAX_BODIES];     /* kg, subtree mass */
-} dyn_sums;
-
-/* Body k's own terms of the sums, before its subtree's are added: d =
- * c_k - P_k (dx, dy), its acceleration (ax, ay) and angular acceleration
- * al. */
-__attribute__((always_inline)) static inline void
-body_terms(const eva_model *m, int k, double dx, double dy, double ax, double ay, double al,
-           dyn_sums *u, double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2],
-           const int want_tau, const int want_mass)
-{
-    const eva_body *b = &m->body[k];
-    if (want_tau) {
-        u->Fs[k][0] = b->mass * (ax - m->gravity[0]);
-        u->Fs[k][1] = b->mass * (ay - m->gravity[1]);
-        u->Ns[k] = dx * u->Fs[k][1] - dy * u->Fs[k][0] + b->izz * al;
-    }
-    if (want_mass) {
-        u->S[k] = b->mass;
-        B[k][0] = b->mass * dx;
-        B[k][1] = b->mass * dy;
-        A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
-    }
-}
-
-/* The gathering from the tips inward of inward_pass (below), from every
- * body's own terms. */
-__attribute__((always_inline)) static inline void
-gather(const eva_model *m, const kin_pos *kp, dyn_sums *u, double *tau, double A[EVA_MAX_BODIES],
-       double B[EVA_MAX_BODIES][2], const int want_tau, const int want_mass)
-{
     double cN = 0.0, cF[2] = {0.0, 0.0}, cA = 0.0, cB[2] = {0.0, 0.0}, cS = 0.0;
-    double (*Fs)[2] = u->Fs, *Ns = u->Ns, *S = u->S;
     int k, n = m->nbody, child = -1; /* cN..cS: the sums of a child for `child` */
+    for (k = 0; k < n; k++) {
+        const eva_body *b = &m->body[k];
+        double dx = kp->com[k][0] - kp->jp[k][0], dy = kp->com[k][1] - kp->jp[k][1];
+        if (want_tau) {
+            Fs[k][0] = b->mass * (ka->acc[k][0] - m->gravity[0]);
+            Fs[k][1] = b->mass * (ka->acc[k][1] - m->gravity[1]);
+            Ns[k] = dx * Fs[k][1] - dy * Fs[k][0] + b->izz * ka->alpha[k];
+        }
+        if (want_mass) {
+            S[k] = b->mass;
+            B[k][0] = b->mass * dx;
+            B[k][1] = b->mass * dy;
+            A[k] = b->mass * (dx * dx + dy * dy) + b->izz;
+        }
+    }
     /* tips inward; the sums of the body before carried in registers when
      * this one is its parent (a chain), so each body waits on the
      * arithmetic, not also on a store and a load. A body's child just
@@ -97,50 +114,6 @@ gather(const eva_model *m, const kin_pos *kp, dyn_sums *u, double *tau, double A
             S[p] += cS;
         }
     }
-}
-
-/* The inward pass of Kane's equations and of the mass matrix; inlined with
- * `want_tau` and `want_mass` constant, so that each use compiles without the
- * work it does not need, and the fused use (dyn_mass_bias_from) walks the
- * bodies once for both, with the same operations for each quantity as the
- * separate uses (so the same values).
- *
- * Torques (want_tau): Kane's equations, tau_r = -F*_r - (F_r - tau_r),
- * summed over the bodies whose partial velocities for r are not zero, the
- * subtree of pin r. With v_kr = ez x d, d = c_k - P_r and
- * f_k = m_k (a_k - g): f_k.v_kr = d_x f_y - d_y f_x, the moment of f_k
- * about P_r. So tau_r is the moment about P_r of the subtree's f_k plus its
- * Izz_k alpha_k, gathered from the tips inward (bodies come after their
- * inboard body): each body's subtree sum Fs and moment Ns about its own
- * joint point, moved to the inboard joint point by
- * Ns_p += Ns_k + (P_k - P_p) x Fs_k.
- *
- * Mass matrix (want_mass): M_rs = sum_k m_k v_kr.v_ks + Izz_k over the
- * bodies k that both pins move. With v_kr = ez x (c_k - P_r),
- * v_kr.v_ks = (c_k - P_r).(c_k - P_s). When pin r lies inboard of pin s
- * (or r = s) those bodies are the subtree of s, and writing
- * c_k - P_r = (c_k - P_s) + (P_s - P_r):
- *   M_rs = A_s + (P_s - P_r).B_s,
- *   A_s = sum_k m_k |c_k - P_s|^2 + Izz_k,   B_s = sum_k m_k (c_k - P_s),
- * sums over the subtree of s. Pins on different branches share no body:
- * M_rs = 0. A and B of every body's subtree about its own joint point come
- * from the same pass, a child's moved to its parent's joint point P_p with
- * d = P_k - P_p:
- *   A_p += A_k + 2 d.B_k + |d|^2 m_k,   B_p += B_k + d m_k
- * (m_k the subtree mass); mass_fill then makes the nq^2 products. Always
- * inlined: GCC would otherwise keep one copy testing the flags at run time. */
-__attribute__((always_inline)) static inline void
-inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
-            double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2], const int want_tau,
-            const int want_mass)
-{
-    dyn_sums u;
-    int k, n = m->nbody;
-    for (k = 0; k < n; k++)
-        body_terms(m, k, kp->com[k][0] - kp->jp[k][0], kp->com[k][1] - kp->jp[k][1],
-                   want_tau ? ka->acc[k][0] : 0.0, want_tau ? ka->acc[k][1] : 0.0,
-                   want_tau ? ka->alpha[k] : 0.0, &u, A, B, want_tau, want_mass);
-    gather(m, kp, &u, tau, A, B, want_tau, want_mass);
 }
 
 /* M (nq x nq, row-major) from the subtree sums A and B of inward_pass. */
@@ -299,48 +272,6 @@ void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka
 {
     double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
     inward_pass(m, kp, ka, h, A, B, 1, 1); /* one walk from the tips for both */
-    mass_fill(m, kp, A, B, M);
-}
-
-void dyn_mass_bias(const eva_model *m, const kin_pos *kp, const double *qd, double *M,
-                   double *h, kin_acc *ka)
-{
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], omega[EVA_MAX_BODIES];
-    double pw = 0.0, pal = 0.0, pa[2] = {0.0, 0.0}; /* the body before's, as kin_motion */
-    dyn_sums u;
-    int k, n = m->nbody;
-    /* kin_motion_acc's outward pass at qdd = 0 (the same operations), each
-     * body's own terms of the sums taken as soon as its acceleration is
-     * known, then the gathering inward and the mass matrix. */
-    for (k = 0; k < n; k++) {
-        const eva_body *b = &m->body[k];
-        double aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
-        if (b->parent >= 0) {
-            int p = b->parent;
-            if (p != k - 1) {
-                pw = omega[p];
-                pal = ka->alpha[p];
-                pa[0] = ka->acc[p][0];
-                pa[1] = ka->acc[p][1];
-            }
-            w = pw;
-            dx = kp->jp[k][0] - kp->com[p][0];
-            dy = kp->jp[k][1] - kp->com[p][1];
-            al = pal;
-            aj[0] = pa[0] - al * dy - w * w * dx;
-            aj[1] = pa[1] + al * dx - w * w * dy;
-        }
-        if (b->q >= 0)
-            w += qd[b->q];
-        omega[k] = pw = w;
-        dx = kp->com[k][0] - kp->jp[k][0];
-        dy = kp->com[k][1] - kp->jp[k][1];
-        ka->alpha[k] = pal = al;
-        ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
-        ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
-        body_terms(m, k, dx, dy, pa[0], pa[1], al, &u, A, B, 1, 1);
-    }
-    gather(m, kp, &u, h, A, B, 1, 1);
     mass_fill(m, kp, A, B, M);
 }
 

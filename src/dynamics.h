@@ -46,14 +46,6 @@ void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M);
 void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
                         double *h);
 
-/* dyn_mass_bias_from for the accelerations at qdd = 0 (the bias forces):
- * those accelerations (into ka, kin_motion_acc's for qd, rad/s), M and h
- * from q's positions kp and the rates qd, the outward pass and each body's
- * terms in one loop. The same values as kin_motion_acc then
- * dyn_mass_bias_from. */
-void dyn_mass_bias(const eva_model *m, const kin_pos *kp, const double *qd, double *M,
-                   double *h, kin_acc *ka);
-
 /* Kinetic energy (J) at (q, qd). */
 double dyn_kinetic_energy(const eva_model *m, const double *q, const double *qd);
 

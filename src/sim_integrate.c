@@ -57,6 +57,7 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
     ik_base was;                                   /* the arm's base before the move */
     const ik_base *moved = NULL;
+    kin_vel kv;
     kin_acc ka;
     int i, k, nq = w->nq, nc = w->nc;
 
@@ -90,7 +91,8 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
 
     /* Bias forces h = ID(q, qd, 0) and the mass matrix. The accelerations
      * at qdd = 0 give both h and the endpoint's Jdot qd. */
-    dyn_mass_bias(w->m, &w->kp, w->qd, w->M, h, &ka); /* one pass out, one in */
+    kin_motion_acc(w->m, &w->kp, w->qd, NULL, &kv, &ka); /* no c.m. velocity needed */
+    dyn_mass_bias_from(w->m, &w->kp, &ka, w->M, h);       /* one inward pass for both */
 
     /* The constraint: g and G, all with the arm's one factorisation. */
     rhs3[0][0] = a[0] - ka.acc[w->endpoint][0];

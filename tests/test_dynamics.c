@@ -282,8 +282,7 @@ static void test_fast_positions_match(void **state)
  * dyn_mass_matrix_at and the torques of dyn_inverse_from for the same body
  * accelerations, to 1e-12 relative, at random states of the branched tree
  * with gravity, with qdd = 0 (the bias forces of the equations of motion)
- * and with random qdd; so does dyn_mass_bias (qd alone, its outward pass
- * fused) at qdd = 0. */
+ * and with random qdd. */
 static void test_mass_bias_fused(void **state)
 {
     eva_model m;
@@ -310,22 +309,6 @@ static void test_mass_bias_fused(void **state)
             big = fmax(big, fabs(h1[k]));
         for (k = 0; k < n; k++)
             assert_close(h2[k], h1[k], 1e-12 * big);
-        if (trial % 2 == 0) {
-            /* dyn_mass_bias: the same at qdd = 0 from qd alone, with the
-             * accelerations it passes back (kin_motion's) */
-            kin_acc kb;
-            double M3[64], h3[8];
-            dyn_mass_bias(&m, &kp, qd, M3, h3, &kb);
-            for (k = 0; k < n * n; k++)
-                assert_close(M3[k], M1[k], 1e-12 * fabs(M1[k]));
-            for (k = 0; k < n; k++)
-                assert_close(h3[k], h1[k], 1e-12 * big);
-            for (k = 0; k < m.nbody; k++) {
-                assert_close(kb.alpha[k], ka.alpha[k], 1e-12 * (1 + fabs(ka.alpha[k])));
-                assert_close(kb.acc[k][0], ka.acc[k][0], 1e-12 * (1 + fabs(ka.acc[k][0])));
-                assert_close(kb.acc[k][1], ka.acc[k][1], 1e-12 * (1 + fabs(ka.acc[k][1])));
-            }
-        }
     }
 }
 
