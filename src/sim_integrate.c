@@ -558,7 +558,7 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
     sim_ws *w = &sd->w;
     N_Vector y;
     void *cv;
-    double *yy, t0 = 0.0;
+    double *yy, t0 = 0.0, tn = t0; /* s, the end of CVODE's last step */
     int i, nc = w->nc, ny = nc > 0 ? 2 * nc : w->nd;
     long k;
 
@@ -585,11 +585,23 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
         double t = sim_sample_time(w->task, r->duration, k, n), tret = 0.0;
         long used = 0;
         int flag;
-        /* The whole run shares one step budget, so that a stiff joint fails
-         * in seconds instead of grinding through every sample. */
-        CVodeGetNumSteps(cv, &used);
-        CVodeSetMaxNumSteps(cv, SIM_MAX_STEPS - used < 200000 ? SIM_MAX_STEPS - used : 200000);
-        flag = CVode(cv, t, y, &tret, CV_NORMAL);
+        if (t <= tn) {
+            /* Within the step CVODE took last (samples come several to a
+             * step): what CVode in CV_NORMAL mode returns for such a t is
+             * CVodeGetDky's interpolation, asked for here without its
+             * stopping tests and the step budget's calls. */
+            flag = CVodeGetDky(cv, t, 0, y);
+            tret = t;
+        } else {
+            /* The whole run shares one step budget, so that a stiff joint
+             * fails in seconds instead of grinding through every sample. */
+            CVodeGetNumSteps(cv, &used);
+            CVodeSetMaxNumSteps(cv, SIM_MAX_STEPS - used < 200000 ? SIM_MAX_STEPS - used
+                                                                  : 200000);
+            flag = CVode(cv, t, y, &tret, CV_NORMAL);
+            if (flag >= 0)
+                CVodeGetCurrentTime(cv, &tn); /* where the last step ended */
+        }
         if (flag == CV_TOO_MUCH_WORK && CVodeGetNumSteps(cv, &used) == CV_SUCCESS &&
             used >= SIM_MAX_STEPS && !w->rhs_fail_reason[0]) {
             sim_set_failure(w, SIM_FAIL_STEPS, tret, -1,
