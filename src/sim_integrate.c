@@ -47,6 +47,23 @@ reduce_rows(sim_ws *w, const int nc, double *z, double gG[1 + EVA_MAX_BODIES][EV
     }
 }
 
+/* The accelerations from the reduced system's solution z (the compliant
+ * joints') and qdd_D = g + G z; inlined with nc constant where the caller
+ * makes it one. */
+__attribute__((always_inline)) static inline void
+set_qdd(sim_ws *w, const int nc, double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], const double *z)
+{
+    int i, k;
+    for (i = 0; i < nc; i++)
+        w->qdd[w->cmp[i]] = z[i];
+    for (k = 0; k < 3; k++) {
+        double x = gG[0][k];
+        for (i = 0; i < nc; i++)
+            x += gG[1 + i][k] * z[i];
+        w->qdd[w->drv[k]] = x;
+    }
+}
+
 /* The reduced system of the mixed problem at t (mixed_eval): the driven
  * joints solved, the nc x nc matrix in w->sys, its right-hand side in z, g
  * and G in gG, the bias forces in h. Returns 0 or -1 after sim_set_failure. */
@@ -140,8 +157,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
     double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
     double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES], h[EVA_MAX_BODIES];
     sunindextype piv[EVA_MAX_BODIES];
-    int i, j, k, nq = w->nq, nc = w->nc;
-    const double *g = gG[0];
+    int i, j, nq = w->nq, nc = w->nc;
 
     if (mixed_system(w, t, qc, qdc, z, gG, h) != 0)
         return -1;
@@ -163,14 +179,10 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
             goto singular;
         SUNDlsMat_denseGETRS(cols, nc, piv, z);
     }
-    for (i = 0; i < nc; i++)
-        w->qdd[w->cmp[i]] = z[i];
-    for (k = 0; k < 3; k++) {
-        double x = g[k];
-        for (i = 0; i < nc; i++)
-            x += gG[1 + i][k] * z[i];
-        w->qdd[w->drv[k]] = x;
-    }
+    if (nc == 3)
+        set_qdd(w, 3, gG, z);
+    else
+        set_qdd(w, nc, gG, z);
     /* Every joint's torque, tau = M qdd + h: inverse dynamics, linear in
      * qdd, from the pieces already at hand. */
     for (i = 0; want_tau && i < nq; i++) {
