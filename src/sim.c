@@ -716,8 +716,11 @@ eva_outcome sim_run_task(sim_data *sd, const eva_model *m, const eva_task *t, ev
             snprintf(r->fail_reason, sizeof r->fail_reason, "%s", w->reach_reason);
         } else if (w->reach_reason[0]) { /* stopped before the edge, the arm near straight */
             r->fail_kind = SIM_FAIL_OUT_OF_REACH; /* the cause; the detail names both */
-            snprintf(r->fail_reason, sizeof r->fail_reason, "%.100s; before that: %.44s",
-                     w->reach_reason, w->fail_reason);
+            /* the earlier failure's headline: up to its first colon (the
+             * singular posture's explanation would be cut mid-word) */
+            int head = (int)strcspn(w->fail_reason, ":");
+            snprintf(r->fail_reason, sizeof r->fail_reason, "%.100s; before that: %.*s",
+                     w->reach_reason, head < 44 ? head : 44, w->fail_reason);
         }
     }
 
