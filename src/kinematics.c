@@ -11,22 +11,28 @@
 #include <immintrin.h>
 #include <math.h>
 
-/* SLEEF declares its 256-bit functions only for a compilation that may use
- * AVX; this file may not (it must run on any x86-64), so its header is read
- * with AVX2 enabled and the 256-bit call is made only where the processor
- * has AVX2 and FMA (pins_sincos). */
-#pragma GCC push_options
-#pragma GCC target("avx2,fma")
 #include <sleef.h>
 
+/* SLEEF declares its 256-bit functions only for a compilation that may use
+ * AVX; this file may not (it must run on any x86-64), so the one it calls
+ * is declared here as sleef.h does, and called only from a function
+ * compiled for AVX2 (the ABI of __m256d) and only where the processor has
+ * AVX2 and FMA (pins_sincos). */
+#ifndef __AVX__
+typedef struct {
+    __m256d x, y; /* the sines, the cosines */
+} Sleef___m256d_2;
+__attribute__((target("avx2,fma"))) Sleef___m256d_2 Sleef_sincosd4_u10avx2(__m256d);
+#endif
+
 /* The cos and sin of four angles (rad), SLEEF's AVX2 code. */
-static void sincos4(const double *ang, double *cn, double *sn)
+__attribute__((target("avx2,fma"))) static void sincos4(const double *ang, double *cn,
+                                                        double *sn)
 {
     Sleef___m256d_2 r = Sleef_sincosd4_u10avx2(_mm256_loadu_pd(ang));
     _mm256_storeu_pd(sn, r.x);
     _mm256_storeu_pd(cn, r.y);
 }
-#pragma GCC pop_options
 
 #define KIN_LANES 4 /* angles pins_sincos reads at a time */
 
