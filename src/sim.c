@@ -497,8 +497,8 @@ static int kinematic_sample(sim_ws *w, double t, const double tg[3], const doubl
     return 0;
 }
 
-/* A joint value is not finite: the failure at t, against the first such
- * joint. */
+/* A stored value is not finite: the failure at t, against the first such
+ * joint, or the endpoint pose when every joint is finite. */
 static int store_overflow(sim_ws *w, double t)
 {
     int i;
@@ -506,9 +506,14 @@ static int store_overflow(sim_ws *w, double t)
         if (!isfinite(w->q[i]) || !isfinite(w->qd[i]) || !isfinite(w->qdd[i]) ||
             !isfinite(w->tau[i] * w->scale))
             break;
-    sim_set_failure(w, SIM_FAIL_OVERFLOW, t, i < w->nq ? i : -1,
-                    "joint values overflow (the motion is too fast or too large for double "
-                    "precision)");
+    if (i < w->nq)
+        sim_set_failure(w, SIM_FAIL_OVERFLOW, t, i,
+                        "joint values overflow (the motion is too fast or too large for "
+                        "double precision)");
+    else
+        sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1,
+                        "endpoint pose overflows (the path is too large for double "
+                        "precision)");
     return -1;
 }
 
@@ -556,15 +561,8 @@ int sim_store(sim_ws *w, eva_result *r, double t)
         rp[i] = pose[i];
         rt[i] = w->target[i];
     }
-    if (bad != bad) { /* which: a joint first, else the pose */
-        for (i = 0; i < nq; i++)
-            if (!isfinite(q[i]) || !isfinite(qd[i]) || !isfinite(qdd[i]) ||
-                !isfinite(tau[i] * sc))
-                return store_overflow(w, t);
-        sim_set_failure(w, SIM_FAIL_OVERFLOW, t, -1, "endpoint pose overflows (the path is "
-                                                     "too large for double precision)");
-        return -1;
-    }
+    if (bad != bad)
+        return store_overflow(w, t); /* which: a joint first, else the pose */
     r->t[k] = t;
     musc_sample(&w->musc, r, k); /* suit, muscle, strength while the sample is hot */
     r->n++; /* the sample is kept only now */
