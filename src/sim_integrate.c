@@ -626,11 +626,14 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
             char why[160];
             int rhs_flag = flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR ||
                            flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR;
-            if (w->rhs_fail_reason[0] && rhs_flag) {
-                /* CVODE gave up because the constraint could not be met. */
+            int near_singular = w->nc > 0 && w->cond < MIXED_PREDICT_COND;
+            if (w->rhs_fail_reason[0] && (rhs_flag || !near_singular)) {
+                /* CVODE gave up because the constraint could not be met
+                 * (it says so), or its iteration failed on trial states
+                 * that break it away from a singular arm. */
                 sim_set_failure(w, w->rhs_fail_kind, w->rhs_fail_t, w->rhs_fail_joint,
                             w->rhs_fail_reason);
-            } else if (w->nc > 0 && w->cond < MIXED_PREDICT_COND) {
+            } else if (near_singular) {
                 /* The integrator gave up (too many steps, or its Newton
                  * iteration failing, trial states out of reach among them)
                  * where the arm is close to singular: the accelerations it
@@ -639,11 +642,6 @@ void sim_run_integrated(sim_data *sd, eva_result *r, long n)
                 sim_set_failure(w, SIM_FAIL_SINGULAR, tret, ik_singular_joint(w->m, &w->ik, w->q),
                             "the arm nears a singular posture: the accelerations that hold "
                             "the path grow without bound");
-            } else if (w->rhs_fail_reason[0]) {
-                /* the iteration failing on trial states that break the
-                 * constraint */
-                sim_set_failure(w, w->rhs_fail_kind, w->rhs_fail_t, w->rhs_fail_joint,
-                            w->rhs_fail_reason);
             } else {
                 char *flagname = CVodeGetReturnFlagName(flag); /* malloc'd by CVODE */
                 snprintf(why, sizeof why, "integrator failure (%s%s%.100s)",
