@@ -36,6 +36,13 @@ __attribute__((target("avx2,fma"))) static void sincos4(const double *ang, doubl
 
 #define KIN_LANES 4 /* angles pins_sincos reads at a time */
 
+static int kin_two_lanes; /* 1: kin_set_lanes(2) asked for the two-lane code */
+
+void kin_set_lanes(int lanes)
+{
+    kin_two_lanes = lanes == 2;
+}
+
 /* The cos and sin of np angles (rad) from SLEEF's vectorised sincos
  * (Debian's libsleef; within 1 ulp of the exact values, lane by lane, so a
  * value does not depend on which angles share its call): four at a time
@@ -43,24 +50,15 @@ __attribute__((target("avx2,fma"))) static void sincos4(const double *ang, doubl
  * processor has FMA SLEEF's two-lane code uses it, and gives the four-lane
  * code's bits). ang, cn and sn hold np + KIN_LANES - 1 (the last call's
  * lanes past np are padded). Three angles take one call instead of three
- * libm sincos: a third of the time. */
-static int kin_wide = -1; /* four lanes: 1, two: 0, not decided yet: -1 */
-
-void kin_set_lanes(int lanes)
-{
-    int avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    kin_wide = lanes == 2 ? 0 : avx2;
-}
-
+ * libm sincos. The processor is asked each time (__builtin_cpu_supports
+ * reads what the runtime found at start-up): no state for the sweep's
+ * threads to share. */
 static void pins_sincos(double *ang, int np, double *cn, double *sn)
 {
-    int i, wide;
-    if (kin_wide < 0)
-        kin_set_lanes(0);
-    wide = kin_wide;
+    int i;
     for (i = np; i < np + KIN_LANES - 1; i++)
         ang[i] = 0.0;
-    if (wide) {
+    if (!kin_two_lanes && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
         for (i = 0; i < np; i += 4)
             sincos4(ang + i, cn + i, sn + i);
         return;
@@ -280,40 +278,6 @@ void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, con
                     kin_vel *kv, kin_acc *ka)
 {
     motion_pass(m, kp, qd, qdd, kv, ka, 1, 0);
-}
-
-void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
-                       const double *qdd, kin_acc *ka)
-{
-    double pal = 0.0, pa[2] = {0.0, 0.0}; /* the body before's, as in motion_pass */
-    int k, n = m->nbody;
-    /* kin_motion's acceleration terms alone, the angular velocities read
-     * from kv: the same operations, so the same values. */
-    for (k = 0; k < n; k++) {
-        const eva_body *b = &m->body[k];
-        double aj[2] = {0.0, 0.0}, w = kv->omega[k], al = 0.0, dx, dy;
-        if (b->parent >= 0) {
-            int p = b->parent;
-            double wp = kv->omega[p];
-            if (p != k - 1) {
-                pal = ka->alpha[p];
-                pa[0] = ka->acc[p][0];
-                pa[1] = ka->acc[p][1];
-            }
-            al = pal;
-            dx = kp->jp[k][0] - kp->com[p][0];
-            dy = kp->jp[k][1] - kp->com[p][1];
-            aj[0] = pa[0] - al * dy - wp * wp * dx;
-            aj[1] = pa[1] + al * dx - wp * wp * dy;
-        }
-        if (b->q >= 0)
-            al += qdd[b->q];
-        ka->alpha[k] = pal = al;
-        dx = kp->com[k][0] - kp->jp[k][0];
-        dy = kp->com[k][1] - kp->jp[k][1];
-        ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
-        ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
-    }
 }
 
 void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,

@@ -36,8 +36,8 @@ void kin_positions(const eva_model *m, const double *q, kin_pos *kp);
 
 /* SLEEF calls of two lanes (lanes = 2) or the widest the processor has
  * (0: four with AVX2 and FMA, the default), for tests and benchmarks; the
- * values are the same within 1 ulp either way. Not thread-safe: call it
- * before runs start. */
+ * values are the same within 1 ulp either way. Call it before runs start
+ * (sweep workers read the choice). */
 void kin_set_lanes(int lanes);
 
 /* The same after the coordinates in the bit mask `changed` (bit r for
@@ -67,21 +67,16 @@ void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const d
 /* kin_motion for the angular velocities (kv->omega; the c.m. velocities
  * kv->vel are not computed) and the accelerations (qdd NULL = all zero):
  * the same values, for a caller that needs no c.m. velocity (inverse
- * dynamics; kin_accelerations with the same kv). */
+ * dynamics, kin_accelerations_add). */
 void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
                     kin_vel *kv, kin_acc *ka);
-
-/* Accelerations for qdd[nq] (rad/s^2) at positions kp and the velocities
- * kv that kin_motion gave for the same rates: what kin_motion computes
- * with ka, without recomputing kv. */
-void kin_accelerations(const eva_model *m, const kin_pos *kp, const kin_vel *kv,
-                       const double *qdd, kin_acc *ka);
 
 /* Adds to accelerations ka, found with qdd[r] = 0 for the coordinates r in
  * the bit mask `coords`, what their qdd[r] (rad/s^2) contribute: for each
  * body k they move, alpha_k += qdd_r and a_k += qdd_r ez x (c_k - P_r)
  * (accelerations are linear in qdd). Each body on its own, not waiting on
- * its parent as kin_accelerations does; the same values to rounding. */
+ * its parent as a second outward pass would; kin_motion's values with
+ * every qdd to rounding. */
 void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,
                            uint64_t coords, kin_acc *ka);
 

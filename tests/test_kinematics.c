@@ -183,10 +183,8 @@ static void test_wrap(void **state)
 }
 
 /* kin_positions_update after some pins moved gives kin_positions' values
- * bit for bit, and so does kin_positions_bodies for the bodies they move;
- * kin_accelerations gives kin_motion's accelerations bit for bit from its
- * velocities. */
-static void test_update_and_accelerations_exact(void **state)
+ * bit for bit, and so does kin_positions_bodies for the bodies they move. */
+static void test_update_exact(void **state)
 {
     eva_model m;
     uint64_t rng = 31;
@@ -194,16 +192,11 @@ static void test_update_and_accelerations_exact(void **state)
     (void)state;
     build_chain(&m);
     for (trial = 0; trial < 200; trial++) {
-        double q[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES];
+        double q[EVA_MAX_BODIES];
         uint64_t changed = 0, bodies = 0;
         kin_pos full, upd, byb;
-        kin_vel kv, kv2;
-        kin_acc ka, ka2;
-        for (i = 0; i < m.nq; i++) {
+        for (i = 0; i < m.nq; i++)
             q[i] = tu_rand(&rng, -3, 3);
-            qd[i] = tu_rand(&rng, -2, 2);
-            qdd[i] = tu_rand(&rng, -5, 5);
-        }
         kin_positions(&m, q, &upd);
         byb = upd;
         for (i = 0; i < m.nq; i++)
@@ -228,14 +221,6 @@ static void test_update_and_accelerations_exact(void **state)
                 assert_true(byb.jp[k][i] == full.jp[k][i]);
                 assert_true(byb.cs[k][i] == full.cs[k][i]);
             }
-        }
-        kin_motion(&m, &full, qd, qdd, &kv, &ka);
-        kin_motion(&m, &full, qd, NULL, &kv2, &ka2);
-        kin_accelerations(&m, &full, &kv2, qdd, &ka2);
-        for (k = 0; k < m.nbody; k++) {
-            assert_true(ka.alpha[k] == ka2.alpha[k]);
-            assert_true(ka.acc[k][0] == ka2.acc[k][0]);
-            assert_true(ka.acc[k][1] == ka2.acc[k][1]);
         }
     }
 }
@@ -287,7 +272,7 @@ int main(void)
         cmocka_unit_test(test_velocities_fd),
         cmocka_unit_test(test_jacobian_dot_fd),
         cmocka_unit_test(test_wrap),
-        cmocka_unit_test(test_update_and_accelerations_exact),
+        cmocka_unit_test(test_update_exact),
         cmocka_unit_test(test_accelerations_add),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
