@@ -66,8 +66,7 @@ void musc_prepare(musc_plan *p, const eva_model *m, const eva_task *t, int nq)
     for (i = 0; i < p->nq; i++) {
         const eva_task_joint *j = i < t->nq ? &t->joint[i] : NULL;
         /* a joint the task does not have: no suit, no strength data */
-        p->has_suit[i] = j && j->has_suit;
-        if (p->has_suit[i]) {
+        if (j && j->has_suit) {
             musc_suit_side(t, i, &p->suit[i]);
             p->suited[p->nsuited++] = i;
         }

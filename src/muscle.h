@@ -47,9 +47,8 @@ int musc_strength(const eva_model *m, const eva_task *t, int i, double q, double
  * model, read once (musc_prepare) instead of at every sample. */
 typedef struct {
     int nq;                          /* joints of a sample (the result's, at most EVA_MAX_BODIES) */
-    int has_suit[EVA_MAX_BODIES];    /* 1: the suit acts on the joint */
-    suit_joint suit[EVA_MAX_BODIES]; /* the suit per side (musc_suit_side) */
-    int suited[EVA_MAX_BODIES];      /* the joints with has_suit, nsuited of them */
+    suit_joint suit[EVA_MAX_BODIES]; /* the suit per side (musc_suit_side), suited joints */
+    int suited[EVA_MAX_BODIES];      /* the joints the suit acts on, nsuited of them */
     int nsuited;                     /* entries of suited[] */
     int anderson[EVA_MAX_BODIES];    /* strength_joint of anderson2007, -1: the band below */
     int by_angle[EVA_MAX_BODIES];    /* the joints with anderson >= 0, nanderson of them */
