@@ -58,6 +58,11 @@ int eva_model_finish(eva_model *m, eva_diag *d)
         b->submask = (uint64_t)1 << k;
         m->total_mass += b->mass;
     }
+    /* A chain: each body on the one before it, the first on ground. */
+    m->chain = 1;
+    for (k = 0; k < m->nbody; k++)
+        if (m->body[k].parent != k - 1)
+            m->chain = 0;
     /* Subtree masks: children come after parents, so walk backwards. */
     for (k = m->nbody - 1; k >= 0; k--) {
         int p = m->body[k].parent;

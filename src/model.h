@@ -63,6 +63,9 @@ typedef struct {
     int nq;                  /* generalized coordinates (pins) */
     int q_body[EVA_MAX_BODIES]; /* body index of each coordinate */
     double total_mass;       /* kg */
+    int chain;               /* 1: a chain, every body k > 0 on body k - 1 and body 0
+                              * on ground (the shipped astronaut); kinematics and
+                              * dynamics then take their chain paths */
 } eva_model;
 
 /* Empty model: no bodies, zero gravity. */

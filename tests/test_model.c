@@ -51,10 +51,29 @@ static void test_derived(void **state)
     assert_true(model.body[0].submask == 7);
     assert_true(model.body[1].submask == 2);
     assert_true(model.body[2].submask == 4);
+    assert_int_equal(model.chain, 0); /* tip hangs on base, not on arm */
     NEAR(model.total_mass, 10.0);
     assert_int_equal(eva_model_find_body(&model, "arm"), 1);
     assert_int_equal(eva_model_find_body(&model, "Arm"), -1); /* case-sensitive */
     assert_int_equal(eva_model_find_body(&model, "leg"), -1);
+}
+
+/* The chain flag: set for bodies each on the one before (a weld at the
+ * end included), cleared by a branch or by a second body on ground. */
+static void test_chain(void **state)
+{
+    static const double z[2] = {0, 0}, up[2] = {0, 0.5};
+    int parents[3][3] = {{-1, 0, 1}, {-1, 0, 0}, {-1, 0, -1}}, want[3] = {1, 0, 0}, c;
+    eva_diag d;
+    (void)state;
+    for (c = 0; c < 3; c++) {
+        eva_model_init(&model);
+        assert_int_equal(eva_model_add_body(&model, "a", parents[c][0], EVA_JOINT_PIN, 1, 0.1, z, up, &d), 0);
+        assert_int_equal(eva_model_add_body(&model, "b", parents[c][1], EVA_JOINT_PIN, 1, 0.1, z, up, &d), 1);
+        assert_int_equal(eva_model_add_body(&model, "c", parents[c][2], EVA_JOINT_WELD, 1, 0.1, z, up, &d), 2);
+        assert_int_equal(eva_model_finish(&model, &d), 0);
+        assert_int_equal(model.chain, want[c]);
+    }
 }
 
 static void test_ref_com(void **state)
@@ -169,6 +188,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_derived),
+        cmocka_unit_test(test_chain),
         cmocka_unit_test(test_ref_com),
         cmocka_unit_test(test_add_body_errors),
         cmocka_unit_test(test_print),

@@ -55,6 +55,7 @@ static void test_astronaut(void **state)
     for (k = 0; k < 4; k++)
         assert_true(eva_model_find_body(&model, names[k]) >= 0);
     /* a chain in file order, the payload welded to the hand */
+    assert_int_equal(model.chain, 1);
     for (k = 0; k < model.nbody; k++) {
         assert_int_equal(model.body[k].parent, k - 1);
         assert_true(model.body[k].line > (k ? model.body[k - 1].line : 0));
