@@ -1,13 +1,19 @@
 /* cvvec.c — the vector kernels for the CVODE state vectors (see cvvec.h). */
 #include "cvvec.h"
 
+#include <emmintrin.h>
 #include <math.h>
+
+/* Most vectors a combination reads at once from pointers kept in locals
+ * (CVODE's interpolation takes up to six); more go element by element. */
+#define CVV_MAXVEC 8
 
 int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
 {
+    const sunrealtype *xd[CVV_MAXVEC];
     sunindextype j, n;
     sunrealtype *zd;
-    int i;
+    int i, self;
     if (nvec < 1)
         return -1;
     if (nvec == 1) {
@@ -23,14 +29,39 @@ int cvv_linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
             return N_VLinearCombination_Serial(nvec, c, X, z);
     n = NV_LENGTH_S(z);
     zd = NV_DATA_S(z);
+    self = X[0] == z;
+    if (nvec <= CVV_MAXVEC) {
+        /* the data pointers looked up once, not once per element, and two
+         * elements a time (SSE2 lanes: each element's operations the
+         * same, in the same order) */
+        __m128d c0 = _mm_set1_pd(c[0]);
+        for (i = 0; i < nvec; i++)
+            xd[i] = NV_DATA_S(X[i]);
+        for (j = 0; j + 1 < n; j += 2) {
+            __m128d sv = _mm_loadu_pd(xd[0] + j);
+            if (!self)
+                sv = _mm_mul_pd(c0, sv);
+            else if (c[0] != 1.0)
+                sv = _mm_mul_pd(sv, c0);
+            for (i = 1; i < nvec; i++)
+                sv = _mm_add_pd(sv, _mm_mul_pd(_mm_set1_pd(c[i]), _mm_loadu_pd(xd[i] + j)));
+            _mm_storeu_pd(zd + j, sv);
+        }
+        if (j < n) {
+            sunrealtype sj = self ? (c[0] == 1.0 ? zd[j] : zd[j] * c[0]) : c[0] * xd[0][j];
+            for (i = 1; i < nvec; i++)
+                sj += c[i] * xd[i][j];
+            zd[j] = sj;
+        }
+        return 0;
+    }
     for (j = 0; j < n; j++) {
         /* the first term: z itself (times c[0] unless that is one), or
          * c[0] X[0] */
-        sunrealtype s = X[0] == z ? (c[0] == 1.0 ? zd[j] : zd[j] * c[0])
-                                  : c[0] * NV_DATA_S(X[0])[j];
+        sunrealtype sj = self ? (c[0] == 1.0 ? zd[j] : zd[j] * c[0]) : c[0] * NV_DATA_S(X[0])[j];
         for (i = 1; i < nvec; i++)
-            s += c[i] * NV_DATA_S(X[i])[j];
-        zd[j] = s;
+            sj += c[i] * NV_DATA_S(X[i])[j];
+        zd[j] = sj;
     }
     return 0;
 }
@@ -42,7 +73,14 @@ void cvv_linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vect
     sunindextype j, n = NV_LENGTH_S(x);
     /* the library's cases in its order of tests; element by element, so
      * z may be x or y */
-    if ((b == 1.0 && z == y) || (a == 1.0 && z == x)) {
+    if (a == 1.0 && b == 1.0 && z == x && z != y) {
+        /* x += y: CVODE's prediction, q (q + 1) / 2 of them a step; two
+         * elements a time */
+        for (j = 0; j + 1 < n; j += 2)
+            _mm_storeu_pd(zd + j, _mm_add_pd(_mm_loadu_pd(zd + j), _mm_loadu_pd(yd + j)));
+        if (j < n)
+            zd[j] += yd[j];
+    } else if ((b == 1.0 && z == y) || (a == 1.0 && z == x)) {
         /* z += c w: one of them is added to z in place */
         const sunrealtype *wd = z == y && b == 1.0 ? xd : yd;
         sunrealtype c = z == y && b == 1.0 ? a : b;

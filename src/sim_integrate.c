@@ -13,6 +13,7 @@
 #include "cvvec.h"
 
 #include <assert.h>
+#include <emmintrin.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,6 +136,28 @@ singular:
     return -1;
 }
 
+/* tau = M qdd + h, each tau_i summed over j in order. M is symmetric
+ * (mass_fill writes both halves from one value), so row i's entries are
+ * column i's: two rows at a time are two adjacent entries of each column
+ * (SSE2 lanes, each lane the scalar sum's operations). */
+static void torques(sim_ws *w, const double *h)
+{
+    const double *M = w->M, *qdd = w->qdd;
+    int i, j, nq = w->nq;
+    for (i = 0; i + 1 < nq; i += 2) {
+        __m128d tq = _mm_loadu_pd(h + i);
+        for (j = 0; j < nq; j++)
+            tq = _mm_add_pd(tq, _mm_mul_pd(_mm_loadu_pd(M + j * nq + i), _mm_set1_pd(qdd[j])));
+        _mm_storeu_pd(w->tau + i, tq);
+    }
+    for (; i < nq; i++) {
+        double tq = h[i];
+        for (j = 0; j < nq; j++)
+            tq += M[i * nq + j] * qdd[j];
+        w->tau[i] = tq;
+    }
+}
+
 /* The mixed problem of a compliant run at time t for compliant angles qc
  * and rates qdc: driven joints from the constraint, then the accelerations
  * of the active joints (compliant C, driven D; fixed joints are locked) from
@@ -157,7 +180,7 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
     double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
     double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES], h[EVA_MAX_BODIES];
     sunindextype piv[EVA_MAX_BODIES];
-    int i, j, nq = w->nq, nc = w->nc;
+    int i, j, nc = w->nc;
 
     if (mixed_system(w, t, qc, qdc, z, gG, h) != 0)
         return -1;
@@ -185,12 +208,8 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
         set_qdd(w, nc, gG, z);
     /* Every joint's torque, tau = M qdd + h: inverse dynamics, linear in
      * qdd, from the pieces already at hand. */
-    for (i = 0; want_tau && i < nq; i++) {
-        double tq = h[i];
-        for (j = 0; j < nq; j++)
-            tq += w->M[i * nq + j] * w->qdd[j];
-        w->tau[i] = tq;
-    }
+    if (want_tau)
+        torques(w, h);
     return 0;
 
 singular:
