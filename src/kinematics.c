@@ -148,15 +148,84 @@ positions_of(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
             body_points(m, k, kp);
 }
 
+/* positions_of for the bodies lo..hi of a chain (m->chain; body lo - 1,
+ * if any, current in kp): the same operations in the same order, with the
+ * parent the body before, carried in registers, and no mask to test. The
+ * pins' cos and sin are taken in body order, as positions_of does. */
+static void chain_positions(const eva_model *m, const double *q, int lo, int hi, kin_pos *kp)
+{
+    double ang[EVA_MAX_BODIES + KIN_LANES], cn[EVA_MAX_BODIES + KIN_LANES],
+        sn[EVA_MAX_BODIES + KIN_LANES];
+    double th = lo > 0 ? kp->theta[lo - 1] : 0.0, c, s, px, py; /* parent's angle, cs, c.m. */
+    int k, i = 0, np = 0;
+    for (k = lo; k <= hi; k++) {
+        int r = m->body[k].q;
+        if (r >= 0) {
+            th += q[r];
+            ang[np++] = th;
+        }
+        kp->theta[k] = th;
+    }
+    pins_sincos(ang, np, cn, sn);
+    k = lo;
+    if (lo == 0) { /* on ground: the joint point is itj itself, as body_points has it */
+        const eva_body *b = &m->body[0];
+        if (b->q >= 0) {
+            c = cn[i];
+            s = sn[i++];
+        } else {
+            c = 1.0;
+            s = 0.0;
+        }
+        kp->cs[0][0] = c;
+        kp->cs[0][1] = s;
+        kp->jp[0][0] = b->itj[0];
+        kp->jp[0][1] = b->itj[1];
+        kp->com[0][0] = px = b->itj[0] - (c * b->btj[0] - s * b->btj[1]);
+        kp->com[0][1] = py = b->itj[1] - (s * b->btj[0] + c * b->btj[1]);
+        k = 1;
+    } else {
+        c = kp->cs[lo - 1][0];
+        s = kp->cs[lo - 1][1];
+        px = kp->com[lo - 1][0];
+        py = kp->com[lo - 1][1];
+    }
+    for (; k <= hi; k++) {
+        const eva_body *b = &m->body[k];
+        double jx = px + (c * b->itj[0] - s * b->itj[1]);
+        double jy = py + (s * b->itj[0] + c * b->itj[1]);
+        if (b->q >= 0) { /* a weld keeps its parent's cos and sin */
+            c = cn[i];
+            s = sn[i++];
+        }
+        kp->cs[k][0] = c;
+        kp->cs[k][1] = s;
+        kp->jp[k][0] = jx;
+        kp->jp[k][1] = jy;
+        kp->com[k][0] = px = jx - (c * b->btj[0] - s * b->btj[1]);
+        kp->com[k][1] = py = jy - (s * b->btj[0] + c * b->btj[1]);
+    }
+}
+
 void kin_positions(const eva_model *m, const double *q, kin_pos *kp)
 {
-    positions_of(m, q, ~(uint64_t)0, kp);
+    if (m->chain)
+        chain_positions(m, q, 0, m->nbody - 1, kp);
+    else
+        positions_of(m, q, ~(uint64_t)0, kp);
 }
 
 void kin_positions_update(const eva_model *m, const double *q, uint64_t changed, kin_pos *kp)
 {
     uint64_t bodies = 0;
-    int k;
+    int k, nq = m->nq;
+    if (nq < 64)
+        changed &= ((uint64_t)1 << nq) - 1;
+    if (m->chain) { /* the first changed pin's body and every body after it */
+        if (changed)
+            chain_positions(m, q, m->q_body[__builtin_ctzll(changed)], m->nbody - 1, kp);
+        return;
+    }
     /* Only the bodies that a changed pin moves: the others' positions, and
      * their cos and sin, are those at q already (Newton moving the arm
      * leaves the legs where they are). */
@@ -168,7 +237,16 @@ void kin_positions_update(const eva_model *m, const double *q, uint64_t changed,
 
 void kin_positions_bodies(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
 {
-    positions_of(m, q, bodies, kp);
+    int n = m->nbody, lo;
+    if (n < 64)
+        bodies &= ((uint64_t)1 << n) - 1;
+    lo = bodies ? __builtin_ctzll(bodies) : 0;
+    /* a chain's range lo..hi (the legs) by the chain path, any other mask
+     * the general way */
+    if (m->chain && bodies && ((bodies >> lo) & ((bodies >> lo) + 1)) == 0)
+        chain_positions(m, q, lo, 63 - __builtin_clzll(bodies), kp);
+    else
+        positions_of(m, q, bodies, kp);
 }
 
 void kin_angles_fast(const eva_model *m, const double *q, double *theta, double (*cs)[2])

@@ -3,6 +3,7 @@
 #include "testutil.h"
 
 #include "kinematics.h"
+#include "sdfile.h"
 
 static void build_chain(eva_model *m)
 {
@@ -263,6 +264,183 @@ static void test_accelerations_add(void **state)
     }
 }
 
+/* A random chain of n bodies (3..12) on random geometry, welds where
+ * `weld` has a bit (body k welded to body k - 1, body 0 to ground): the
+ * chain paths' model. Some lengths are exactly zero, as the astronaut's
+ * x offsets are, for the signed zeros. */
+static void build_random_chain(eva_model *m, uint64_t *rng, int n, uint64_t weld)
+{
+    int k;
+    eva_model_init(m);
+    for (k = 0; k < n; k++) {
+        double btj[2], itj[2];
+        int i;
+        for (i = 0; i < 2; i++) {
+            btj[i] = tu_rand(rng, 0, 1) < 0.3 ? 0.0 : tu_rand(rng, -0.4, 0.4);
+            itj[i] = tu_rand(rng, 0, 1) < 0.3 ? 0.0 : tu_rand(rng, -0.4, 0.4);
+        }
+        assert_int_equal(eva_model_add_body(m, "b", k - 1,
+                                            weld >> k & 1 ? EVA_JOINT_WELD : EVA_JOINT_PIN,
+                                            tu_rand(rng, 0.5, 20), tu_rand(rng, 0.01, 2), btj,
+                                            itj, NULL),
+                         k);
+    }
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+    assert_int_equal(m->chain, 1);
+}
+
+/* A random value for a state, now and then exactly zero of either sign. */
+static double state_value(uint64_t *rng, double span)
+{
+    double u = tu_rand(rng, 0, 1);
+    return u < 0.05 ? 0.0 : u < 0.1 ? -0.0 : tu_rand(rng, -span, span);
+}
+
+/* Every kinematics function on chain model m (its chain paths) and on g,
+ * the same model with chain = 0 (the general paths), at random states and
+ * masks: the same bytes. Each kin_pos starts from the same stale positions
+ * (those at another q), so a mask's unlisted bodies and the parents of its
+ * first body are read the same way on both paths. */
+static void chain_agrees(const eva_model *m, uint64_t *rng, int trials)
+{
+    eva_model g = *m;
+    int n = m->nbody, nq = m->nq, trial, i;
+    assert_int_equal(m->chain, 1);
+    g.chain = 0;
+    for (trial = 0; trial < trials; trial++) {
+        double q[EVA_MAX_BODIES], q0[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES];
+        double Jc[3 * EVA_MAX_BODIES], Jg[3 * EVA_MAX_BODIES];
+        uint64_t changed = 0, bodies = 0, coords = 0;
+        kin_pos stale, pc, pg;
+        kin_vel vc, vg;
+        kin_acc ac, ag;
+        int lo = (int)tu_rand(rng, 0, n), hi = lo + (int)tu_rand(rng, 0, n - lo), b;
+        for (i = 0; i < nq; i++) {
+            q0[i] = state_value(rng, 3);
+            q[i] = tu_rand(rng, 0, 1) < 0.5 ? q0[i] : state_value(rng, 3);
+            qd[i] = state_value(rng, 2);
+            qdd[i] = state_value(rng, 5);
+            if (q[i] != q0[i] || tu_rand(rng, 0, 1) < 0.2)
+                changed |= (uint64_t)1 << i;
+            if (tu_rand(rng, 0, 1) < 0.5)
+                coords |= (uint64_t)1 << i;
+        }
+        memset(&stale, 0, sizeof stale);
+        kin_positions(&g, q0, &stale);
+
+        /* all bodies, then those the changed pins move */
+        pc = pg = stale;
+        kin_positions(m, q, &pc);
+        kin_positions(&g, q, &pg);
+        assert_memory_equal(&pc, &pg, sizeof pc);
+        pc = pg = stale;
+        kin_positions_update(m, q, changed, &pc);
+        kin_positions_update(&g, q, changed, &pg);
+        assert_memory_equal(&pc, &pg, sizeof pc);
+
+        /* a range lo..hi (the chain path), then any mask (the general way
+         * when it is not a range) */
+        for (b = lo; b <= hi; b++)
+            bodies |= (uint64_t)1 << b;
+        pc = pg = stale;
+        kin_positions_bodies(m, q, bodies, &pc);
+        kin_positions_bodies(&g, q, bodies, &pg);
+        assert_memory_equal(&pc, &pg, sizeof pc);
+        bodies = 0;
+        for (b = 0; b < n; b++)
+            if (tu_rand(rng, 0, 1) < 0.5)
+                bodies |= (uint64_t)1 << b;
+        pc = pg = stale;
+        kin_positions_bodies(m, q, bodies, &pc);
+        kin_positions_bodies(&g, q, bodies, &pg);
+        assert_memory_equal(&pc, &pg, sizeof pc);
+        /* at the q kp holds, any mask recomputes kin_positions' values */
+        pc = stale;
+        kin_positions_bodies(m, q0, bodies, &pc);
+        assert_memory_equal(&pc, &stale, sizeof pc);
+
+        /* motion at the positions at q, with qdd, without, velocities alone */
+        kin_positions(&g, q, &pg);
+        memset(&vc, 0, sizeof vc);
+        memset(&ac, 0, sizeof ac);
+        vg = vc;
+        ag = ac;
+        kin_motion(m, &pg, qd, qdd, &vc, &ac);
+        kin_motion(&g, &pg, qd, qdd, &vg, &ag);
+        assert_memory_equal(&vc, &vg, sizeof vc);
+        assert_memory_equal(&ac, &ag, sizeof ac);
+        kin_motion(m, &pg, qd, NULL, &vc, &ac);
+        kin_motion(&g, &pg, qd, NULL, &vg, &ag);
+        assert_memory_equal(&vc, &vg, sizeof vc);
+        assert_memory_equal(&ac, &ag, sizeof ac);
+        kin_velocities(m, &pg, qd, &vc);
+        kin_velocities(&g, &pg, qd, &vg);
+        assert_memory_equal(&vc, &vg, sizeof vc);
+        kin_motion_acc(m, &pg, qd, qdd, &vc, &ac);
+        kin_motion_acc(&g, &pg, qd, qdd, &vg, &ag);
+        assert_memory_equal(vc.omega, vg.omega, sizeof vc.omega);
+        assert_memory_equal(&ac, &ag, sizeof ac);
+        kin_motion_acc(m, &pg, qd, NULL, &vc, &ac);
+        kin_motion_acc(&g, &pg, qd, NULL, &vg, &ag);
+        assert_memory_equal(vc.omega, vg.omega, sizeof vc.omega);
+        assert_memory_equal(&ac, &ag, sizeof ac);
+        kin_accelerations_add(m, &pg, qdd, coords, &ac);
+        kin_accelerations_add(&g, &pg, qdd, coords, &ag);
+        assert_memory_equal(&ac, &ag, sizeof ac);
+
+        /* Jacobian columns of every body: all, then those of `coords`
+         * over a filled J (the others must stay) */
+        for (b = 0; b < n; b++) {
+            for (i = 0; i < 3 * nq; i++)
+                Jc[i] = Jg[i] = 7.0;
+            kin_jacobian(m, &pg, b, Jc);
+            kin_jacobian(&g, &pg, b, Jg);
+            assert_memory_equal(Jc, Jg, 3 * (size_t)nq * sizeof Jc[0]);
+            for (i = 0; i < 3 * nq; i++)
+                Jc[i] = Jg[i] = 7.0;
+            kin_jacobian_cols(m, &pg, b, coords, Jc);
+            kin_jacobian_cols(&g, &pg, b, coords, Jg);
+            assert_memory_equal(Jc, Jg, 3 * (size_t)nq * sizeof Jc[0]);
+        }
+    }
+}
+
+/* The shipped astronaut (a chain: six pins, the payload welded to the
+ * hand): its chain paths give the general paths' bytes. */
+static void test_chain_astronaut(void **state)
+{
+    eva_model m;
+    eva_diag d;
+    uint64_t rng = 53;
+    (void)state;
+    if (sdfile_read("../presets/astronaut.sd", &m, &d) != 0)
+        fail_msg("%s", d.msg);
+    assert_int_equal(m.nbody, 7);
+    chain_agrees(&m, &rng, 300);
+}
+
+/* Random chains with welds in the middle and at the end, and one welded
+ * to ground first: the same bytes on both paths. */
+static void test_chain_random(void **state)
+{
+    eva_model m;
+    uint64_t rng = 59;
+    int model;
+    (void)state;
+    for (model = 0; model < 40; model++) {
+        int n = 3 + (int)tu_rand(&rng, 0, 10), k;
+        uint64_t weld = (uint64_t)1 << (n - 1) | (uint64_t)1 << (n / 2); /* end, middle */
+        for (k = 0; k < n - 1; k++)
+            if (tu_rand(&rng, 0, 1) < 0.25)
+                weld |= (uint64_t)1 << k;
+        if (model % 4 == 0)
+            weld |= 1; /* body 0 welded to ground */
+        weld &= ~((uint64_t)1 << 1); /* at least one pin */
+        build_random_chain(&m, &rng, n, weld);
+        chain_agrees(&m, &rng, 50);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -274,6 +452,8 @@ int main(void)
         cmocka_unit_test(test_wrap),
         cmocka_unit_test(test_update_exact),
         cmocka_unit_test(test_accelerations_add),
+        cmocka_unit_test(test_chain_astronaut),
+        cmocka_unit_test(test_chain_random),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
