@@ -116,6 +116,99 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
     }
 }
 
+/* inward_pass for a chain (m->chain): the parent of body k is body k - 1,
+ * so the sums to add to a body are always those of the body just done,
+ * carried in registers: one loop from the tip, no per-body arrays, no
+ * parent tests. Each value takes inward_pass's operations in its order
+ * (the body's own terms, then += the child's sums), so the same bits. The
+ * carried sums start at -0.0, which adds to any value exactly (x + -0.0 is
+ * x, a zero's sign included), so the tip needs no test. A, B and the joint
+ * points P go out by coordinate for chain_mass_fill (a chain's pins come in
+ * body order). */
+__attribute__((always_inline)) static inline void
+chain_inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
+                  double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2],
+                  double P[EVA_MAX_BODIES][2], const int want_tau, const int want_mass)
+{
+    double gx = m->gravity[0], gy = m->gravity[1];
+    double cN = -0.0, cFx = -0.0, cFy = -0.0;             /* N*m, N: the child's sums */
+    double cA = -0.0, cBx = -0.0, cBy = -0.0, cS = -0.0; /* kg*m^2, kg*m, kg */
+    int k;
+    for (k = m->nbody - 1; k >= 0; k--) {
+        /* in locals: the stores to tau could alias m and kp for the compiler */
+        const eva_body *b = &m->body[k];
+        double mass = b->mass, izz = b->izz, jx = kp->jp[k][0], jy = kp->jp[k][1];
+        double dx = kp->com[k][0] - jx, dy = kp->com[k][1] - jy;
+        double Fx = 0.0, Fy = 0.0, Nk = 0.0, Ak = 0.0, Bx = 0.0, By = 0.0, Sk = 0.0;
+        int q = b->q;
+        if (want_tau) {
+            Fx = mass * (ka->acc[k][0] - gx);
+            Fy = mass * (ka->acc[k][1] - gy);
+            Nk = dx * Fy - dy * Fx + izz * ka->alpha[k];
+            Nk += cN;
+            Fx += cFx;
+            Fy += cFy;
+        }
+        if (want_mass) {
+            Sk = mass;
+            Bx = mass * dx;
+            By = mass * dy;
+            Ak = mass * (dx * dx + dy * dy) + izz;
+            Ak += cA;
+            Bx += cBx;
+            By += cBy;
+            Sk += cS;
+        }
+        if (k > 0) { /* to the parent's joint point */
+            dx = jx - kp->jp[k - 1][0];
+            dy = jy - kp->jp[k - 1][1];
+            if (want_tau) {
+                cN = Nk + dx * Fy - dy * Fx;
+                cFx = Fx;
+                cFy = Fy;
+            }
+            if (want_mass) {
+                cA = Ak + 2.0 * (dx * Bx + dy * By) + (dx * dx + dy * dy) * Sk;
+                cBx = Bx + dx * Sk;
+                cBy = By + dy * Sk;
+                cS = Sk;
+            }
+        }
+        if (q < 0)
+            continue;
+        if (want_tau)
+            tau[q] = Nk;
+        if (want_mass) {
+            A[q] = Ak;
+            B[q][0] = Bx;
+            B[q][1] = By;
+            P[q][0] = jx;
+            P[q][1] = jy;
+        }
+    }
+}
+
+/* mass_fill for a chain from chain_inward_pass's A, B and P (by
+ * coordinate): every pin r < s lies inboard of pin s, so M_rs = A_s +
+ * (P_s - P_r).B_s throughout, no mask test. Inlined, the arrays are the
+ * caller's locals, so the compiler knows the stores to M leave them alone
+ * and keeps the loads out of the dependence on the stores. */
+__attribute__((always_inline)) static inline void
+chain_mass_fill(int nq, const double A[EVA_MAX_BODIES], const double B[EVA_MAX_BODIES][2],
+                const double P[EVA_MAX_BODIES][2], double *M)
+{
+    int r, s;
+    for (s = 0; s < nq; s++) {
+        double as = A[s], bx = B[s][0], by = B[s][1], px = P[s][0], py = P[s][1];
+        double *Ms = M + (size_t)s * (size_t)nq;
+        Ms[s] = as;
+        for (r = 0; r < s; r++) {
+            double v = as + (px - P[r][0]) * bx + (py - P[r][1]) * by;
+            M[r * nq + s] = Ms[r] = v;
+        }
+    }
+}
+
 /* M (nq x nq, row-major) from the subtree sums A and B of inward_pass. */
 static void mass_fill(const eva_model *m, const kin_pos *kp, const double A[EVA_MAX_BODIES],
                       const double B[EVA_MAX_BODIES][2], double *M)
@@ -142,7 +235,10 @@ static void mass_fill(const eva_model *m, const kin_pos *kp, const double A[EVA_
 
 void dyn_inverse_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau)
 {
-    inward_pass(m, kp, ka, tau, NULL, NULL, 1, 0);
+    if (m->chain)
+        chain_inward_pass(m, kp, ka, tau, NULL, NULL, NULL, 1, 0);
+    else
+        inward_pass(m, kp, ka, tau, NULL, NULL, 1, 0);
 }
 
 void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
@@ -156,8 +252,9 @@ void dyn_inverse_at(const eva_model *m, const kin_pos *kp, const double *qd,
     dyn_inverse_from(m, kp, &ka, tau);
 }
 
-void dyn_inverse(const eva_model *m, const double *q, const double *qd, const double *qdd,
-                 double *tau)
+/* dyn_inverse for any tree, on the angles' cos and sin cs. */
+static void rne_tree(const eva_model *m, const double (*cs)[2], const double *qd,
+                     const double *qdd, double *tau)
 {
     /* Kane's equations as dyn_inverse_at gathers them, from relative
      * vectors alone (the recursive Newton-Euler form: no body's absolute
@@ -172,7 +269,6 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
      * dyn_inverse_at's). Its time is the chain from the ground to the tip
      * and back, each link waiting on the one before: hence the short
      * chains. */
-    double th[EVA_MAX_BODIES], cs[EVA_MAX_BODIES][2]; /* rad; cos, sin of each body */
     double e[EVA_MAX_BODIES][2];  /* m, P_k - c_p: parent's c.m. to the joint point */
     double f[EVA_MAX_BODIES][2];  /* m, c_k - P_k: joint point to the body's c.m. */
     double w[EVA_MAX_BODIES];     /* rad/s, angular velocity */
@@ -185,7 +281,6 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
     double cFx = 0.0, cFy = 0.0, cN = 0.0;             /* a child's F and N for its parent */
     int n = m->nbody, k, child = -1;                   /* the body cFx, cFy, cN are for */
 
-    kin_angles_fast(m, q, th, cs);
     /* outward: the parent's state (ground: at rest) is carried in
      * registers from the body before when that is the parent (a chain), so
      * each body waits on one addition, not on a store and a load */
@@ -260,9 +355,97 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
     }
 }
 
+/* The outward state rne_chain carries from a body to the next. */
+typedef struct {
+    double w;    /* rad/s, angular velocity */
+    double al;   /* rad/s^2, angular acceleration */
+    double a[2]; /* m/s^2, c.m. acceleration */
+    double f[2]; /* m, c_k - P_k: joint point to the c.m. */
+} rne_carry;
+
+/* Body k of rne_chain's outward pass, its parent's state in c (ground's,
+ * all zero, for body 0), e = P_k - c_{k-1} (zero for body 0): rne_tree's
+ * operations for body k, and the lever arm d = P_k - P_{k-1} = f_{k-1} + e
+ * that rne_tree forms inward, formed here (the same addition). */
+__attribute__((always_inline)) static inline void
+rne_chain_body(const eva_model *m, int k, const double cs[2], double ex, double ey,
+               const double *qd, const double *qdd, rne_carry *c, double d[2], double F[2],
+               double *N)
+{
+    const eva_body *b = &m->body[k];
+    double ck = cs[0], sk = cs[1], wp = c->w, alp = c->al, wk = wp, alk = alp, fx, fy;
+    fx = -(ck * b->btj[0] - sk * b->btj[1]);
+    fy = -(sk * b->btj[0] + ck * b->btj[1]);
+    if (b->q >= 0) {
+        wk += qd[b->q];
+        alk += qdd[b->q];
+    }
+    c->a[0] += (-alp * ey - wp * wp * ex) + (-alk * fy - wk * wk * fx);
+    c->a[1] += (alp * ex - wp * wp * ey) + (alk * fx - wk * wk * fy);
+    d[0] = c->f[0] + ex;
+    d[1] = c->f[1] + ey;
+    c->w = wk;
+    c->al = alk;
+    c->f[0] = fx;
+    c->f[1] = fy;
+    F[0] = b->mass * (c->a[0] - m->gravity[0]);
+    F[1] = b->mass * (c->a[1] - m->gravity[1]);
+    *N = fx * F[1] - fy * F[0] + b->izz * alk;
+}
+
+/* rne_tree for a chain (m->chain): the parent of body k is body k - 1, so
+ * its state is always the one carried from the body before, and only what
+ * the inward pass reads is stored; no parent tests. Each value takes
+ * rne_tree's operations in its order, so the same bits. The carried sums
+ * inward start at -0.0, which adds to any value exactly (x + -0.0 is x, a
+ * zero's sign included), so the tip needs no test. */
+static void rne_chain(const eva_model *m, const double (*cs)[2], const double *qd,
+                      const double *qdd, double *tau)
+{
+    double d[EVA_MAX_BODIES][2]; /* m, P_k - P_{k-1} (k > 0) */
+    double F[EVA_MAX_BODIES][2]; /* N, m_k (a_k - g) */
+    double N[EVA_MAX_BODIES];    /* N*m, its moment about P_k with Izz_k alpha_k */
+    rne_carry c = {0.0, 0.0, {0.0, 0.0}, {0.0, 0.0}}; /* ground: at rest */
+    double cFx = -0.0, cFy = -0.0, cN = -0.0;         /* N, N*m: the child's sums */
+    int n = m->nbody, k;
+    rne_chain_body(m, 0, cs[0], 0.0, 0.0, qd, qdd, &c, d[0], F[0], &N[0]);
+    for (k = 1; k < n; k++) {
+        const double *itj = m->body[k].itj; /* e: itj in the parent's frame */
+        double ex = cs[k - 1][0] * itj[0] - cs[k - 1][1] * itj[1];
+        double ey = cs[k - 1][1] * itj[0] + cs[k - 1][0] * itj[1];
+        rne_chain_body(m, k, cs[k], ex, ey, qd, qdd, &c, d[k], F[k], &N[k]);
+    }
+    for (k = n - 1;; k--) {
+        double Fx = F[k][0] + cFx, Fy = F[k][1] + cFy, Nk = N[k] + cN;
+        if (m->body[k].q >= 0)
+            tau[m->body[k].q] = Nk;
+        if (k == 0)
+            break;
+        cN = (d[k][0] * Fy - d[k][1] * Fx) + Nk;
+        cFx = Fx;
+        cFy = Fy;
+    }
+}
+
+void dyn_inverse(const eva_model *m, const double *q, const double *qd, const double *qdd,
+                 double *tau)
+{
+    double th[EVA_MAX_BODIES], cs[EVA_MAX_BODIES][2]; /* rad; cos, sin of each body */
+    kin_angles_fast(m, q, th, cs);
+    if (m->chain)
+        rne_chain(m, (const double (*)[2])cs, qd, qdd, tau);
+    else
+        rne_tree(m, (const double (*)[2])cs, qd, qdd, tau);
+}
+
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
 {
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], P[EVA_MAX_BODIES][2];
+    if (m->chain) {
+        chain_inward_pass(m, kp, NULL, NULL, A, B, P, 0, 1);
+        chain_mass_fill(m->nq, A, B, P, M);
+        return;
+    }
     inward_pass(m, kp, NULL, NULL, A, B, 0, 1);
     mass_fill(m, kp, A, B, M);
 }
@@ -270,7 +453,12 @@ void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
 void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
                         double *h)
 {
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2];
+    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], P[EVA_MAX_BODIES][2];
+    if (m->chain) {
+        chain_inward_pass(m, kp, ka, h, A, B, P, 1, 1);
+        chain_mass_fill(m->nq, A, B, P, M);
+        return;
+    }
     inward_pass(m, kp, ka, h, A, B, 1, 1); /* one walk from the tips for both */
     mass_fill(m, kp, A, B, M);
 }

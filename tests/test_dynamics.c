@@ -4,6 +4,7 @@
 
 #include "dynamics.h"
 #include "kinematics.h"
+#include "sdfile.h"
 
 /* Single pendulum: tau = (I + m a^2) qdd + m g a sin q. */
 static void test_single_pendulum(void **state)
@@ -113,18 +114,15 @@ static void random_state(uint64_t *rng, int n, double *q, double *qd, double *qd
 }
 
 /* M is symmetric, positive definite and equal to the Hessian of the
- * kinetic energy with respect to the rates (finite differences). */
-static void test_mass_matrix_hessian(void **state)
+ * kinetic energy with respect to the rates (finite differences), on m. */
+static void check_mass_matrix_hessian(const eva_model *mp)
 {
-    eva_model m;
+    eva_model m = *mp;
     kin_pos kp;
     uint64_t rng = 11;
     double q[8], qd[8], M[64];
-    int trial, r, s, n;
-    (void)state;
-    build_tree(&m);
-    n = m.nq;
-    assert_int_equal(n, 5);
+    int trial, r, s, n = m.nq;
+    assert_true(n <= 8);
     for (trial = 0; trial < 20; trial++) {
         random_state(&rng, n, q, qd, NULL);
         kin_positions(&m, q, &kp);
@@ -162,18 +160,16 @@ static void test_mass_matrix_hessian(void **state)
 
 /* Inverse dynamics satisfy Lagrange's equations
  *   tau = d/dt(dT/dqd) - dT/dq + dV/dq = M qdd + Mdot qd - dT/dq + dV/dq
- * with every derivative taken by central differences of the energies. */
-static void test_lagrange_consistency(void **state)
+ * with every derivative taken by central differences of the energies, on m. */
+static void check_lagrange_consistency(const eva_model *mp)
 {
-    eva_model m;
+    eva_model m = *mp;
     kin_pos kp;
     uint64_t rng = 3;
     double q[8], qd[8], qdd[8], tau[8], M[64], Mp[64], Mm[64];
-    int trial, r, s, k, n;
+    int trial, r, s, k, n = m.nq;
     const double h = 1e-5;
-    (void)state;
-    build_tree(&m);
-    n = m.nq;
+    assert_true(n <= 8);
     for (trial = 0; trial < 20; trial++) {
         double Mdot[64] = {0};
         random_state(&rng, n, q, qd, qdd);
@@ -208,6 +204,59 @@ static void test_lagrange_consistency(void **state)
             assert_close(tau[r], lhs, 1e-6 * (1 + fabs(lhs)));
         }
     }
+}
+
+/* A chain of n bodies (each on the one before, the first on ground) with
+ * random inertia, offsets and gravity; body k is welded when bit k of
+ * `welds` is set. */
+static void build_chain(eva_model *m, uint64_t *rng, int n, uint64_t welds)
+{
+    int k;
+    eva_model_init(m);
+    m->gravity[0] = tu_rand(rng, -3, 3);
+    m->gravity[1] = tu_rand(rng, -12, 0);
+    for (k = 0; k < n; k++) {
+        char name[16];
+        double btj[2], itj[2];
+        btj[0] = tu_rand(rng, -0.4, 0.4);
+        btj[1] = tu_rand(rng, -0.4, 0.4);
+        itj[0] = tu_rand(rng, -0.4, 0.4);
+        itj[1] = tu_rand(rng, -0.4, 0.4);
+        snprintf(name, sizeof name, "b%d", k);
+        assert_int_equal(eva_model_add_body(m, name, k - 1,
+                                            (welds >> k) & 1 ? EVA_JOINT_WELD : EVA_JOINT_PIN,
+                                            tu_rand(rng, 0.5, 20), tu_rand(rng, 0.01, 2), btj,
+                                            itj, NULL),
+                         k);
+    }
+    assert_int_equal(eva_model_finish(m, NULL), 0);
+    assert_int_equal(m->chain, 1);
+}
+
+/* The tree, and a chain with welds in the middle and at the end (the chain
+ * paths of dynamics.c), checked independently of each other. */
+static void test_mass_matrix_hessian(void **state)
+{
+    eva_model m;
+    uint64_t rng = 23;
+    (void)state;
+    build_tree(&m);
+    assert_int_equal(m.nq, 5);
+    check_mass_matrix_hessian(&m);
+    build_chain(&m, &rng, 9, 0x10c); /* welds: bodies 2, 3 and 8 */
+    assert_int_equal(m.nq, 6);
+    check_mass_matrix_hessian(&m);
+}
+
+static void test_lagrange_consistency(void **state)
+{
+    eva_model m;
+    uint64_t rng = 29;
+    (void)state;
+    build_tree(&m);
+    check_lagrange_consistency(&m);
+    build_chain(&m, &rng, 9, 0x10c);
+    check_lagrange_consistency(&m);
 }
 
 /* Weightless, at rest with zero acceleration: no torque at all. And the
@@ -312,6 +361,114 @@ static void test_mass_bias_fused(void **state)
     }
 }
 
+/* a[0..n) and b[0..n) are the same numbers to the bit: == and the same
+ * sign of any zero. */
+static void assert_same(const double *a, const double *b, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        if (a[i] != b[i] || signbit(a[i]) != signbit(b[i]))
+            fail_msg("entry %d: %.17g and %.17g", i, a[i], b[i]);
+    }
+}
+
+/* On a chain, the chain paths (m->chain = 1) give exactly the general
+ * path's values (the same model with chain = 0), for every entry point:
+ * torques from q (dyn_inverse), from positions (dyn_inverse_at), from
+ * body accelerations (dyn_inverse_from), the mass matrix alone and fused
+ * with the bias torques, at a state with random q, qd and qdd, and at one
+ * with q random and qd = qdd = 0, and there with body accelerations of -0
+ * (zeros whose signs must carry over). */
+static void check_chain_same(const eva_model *m, uint64_t *rng, int zero)
+{
+    eva_model g = *m;
+    double q[EVA_MAX_BODIES], qd[EVA_MAX_BODIES], qdd[EVA_MAX_BODIES];
+    double t1[EVA_MAX_BODIES], t2[EVA_MAX_BODIES];
+    static double M1[EVA_MAX_BODIES * EVA_MAX_BODIES], M2[EVA_MAX_BODIES * EVA_MAX_BODIES];
+    int n = m->nq, i;
+    kin_pos kp;
+    kin_vel kv;
+    kin_acc ka;
+    assert_int_equal(m->chain, 1);
+    g.chain = 0;
+    random_state(rng, n, q, qd, qdd);
+    for (i = 0; zero && i < n; i++)
+        qd[i] = qdd[i] = 0.0;
+    dyn_inverse(m, q, qd, qdd, t1);
+    dyn_inverse(&g, q, qd, qdd, t2);
+    assert_same(t1, t2, n);
+    kin_positions(m, q, &kp);
+    dyn_inverse_at(m, &kp, qd, qdd, t1);
+    dyn_inverse_at(&g, &kp, qd, qdd, t2);
+    assert_same(t1, t2, n);
+    kin_motion(m, &kp, qd, qdd, &kv, &ka);
+    dyn_inverse_from(m, &kp, &ka, t1);
+    dyn_inverse_from(&g, &kp, &ka, t2);
+    assert_same(t1, t2, n);
+    dyn_mass_matrix_at(m, &kp, M1);
+    dyn_mass_matrix_at(&g, &kp, M2);
+    assert_same(M1, M2, n * n);
+    kin_motion(m, &kp, qd, NULL, &kv, &ka); /* bias forces: qdd = 0 */
+    dyn_mass_bias_from(m, &kp, &ka, M1, t1);
+    dyn_mass_bias_from(&g, &kp, &ka, M2, t2);
+    assert_same(M1, M2, n * n);
+    assert_same(t1, t2, n);
+    if (!zero)
+        return;
+    for (i = 0; i < m->nbody; i++) /* at rest, the zeros negative: a tip's -0 must stay */
+        ka.alpha[i] = ka.acc[i][0] = ka.acc[i][1] = -0.0;
+    dyn_inverse_from(m, &kp, &ka, t1);
+    dyn_inverse_from(&g, &kp, &ka, t2);
+    assert_same(t1, t2, n);
+    dyn_mass_bias_from(m, &kp, &ka, M1, t1);
+    dyn_mass_bias_from(&g, &kp, &ka, M2, t2);
+    assert_same(t1, t2, n);
+}
+
+/* The shipped astronaut (a chain, the payload welded at the end) at random
+ * states. */
+static void test_chain_astronaut(void **state)
+{
+    eva_model m;
+    eva_diag d;
+    uint64_t rng = 31;
+    int trial;
+    (void)state;
+    assert_int_equal(sdfile_read("../presets/astronaut.sd", &m, &d), 0);
+    assert_int_equal(m.body[m.nbody - 1].joint, EVA_JOINT_WELD);
+    for (trial = 0; trial < 200; trial++)
+        check_chain_same(&m, &rng, trial % 4 == 0);
+}
+
+/* Random chains of 1 to 40 bodies: welds anywhere (each body with
+ * probability 1/3), at the end on every other chain, the first body welded
+ * to ground on every fifth; weightless on every third. */
+static void test_chain_random(void **state)
+{
+    uint64_t rng = 37;
+    int trial, k;
+    (void)state;
+    for (trial = 0; trial < 300; trial++) {
+        eva_model m;
+        int n = 1 + trial % 40;
+        uint64_t welds = 0;
+        for (k = 0; k < n; k++)
+            if (tu_rand(&rng, 0, 3) < 1)
+                welds |= (uint64_t)1 << k;
+        if (trial % 2)
+            welds |= (uint64_t)1 << (n - 1);
+        if (trial % 5 == 0)
+            welds |= 1;
+        if (welds == ((uint64_t)1 << n) - 1) /* every body welded: keep a pin */
+            welds &= ~((uint64_t)1 << (trial % n));
+        build_chain(&m, &rng, n, welds);
+        if (trial % 3 == 0)
+            m.gravity[0] = m.gravity[1] = 0.0;
+        for (k = 0; k < 4; k++)
+            check_chain_same(&m, &rng, k == 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -323,6 +480,8 @@ int main(void)
         cmocka_unit_test(test_linearity_in_acceleration),
         cmocka_unit_test(test_fast_positions_match),
         cmocka_unit_test(test_mass_bias_fused),
+        cmocka_unit_test(test_chain_astronaut),
+        cmocka_unit_test(test_chain_random),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
