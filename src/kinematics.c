@@ -343,19 +343,82 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
     }
 }
 
+/* motion_pass for a chain (m->chain): the parent is the body before, its
+ * results and c.m. carried in registers from one body to the next, body 0
+ * from ground's zeros; no parent to test or look up. The same operations
+ * in the same order. Always inlined, with qdd NULL or not known, so that
+ * the pass tests neither. */
+__attribute__((always_inline)) static inline void
+motion_chain(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+             kin_vel *kv, kin_acc *ka, const int want_acc, const int want_vel)
+{
+    double pw = 0.0, pal = 0.0, pv[2] = {0.0, 0.0}, pa[2] = {0.0, 0.0}, pc[2] = {0.0, 0.0};
+    int k, n = m->nbody;
+    for (k = 0; k < n; k++) {
+        const eva_body *b = &m->body[k];
+        double vj[2] = {0.0, 0.0}, aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
+        if (k > 0) { /* the joint point P from the parent's c.m., as motion_pass */
+            w = pw;
+            dx = kp->jp[k][0] - pc[0];
+            dy = kp->jp[k][1] - pc[1];
+            if (want_vel) {
+                vj[0] = pv[0] - w * dy;
+                vj[1] = pv[1] + w * dx;
+            }
+            if (want_acc) {
+                al = pal;
+                aj[0] = pa[0] - al * dy - w * w * dx;
+                aj[1] = pa[1] + al * dx - w * w * dy;
+            }
+        }
+        if (b->q >= 0) {
+            w += qd[b->q];
+            if (qdd)
+                al += qdd[b->q];
+        }
+        kv->omega[k] = pw = w;
+        pc[0] = kp->com[k][0];
+        pc[1] = kp->com[k][1];
+        dx = pc[0] - kp->jp[k][0];
+        dy = pc[1] - kp->jp[k][1];
+        if (want_vel) {
+            kv->vel[k][0] = pv[0] = vj[0] - w * dy;
+            kv->vel[k][1] = pv[1] = vj[1] + w * dx;
+        }
+        if (want_acc) {
+            ka->alpha[k] = pal = al;
+            ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
+            ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
+        }
+    }
+}
+
 void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
                 kin_vel *kv, kin_acc *ka)
 {
-    if (ka)
-        motion_pass(m, kp, qd, qdd, kv, ka, 1, 1);
-    else
-        motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1);
+    if (!m->chain) {
+        if (ka)
+            motion_pass(m, kp, qd, qdd, kv, ka, 1, 1);
+        else
+            motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1);
+    } else if (!ka) {
+        motion_chain(m, kp, qd, NULL, kv, NULL, 0, 1);
+    } else if (qdd) {
+        motion_chain(m, kp, qd, qdd, kv, ka, 1, 1);
+    } else {
+        motion_chain(m, kp, qd, NULL, kv, ka, 1, 1);
+    }
 }
 
 void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
                     kin_vel *kv, kin_acc *ka)
 {
-    motion_pass(m, kp, qd, qdd, kv, ka, 1, 0);
+    if (!m->chain)
+        motion_pass(m, kp, qd, qdd, kv, ka, 1, 0);
+    else if (qdd)
+        motion_chain(m, kp, qd, qdd, kv, ka, 1, 0);
+    else
+        motion_chain(m, kp, qd, NULL, kv, ka, 1, 0); /* the bias terms: no qdd to add */
 }
 
 void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,
@@ -390,8 +453,7 @@ void kin_body_pose(const kin_pos *kp, int b, double pose[3])
     pose[2] = kp->theta[b];
 }
 
-/* Column r of body b's Jacobian: zero unless pin r moves b. Inlined into
- * both callers, the column loop being most of their cost. */
+/* Column r of body b's Jacobian: zero unless pin r moves b. */
 static inline void jacobian_col(const eva_model *m, const kin_pos *kp, int b, int r, double *J)
 {
     int nq = m->nq;
@@ -416,14 +478,24 @@ void kin_jacobian(const eva_model *m, const kin_pos *kp, int b, double *J)
 void kin_jacobian_cols(const eva_model *m, const kin_pos *kp, int b, uint64_t cols, double *J)
 {
     int nq = m->nq;
+    uint64_t moves;
+    double cx = kp->com[b][0], cy = kp->com[b][1]; /* m; read once: J may alias kp */
     if (nq < 64)
         cols &= ((uint64_t)1 << nq) - 1;
-    /* kin_jacobian's columns one by one, only those asked for (a Newton
-     * step needs the driven joints', a kinematic sample no others) */
-    while (cols) {
+    /* kin_jacobian's columns, only those asked for (a Newton step needs
+     * the driven joints', a kinematic sample no others): first those of
+     * the pins that move b, then the zero ones, with no test per column */
+    moves = cols & m->body[b].qmask;
+    for (cols &= ~moves; moves; moves &= moves - 1) {
+        int r = __builtin_ctzll(moves), jb = m->q_body[r];
+        /* ez x (c_b - P_r) = (-(dy), dx), as jacobian_col */
+        J[r] = -(cy - kp->jp[jb][1]);
+        J[nq + r] = cx - kp->jp[jb][0];
+        J[2 * nq + r] = 1.0;
+    }
+    for (; cols; cols &= cols - 1) {
         int r = __builtin_ctzll(cols);
-        cols &= cols - 1;
-        jacobian_col(m, kp, b, r, J);
+        J[r] = J[nq + r] = J[2 * nq + r] = 0.0;
     }
 }
 

@@ -401,6 +401,13 @@ static void chain_agrees(const eva_model *m, uint64_t *rng, int trials)
             kin_jacobian_cols(m, &pg, b, coords, Jc);
             kin_jacobian_cols(&g, &pg, b, coords, Jg);
             assert_memory_equal(Jc, Jg, 3 * (size_t)nq * sizeof Jc[0]);
+            /* and those columns are kin_jacobian's */
+            kin_jacobian(&g, &pg, b, Jg);
+            for (i = 0; i < 3 * nq; i++)
+                if (coords >> (i % nq) & 1)
+                    assert_memory_equal(&Jc[i], &Jg[i], sizeof Jc[i]);
+                else
+                    assert_true(Jc[i] == 7.0);
         }
     }
 }
