@@ -152,7 +152,8 @@ positions_of(const eva_model *m, const double *q, uint64_t bodies, kin_pos *kp)
  * if any, current in kp): the same operations in the same order, with the
  * parent the body before, carried in registers, and no mask to test. The
  * pins' cos and sin are taken in body order, as positions_of does. */
-static void chain_positions(const eva_model *m, const double *q, int lo, int hi, kin_pos *kp)
+__attribute__((always_inline)) static inline void
+chain_positions(const eva_model *m, const double *q, int lo, int hi, kin_pos *kp)
 {
     double ang[EVA_MAX_BODIES + KIN_LANES], cn[EVA_MAX_BODIES + KIN_LANES],
         sn[EVA_MAX_BODIES + KIN_LANES];
