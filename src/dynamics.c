@@ -1,6 +1,7 @@
 /* dynamics.c — Kane's method for a planar tree of pins and welds. */
 #include "dynamics.h"
 
+#include <emmintrin.h>
 #include <stdint.h>
 
 /* The inward pass of Kane's equations and of the mass matrix; inlined with
@@ -127,8 +128,8 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
  * body order). */
 __attribute__((always_inline)) static inline void
 chain_inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
-                  double A[EVA_MAX_BODIES], double B[EVA_MAX_BODIES][2],
-                  double P[EVA_MAX_BODIES][2], const int want_tau, const int want_mass)
+                  double A[EVA_MAX_BODIES], double B[2][EVA_MAX_BODIES],
+                  double P[2][EVA_MAX_BODIES], const int want_tau, const int want_mass)
 {
     double gx = m->gravity[0], gy = m->gravity[1];
     double cN = -0.0, cFx = -0.0, cFy = -0.0;             /* N*m, N: the child's sums */
@@ -180,32 +181,47 @@ chain_inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, doub
             tau[q] = Nk;
         if (want_mass) {
             A[q] = Ak;
-            B[q][0] = Bx;
-            B[q][1] = By;
-            P[q][0] = jx;
-            P[q][1] = jy;
+            B[0][q] = Bx;
+            B[1][q] = By;
+            P[0][q] = jx;
+            P[1][q] = jy;
         }
     }
 }
 
 /* mass_fill for a chain from chain_inward_pass's A, B and P (by
- * coordinate): every pin r < s lies inboard of pin s, so M_rs = A_s +
- * (P_s - P_r).B_s throughout, no mask test. Inlined, the arrays are the
- * caller's locals, so the compiler knows the stores to M leave them alone
- * and keeps the loads out of the dependence on the stores. */
+ * coordinate; B and P as x and y rows): every pin r < s lies inboard of
+ * pin s, so M_rs = A_s + (P_s - P_r).B_s throughout, no mask test. Two
+ * columns s, s + 1 at a time in SSE2's two lanes, each lane mass_fill's
+ * operations in its order (so the same bits): for each row r < s the pair
+ * M_r,s M_r,s+1 is one store and its mirror two. Inlined, the arrays are
+ * the caller's locals, so the compiler knows the stores to M leave them. */
 __attribute__((always_inline)) static inline void
-chain_mass_fill(int nq, const double A[EVA_MAX_BODIES], const double B[EVA_MAX_BODIES][2],
-                const double P[EVA_MAX_BODIES][2], double *M)
+chain_mass_fill(int nq, const double A[EVA_MAX_BODIES], const double B[2][EVA_MAX_BODIES],
+                const double P[2][EVA_MAX_BODIES], double *M)
 {
-    int r, s;
-    for (s = 0; s < nq; s++) {
-        double as = A[s], bx = B[s][0], by = B[s][1], px = P[s][0], py = P[s][1];
-        double *Ms = M + (size_t)s * (size_t)nq;
-        Ms[s] = as;
+    const double *Bx = B[0], *By = B[1], *Px = P[0], *Py = P[1];
+    size_t n = (size_t)nq, r, s;
+    for (s = 0; s + 1 < n; s += 2) {
+        __m128d a = _mm_loadu_pd(A + s), bx = _mm_loadu_pd(Bx + s), by = _mm_loadu_pd(By + s);
+        __m128d px = _mm_loadu_pd(Px + s), py = _mm_loadu_pd(Py + s);
+        double *M0 = M + s * n, *M1 = M0 + n; /* rows s and s + 1 */
         for (r = 0; r < s; r++) {
-            double v = as + (px - P[r][0]) * bx + (py - P[r][1]) * by;
-            M[r * nq + s] = Ms[r] = v;
+            __m128d v = _mm_add_pd(a, _mm_mul_pd(_mm_sub_pd(px, _mm_set1_pd(Px[r])), bx));
+            v = _mm_add_pd(v, _mm_mul_pd(_mm_sub_pd(py, _mm_set1_pd(Py[r])), by));
+            _mm_storeu_pd(M + r * n + s, v);
+            _mm_storel_pd(M0 + r, v);
+            _mm_storeh_pd(M1 + r, v);
         }
+        M0[s] = A[s];
+        M1[s + 1] = A[s + 1];
+        M0[s + 1] = M1[s] = A[s + 1] + (Px[s + 1] - Px[s]) * Bx[s + 1] + (Py[s + 1] - Py[s]) * By[s + 1];
+    }
+    if (s < n) { /* the last column of an odd count alone */
+        double as = A[s], bx = Bx[s], by = By[s], px = Px[s], py = Py[s], *Ms = M + s * n;
+        for (r = 0; r < s; r++)
+            M[r * n + s] = Ms[r] = as + (px - Px[r]) * bx + (py - Py[r]) * by;
+        Ms[s] = as;
     }
 }
 
@@ -440,27 +456,30 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
 
 void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
 {
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], P[EVA_MAX_BODIES][2];
     if (m->chain) {
+        double A[EVA_MAX_BODIES], B[2][EVA_MAX_BODIES], P[2][EVA_MAX_BODIES]; /* by coordinate */
         chain_inward_pass(m, kp, NULL, NULL, A, B, P, 0, 1);
         chain_mass_fill(m->nq, A, B, P, M);
-        return;
+    } else {
+        double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2]; /* by body */
+        inward_pass(m, kp, NULL, NULL, A, B, 0, 1);
+        mass_fill(m, kp, A, B, M);
     }
-    inward_pass(m, kp, NULL, NULL, A, B, 0, 1);
-    mass_fill(m, kp, A, B, M);
 }
 
 void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
                         double *h)
 {
-    double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2], P[EVA_MAX_BODIES][2];
+    /* one walk from the tips for both */
     if (m->chain) {
+        double A[EVA_MAX_BODIES], B[2][EVA_MAX_BODIES], P[2][EVA_MAX_BODIES]; /* by coordinate */
         chain_inward_pass(m, kp, ka, h, A, B, P, 1, 1);
         chain_mass_fill(m->nq, A, B, P, M);
-        return;
+    } else {
+        double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2]; /* by body */
+        inward_pass(m, kp, ka, h, A, B, 1, 1);
+        mass_fill(m, kp, A, B, M);
     }
-    inward_pass(m, kp, ka, h, A, B, 1, 1); /* one walk from the tips for both */
-    mass_fill(m, kp, A, B, M);
 }
 
 double dyn_kinetic_energy(const eva_model *m, const double *q, const double *qd)

@@ -9,7 +9,9 @@
  *   active forces      F_r  =  tau_r + sum_k m_k g.v_kr
  * and Kane's equations F_r + F*_r = 0 give the joint torques. Torques here
  * are those of the model as written (lumped sides); per-side scaling is the
- * caller's business.
+ * caller's business. A chain (m->chain) takes shorter paths, one loop
+ * each way with the parent in registers, with the same operations in the
+ * same order: the same values as any other model's path would give.
  */
 #ifndef EVA_DYNAMICS_H
 #define EVA_DYNAMICS_H
