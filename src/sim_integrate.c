@@ -48,6 +48,40 @@ reduce_rows(sim_ws *w, const int nc, double *z, double gG[1 + EVA_MAX_BODIES][EV
     }
 }
 
+/* reduce_rows for three compliant joints into a3 (columns, as
+ * ik_lu3_factor takes them): the same operations in the same order, with
+ * the joints' indices and row r's driven entries in locals and the
+ * outputs restrict (no store can change what the next row reads), so
+ * nothing is reloaded from the workspace between rows. */
+static inline void reduce3(const sim_ws *restrict w, double *restrict z,
+                           const double (*restrict gG)[EVA_MAX_BODIES],
+                           const double *restrict h, double (*restrict a3)[3])
+{
+    const int nq = w->nq, cmp[3] = {w->cmp[0], w->cmp[1], w->cmp[2]};
+    const int d0 = w->drv[0], d1 = w->drv[1], d2 = w->drv[2];
+    int i, j;
+#pragma GCC unroll 3
+    for (i = 0; i < 3; i++) {
+        int r = cmp[i];
+        const double *Mr = &w->M[r * nq];
+        double m0 = Mr[d0], m1 = Mr[d1], m2 = Mr[d2], zi;
+        zi = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
+             suit_torque(&w->suit[r], w->q[r], w->qd[r]);
+        zi -= m0 * gG[0][0];
+        zi -= m1 * gG[0][1];
+        zi -= m2 * gG[0][2];
+        z[i] = zi;
+#pragma GCC unroll 3
+        for (j = 0; j < 3; j++) {
+            double sij = Mr[cmp[j]];
+            sij += m0 * gG[1 + j][0];
+            sij += m1 * gG[1 + j][1];
+            sij += m2 * gG[1 + j][2];
+            a3[j][i] = sij;
+        }
+    }
+}
+
 /* The accelerations from the reduced system's solution z (the compliant
  * joints') and qdd_D = g + G z; inlined with nc constant where the caller
  * makes it one. */
@@ -57,6 +91,7 @@ set_qdd(sim_ws *w, const int nc, double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], 
     int i, k;
     for (i = 0; i < nc; i++)
         w->qdd[w->cmp[i]] = z[i];
+#pragma GCC unroll 3
     for (k = 0; k < 3; k++) {
         double x = gG[0][k];
         for (i = 0; i < nc; i++)
@@ -66,10 +101,12 @@ set_qdd(sim_ws *w, const int nc, double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], 
 }
 
 /* The reduced system of the mixed problem at t (mixed_eval): the driven
- * joints solved, the nc x nc matrix in w->sys, its right-hand side in z, g
- * and G in gG, the bias forces in h. Returns 0 or -1 after sim_set_failure. */
+ * joints solved, the nc x nc matrix in w->sys (in a3 instead when a3 is
+ * given and nc is 3), its right-hand side in z, g and G in gG, the bias
+ * forces in h. Returns 0 or -1 after sim_set_failure. */
 static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc, double *z,
-                        double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], double *h)
+                        double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES], double *h,
+                        double (*a3)[3])
 {
     double J[3 * EVA_MAX_BODIES], v[3], a[3];
     double rhs3[1 + EVA_MAX_BODIES][3];            /* right-hand sides for g, then G */
@@ -116,16 +153,21 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     rhs3[0][0] = a[0] - ka.acc[w->endpoint][0];
     rhs3[0][1] = a[1] - ka.acc[w->endpoint][1];
     rhs3[0][2] = a[2];
-    for (i = 0; i < nc; i++)
+    for (i = 0; i < nc; i++) {
+        int c = w->cmp[i];
+#pragma GCC unroll 3
         for (k = 0; k < 3; k++)
-            rhs3[1 + i][k] = -J[k * nq + w->cmp[i]];
+            rhs3[1 + i][k] = -J[k * nq + c];
+    }
     if (ik_fsolve_n(&w->ik, &w->fac, 1 + nc, (const double(*)[3])rhs3, gG) != 0)
         goto singular;
 
     /* The compliant rows, reduced: three compliant joints (the legs) with
      * the loops' sizes known, so that they unroll; any other count the
      * same operations with its own. */
-    if (nc == 3)
+    if (nc == 3 && a3)
+        reduce3(w, z, (const double(*)[EVA_MAX_BODIES])gG, h, a3);
+    else if (nc == 3)
         reduce_rows(w, 3, z, gG, h);
     else
         reduce_rows(w, nc, z, gG, h);
@@ -179,19 +221,16 @@ static int mixed_eval(sim_ws *w, double t, const double *qc, const double *qdc, 
 {
     double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES]; /* g, then the columns of G */
     double *cols[EVA_MAX_BODIES], z[EVA_MAX_BODIES], h[EVA_MAX_BODIES];
+    double a3[3][3]; /* the reduced system of three compliant joints (columns) */
     sunindextype piv[EVA_MAX_BODIES];
-    int i, j, nc = w->nc;
+    int j, nc = w->nc;
 
-    if (mixed_system(w, t, qc, qdc, z, gG, h) != 0)
+    if (mixed_system(w, t, qc, qdc, z, gG, h, a3) != 0)
         return -1;
     if (nc == 3) {
         /* three compliant joints (the legs): the written-out 3x3 LU (the
          * library's pivots and factors; its solve multiplies by 1/pivot) */
-        double a3[3][3];
         ik_lu3 f;
-        for (j = 0; j < 3; j++)
-            for (i = 0; i < 3; i++)
-                a3[j][i] = w->sys[j][i];
         if (ik_lu3_factor((const double(*)[3])a3, &f) == 0.0)
             goto singular;
         ik_lu3_solve(&f, z);
@@ -254,7 +293,7 @@ int sim_check_inertia(sim_ws *w, eva_diag *d)
     memcpy(save, w, SIM_WS_STATE);
     for (i = 0; i < nc; i++)
         qc[i] = w->q0[w->cmp[i]];
-    if (mixed_system(w, 0.0, qc, qdc, z, gG, h) != 0)
+    if (mixed_system(w, 0.0, qc, qdc, z, gG, h, NULL) != 0)
         goto out; /* the arm cannot hold the start: the run reports it */
     for (j = 0; j < nc; j++)
         cols[j] = w->sys[j];

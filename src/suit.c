@@ -41,27 +41,6 @@ static const suit_emu_row emu_rows[] = {
     {"ankle", 0.10, 21.0, 61.0, 0.25, 0, "cylinder bound, D 0.10 m (uncalibrated)"},
 };
 
-double suit_spring_torque(const suit_joint *j, double q)
-{
-    return -j->stiffness * (q - j->neutral);
-}
-
-double suit_hysteresis_torque(const suit_joint *j, double qd)
-{
-    /* No hysteresis (no suit, or none on this joint): the zero without the
-     * tanh and the division, with the same sign (qd / omega0 has qd's sign,
-     * and tanh keeps it, +-1 where the quotient overflows; an infinite qd
-     * takes the formula: 0 * inf would be NaN). */
-    if (j->hysteresis == 0.0 && isfinite(qd))
-        return -j->hysteresis * qd;
-    return -j->hysteresis * tanh(qd / SUIT_OMEGA0);
-}
-
-double suit_torque(const suit_joint *j, double q, double qd)
-{
-    return suit_spring_torque(j, q) + suit_hysteresis_torque(j, qd);
-}
-
 double suit_dissipation(const suit_joint *j, double qd)
 {
     return -suit_hysteresis_torque(j, qd) * qd;

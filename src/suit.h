@@ -19,6 +19,8 @@
 #ifndef EVA_SUIT_H
 #define EVA_SUIT_H
 
+#include <math.h>
+
 #define SUIT_OMEGA0 0.05          /* rad/s, rate scale of the hysteresis tanh */
 #define SUIT_EMU_PRESSURE 29.6    /* kPa, EMU operating pressure (4.3 psi) */
 
@@ -33,15 +35,32 @@ typedef struct {
     double hysteresis;  /* N*m per side, tau_h of the tanh term */
 } suit_joint;
 
-/* Suit torque on the joint, N*m per side (same sign convention as joint
- * torques: positive drives q positive). */
-double suit_torque(const suit_joint *j, double q, double qd);
-
 /* The spring part alone, -stiffness*(q - neutral), N*m. */
-double suit_spring_torque(const suit_joint *j, double q);
+static inline double suit_spring_torque(const suit_joint *j, double q)
+{
+    return -j->stiffness * (q - j->neutral);
+}
 
-/* The hysteresis part alone, -hysteresis*tanh(qd/omega0), N*m. */
-double suit_hysteresis_torque(const suit_joint *j, double qd);
+/* The hysteresis part alone, -hysteresis*tanh(qd/omega0), N*m. No
+ * hysteresis (no suit, or none on this joint): the zero without the tanh
+ * and the division, with the same sign (qd / omega0 has qd's sign, and
+ * tanh keeps it, +-1 where the quotient overflows; an infinite qd takes
+ * the formula: 0 * inf would be NaN). */
+static inline double suit_hysteresis_torque(const suit_joint *j, double qd)
+{
+    if (j->hysteresis == 0.0 && isfinite(qd))
+        return -j->hysteresis * qd;
+    return -j->hysteresis * tanh(qd / SUIT_OMEGA0);
+}
+
+/* Suit torque on the joint, N*m per side (same sign convention as joint
+ * torques: positive drives q positive). Inline: every right-hand side of
+ * a compliant run takes it for each leg joint, and a call there makes the
+ * compiler reload everything around it. */
+static inline double suit_torque(const suit_joint *j, double q, double qd)
+{
+    return suit_spring_torque(j, q) + suit_hysteresis_torque(j, qd);
+}
 
 /* Bending torque of a pressurised unconvoluted cylinder, N*m:
  * pressure_kpa (kPa) * 1000 * pi * diameter^3 / 8 (diameter in m). */
