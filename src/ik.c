@@ -73,17 +73,23 @@ void ik_set_weights(ik_problem *pr, const double *w)
 /* Scaled driven Jacobian A = S J_D W^-1/2 (3 x nd) into column-major
  * columns cols[j]; the solutions z of A z = S b are unscaled by
  * x = W^-1/2 z (unweight()). With unit weights both are exact no-ops. */
-static void scaled_columns(const ik_problem *pr, const double *J, int nq,
-                           double cols[][3])
+__attribute__((always_inline)) static inline void
+scaled_columns_n(const ik_problem *pr, const double *J, int nq, double cols[][3], const int nd)
 {
     int j;
-    for (j = 0; j < pr->nd; j++) {
+#pragma GCC unroll 3
+    for (j = 0; j < nd; j++) {
         int r = pr->d[j];
         double c = pr->wscale[j], cl = pr->inv_len * c;
         cols[j][0] = J[r] * cl;
         cols[j][1] = J[nq + r] * cl;
         cols[j][2] = J[2 * nq + r] * c;
     }
+}
+
+static void scaled_columns(const ik_problem *pr, const double *J, int nq, double cols[][3])
+{
+    scaled_columns_n(pr, J, nq, cols, pr->nd);
 }
 
 static void unweight(const ik_problem *pr, double *x)
@@ -282,11 +288,13 @@ static double solve_scaled(const ik_problem *pr, double cols[][3], const double 
 
 int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f)
 {
-    scaled_columns(pr, J, nq, f->cols);
-    if (pr->nd == 3)
+    if (pr->nd == 3) { /* a square arm: the columns with nd known, then the LU */
+        scaled_columns_n(pr, J, nq, f->cols, 3);
         f->cond = ik_lu3_factor((const double(*)[3])f->cols, &f->lu);
-    else
-        f->cond = 1.0; /* wide: conditioning comes with each solve (Cholesky) */
+        return f->cond < pr->sing_tol ? -1 : 0;
+    }
+    scaled_columns(pr, J, nq, f->cols);
+    f->cond = 1.0; /* wide: conditioning comes with each solve (Cholesky) */
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 
@@ -296,7 +304,9 @@ static inline void fsolve3(const ik_problem *pr, const ik_factor *f, const doubl
 {
     double bs[3] = {b[0] * pr->inv_len, b[1] * pr->inv_len, b[2]};
     lu3_solve(&f->lu, bs, x);
-    unweight(pr, x);
+    x[0] *= pr->wscale[0]; /* unweight() for nd = 3 */
+    x[1] *= pr->wscale[1];
+    x[2] *= pr->wscale[2];
 }
 
 int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)
