@@ -123,9 +123,9 @@ inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *ta
  * parent tests. Each value takes inward_pass's operations in its order
  * (the body's own terms, then += the child's sums), so the same bits. The
  * carried sums start at -0.0, which adds to any value exactly (x + -0.0 is
- * x, a zero's sign included), so the tip needs no test. A, B and the joint
- * points P go out by coordinate for chain_mass_fill (a chain's pins come in
- * body order). */
+ * x when rounding to nearest, a zero's sign included), so the tip needs no
+ * test. A, B and the joint points P go out by coordinate (B and P as x and
+ * y rows) for chain_mass_fill: a chain's pins come in body order. */
 __attribute__((always_inline)) static inline void
 chain_inward_pass(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *tau,
                   double A[EVA_MAX_BODIES], double B[2][EVA_MAX_BODIES],
@@ -413,8 +413,8 @@ rne_chain_body(const eva_model *m, int k, const double cs[2], double ex, double 
  * its state is always the one carried from the body before, and only what
  * the inward pass reads is stored; no parent tests. Each value takes
  * rne_tree's operations in its order, so the same bits. The carried sums
- * inward start at -0.0, which adds to any value exactly (x + -0.0 is x, a
- * zero's sign included), so the tip needs no test. */
+ * inward start at -0.0, which adds to any value exactly (as in
+ * chain_inward_pass), so the tip needs no test. */
 static void rne_chain(const eva_model *m, const double (*cs)[2], const double *qd,
                       const double *qdd, double *tau)
 {
