@@ -8,10 +8,14 @@
  * outside the band, whether the joint reached the band ("at limit"), and the
  * least distance inside it (the margin).
  */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "summary.h"
 
 #include <emmintrin.h>
 #include <math.h>
+#include <pthread.h>
+#include <sched.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "text.h"
@@ -421,23 +425,97 @@ static void band_block(joint_acc *acc, band_source src, const double tl[2], cons
  * and tb[i] say where joint i's strength band comes from (band_of).
  * Neighbouring joints two at a time where both take the same path. */
 static void joints_block(joint_acc *acc, const band_source *band, const double (*tb)[2],
-                         const eva_result *r, int nq, int k0, int k1)
+                         const eva_result *r, int j0, int j1, int k0, int k1)
 {
     int i;
-    for (i = 0; i + 1 < nq; i += 2)
+    for (i = j0; i + 1 < j1; i += 2)
         extremes_pair(&acc[i], r, i, k0, k1);
-    if (i < nq)
+    if (i < j1)
         extremes_block(&acc[i], r, i, k0, k1);
-    for (i = 0; i < nq; i++) {
-        if (i + 1 < nq && acc[i].ca.on && acc[i + 1].ca.on) {
+    for (i = j0; i < j1; i++) {
+        if (i + 1 < j1 && acc[i].ca.on && acc[i + 1].ca.on) {
             angle_pair(&acc[i].ca, &acc[i + 1].ca, r, i, k0, k1);
             i++;
         } else if (acc[i].ca.on) {
             angle_block(&acc[i].ca, r, i, k0, k1);
         }
     }
-    for (i = 0; i < nq; i++)
+    for (i = j0; i < j1; i++)
         band_block(&acc[i], band[i], tb[i], r, i, k0, k1);
+}
+
+/* Joints j0..j1-1 of the summary's stage 2: their extremes, checks and
+ * (with want_load) load measures over samples 0..n-1, block by block. A
+ * joint's sums see its samples in order whatever the other joints do, so
+ * parts of the joints may run at the same time. */
+typedef struct {
+    joint_acc *acc;
+    effort_acc *ea;
+    const band_source *band;
+    const double (*tb)[2];   /* N*m per side, the constant bands */
+    const eva_result *r;
+    int j0, j1, n, want_load;
+} sum_part;
+
+static void *sum_part_run(void *arg)
+{
+    const sum_part *p = arg;
+    int i, k0, k1;
+    for (k0 = 0; k0 < p->n; k0 = k1) {
+        k1 = p->n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : p->n;
+        joints_block(p->acc, p->band, p->tb, p->r, p->j0, p->j1, k0, k1);
+        for (i = p->j0; i < p->j1 && p->want_load; i++)
+            load_block(&p->ea[i], p->band[i], p->tb[i], p->r, i, k0, k1);
+    }
+    return NULL;
+}
+
+/* Samples from which a summary takes two threads, each with part of the
+ * joints, where the process may run on two CPUs: a 1,000,001-sample run
+ * spends a quarter of its time summarising. Below, one (a sweep cell's
+ * summary runs in its worker). */
+#define SUM_THREADS_MIN 200000
+
+/* Where to split the joints so that both parts cost about the same: each
+ * joint's extremes and checks weigh 2, its load measures 1 more and a
+ * strength band (the endurance's power) 3 more (callgrind, a fixed run). */
+static int sum_split(const band_source *band, int nq, int want_load)
+{
+    int w[EVA_MAX_BODIES], i, total = 0, left = 0, best = nq / 2, gap = -1;
+    for (i = 0; i < nq; i++) {
+        w[i] = 2 + (want_load ? 1 + (band[i] != BAND_NONE ? 3 : 0) : 0);
+        total += w[i];
+    }
+    for (i = 1; i < nq; i++) {
+        int d;
+        left += w[i - 1];
+        d = abs(total - 2 * left);
+        if (gap < 0 || d < gap) {
+            gap = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+/* Stage 2 of the summary: one part of every joint, or two at once (a
+ * second thread) for a long run where the process may use two CPUs. */
+static void sum_parts(sum_part *all)
+{
+    cpu_set_t set;
+    pthread_t th;
+    sum_part two[2];
+    if (all->n >= SUM_THREADS_MIN && all->j1 >= 2 && sched_getaffinity(0, sizeof set, &set) == 0 &&
+        CPU_COUNT(&set) >= 2) {
+        two[0] = two[1] = *all;
+        two[0].j1 = two[1].j0 = sum_split(all->band, all->j1, all->want_load);
+        if (pthread_create(&th, NULL, sum_part_run, &two[1]) == 0) {
+            sum_part_run(&two[0]);
+            pthread_join(th, NULL);
+            return;
+        }
+    }
+    sum_part_run(all); /* one CPU, a short run, or no thread to be had */
 }
 
 /* A joint's extremes and checks finished over n samples. */
@@ -479,7 +557,7 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
     effort_acc ea[EVA_MAX_BODIES];
     band_source band[EVA_MAX_BODIES];
     double tb[EVA_MAX_BODIES][2];
-    int i, k0, k1, nq = r->nq, n;
+    int i, nq = r->nq, n;
     memset(out, 0, sizeof *out);
     if (nq > EVA_MAX_BODIES)
         nq = EVA_MAX_BODIES;
@@ -518,11 +596,9 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
         if (want_load)
             load_begin(jc, band[i], &ea[i]);
     }
-    for (k0 = 0; k0 < n; k0 = k1) {
-        k1 = n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : n;
-        joints_block(acc, band, (const double(*)[2])tb, r, nq, k0, k1);
-        for (i = 0; i < nq && want_load; i++)
-            load_block(&ea[i], band[i], tb[i], r, i, k0, k1);
+    {
+        sum_part all = {acc, ea, band, (const double(*)[2])tb, r, 0, nq, n, want_load};
+        sum_parts(&all);
     }
 
     /* Stage 3: per joint, the checks' verdicts and the load measures. */

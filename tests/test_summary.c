@@ -1,6 +1,8 @@
 /* test_summary.c — extremes and limit checks on synthetic runs whose
  * extremes and crossing times follow from their construction. */
+#define _GNU_SOURCE /* sched_setaffinity, CPU_SET */
 #include <math.h>
+#include <sched.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -564,6 +566,59 @@ static void test_stored_bands(void **state)
     free(r->strength_hi);
 }
 
+/* A long run's summary, which takes two threads with part of the joints
+ * each where the process may use two CPUs, equals the one-thread summary
+ * of the process held to one CPU, to the bit (stored bands with gaps, so
+ * that every kind of joint is in it). */
+static void test_two_parts_same(void **state)
+{
+    fixture *f = *state;
+    eva_result r;
+    eva_summary *one = malloc(sizeof *one), *two = malloc(sizeof *two);
+    cpu_set_t all, first;
+    int n = 300001, i, k, c;
+    size_t cells = (size_t)n * 3;
+    assert_true(one && two);
+    if (sched_getaffinity(0, sizeof all, &all) != 0 || CPU_COUNT(&all) < 2) {
+        free(one);
+        free(two);
+        skip(); /* one CPU: every summary is one part */
+    }
+    fill(&r, 3, n);
+    r.muscle = calloc(cells, sizeof *r.muscle);
+    r.suit = calloc(cells, sizeof *r.suit);
+    r.strength_lo = calloc(cells, sizeof *r.strength_lo);
+    r.strength_hi = calloc(cells, sizeof *r.strength_hi);
+    assert_true(r.muscle && r.suit && r.strength_lo && r.strength_hi);
+    for (k = 0; k < n; k++)
+        for (i = 0; i < 3; i++) {
+            size_t ix = (size_t)k * 3 + i;
+            r.suit[ix] = 0.1 * i * sin(w() * r.t[k]);
+            r.muscle[ix] = r.tau[ix] - r.suit[ix];
+            r.strength_hi[ix] = 40.0 + 10.0 * sin(3.0 * w() * r.t[k]);
+            r.strength_lo[ix] = i == 2 || (i == 1 && k % 7 == 3) ? NAN : -(30.0 + 5.0 * cos(w() * r.t[k]));
+        }
+    summarise(&f->s, &r, two);
+    for (c = 0; !CPU_ISSET(c, &all); c++)
+        ;
+    CPU_ZERO(&first);
+    CPU_SET(c, &first);
+    assert_int_equal(sched_setaffinity(0, sizeof first, &first), 0);
+    summarise(&f->s, &r, one);
+    assert_int_equal(sched_setaffinity(0, sizeof all, &all), 0);
+    assert_int_equal(one->samples, n);
+    assert_true(one->joint[0].load.has_strength && !one->joint[2].load.has_strength);
+    assert_memory_equal(one, two, sizeof *one);
+    free(r.muscle);
+    free(r.suit);
+    free(r.strength_lo);
+    free(r.strength_hi);
+    r.muscle = r.suit = r.strength_lo = r.strength_hi = NULL;
+    tu_free_result(&r);
+    free(one);
+    free(two);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -579,6 +634,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_margins, setup, teardown),
         cmocka_unit_test_setup_teardown(test_failure_window_flags_spike, setup, teardown),
         cmocka_unit_test_setup_teardown(test_stored_bands, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_two_parts_same, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
