@@ -16,6 +16,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "text.h"
@@ -425,36 +426,48 @@ static void band_block(joint_acc *acc, band_source src, const double tl[2], cons
  * and tb[i] say where joint i's strength band comes from (band_of).
  * Neighbouring joints two at a time where both take the same path. */
 static void joints_block(joint_acc *acc, const band_source *band, const double (*tb)[2],
-                         const eva_result *r, int j0, int j1, int k0, int k1)
+                         const eva_result *r, uint64_t joints, int k0, int k1)
 {
-    int i;
-    for (i = j0; i + 1 < j1; i += 2)
-        extremes_pair(&acc[i], r, i, k0, k1);
-    if (i < j1)
-        extremes_block(&acc[i], r, i, k0, k1);
-    for (i = j0; i < j1; i++) {
-        if (i + 1 < j1 && acc[i].ca.on && acc[i + 1].ca.on) {
+    int i, nq = r->nq < EVA_MAX_BODIES ? r->nq : EVA_MAX_BODIES; /* as summarise clamps */
+#define SUM_IN(j) ((j) < nq && (joints >> (j) & 1))
+    for (i = 0; i < nq; i++) {
+        if (!SUM_IN(i))
+            continue;
+        if (SUM_IN(i + 1)) {
+            extremes_pair(&acc[i], r, i, k0, k1);
+            i++;
+        } else {
+            extremes_block(&acc[i], r, i, k0, k1);
+        }
+    }
+    for (i = 0; i < nq; i++) {
+        if (!SUM_IN(i) || !acc[i].ca.on)
+            continue;
+        if (SUM_IN(i + 1) && acc[i + 1].ca.on) {
             angle_pair(&acc[i].ca, &acc[i + 1].ca, r, i, k0, k1);
             i++;
-        } else if (acc[i].ca.on) {
+        } else {
             angle_block(&acc[i].ca, r, i, k0, k1);
         }
     }
-    for (i = j0; i < j1; i++)
-        band_block(&acc[i], band[i], tb[i], r, i, k0, k1);
+    for (i = 0; i < nq; i++)
+        if (SUM_IN(i))
+            band_block(&acc[i], band[i], tb[i], r, i, k0, k1);
+#undef SUM_IN
 }
 
-/* Joints j0..j1-1 of the summary's stage 2: their extremes, checks and
- * (with want_load) load measures over samples 0..n-1, block by block. A
- * joint's sums see its samples in order whatever the other joints do, so
- * parts of the joints may run at the same time. */
+/* The joints in `joints` (bit i: joint i) of the summary's stage 2: their
+ * extremes, checks and (with want_load) load measures over samples
+ * 0..n-1, block by block. A joint's sums see its samples in order whatever
+ * the other joints do, so parts of the joints may run at the same time. */
 typedef struct {
     joint_acc *acc;
     effort_acc *ea;
     const band_source *band;
     const double (*tb)[2];   /* N*m per side, the constant bands */
     const eva_result *r;
-    int j0, j1, n, want_load;
+    uint64_t joints;
+    int n, want_load;
 } sum_part;
 
 static void *sum_part_run(void *arg)
@@ -463,52 +476,63 @@ static void *sum_part_run(void *arg)
     int i, k0, k1;
     for (k0 = 0; k0 < p->n; k0 = k1) {
         k1 = p->n - k0 > SUM_BLOCK ? k0 + SUM_BLOCK : p->n;
-        joints_block(p->acc, p->band, p->tb, p->r, p->j0, p->j1, k0, k1);
-        for (i = p->j0; i < p->j1 && p->want_load; i++)
-            load_block(&p->ea[i], p->band[i], p->tb[i], p->r, i, k0, k1);
+        joints_block(p->acc, p->band, p->tb, p->r, p->joints, k0, k1);
+        for (i = 0; i < EVA_MAX_BODIES && p->want_load; i++)
+            if (p->joints >> i & 1)
+                load_block(&p->ea[i], p->band[i], p->tb[i], p->r, i, k0, k1);
     }
     return NULL;
 }
 
 /* Samples from which a summary takes two threads, each with part of the
  * joints, where the process may run on two CPUs: a 1,000,001-sample run
- * spends a quarter of its time summarising. Below, one (a sweep cell's
+ * spent a quarter of its time summarising. Below, one (a sweep cell's
  * summary runs in its worker). */
 #define SUM_THREADS_MIN 200000
 
-/* Where to split the joints so that both parts cost about the same: each
- * joint's extremes and checks weigh 2, its load measures 1 more and a
- * strength band (the endurance's power) 3 more (callgrind, a fixed run). */
-static int sum_split(const band_source *band, int nq, int want_load)
+/* The joints of the second part, so that both parts cost about the same:
+ * a joint's extremes and checks weigh 1, with a strength band and the load
+ * measures (the endurance's power, the fraction's division) 6 in all
+ * (callgrind on a fixed run: some 80 and 520 instructions a sample). The
+ * heavy joints go one by one, then the light ones two neighbours at a time
+ * (so that they keep their SSE2 pairs), each to the lighter part. */
+static uint64_t sum_split(const band_source *band, int nq, int want_load)
 {
-    int w[EVA_MAX_BODIES], i, total = 0, left = 0, best = nq / 2, gap = -1;
-    for (i = 0; i < nq; i++) {
-        w[i] = 2 + (want_load ? 1 + (band[i] != BAND_NONE ? 3 : 0) : 0);
-        total += w[i];
-    }
-    for (i = 1; i < nq; i++) {
-        int d;
-        left += w[i - 1];
-        d = abs(total - 2 * left);
-        if (gap < 0 || d < gap) {
-            gap = d;
-            best = i;
+    int load[2] = {0, 0}, i, pass;
+    uint64_t second = 0;
+    for (pass = 0; pass < 2; pass++)
+        for (i = 0; i < nq; i++) {
+            int heavy = want_load && band[i] != BAND_NONE, w = 1, to;
+            uint64_t bits = (uint64_t)1 << i;
+            if (heavy != (pass == 0))
+                continue;
+            if (heavy) {
+                w = 6;
+            } else if (i + 1 < nq && !(want_load && band[i + 1] != BAND_NONE)) {
+                bits |= bits << 1; /* its light neighbour along */
+                w = 2;
+                i++;
+            }
+            to = load[1] < load[0];
+            load[to] += w;
+            if (to)
+                second |= bits;
         }
-    }
-    return best;
+    return second;
 }
 
-/* Stage 2 of the summary: one part of every joint, or two at once (a
+/* Stage 2 of the summary: every joint in one part, or in two at once (a
  * second thread) for a long run where the process may use two CPUs. */
 static void sum_parts(sum_part *all)
 {
     cpu_set_t set;
     pthread_t th;
     sum_part two[2];
-    if (all->n >= SUM_THREADS_MIN && all->j1 >= 2 && sched_getaffinity(0, sizeof set, &set) == 0 &&
-        CPU_COUNT(&set) >= 2) {
+    if (all->n >= SUM_THREADS_MIN && (all->joints & (all->joints - 1)) != 0 &&
+        sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) >= 2) {
         two[0] = two[1] = *all;
-        two[0].j1 = two[1].j0 = sum_split(all->band, all->j1, all->want_load);
+        two[1].joints = sum_split(all->band, 64 - __builtin_clzll(all->joints), all->want_load);
+        two[0].joints = all->joints & ~two[1].joints;
         if (pthread_create(&th, NULL, sum_part_run, &two[1]) == 0) {
             sum_part_run(&two[0]);
             pthread_join(th, NULL);
@@ -597,7 +621,8 @@ static void summarise(const eva_task *t, const eva_result *r, eva_summary *out, 
             load_begin(jc, band[i], &ea[i]);
     }
     {
-        sum_part all = {acc, ea, band, (const double(*)[2])tb, r, 0, nq, n, want_load};
+        uint64_t every = nq < 64 ? ((uint64_t)1 << nq) - 1 : ~(uint64_t)0;
+        sum_part all = {acc, ea, band, (const double(*)[2])tb, r, every, n, want_load};
         sum_parts(&all);
     }
 
