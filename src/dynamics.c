@@ -454,32 +454,32 @@ void dyn_inverse(const eva_model *m, const double *q, const double *qd, const do
         rne_tree(m, (const double (*)[2])cs, qd, qdd, tau);
 }
 
-void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
+/* M, and with want_tau the torques from ka into tau, in one walk from the
+ * tips (the chain's path or the tree's); inlined with want_tau constant. */
+__attribute__((always_inline)) static inline void
+mass_and_torques(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
+                 double *tau, const int want_tau)
 {
     if (m->chain) {
         double A[EVA_MAX_BODIES], B[2][EVA_MAX_BODIES], P[2][EVA_MAX_BODIES]; /* by coordinate */
-        chain_inward_pass(m, kp, NULL, NULL, A, B, P, 0, 1);
+        chain_inward_pass(m, kp, ka, tau, A, B, P, want_tau, 1);
         chain_mass_fill(m->nq, A, B, P, M);
     } else {
         double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2]; /* by body */
-        inward_pass(m, kp, NULL, NULL, A, B, 0, 1);
+        inward_pass(m, kp, ka, tau, A, B, want_tau, 1);
         mass_fill(m, kp, A, B, M);
     }
+}
+
+void dyn_mass_matrix_at(const eva_model *m, const kin_pos *kp, double *M)
+{
+    mass_and_torques(m, kp, NULL, M, NULL, 0);
 }
 
 void dyn_mass_bias_from(const eva_model *m, const kin_pos *kp, const kin_acc *ka, double *M,
                         double *h)
 {
-    /* one walk from the tips for both */
-    if (m->chain) {
-        double A[EVA_MAX_BODIES], B[2][EVA_MAX_BODIES], P[2][EVA_MAX_BODIES]; /* by coordinate */
-        chain_inward_pass(m, kp, ka, h, A, B, P, 1, 1);
-        chain_mass_fill(m->nq, A, B, P, M);
-    } else {
-        double A[EVA_MAX_BODIES], B[EVA_MAX_BODIES][2]; /* by body */
-        inward_pass(m, kp, ka, h, A, B, 1, 1);
-        mass_fill(m, kp, A, B, M);
-    }
+    mass_and_torques(m, kp, ka, M, h, 1); /* one walk from the tips for both */
 }
 
 double dyn_kinetic_energy(const eva_model *m, const double *q, const double *qd)

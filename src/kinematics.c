@@ -279,26 +279,29 @@ void kin_angles_fast(const eva_model *m, const double *q, double *theta, double 
     }
 }
 
-/* The outward pass of kin_motion; inlined with `want_acc` and `want_vel`
- * constant, so that each use compiles without the work it does not need
- * (the accelerations read the angular velocities only). */
-static inline void motion_pass(const eva_model *m, const kin_pos *kp, const double *qd,
-                               const double *qdd, kin_vel *kv, kin_acc *ka, const int want_acc,
-                               const int want_vel)
+/* The outward pass of kin_motion; inlined with `want_acc`, `want_vel` and
+ * `chain` constant, so that each use compiles without the work it does not
+ * need (the accelerations read the angular velocities only). A chain
+ * (m->chain) has the body before as every parent: its c.m. is carried in
+ * registers too, and no parent is tested or looked up (body 0 starts from
+ * ground's zeros). The same operations in the same order either way. */
+__attribute__((always_inline)) static inline void
+motion_pass(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
+            kin_vel *kv, kin_acc *ka, const int want_acc, const int want_vel, const int chain)
 {
     /* the body before's results, carried in registers for its child (a
      * chain): each body then waits on its parent's arithmetic, not also on
      * a store and a load (the same values) */
-    double pw = 0.0, pal = 0.0, pv[2] = {0.0, 0.0}, pa[2] = {0.0, 0.0};
+    double pw = 0.0, pal = 0.0, pv[2] = {0.0, 0.0}, pa[2] = {0.0, 0.0}, pc[2] = {0.0, 0.0};
     int k, n = m->nbody;
     for (k = 0; k < n; k++) {
         const eva_body *b = &m->body[k];
         double vj[2] = {0.0, 0.0}, aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
-        if (b->parent >= 0) {
+        if (chain ? k > 0 : b->parent >= 0) {
             /* the joint point P, fixed in the parent (d = P - c_p):
              * v_P = v_cp + w_p x d,  a_P = a_cp + alpha_p x d - w_p^2 d */
-            int p = b->parent;
-            if (p != k - 1) {
+            int p = chain ? k - 1 : b->parent;
+            if (!chain && p != k - 1) {
                 pw = kv->omega[p];
                 if (want_vel) {
                     pv[0] = kv->vel[p][0];
@@ -310,55 +313,10 @@ static inline void motion_pass(const eva_model *m, const kin_pos *kp, const doub
                     pa[1] = ka->acc[p][1];
                 }
             }
-            w = pw;
-            dx = kp->jp[k][0] - kp->com[p][0];
-            dy = kp->jp[k][1] - kp->com[p][1];
-            if (want_vel) {
-                vj[0] = pv[0] - w * dy;
-                vj[1] = pv[1] + w * dx;
+            if (!chain) {
+                pc[0] = kp->com[p][0];
+                pc[1] = kp->com[p][1];
             }
-            if (want_acc) {
-                al = pal;
-                aj[0] = pa[0] - al * dy - w * w * dx;
-                aj[1] = pa[1] + al * dx - w * w * dy;
-            }
-        }
-        if (b->q >= 0) {
-            w += qd[b->q];
-            if (qdd)
-                al += qdd[b->q];
-        }
-        /* then the c.m. from P, d = c - P, with the body's own w and alpha */
-        kv->omega[k] = pw = w;
-        dx = kp->com[k][0] - kp->jp[k][0];
-        dy = kp->com[k][1] - kp->jp[k][1];
-        if (want_vel) {
-            kv->vel[k][0] = pv[0] = vj[0] - w * dy;
-            kv->vel[k][1] = pv[1] = vj[1] + w * dx;
-        }
-        if (want_acc) {
-            ka->alpha[k] = pal = al;
-            ka->acc[k][0] = pa[0] = aj[0] - al * dy - w * w * dx;
-            ka->acc[k][1] = pa[1] = aj[1] + al * dx - w * w * dy;
-        }
-    }
-}
-
-/* motion_pass for a chain (m->chain): the parent is the body before, its
- * results and c.m. carried in registers from one body to the next, body 0
- * from ground's zeros; no parent to test or look up. The same operations
- * in the same order. Always inlined, with qdd NULL or not known, so that
- * the pass tests neither. */
-__attribute__((always_inline)) static inline void
-motion_chain(const eva_model *m, const kin_pos *kp, const double *qd, const double *qdd,
-             kin_vel *kv, kin_acc *ka, const int want_acc, const int want_vel)
-{
-    double pw = 0.0, pal = 0.0, pv[2] = {0.0, 0.0}, pa[2] = {0.0, 0.0}, pc[2] = {0.0, 0.0};
-    int k, n = m->nbody;
-    for (k = 0; k < n; k++) {
-        const eva_body *b = &m->body[k];
-        double vj[2] = {0.0, 0.0}, aj[2] = {0.0, 0.0}, w = 0.0, al = 0.0, dx, dy;
-        if (k > 0) { /* the joint point P from the parent's c.m., as motion_pass */
             w = pw;
             dx = kp->jp[k][0] - pc[0];
             dy = kp->jp[k][1] - pc[1];
@@ -377,11 +335,14 @@ motion_chain(const eva_model *m, const kin_pos *kp, const double *qd, const doub
             if (qdd)
                 al += qdd[b->q];
         }
+        /* then the c.m. from P, d = c - P, with the body's own w and alpha */
         kv->omega[k] = pw = w;
-        pc[0] = kp->com[k][0];
-        pc[1] = kp->com[k][1];
-        dx = pc[0] - kp->jp[k][0];
-        dy = pc[1] - kp->jp[k][1];
+        if (chain) {
+            pc[0] = kp->com[k][0];
+            pc[1] = kp->com[k][1];
+        }
+        dx = kp->com[k][0] - kp->jp[k][0];
+        dy = kp->com[k][1] - kp->jp[k][1];
         if (want_vel) {
             kv->vel[k][0] = pv[0] = vj[0] - w * dy;
             kv->vel[k][1] = pv[1] = vj[1] + w * dx;
@@ -399,15 +360,15 @@ void kin_motion(const eva_model *m, const kin_pos *kp, const double *qd, const d
 {
     if (!m->chain) {
         if (ka)
-            motion_pass(m, kp, qd, qdd, kv, ka, 1, 1);
+            motion_pass(m, kp, qd, qdd, kv, ka, 1, 1, 0);
         else
-            motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1);
+            motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1, 0);
     } else if (!ka) {
-        motion_chain(m, kp, qd, NULL, kv, NULL, 0, 1);
+        motion_pass(m, kp, qd, NULL, kv, NULL, 0, 1, 1);
     } else if (qdd) {
-        motion_chain(m, kp, qd, qdd, kv, ka, 1, 1);
+        motion_pass(m, kp, qd, qdd, kv, ka, 1, 1, 1);
     } else {
-        motion_chain(m, kp, qd, NULL, kv, ka, 1, 1);
+        motion_pass(m, kp, qd, NULL, kv, ka, 1, 1, 1);
     }
 }
 
@@ -415,11 +376,11 @@ void kin_motion_acc(const eva_model *m, const kin_pos *kp, const double *qd, con
                     kin_vel *kv, kin_acc *ka)
 {
     if (!m->chain)
-        motion_pass(m, kp, qd, qdd, kv, ka, 1, 0);
+        motion_pass(m, kp, qd, qdd, kv, ka, 1, 0, 0);
     else if (qdd)
-        motion_chain(m, kp, qd, qdd, kv, ka, 1, 0);
+        motion_pass(m, kp, qd, qdd, kv, ka, 1, 0, 1);
     else
-        motion_chain(m, kp, qd, NULL, kv, ka, 1, 0); /* the bias terms: no qdd to add */
+        motion_pass(m, kp, qd, NULL, kv, ka, 1, 0, 1); /* the bias terms: no qdd to add */
 }
 
 void kin_accelerations_add(const eva_model *m, const kin_pos *kp, const double *qdd,
