@@ -484,10 +484,11 @@ static void *sum_part_run(void *arg)
     return NULL;
 }
 
-/* Samples from which a summary takes two threads, each with part of the
- * joints, where the process may run on two CPUs: a 1,000,001-sample run
- * spent a quarter of its time summarising. Below, one (a sweep cell's
- * summary runs in its worker). */
+/* Samples from which a full summary (sum_compute) takes two threads, each
+ * with part of the joints, where the process may run on two CPUs: a
+ * 1,000,001-sample run spent a quarter of its time summarising. Below, and
+ * for sum_compute_limits (a sweep cell's, in its worker: the sweep's jobs
+ * already hold the CPUs), one. */
 #define SUM_THREADS_MIN 200000
 
 /* The joints of the second part, so that both parts cost about the same:
@@ -528,7 +529,7 @@ static void sum_parts(sum_part *all)
     cpu_set_t set;
     pthread_t th;
     sum_part two[2];
-    if (all->n >= SUM_THREADS_MIN && (all->joints & (all->joints - 1)) != 0 &&
+    if (all->want_load && all->n >= SUM_THREADS_MIN && (all->joints & (all->joints - 1)) != 0 &&
         sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) >= 2) {
         two[0] = two[1] = *all;
         two[1].joints = sum_split(all->band, 64 - __builtin_clzll(all->joints), all->want_load);
