@@ -92,11 +92,18 @@ static void scaled_columns(const ik_problem *pr, const double *J, int nq, double
     scaled_columns_n(pr, J, nq, cols, pr->nd);
 }
 
-static void unweight(const ik_problem *pr, double *x)
+__attribute__((always_inline)) static inline void unweight_n(const ik_problem *pr, double *x,
+                                                             const int nd)
 {
     int j;
-    for (j = 0; j < pr->nd; j++)
+#pragma GCC unroll 3
+    for (j = 0; j < nd; j++)
         x[j] *= pr->wscale[j];
+}
+
+static void unweight(const ik_problem *pr, double *x)
+{
+    unweight_n(pr, x, pr->nd);
 }
 
 /* Gram matrix G = A A^T + lambda I (3x3, column pointers for SUNDIALS). */
@@ -291,10 +298,10 @@ int ik_factorise(const ik_problem *pr, const double *J, int nq, ik_factor *f)
     if (pr->nd == 3) { /* a square arm: the columns with nd known, then the LU */
         scaled_columns_n(pr, J, nq, f->cols, 3);
         f->cond = ik_lu3_factor((const double(*)[3])f->cols, &f->lu);
-        return f->cond < pr->sing_tol ? -1 : 0;
+    } else {
+        scaled_columns(pr, J, nq, f->cols);
+        f->cond = 1.0; /* wide: conditioning comes with each solve (Cholesky) */
     }
-    scaled_columns(pr, J, nq, f->cols);
-    f->cond = 1.0; /* wide: conditioning comes with each solve (Cholesky) */
     return f->cond < pr->sing_tol ? -1 : 0;
 }
 
@@ -304,9 +311,7 @@ static inline void fsolve3(const ik_problem *pr, const ik_factor *f, const doubl
 {
     double bs[3] = {b[0] * pr->inv_len, b[1] * pr->inv_len, b[2]};
     lu3_solve(&f->lu, bs, x);
-    x[0] *= pr->wscale[0]; /* unweight() for nd = 3 */
-    x[1] *= pr->wscale[1];
-    x[2] *= pr->wscale[2];
+    unweight_n(pr, x, 3);
 }
 
 int ik_fsolve(const ik_problem *pr, ik_factor *f, const double b[3], double *x)

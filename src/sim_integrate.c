@@ -19,50 +19,23 @@
 #include <string.h>
 
 /* The compliant rows of the equations of motion with the constraint put in
- * (mixed_eval): the right-hand side z and the nc x nc matrix in w->sys
- * (column-major: sys[j][i] is row i), from M, h, g and G. Always inlined,
- * so that nc is a constant where the caller makes it one. */
+ * (mixed_eval): the right-hand side z and the nc x nc matrix, column-major
+ * into sys with ld entries a column (sys[j * ld + i] is row i of column
+ * j), from M, h, g and G. Row r's driven entries and the driven joints'
+ * indices are read once, and the outputs are restrict (sys is w->sys, or
+ * a caller's 3x3; nothing read through w is written), so no store makes
+ * the compiler reload the workspace. Always inlined, so that nc and ld
+ * are constants where the caller makes them so (three legs: unrolled). */
 __attribute__((always_inline)) static inline void
-reduce_rows(sim_ws *w, const int nc, double *z, double gG[1 + EVA_MAX_BODIES][EVA_MAX_BODIES],
-            const double *h)
+reduce_rows(const sim_ws *restrict w, const int nc, double *restrict z,
+            const double (*restrict gG)[EVA_MAX_BODIES], const double *restrict h,
+            double *restrict sys, const int ld)
 {
-    int i, j, k, nq = w->nq;
-    const double *g = gG[0];
-    for (i = 0; i < nc; i++) {
-        int r = w->cmp[i];
-        const double *Mr = &w->M[r * nq];
-        double mrd[3], zi; /* row r's driven entries, looked up once */
-        for (k = 0; k < 3; k++)
-            mrd[k] = Mr[w->drv[k]];
-        zi = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
-             suit_torque(&w->suit[r], w->q[r], w->qd[r]);
-        for (k = 0; k < 3; k++)
-            zi -= mrd[k] * g[k];
-        z[i] = zi;
-        for (j = 0; j < nc; j++) {
-            double sij = Mr[w->cmp[j]];
-            for (k = 0; k < 3; k++)
-                sij += mrd[k] * gG[1 + j][k];
-            w->sys[j][i] = sij;
-        }
-    }
-}
-
-/* reduce_rows for three compliant joints into a3 (columns, as
- * ik_lu3_factor takes them): the same operations in the same order, with
- * the joints' indices and row r's driven entries in locals and the
- * outputs restrict (no store can change what the next row reads), so
- * nothing is reloaded from the workspace between rows. */
-static inline void reduce3(const sim_ws *restrict w, double *restrict z,
-                           const double (*restrict gG)[EVA_MAX_BODIES],
-                           const double *restrict h, double (*restrict a3)[3])
-{
-    const int nq = w->nq, cmp[3] = {w->cmp[0], w->cmp[1], w->cmp[2]};
-    const int d0 = w->drv[0], d1 = w->drv[1], d2 = w->drv[2];
+    const int nq = w->nq, d0 = w->drv[0], d1 = w->drv[1], d2 = w->drv[2];
     int i, j;
 #pragma GCC unroll 3
-    for (i = 0; i < 3; i++) {
-        int r = cmp[i];
+    for (i = 0; i < nc; i++) {
+        int r = w->cmp[i];
         const double *Mr = &w->M[r * nq];
         double m0 = Mr[d0], m1 = Mr[d1], m2 = Mr[d2], zi;
         zi = -h[r] - w->kk[r] * (w->q[r] - w->rest[r]) - w->cc[r] * w->qd[r] +
@@ -72,12 +45,12 @@ static inline void reduce3(const sim_ws *restrict w, double *restrict z,
         zi -= m2 * gG[0][2];
         z[i] = zi;
 #pragma GCC unroll 3
-        for (j = 0; j < 3; j++) {
-            double sij = Mr[cmp[j]];
+        for (j = 0; j < nc; j++) {
+            double sij = Mr[w->cmp[j]];
             sij += m0 * gG[1 + j][0];
             sij += m1 * gG[1 + j][1];
             sij += m2 * gG[1 + j][2];
-            a3[j][i] = sij;
+            sys[j * ld + i] = sij;
         }
     }
 }
@@ -165,12 +138,15 @@ static int mixed_system(sim_ws *w, double t, const double *qc, const double *qdc
     /* The compliant rows, reduced: three compliant joints (the legs) with
      * the loops' sizes known, so that they unroll; any other count the
      * same operations with its own. */
-    if (nc == 3 && a3)
-        reduce3(w, z, (const double(*)[EVA_MAX_BODIES])gG, h, a3);
-    else if (nc == 3)
-        reduce_rows(w, 3, z, gG, h);
-    else
-        reduce_rows(w, nc, z, gG, h);
+    {
+        const double(*g)[EVA_MAX_BODIES] = (const double(*)[EVA_MAX_BODIES])gG;
+        if (nc == 3 && a3)
+            reduce_rows(w, 3, z, g, h, a3[0], 3);
+        else if (nc == 3)
+            reduce_rows(w, 3, z, g, h, w->sys[0], EVA_MAX_BODIES);
+        else
+            reduce_rows(w, nc, z, g, h, w->sys[0], EVA_MAX_BODIES);
+    }
     return 0;
 
 singular:

@@ -236,6 +236,23 @@ static inline void pair_add(__m128d *mn, __m128d *mx, const double *p)
     *mx = _mm_max_pd(v, *mx);
 }
 
+/* The extremes of two joints' same quantity into SSE2 lanes (a's low, b's
+ * high), and back. */
+static inline void range_pair_get(const eva_range *a, const eva_range *b, __m128d *mn,
+                                  __m128d *mx)
+{
+    *mn = _mm_set_pd(b->min, a->min);
+    *mx = _mm_set_pd(b->max, a->max);
+}
+
+static inline void range_pair_put(__m128d mn, __m128d mx, eva_range *a, eva_range *b)
+{
+    _mm_storel_pd(&a->min, mn);
+    _mm_storeh_pd(&b->min, mn);
+    _mm_storel_pd(&a->max, mx);
+    _mm_storeh_pd(&b->max, mx);
+}
+
 /* extremes_block for joints i and i + 1 at once (a sample's joints are
  * neighbours in memory): the same selections in the same order for
  * each. */
@@ -248,18 +265,13 @@ static void extremes_pair(joint_acc *acc, const eva_result *r, int i, int k0, in
     const double *su = r->suit ? r->suit + ix : zero;
     size_t ss = r->suit ? nq : 0;
     joint_acc *b = acc + 1;
-    __m128d an = _mm_set_pd(b->angle.min, acc->angle.min);
-    __m128d ax = _mm_set_pd(b->angle.max, acc->angle.max);
-    __m128d vn = _mm_set_pd(b->velocity.min, acc->velocity.min);
-    __m128d vx = _mm_set_pd(b->velocity.max, acc->velocity.max);
-    __m128d cn = _mm_set_pd(b->acceleration.min, acc->acceleration.min);
-    __m128d cx = _mm_set_pd(b->acceleration.max, acc->acceleration.max);
-    __m128d tn = _mm_set_pd(b->torque.min, acc->torque.min);
-    __m128d tx = _mm_set_pd(b->torque.max, acc->torque.max);
-    __m128d sn = _mm_set_pd(b->suit.min, acc->suit.min);
-    __m128d sx = _mm_set_pd(b->suit.max, acc->suit.max);
-    __m128d mn = _mm_set_pd(b->muscle.min, acc->muscle.min);
-    __m128d mx = _mm_set_pd(b->muscle.max, acc->muscle.max);
+    __m128d an, ax, vn, vx, cn, cx, tn, tx, sn, sx, mn, mx;
+    range_pair_get(&acc->angle, &b->angle, &an, &ax);
+    range_pair_get(&acc->velocity, &b->velocity, &vn, &vx);
+    range_pair_get(&acc->acceleration, &b->acceleration, &cn, &cx);
+    range_pair_get(&acc->torque, &b->torque, &tn, &tx);
+    range_pair_get(&acc->suit, &b->suit, &sn, &sx);
+    range_pair_get(&acc->muscle, &b->muscle, &mn, &mx);
     for (k = 0; k < n; k++) {
         pair_add(&an, &ax, q + k * nq);
         pair_add(&vn, &vx, qd + k * nq);
@@ -268,30 +280,12 @@ static void extremes_pair(joint_acc *acc, const eva_result *r, int i, int k0, in
         pair_add(&sn, &sx, su + k * ss);
         pair_add(&mn, &mx, mu + k * nq);
     }
-    _mm_storel_pd(&acc->angle.min, an);
-    _mm_storeh_pd(&b->angle.min, an);
-    _mm_storel_pd(&acc->angle.max, ax);
-    _mm_storeh_pd(&b->angle.max, ax);
-    _mm_storel_pd(&acc->velocity.min, vn);
-    _mm_storeh_pd(&b->velocity.min, vn);
-    _mm_storel_pd(&acc->velocity.max, vx);
-    _mm_storeh_pd(&b->velocity.max, vx);
-    _mm_storel_pd(&acc->acceleration.min, cn);
-    _mm_storeh_pd(&b->acceleration.min, cn);
-    _mm_storel_pd(&acc->acceleration.max, cx);
-    _mm_storeh_pd(&b->acceleration.max, cx);
-    _mm_storel_pd(&acc->torque.min, tn);
-    _mm_storeh_pd(&b->torque.min, tn);
-    _mm_storel_pd(&acc->torque.max, tx);
-    _mm_storeh_pd(&b->torque.max, tx);
-    _mm_storel_pd(&acc->suit.min, sn);
-    _mm_storeh_pd(&b->suit.min, sn);
-    _mm_storel_pd(&acc->suit.max, sx);
-    _mm_storeh_pd(&b->suit.max, sx);
-    _mm_storel_pd(&acc->muscle.min, mn);
-    _mm_storeh_pd(&b->muscle.min, mn);
-    _mm_storel_pd(&acc->muscle.max, mx);
-    _mm_storeh_pd(&b->muscle.max, mx);
+    range_pair_put(an, ax, &acc->angle, &b->angle);
+    range_pair_put(vn, vx, &acc->velocity, &b->velocity);
+    range_pair_put(cn, cx, &acc->acceleration, &b->acceleration);
+    range_pair_put(tn, tx, &acc->torque, &b->torque);
+    range_pair_put(sn, sx, &acc->suit, &b->suit);
+    range_pair_put(mn, mx, &acc->muscle, &b->muscle);
 }
 
 /* Samples k0..k1-1 of joint i against its angle limits (rad). */
